@@ -1,0 +1,282 @@
+//! `eulerlab convert`: one rotation in every representation the lecture uses, as a readable
+//! summary or as one JSON object.
+
+use crate::math::euler::{Combination, EulerAngles};
+use crate::math::lecture::NORTH_POLE;
+use crate::math::quaternion::quaternion_from_matrix;
+use crate::math::{AxisAngle, Sequence, rows_of};
+use crate::rotation_input::AngleUnit;
+use glam::DMat3;
+use serde::Serialize;
+use std::fmt::Write as _;
+
+/// The fixed combination at gimbal lock, for the JSON and the summary.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LockReport {
+    /// "a + c" or "a − c" in the convention's own names ("phi + psi" for ZYZ and ZYX).
+    pub fixed: String,
+    pub value: f64,
+}
+
+/// φ, θ, ψ of the lecture's two conventions.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LectureAngles {
+    pub phi: f64,
+    pub theta: f64,
+    pub psi: f64,
+    pub gimbal_lock: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub family: Option<LockReport>,
+}
+
+/// a, b, c of any convention.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SequenceAngles {
+    pub a: f64,
+    pub b: f64,
+    pub c: f64,
+    pub gimbal_lock: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub family: Option<LockReport>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct AxisAngleReport {
+    pub axis: [f64; 3],
+    pub angle: f64,
+    pub axis_defined: bool,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct QuaternionReport {
+    pub w: f64,
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+}
+
+/// A number for the readable summary: six decimals, and no "-0.000000".
+fn fixed(value: f64) -> String {
+    let text = format!("{value:.6}");
+    if text
+        .trim_start_matches('-')
+        .bytes()
+        .all(|b| b == b'0' || b == b'.')
+    {
+        text.trim_start_matches('-').to_string()
+    } else {
+        text
+    }
+}
+
+/// Everything `convert` prints, in the user's angle unit.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ConvertReport {
+    pub units: &'static str,
+    pub matrix: [[f64; 3]; 3],
+    pub zyz: LectureAngles,
+    pub zyx: LectureAngles,
+    pub axis_angle: AxisAngleReport,
+    pub quaternion: QuaternionReport,
+    pub north_pole_image: [f64; 3],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub euler: Option<EulerTable>,
+}
+
+/// The conventions asked for with `--sequence`, in the order asked, as a JSON object keyed
+/// by the sequence's name.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EulerTable(pub Vec<(String, SequenceAngles)>);
+
+impl Serialize for EulerTable {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut map = serializer.serialize_map(Some(self.0.len()))?;
+        for (name, angles) in &self.0 {
+            map.serialize_entry(name, angles)?;
+        }
+        map.end()
+    }
+}
+
+fn lock_report(e: &EulerAngles, first: &str, last: &str, unit: AngleUnit) -> Option<LockReport> {
+    e.gimbal_lock.map(|lock| LockReport {
+        fixed: match lock.combination {
+            Combination::Sum => format!("{first} + {last}"),
+            Combination::Difference => format!("{first} - {last}"),
+        },
+        value: unit.from_radians(lock.value),
+    })
+}
+
+fn lecture_angles(e: &EulerAngles, unit: AngleUnit) -> LectureAngles {
+    let [phi, theta, psi] = e.angles.map(|a| unit.from_radians(a));
+    LectureAngles {
+        phi,
+        theta,
+        psi,
+        gimbal_lock: e.gimbal_lock.is_some(),
+        family: lock_report(e, "phi", "psi", unit),
+    }
+}
+
+fn sequence_angles(e: &EulerAngles, unit: AngleUnit) -> SequenceAngles {
+    let [a, b, c] = e.angles.map(|a| unit.from_radians(a));
+    SequenceAngles {
+        a,
+        b,
+        c,
+        gimbal_lock: e.gimbal_lock.is_some(),
+        family: lock_report(e, "a", "c", unit),
+    }
+}
+
+impl ConvertReport {
+    pub fn new(r: &DMat3, unit: AngleUnit, sequences: &[Sequence]) -> ConvertReport {
+        let zyz = Sequence::ZYZ.decompose(r);
+        let axis_angle = AxisAngle::from_matrix(r);
+        let q = quaternion_from_matrix(r);
+        let euler = (!sequences.is_empty()).then(|| {
+            EulerTable(
+                sequences
+                    .iter()
+                    .map(|s| (s.name(), sequence_angles(&s.decompose(r), unit)))
+                    .collect(),
+            )
+        });
+        ConvertReport {
+            units: unit.name(),
+            matrix: rows_of(r),
+            zyz: lecture_angles(&zyz, unit),
+            zyx: lecture_angles(&Sequence::ZYX.decompose(r), unit),
+            axis_angle: AxisAngleReport {
+                axis: axis_angle.axis.to_array(),
+                angle: unit.from_radians(axis_angle.angle),
+                axis_defined: axis_angle.axis_defined,
+            },
+            quaternion: QuaternionReport {
+                w: q.w,
+                x: q.x,
+                y: q.y,
+                z: q.z,
+            },
+            north_pole_image: (*r * NORTH_POLE).to_array(),
+            euler,
+        }
+    }
+
+    /// The one JSON object, numbers at full precision.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("plain numbers serialise")
+    }
+
+    /// The readable summary.
+    pub fn to_text(&self) -> String {
+        let u = if self.units == "degrees" {
+            "°"
+        } else {
+            " rad"
+        };
+        let mut out = String::new();
+        let _ = writeln!(out, "Rotation matrix R = [n o a]:");
+        for row in &self.matrix {
+            let _ = writeln!(
+                out,
+                "  [{:>10} {:>10} {:>10}]",
+                fixed(row[0]),
+                fixed(row[1]),
+                fixed(row[2])
+            );
+        }
+        let lecture = [
+            ("ZYZ Euler     R = Rz(φ) Ry(θ) Rz(ψ)", &self.zyz),
+            ("ZYX Tait–Bryan R = Rz(φ) Ry(θ) Rx(ψ)", &self.zyx),
+        ];
+        for (title, a) in lecture {
+            let _ = writeln!(
+                out,
+                "{title}:  φ = {}{u}  θ = {}{u}  ψ = {}{u}",
+                fixed(a.phi),
+                fixed(a.theta),
+                fixed(a.psi)
+            );
+            if let Some(f) = &a.family {
+                let combination = f.fixed.replace("phi", "φ").replace("psi", "ψ");
+                let _ = writeln!(
+                    out,
+                    "  gimbal lock: only {combination} = {}{u} is fixed; ψ = 0 was chosen",
+                    fixed(f.value)
+                );
+            }
+        }
+        let k = self.axis_angle.axis;
+        if self.axis_angle.axis_defined {
+            let _ = writeln!(
+                out,
+                "Euler's theorem: θ = {}{u} about k = ({}, {}, {})",
+                fixed(self.axis_angle.angle),
+                fixed(k[0]),
+                fixed(k[1]),
+                fixed(k[2])
+            );
+        } else {
+            let _ = writeln!(
+                out,
+                "Euler's theorem: θ = 0, the identity: every axis k works"
+            );
+        }
+        let q = &self.quaternion;
+        let _ = writeln!(
+            out,
+            "Quaternion (w, x, y, z) = ({}, {}, {}, {})",
+            fixed(q.w),
+            fixed(q.x),
+            fixed(q.y),
+            fixed(q.z)
+        );
+        let p = self.north_pole_image;
+        let _ = writeln!(
+            out,
+            "Q = R (0,0,1)ᵀ = ({}, {}, {})",
+            fixed(p[0]),
+            fixed(p[1]),
+            fixed(p[2])
+        );
+        for (name, a) in self.euler.iter().flat_map(|table| &table.0) {
+            let _ = writeln!(
+                out,
+                "{name}:  a = {}{u}  b = {}{u}  c = {}{u}",
+                fixed(a.a),
+                fixed(a.b),
+                fixed(a.c)
+            );
+            if let Some(f) = &a.family {
+                let _ = writeln!(
+                    out,
+                    "  gimbal lock: only {} = {}{u} is fixed; c = 0 was chosen",
+                    f.fixed,
+                    fixed(f.value)
+                );
+            }
+        }
+        out
+    }
+
+    /// The warnings about the rotation itself (gimbal lock, an arbitrary axis sign), for stderr.
+    pub fn notes(&self) -> Vec<String> {
+        let mut notes = Vec::new();
+        if self.axis_angle.axis_defined && (self.axis_angle.angle - self.half_turn()).abs() < 1e-12
+        {
+            notes.push("θ = 180°: k and −k give the same rotation; the sign shown is the convention (first non-zero component positive)".to_string());
+        }
+        notes
+    }
+
+    fn half_turn(&self) -> f64 {
+        if self.units == "degrees" {
+            180.0
+        } else {
+            std::f64::consts::PI
+        }
+    }
+}

@@ -1,0 +1,7 @@
+//! eulerlab: 3D rotations as taught in ME/SE 740, lecture 9 (Euler angles, Tait–Bryan
+//! angles, Euler's theorem), as a library behind the `eulerlab` program.
+
+pub mod cli;
+pub mod convert;
+pub mod math;
+pub mod rotation_input;

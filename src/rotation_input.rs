@@ -1,0 +1,458 @@
+//! The rotation as a person types it (a matrix, Euler angles of any convention, an axis and
+//! angle, a quaternion), shared by the command line, scene files and the panel, and its
+//! parsing into a validated rotation with one clear error naming what is wrong.
+
+use crate::math::euler::SequenceError;
+use crate::math::rotation::validate_rotation;
+use crate::math::{AxisAngle, MatrixError, Sequence, from_rows};
+use glam::{DMat3, DQuat, DVec3};
+use serde::{Deserialize, Serialize};
+
+/// Degrees at the edges (the default), or radians.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum AngleUnit {
+    #[default]
+    Degrees,
+    Radians,
+}
+
+impl AngleUnit {
+    pub fn from_radians_flag(radians: bool) -> AngleUnit {
+        if radians {
+            AngleUnit::Radians
+        } else {
+            AngleUnit::Degrees
+        }
+    }
+
+    /// An angle in this unit, to radians.
+    pub fn to_radians(self, value: f64) -> f64 {
+        match self {
+            AngleUnit::Degrees => value.to_radians(),
+            AngleUnit::Radians => value,
+        }
+    }
+
+    /// An angle in radians, to this unit.
+    pub fn from_radians(self, radians: f64) -> f64 {
+        match self {
+            AngleUnit::Degrees => radians.to_degrees(),
+            AngleUnit::Radians => radians,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            AngleUnit::Degrees => "degrees",
+            AngleUnit::Radians => "radians",
+        }
+    }
+
+    pub fn symbol(self) -> &'static str {
+        match self {
+            AngleUnit::Degrees => "°",
+            AngleUnit::Radians => " rad",
+        }
+    }
+}
+
+/// What is wrong with a typed rotation. Each names the input (`label`: the flag, the scene
+/// key or the panel field) and the problem.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum InputError {
+    #[error("{label}: '{token}' is not a number")]
+    NotANumber { label: String, token: String },
+    #[error("{label}: '{token}' is not finite")]
+    NotFinite { label: String, token: String },
+    #[error("{label}: expected {expected} numbers ({names}), found {found}")]
+    Count {
+        label: String,
+        expected: usize,
+        names: &'static str,
+        found: usize,
+    },
+    #[error("{label}: expected 3 rows separated by ';', found {found}")]
+    MatrixRows { label: String, found: usize },
+    #[error("{label}: row {row} has {found} entries, expected 3")]
+    MatrixRow {
+        label: String,
+        row: usize,
+        found: usize,
+    },
+    #[error("{label}: {reason}")]
+    Matrix { label: String, reason: MatrixError },
+    #[error("{label}: expected SEQ:A,B,C such as ZXZ:30,45,60")]
+    EulerForm { label: String },
+    #[error("{label}: {reason}")]
+    Sequence {
+        label: String,
+        reason: SequenceError,
+    },
+    #[error("{label}: the axis is zero; give a direction such as 0,0,1")]
+    ZeroAxis { label: String },
+    #[error("{label}: the quaternion is zero; give one such as 1,0,0,0")]
+    ZeroQuaternion { label: String },
+    #[error(
+        "no rotation given: use one of --matrix, --zyz, --zyx, --euler, --axis-angle, --quaternion"
+    )]
+    Missing,
+    #[error("{first} and {second} both give a rotation: give only one")]
+    TwoRotations {
+        first: &'static str,
+        second: &'static str,
+    },
+}
+
+/// Splits on commas and white space, ignoring empty pieces (so "1, 2  3" is three numbers).
+fn tokens(text: &str) -> impl Iterator<Item = &str> {
+    text.split(|c: char| c == ',' || c.is_whitespace())
+        .filter(|t| !t.is_empty())
+}
+
+fn parse_number(label: &str, token: &str) -> Result<f64, InputError> {
+    let value: f64 = token.parse().map_err(|_| InputError::NotANumber {
+        label: label.to_string(),
+        token: token.to_string(),
+    })?;
+    if !value.is_finite() {
+        return Err(InputError::NotFinite {
+            label: label.to_string(),
+            token: token.to_string(),
+        });
+    }
+    Ok(value)
+}
+
+/// Exactly `N` finite numbers separated by commas or spaces; `names` says what they are.
+pub fn parse_numbers<const N: usize>(
+    label: &str,
+    text: &str,
+    names: &'static str,
+) -> Result<[f64; N], InputError> {
+    let values = tokens(text)
+        .map(|t| parse_number(label, t))
+        .collect::<Result<Vec<f64>, _>>()?;
+    values.try_into().map_err(|v: Vec<f64>| InputError::Count {
+        label: label.to_string(),
+        expected: N,
+        names,
+        found: v.len(),
+    })
+}
+
+/// A 3×3 matrix typed as "r11 r12 r13; r21 r22 r23; r31 r32 r33" (entries split by spaces or
+/// commas; a trailing ';' is allowed). Not yet checked to be a rotation.
+pub fn parse_matrix(label: &str, text: &str) -> Result<DMat3, InputError> {
+    let text = text.trim().trim_end_matches(';');
+    let rows: Vec<&str> = text.split(';').collect();
+    if rows.len() != 3 {
+        return Err(InputError::MatrixRows {
+            label: label.to_string(),
+            found: rows.len(),
+        });
+    }
+    let mut out = [[0.0; 3]; 3];
+    for (index, (row, slot)) in rows.iter().zip(out.iter_mut()).enumerate() {
+        let values = tokens(row)
+            .map(|t| parse_number(label, t))
+            .collect::<Result<Vec<f64>, _>>()?;
+        *slot = values
+            .try_into()
+            .map_err(|v: Vec<f64>| InputError::MatrixRow {
+                label: label.to_string(),
+                row: index + 1,
+                found: v.len(),
+            })?;
+    }
+    Ok(from_rows(out))
+}
+
+/// One way of giving a rotation, as typed. Angles are in the unit passed to `resolve`.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RotationText {
+    Matrix(String),
+    Zyz(String),
+    Zyx(String),
+    Euler(String),
+    AxisAngle(String),
+    Quaternion(String),
+}
+
+/// A rotation accepted from the user, and the warnings to show about it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ResolvedRotation {
+    pub matrix: DMat3,
+    pub warnings: Vec<String>,
+}
+
+impl RotationText {
+    /// The command-line flag that gives this form (also the scene-file key, without dashes).
+    pub fn flag(&self) -> &'static str {
+        match self {
+            RotationText::Matrix(_) => "--matrix",
+            RotationText::Zyz(_) => "--zyz",
+            RotationText::Zyx(_) => "--zyx",
+            RotationText::Euler(_) => "--euler",
+            RotationText::AxisAngle(_) => "--axis-angle",
+            RotationText::Quaternion(_) => "--quaternion",
+        }
+    }
+
+    /// Parses and validates; `label` names the input in errors (defaults to the flag).
+    pub fn resolve(
+        &self,
+        unit: AngleUnit,
+        label: Option<&str>,
+    ) -> Result<ResolvedRotation, InputError> {
+        let label = label.unwrap_or(self.flag());
+        let mut warnings = Vec::new();
+        let angles = |text: &str, names| -> Result<[f64; 3], InputError> {
+            Ok(parse_numbers::<3>(label, text, names)?.map(|a| unit.to_radians(a)))
+        };
+        let matrix = match self {
+            RotationText::Matrix(text) => {
+                let raw = parse_matrix(label, text)?;
+                let valid = validate_rotation(&raw).map_err(|reason| InputError::Matrix {
+                    label: label.to_string(),
+                    reason,
+                })?;
+                warnings.extend(valid.warning());
+                valid.rotation
+            }
+            RotationText::Zyz(text) => Sequence::ZYZ.compose(angles(text, "PHI,THETA,PSI")?),
+            RotationText::Zyx(text) => Sequence::ZYX.compose(angles(text, "PHI,THETA,PSI")?),
+            RotationText::Euler(text) => {
+                let (name, rest) = text.split_once(':').ok_or_else(|| InputError::EulerForm {
+                    label: label.to_string(),
+                })?;
+                let sequence: Sequence =
+                    name.trim().parse().map_err(|reason| InputError::Sequence {
+                        label: label.to_string(),
+                        reason,
+                    })?;
+                sequence.compose(angles(rest, "A,B,C")?)
+            }
+            RotationText::AxisAngle(text) => {
+                let [kx, ky, kz, angle] = parse_numbers::<4>(label, text, "KX,KY,KZ,ANGLE")?;
+                let axis_angle = AxisAngle::new(DVec3::new(kx, ky, kz), unit.to_radians(angle))
+                    .ok_or_else(|| InputError::ZeroAxis {
+                        label: label.to_string(),
+                    })?;
+                axis_angle.matrix()
+            }
+            RotationText::Quaternion(text) => {
+                let [w, x, y, z] = parse_numbers::<4>(label, text, "W,X,Y,Z")?;
+                let q = DQuat::from_xyzw(x, y, z, w);
+                let length = q.length();
+                if length == 0.0 || !length.is_finite() {
+                    return Err(InputError::ZeroQuaternion {
+                        label: label.to_string(),
+                    });
+                }
+                if (length - 1.0).abs() > 1e-9 {
+                    warnings.push(format!(
+                        "{label}: the quaternion has length {length:.6}; using it normalised"
+                    ));
+                }
+                DMat3::from_quat(q / length)
+            }
+        };
+        Ok(ResolvedRotation { matrix, warnings })
+    }
+}
+
+/// The rotation flags of the command line (also the rotation keys of a scene file). At most
+/// one may be given.
+#[derive(Clone, Debug, Default, PartialEq, clap::Args, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+pub struct RotationArgs {
+    /// A rotation matrix, rows split by ';', entries by spaces or commas
+    #[arg(
+        long,
+        value_name = "\"r11 r12 r13; r21 r22 r23; r31 r32 r33\"",
+        allow_hyphen_values = true
+    )]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub matrix: Option<String>,
+    /// ZYZ Euler angles: R = Rz(PHI) Ry(THETA) Rz(PSI)
+    #[arg(long, value_name = "PHI,THETA,PSI", allow_hyphen_values = true)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub zyz: Option<String>,
+    /// ZYX Tait–Bryan angles: R = Rz(PHI) Ry(THETA) Rx(PSI)
+    #[arg(long, value_name = "PHI,THETA,PSI", allow_hyphen_values = true)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub zyx: Option<String>,
+    /// Any of the 24 conventions, named as SciPy does: upper case intrinsic (ZXZ), lower case extrinsic (zxz)
+    #[arg(long, value_name = "SEQ:A,B,C", allow_hyphen_values = true)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub euler: Option<String>,
+    /// A rotation by ANGLE about the axis (KX, KY, KZ), which need not be unit length
+    #[arg(long, value_name = "KX,KY,KZ,ANGLE", allow_hyphen_values = true)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub axis_angle: Option<String>,
+    /// A unit quaternion, scalar first
+    #[arg(long, value_name = "W,X,Y,Z", allow_hyphen_values = true)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub quaternion: Option<String>,
+}
+
+impl RotationArgs {
+    /// The one rotation given, `None` if none is, or an error if several are.
+    pub fn text(&self) -> Result<Option<RotationText>, InputError> {
+        let given: Vec<RotationText> = [
+            self.matrix.clone().map(RotationText::Matrix),
+            self.zyz.clone().map(RotationText::Zyz),
+            self.zyx.clone().map(RotationText::Zyx),
+            self.euler.clone().map(RotationText::Euler),
+            self.axis_angle.clone().map(RotationText::AxisAngle),
+            self.quaternion.clone().map(RotationText::Quaternion),
+        ]
+        .into_iter()
+        .flatten()
+        .collect();
+        match given.as_slice() {
+            [] => Ok(None),
+            [one] => Ok(Some(one.clone())),
+            [first, second, ..] => Err(InputError::TwoRotations {
+                first: first.flag(),
+                second: second.flag(),
+            }),
+        }
+    }
+
+    /// The rotation given, or the error that none or several were.
+    pub fn resolve_required(&self, unit: AngleUnit) -> Result<ResolvedRotation, InputError> {
+        self.text()?.ok_or(InputError::Missing)?.resolve(unit, None)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::max_abs_difference;
+    use crate::math::rotation::{rx, rz};
+
+    #[test]
+    fn numbers_split_by_commas_or_spaces() {
+        assert_eq!(
+            parse_numbers::<3>("x", "1, 2  3", "A,B,C").unwrap(),
+            [1.0, 2.0, 3.0]
+        );
+        assert_eq!(
+            parse_numbers::<3>("x", "-1,-2e1,+3.5", "A,B,C").unwrap(),
+            [-1.0, -20.0, 3.5]
+        );
+    }
+
+    #[test]
+    fn numbers_reject_bad_tokens_and_counts() {
+        let e = parse_numbers::<3>("--zyz", "1,2", "PHI,THETA,PSI").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "--zyz: expected 3 numbers (PHI,THETA,PSI), found 2"
+        );
+        let e = parse_numbers::<3>("--zyz", "1,abc,3", "PHI,THETA,PSI").unwrap_err();
+        assert_eq!(e.to_string(), "--zyz: 'abc' is not a number");
+        for bad in ["nan", "inf", "-inf", "1e999"] {
+            let e = parse_numbers::<1>("--zyz", bad, "A").unwrap_err();
+            assert!(matches!(e, InputError::NotFinite { .. }), "{bad}");
+        }
+    }
+
+    #[test]
+    fn matrix_rows_split_by_semicolons() {
+        let m = parse_matrix("--matrix", "1 0 0; 0 1 0; 0 0 1;").unwrap();
+        assert_eq!(m, DMat3::IDENTITY);
+        let m = parse_matrix("--matrix", "1,2,3;4,5,6;7,8,9").unwrap();
+        assert_eq!(m.col(0), DVec3::new(1.0, 4.0, 7.0));
+        assert!(matches!(
+            parse_matrix("--matrix", "1 0 0; 0 1 0"),
+            Err(InputError::MatrixRows { found: 2, .. })
+        ));
+        assert!(matches!(
+            parse_matrix("--matrix", "1 0 0; 0 1; 0 0 1"),
+            Err(InputError::MatrixRow {
+                row: 2,
+                found: 2,
+                ..
+            })
+        ));
+        assert!(matches!(
+            parse_matrix("--matrix", ""),
+            Err(InputError::MatrixRows { found: 1, .. })
+        ));
+    }
+
+    #[test]
+    fn each_form_resolves_to_its_rotation() {
+        let deg = AngleUnit::Degrees;
+        let lecture = Sequence::ZYZ.compose([30f64, 45.0, 60.0].map(f64::to_radians));
+        let zyz = RotationText::Zyz("30,45,60".into())
+            .resolve(deg, None)
+            .unwrap();
+        assert_eq!(zyz.matrix, lecture);
+        let e = RotationText::Euler("ZYZ:30,45,60".into())
+            .resolve(deg, None)
+            .unwrap();
+        assert_eq!(e.matrix, lecture);
+        let aa = RotationText::AxisAngle("0,0,2,90".into())
+            .resolve(deg, None)
+            .unwrap();
+        assert!(max_abs_difference(&aa.matrix, &rz(std::f64::consts::FRAC_PI_2)) < 1e-15);
+        let q = RotationText::Quaternion("0,1,0,0".into())
+            .resolve(deg, None)
+            .unwrap();
+        assert!(max_abs_difference(&q.matrix, &rx(std::f64::consts::PI)) < 1e-15);
+        assert!(q.warnings.is_empty());
+        let q = RotationText::Quaternion("2,0,0,0".into())
+            .resolve(deg, None)
+            .unwrap();
+        assert_eq!(q.matrix, DMat3::IDENTITY);
+        assert_eq!(q.warnings.len(), 1);
+        let rad = RotationText::Zyx("0.5,0.25,1".into())
+            .resolve(AngleUnit::Radians, None)
+            .unwrap();
+        assert_eq!(rad.matrix, Sequence::ZYX.compose([0.5, 0.25, 1.0]));
+    }
+
+    #[test]
+    fn bad_forms_name_the_problem() {
+        let deg = AngleUnit::Degrees;
+        let err = |t: RotationText| t.resolve(deg, None).unwrap_err().to_string();
+        assert_eq!(
+            err(RotationText::Euler("ZQZ:1,2,3".into())),
+            "--euler: unknown Euler sequence 'ZQZ': give three of x, y, z, all upper case (intrinsic, e.g. ZYZ) or all lower case (extrinsic, e.g. zyz)"
+        );
+        assert!(err(RotationText::Euler("30,45,60".into())).contains("SEQ:A,B,C"));
+        assert!(err(RotationText::AxisAngle("0,0,0,30".into())).contains("axis is zero"));
+        assert!(err(RotationText::Quaternion("0,0,0,0".into())).contains("quaternion is zero"));
+        assert!(err(RotationText::Matrix("1 0 0; 0 1 0; 0 0 -1".into())).contains("reflection"));
+        assert!(err(RotationText::Matrix("2 0 0; 0 1 0; 0 0 1".into())).contains("not a rotation"));
+        let label = RotationText::Zyz("1".into())
+            .resolve(deg, Some("φ, θ, ψ"))
+            .unwrap_err();
+        assert!(label.to_string().starts_with("φ, θ, ψ:"));
+    }
+
+    #[test]
+    fn at_most_one_rotation_flag() {
+        let args = RotationArgs {
+            zyz: Some("1,2,3".into()),
+            quaternion: Some("1,0,0,0".into()),
+            ..Default::default()
+        };
+        assert_eq!(
+            args.text().unwrap_err(),
+            InputError::TwoRotations {
+                first: "--zyz",
+                second: "--quaternion"
+            }
+        );
+        assert_eq!(RotationArgs::default().text().unwrap(), None);
+        assert_eq!(
+            RotationArgs::default().resolve_required(AngleUnit::Degrees),
+            Err(InputError::Missing)
+        );
+    }
+}

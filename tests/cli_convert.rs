@@ -1,0 +1,162 @@
+//! `eulerlab convert` run as a user runs it: the README's examples print what the README
+//! shows, `--json` prints one object with the documented fields, and every bad input gets
+//! one clear line and status 2.
+
+mod common;
+use common::{assert_bad_input, eulerlab, readme_examples, stderr, stdout};
+
+#[test]
+fn readme_examples_print_what_the_readme_shows() {
+    let examples = readme_examples();
+    assert!(
+        examples.len() >= 5,
+        "README examples found: {}",
+        examples.len()
+    );
+    for (args, expected) in examples {
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let out = eulerlab(&args);
+        if expected.starts_with("eulerlab: error:") {
+            assert_eq!(out.status.code(), Some(2), "{args:?}");
+            assert_eq!(stderr(&out), expected, "{args:?}");
+        } else {
+            assert!(out.status.success(), "{args:?}: {}", stderr(&out));
+            assert_eq!(stdout(&out), expected, "{args:?}");
+        }
+    }
+}
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let out = eulerlab(args);
+    assert!(out.status.success(), "{args:?}: {}", stderr(&out));
+    serde_json::from_slice(&out.stdout).expect("stdout is one JSON object")
+}
+
+#[test]
+fn json_has_the_documented_shape() {
+    let v = json(&[
+        "convert",
+        "--zyz",
+        "30,45,60",
+        "--json",
+        "--sequence",
+        "ZXZ",
+        "--sequence",
+        "xyz",
+    ]);
+    assert_eq!(v["units"], "degrees");
+    let phi = v["zyz"]["phi"].as_f64().unwrap();
+    assert!((phi - 30.0).abs() < 1e-12);
+    assert!((v["zyz"]["theta"].as_f64().unwrap() - 45.0).abs() < 1e-12);
+    assert!((v["zyz"]["psi"].as_f64().unwrap() - 60.0).abs() < 1e-12);
+    assert_eq!(v["zyz"]["gimbal_lock"], false);
+    assert_eq!(v["matrix"].as_array().unwrap().len(), 3);
+    for key in ["zyx", "axis_angle", "quaternion", "north_pole_image"] {
+        assert!(!v[key].is_null(), "{key}");
+    }
+    let keys: Vec<&String> = v["euler"].as_object().unwrap().keys().collect();
+    assert_eq!(keys, ["ZXZ", "xyz"]);
+    // Q = (cos φ sin θ, sin φ sin θ, cos θ) to full precision.
+    let q: Vec<f64> = serde_json::from_value(v["north_pole_image"].clone()).unwrap();
+    let (p, t) = (30f64.to_radians(), 45f64.to_radians());
+    assert!((q[0] - p.cos() * t.sin()).abs() < 1e-15);
+    assert!((q[2] - t.cos()).abs() < 1e-15);
+}
+
+#[test]
+fn json_reports_gimbal_lock_and_the_undefined_axis() {
+    let v = json(&["convert", "--zyz", "20,0,25", "--json"]);
+    assert_eq!(v["zyz"]["gimbal_lock"], true);
+    assert_eq!(v["zyz"]["psi"], 0.0);
+    assert_eq!(v["zyz"]["family"]["fixed"], "phi + psi");
+    assert!((v["zyz"]["family"]["value"].as_f64().unwrap() - 45.0).abs() < 1e-12);
+    let v = json(&["convert", "--quaternion", "1,0,0,0", "--json"]);
+    assert_eq!(v["axis_angle"]["axis_defined"], false);
+    assert_eq!(v["axis_angle"]["angle"], 0.0);
+}
+
+#[test]
+fn radians_in_and_out() {
+    let v = json(&["convert", "--zyx", "0.5,-0.25,1", "--radians", "--json"]);
+    assert_eq!(v["units"], "radians");
+    assert!((v["zyx"]["theta"].as_f64().unwrap() + 0.25).abs() < 1e-15);
+}
+
+#[test]
+fn repaired_matrix_warns_on_stderr_only() {
+    let out = eulerlab(&[
+        "convert",
+        "--json",
+        "--matrix",
+        "0.6124 -0.0474 0.7891; 0.6124 0.6597 -0.4356; -0.5 0.75 0.433",
+    ]);
+    assert!(out.status.success());
+    assert!(stderr(&out).contains("nearest rotation"));
+    serde_json::from_slice::<serde_json::Value>(&out.stdout).expect("stdout stays pure JSON");
+}
+
+#[test]
+fn bad_input_gets_one_line_and_status_2() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["convert"], "no rotation given"),
+        (&["convert", "--zyz", "1,2"], "expected 3 numbers"),
+        (&["convert", "--zyz", "1,two,3"], "'two' is not a number"),
+        (&["convert", "--zyz", "1,nan,3"], "not finite"),
+        (&["convert", "--zyx", "1,2,3,4"], "found 4"),
+        (
+            &["convert", "--zyz", "1,2,3", "--zyx", "1,2,3"],
+            "give only one",
+        ),
+        (&["convert", "--matrix", "1 0 0; 0 1 0"], "3 rows"),
+        (
+            &["convert", "--matrix", "1 0 0; 0 1 0; 0 0"],
+            "row 3 has 2 entries",
+        ),
+        (
+            &["convert", "--matrix", "1 0 0; 0 1 0; 0 0 -1"],
+            "reflection",
+        ),
+        (
+            &["convert", "--matrix", "1 0 0; 0 2 0; 0 0 1"],
+            "not a rotation",
+        ),
+        (
+            &["convert", "--matrix", "1 0 0; 0 1 0; 0 0 inf"],
+            "not finite",
+        ),
+        (
+            &["convert", "--euler", "ZQZ:1,2,3"],
+            "unknown Euler sequence 'ZQZ'",
+        ),
+        (&["convert", "--euler", "ZZX:1,2,3"], "neighbouring axes"),
+        (&["convert", "--euler", "1,2,3"], "SEQ:A,B,C"),
+        (
+            &["convert", "--zyz", "1,2,3", "--sequence", "zYz"],
+            "unknown Euler sequence 'zYz'",
+        ),
+        (&["convert", "--axis-angle", "0,0,0,30"], "axis is zero"),
+        (&["convert", "--axis-angle", "1,0,0"], "expected 4 numbers"),
+        (
+            &["convert", "--quaternion", "0,0,0,0"],
+            "quaternion is zero",
+        ),
+        (&["convert", "--zyz"], "--zyz"),
+        (
+            &["convert", "--frobnicate"],
+            "unexpected argument '--frobnicate'",
+        ),
+        (&["frobnicate"], "unrecognized subcommand"),
+    ];
+    for (args, needle) in cases {
+        assert_bad_input(args, needle);
+    }
+}
+
+#[test]
+fn help_and_version_succeed() {
+    for args in [&["--help"][..], &["--version"], &["convert", "--help"]] {
+        let out = eulerlab(args);
+        assert!(out.status.success(), "{args:?}");
+        assert!(!out.stdout.is_empty());
+    }
+}

@@ -1,0 +1,88 @@
+//! Helpers shared by the integration tests that run the `eulerlab` binary.
+#![allow(dead_code)]
+
+use std::process::{Command, Output};
+
+/// Runs `eulerlab` with these arguments.
+pub fn eulerlab(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_eulerlab"))
+        .args(args)
+        .output()
+        .expect("the eulerlab binary runs")
+}
+
+pub fn stdout(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stdout).into_owned()
+}
+
+pub fn stderr(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+/// Asserts that a run failed as bad input must: status 2, exactly one line on stderr that
+/// contains `needle`, nothing on stdout, no panic.
+pub fn assert_bad_input(args: &[&str], needle: &str) {
+    let out = eulerlab(args);
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    assert!(out.stdout.is_empty(), "{args:?} printed on stdout");
+    assert_eq!(err.lines().count(), 1, "{args:?}: one line, got {err:?}");
+    assert!(err.contains(needle), "{args:?}: {err:?} lacks {needle:?}");
+    assert!(!err.contains("panicked"), "{args:?}: {err}");
+}
+
+/// Splits a command line as a POSIX shell would for the simple cases the README uses:
+/// words split by spaces, with single or double quotes around words that hold spaces.
+pub fn shell_words(line: &str) -> Vec<String> {
+    let mut words = Vec::new();
+    let mut word = String::new();
+    let mut quote: Option<char> = None;
+    let mut in_word = false;
+    for c in line.chars() {
+        match (quote, c) {
+            (Some(q), c) if c == q => quote = None,
+            (Some(_), c) => word.push(c),
+            (None, '"' | '\'') => {
+                quote = Some(c);
+                in_word = true;
+            }
+            (None, c) if c.is_whitespace() => {
+                if in_word {
+                    words.push(std::mem::take(&mut word));
+                    in_word = false;
+                }
+            }
+            (None, c) => {
+                word.push(c);
+                in_word = true;
+            }
+        }
+    }
+    if in_word {
+        words.push(word);
+    }
+    words
+}
+
+/// The `$ eulerlab …` commands of the README's `console` blocks, with the output shown
+/// after each.
+pub fn readme_examples() -> Vec<(Vec<String>, String)> {
+    let readme = include_str!("../../README.md");
+    let mut examples = Vec::new();
+    let mut in_console = false;
+    for line in readme.lines() {
+        if line.starts_with("```console") {
+            in_console = true;
+        } else if line.starts_with("```") {
+            in_console = false;
+        } else if in_console {
+            if let Some(command) = line.strip_prefix("$ eulerlab ") {
+                examples.push((shell_words(command), String::new()));
+            } else if let Some((_, expected)) = examples.last_mut() {
+                expected.push_str(line);
+                expected.push('\n');
+            }
+        }
+    }
+    examples
+}
