@@ -1,9 +1,15 @@
 //! The command line: clap definitions, and the dispatch of each subcommand to the library.
 
 use crate::convert::ConvertReport;
+use crate::export::atomic::check_writable;
+use crate::export::batch::{SceneFile, render_batch};
+use crate::export::figure::write_figure;
+use crate::figure_options::FigureOptions;
 use crate::math::Sequence;
+use crate::render::FigureRenderer;
 use crate::rotation_input::{AngleUnit, RotationArgs};
 use clap::{Args, Parser, Subcommand};
+use std::path::PathBuf;
 
 /// A failure and the exit status it earns: 2 for bad usage or input, 1 for anything else.
 #[derive(Debug)]
@@ -46,6 +52,26 @@ pub struct Cli {
 pub enum Command {
     /// Print one rotation in every representation: matrix, ZYZ, ZYX, axis-angle, quaternion, Q
     Convert(ConvertArgs),
+    /// Render the lecture's figure to PNG, without a screen (or a batch from a scene file)
+    Render(Box<RenderArgs>),
+}
+
+#[derive(Debug, Args)]
+pub struct RenderArgs {
+    #[command(flatten)]
+    pub figure: FigureOptions,
+    /// The PNG to write
+    #[arg(short = 'o', long = "out", value_name = "OUT.png")]
+    pub out: Option<PathBuf>,
+    /// Also write the pixel position of every named point (N, Q, k+, k-, x, y, z, n, o, a, origin) as JSON
+    #[arg(long, value_name = "OUT.json")]
+    pub annotations: Option<PathBuf>,
+    /// Render every figure of a scene file (TOML); flags given here apply over the whole file
+    #[arg(long, value_name = "FILE.toml", conflicts_with_all = ["out", "annotations"])]
+    pub scene: Option<PathBuf>,
+    /// Where the scene file's figures are written (created if missing) [default: .]
+    #[arg(long, value_name = "DIR", requires = "scene")]
+    pub out_dir: Option<PathBuf>,
 }
 
 #[derive(Debug, Args)]
@@ -67,6 +93,10 @@ pub struct ConvertArgs {
 pub fn run(cli: Cli) -> Result<(), Failure> {
     match cli.command {
         Some(Command::Convert(args)) => convert(&args),
+        Some(Command::Render(args)) => match &args.scene {
+            Some(scene) => render_scene_file(&args, scene),
+            None => render_one(&args),
+        },
         None => Err(Failure::input(anyhow::anyhow!(
             "no command given: try 'eulerlab convert --zyz 30,45,60' or 'eulerlab --help'"
         ))),
@@ -91,5 +121,90 @@ fn convert(args: &ConvertArgs) -> Result<(), Failure> {
     } else {
         print!("{}", report.to_text());
     }
+    Ok(())
+}
+
+fn headless_renderer() -> Result<FigureRenderer, Failure> {
+    FigureRenderer::headless().map_err(Failure::failed)
+}
+
+fn render_one(args: &RenderArgs) -> Result<(), Failure> {
+    let spec = args.figure.resolve().map_err(Failure::input)?;
+    spec.warnings.iter().for_each(|w| warn(w));
+    let out = args.out.as_deref().ok_or_else(|| {
+        Failure::input(anyhow::anyhow!(
+            "render needs -o OUT.png (or --scene FILE.toml)"
+        ))
+    })?;
+    check_writable(out).map_err(Failure::input)?;
+    if let Some(path) = &args.annotations {
+        check_writable(path).map_err(Failure::input)?;
+    }
+    let mut renderer = headless_renderer()?;
+    renderer
+        .gpu
+        .check_size(spec.width, spec.height)
+        .map_err(|e| Failure::input(anyhow::anyhow!("--size: {e}")))?;
+    write_figure(
+        &mut renderer,
+        &args.figure,
+        &spec,
+        out,
+        args.annotations.as_deref(),
+    )
+    .map_err(Failure::failed)
+}
+
+fn render_scene_file(args: &RenderArgs, path: &std::path::Path) -> Result<(), Failure> {
+    let shown = path.display().to_string();
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Failure::input(anyhow::anyhow!("cannot read scene file '{shown}': {e}")))?;
+    let mut file = SceneFile::parse(&shown, &text).map_err(Failure::input)?;
+    for entry in &mut file.figures {
+        if let Ok(options) = &entry.options {
+            entry.options = Ok(args.figure.over(options));
+        }
+    }
+    let out_dir = args.out_dir.clone().unwrap_or_else(|| PathBuf::from("."));
+    std::fs::create_dir_all(&out_dir).map_err(|e| {
+        Failure::input(anyhow::anyhow!(
+            "cannot create --out-dir '{}': {e}",
+            out_dir.display()
+        ))
+    })?;
+    let bar = indicatif::ProgressBar::new(file.figures.len() as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let report = render_batch(
+        &file,
+        &out_dir,
+        || FigureRenderer::headless().map_err(anyhow::Error::from),
+        |name| {
+            bar.set_message(name.to_string());
+            bar.inc(1);
+        },
+    )
+    .map_err(Failure::failed)?;
+    bar.finish_and_clear();
+    report.warnings.iter().for_each(|w| warn(w));
+    for failure in &report.failures {
+        eprintln!("eulerlab: error: {failure}");
+    }
+    let figures = file.figures.len();
+    let failed = report.failures.len();
+    if failed > 0 {
+        return Err(Failure::failed(anyhow::anyhow!(
+            "{failed} of {figures} figures failed; the other {} were written to {}",
+            figures - failed,
+            out_dir.display()
+        )));
+    }
+    eprintln!(
+        "eulerlab: wrote {} files for {figures} figures to {}",
+        report.written.len(),
+        out_dir.display()
+    );
     Ok(())
 }

@@ -3,5 +3,9 @@
 
 pub mod cli;
 pub mod convert;
+pub mod export;
+pub mod figure_options;
 pub mod math;
+pub mod render;
 pub mod rotation_input;
+pub mod scene;

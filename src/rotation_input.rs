@@ -93,6 +93,8 @@ pub enum InputError {
     ZeroAxis { label: String },
     #[error("{label}: the quaternion is zero; give one such as 1,0,0,0")]
     ZeroQuaternion { label: String },
+    #[error("{label}: {message}")]
+    Invalid { label: String, message: String },
     #[error(
         "no rotation given: use one of --matrix, --zyz, --zyx, --euler, --axis-angle, --quaternion"
     )]
@@ -265,7 +267,7 @@ impl RotationText {
 /// The rotation flags of the command line (also the rotation keys of a scene file). At most
 /// one may be given.
 #[derive(Clone, Debug, Default, PartialEq, clap::Args, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+#[serde(rename_all = "kebab-case")]
 pub struct RotationArgs {
     /// A rotation matrix, rows split by ';', entries by spaces or commas
     #[arg(

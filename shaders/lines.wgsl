@@ -1,0 +1,107 @@
+// Thick anti-aliased lines and round markers, one instance per segment: the segment is
+// projected to pixels, covered by a screen-aligned quad one pixel wider than the line, and
+// each fragment's coverage is its distance to the segment. The ends of a polyline are round
+// caps; inside it, segments meet end to end without overlapping (an overlap would blend the
+// anti-aliased rim of one segment into the body of the next, and beads would show). A
+// marker is a segment of zero length, capped at both ends: a disc.
+
+struct Globals {
+    clip_from_world: mat4x4<f32>,
+    eye: vec4<f32>,
+    sphere_color: vec4<f32>,
+    // x, y: viewport in pixels; z: pixels per point.
+    viewport: vec4<f32>,
+};
+
+@group(0) @binding(0) var<uniform> globals: Globals;
+
+struct Segment {
+    @location(0) p0: vec3<f32>,
+    @location(1) p1: vec3<f32>,
+    @location(2) color: vec4<f32>,
+    // x: half width (pixels); y: dash length (world units, 0 = solid);
+    // z: distance along the polyline at p0; w: world length of the segment.
+    @location(3) style: vec4<f32>,
+    // x: 1 for a round cap at p0, y: 1 for a round cap at p1.
+    @location(4) caps: vec2<f32>,
+};
+
+struct VertexOutput {
+    @builtin(position) position: vec4<f32>,
+    @location(0) color: vec4<f32>,
+    @location(1) @interpolate(flat) a: vec2<f32>,
+    @location(2) @interpolate(flat) b: vec2<f32>,
+    @location(3) @interpolate(flat) style: vec4<f32>,
+    @location(4) @interpolate(flat) caps: vec2<f32>,
+};
+
+fn to_pixels(clip: vec4<f32>) -> vec2<f32> {
+    let ndc = clip.xy / clip.w;
+    return vec2<f32>((ndc.x * 0.5 + 0.5) * globals.viewport.x, (0.5 - ndc.y * 0.5) * globals.viewport.y);
+}
+
+@vertex
+fn vs_main(@builtin(vertex_index) index: u32, segment: Segment) -> VertexOutput {
+    var corners = array<vec2<f32>, 6>(
+        vec2<f32>(0.0, -1.0), vec2<f32>(0.0, 1.0), vec2<f32>(1.0, -1.0),
+        vec2<f32>(1.0, -1.0), vec2<f32>(0.0, 1.0), vec2<f32>(1.0, 1.0),
+    );
+    let corner = corners[index];
+    let c0 = globals.clip_from_world * vec4<f32>(segment.p0, 1.0);
+    let c1 = globals.clip_from_world * vec4<f32>(segment.p1, 1.0);
+    let a = to_pixels(c0);
+    let b = to_pixels(c1);
+    let along = b - a;
+    let len = length(along);
+    var dir = vec2<f32>(1.0, 0.0);
+    if len > 1e-4 {
+        dir = along / len;
+    }
+    let normal = vec2<f32>(-dir.y, dir.x);
+    let reach = segment.style.x + 1.0;
+    let cap = mix(segment.caps.x, segment.caps.y, corner.x);
+    let pixel = mix(a, b, corner.x) + dir * (corner.x * 2.0 - 1.0) * reach * cap + normal * corner.y * reach;
+    let depth = mix(c0.z / c0.w, c1.z / c1.w, corner.x);
+    var out: VertexOutput;
+    out.position = vec4<f32>(
+        pixel.x / globals.viewport.x * 2.0 - 1.0,
+        1.0 - pixel.y / globals.viewport.y * 2.0,
+        depth,
+        1.0,
+    );
+    out.color = segment.color;
+    out.a = a;
+    out.b = b;
+    out.style = segment.style;
+    out.caps = segment.caps;
+    return out;
+}
+
+@fragment
+fn fs_main(in: VertexOutput) -> @location(0) vec4<f32> {
+    let p = in.position.xy;
+    let ab = in.b - in.a;
+    // Past a capped end the distance is to the end point (a round cap); past an open end it
+    // stays the distance to the line, and the quad's edge (resolved per sample by MSAA)
+    // hands the pixel over to the next segment.
+    var t = dot(p - in.a, ab) / max(dot(ab, ab), 1e-6);
+    if in.caps.x > 0.5 {
+        t = max(t, 0.0);
+    }
+    if in.caps.y > 0.5 {
+        t = min(t, 1.0);
+    }
+    let distance = length(p - (in.a + ab * t));
+    let coverage = clamp(in.style.x + 0.5 - distance, 0.0, 1.0);
+    let dash = in.style.y;
+    if dash > 0.0 {
+        let along = in.style.z + clamp(t, 0.0, 1.0) * in.style.w;
+        if fract(along / (2.0 * dash)) > 0.5 {
+            discard;
+        }
+    }
+    if coverage <= 0.0 {
+        discard;
+    }
+    return vec4<f32>(in.color.rgb, in.color.a * coverage);
+}

@@ -1,0 +1,80 @@
+//! `--annotations`: the pixel position of every named point of a figure, for placing LaTeX
+//! labels over the PNG.
+
+use crate::scene::camera::pixel_of;
+use crate::scene::{Camera, Scene};
+use serde::Serialize;
+use std::collections::BTreeMap;
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct AnnotatedPoint {
+    pub world: [f64; 3],
+    /// (x right, y down) from the top-left corner of the image.
+    pub pixel: [f64; 2],
+    /// False when the unit sphere hides the point.
+    pub visible: bool,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Annotations {
+    pub width: u32,
+    pub height: u32,
+    /// Row-major; maps world points (column vectors, w = 1) to clip space.
+    pub clip_from_world: [[f64; 4]; 4],
+    pub points: BTreeMap<String, AnnotatedPoint>,
+}
+
+impl Annotations {
+    pub fn new(scene: &Scene, camera: &Camera, width: u32, height: u32) -> Annotations {
+        let m = scene.clip_from_world;
+        let rows = m.transpose().to_cols_array_2d();
+        let points = scene
+            .named_points
+            .iter()
+            .filter_map(|p| {
+                let pixel = pixel_of(&m, p.world, width as f64, height as f64)?;
+                Some((
+                    p.name.to_string(),
+                    AnnotatedPoint {
+                        world: p.world.to_array(),
+                        pixel,
+                        visible: !camera.sphere_hides(p.world),
+                    },
+                ))
+            })
+            .collect();
+        Annotations {
+            width,
+            height,
+            clip_from_world: rows,
+            points,
+        }
+    }
+
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("plain numbers serialise")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::{Params, build_scene};
+
+    #[test]
+    fn origin_is_the_centre_and_rows_are_rows() {
+        let params = Params::default();
+        let scene = build_scene(&params, 800.0 / 600.0);
+        let a = Annotations::new(&scene, &params.camera, 800, 600);
+        let origin = &a.points["origin"];
+        assert!((origin.pixel[0] - 400.0).abs() < 1e-9 && origin.pixel[1] > 300.0);
+        assert!(origin.visible);
+        assert_eq!(a.points.len(), 11);
+        // Row-major: row 3 (w) dotted with (Q, 1) is Q's clip w.
+        let q = &a.points["Q"];
+        let clip = scene.clip_from_world * glam::DVec3::from_array(q.world).extend(1.0);
+        let row = a.clip_from_world[3];
+        let w = row[0] * q.world[0] + row[1] * q.world[1] + row[2] * q.world[2] + row[3];
+        assert!((w - clip.w).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,96 @@
+//! PNG encoding with the figure's provenance in tEXt chunks: the program and version
+//! (`Software`) and the exact parameters (`eulerlab:params`, JSON).
+
+/// The tEXt chunk that holds the parameters.
+pub const PARAMS_KEY: &str = "eulerlab:params";
+
+/// Why an image could not be encoded.
+#[derive(Debug, thiserror::Error)]
+#[error("PNG encoding failed: {0}")]
+pub struct EncodeError(String);
+
+/// tEXt holds Latin-1: anything else in the JSON is written as a \u escape, which JSON reads
+/// back as the same character.
+pub fn ascii_json(json: &str) -> String {
+    let mut out = String::with_capacity(json.len());
+    for c in json.chars() {
+        if c.is_ascii() {
+            out.push(c);
+        } else {
+            let mut units = [0u16; 2];
+            for unit in c.encode_utf16(&mut units) {
+                out.push_str(&format!("\\u{unit:04x}"));
+            }
+        }
+    }
+    out
+}
+
+/// The image as PNG bytes, with `text` chunks (keyword, value).
+pub fn encode_png(
+    image: &image::RgbaImage,
+    text: &[(&str, String)],
+) -> Result<Vec<u8>, EncodeError> {
+    let mut bytes = Vec::new();
+    {
+        let mut encoder = png::Encoder::new(&mut bytes, image.width(), image.height());
+        encoder.set_color(png::ColorType::Rgba);
+        encoder.set_depth(png::BitDepth::Eight);
+        encoder.set_compression(png::Compression::Fast);
+        encoder.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
+        for (key, value) in text {
+            encoder
+                .add_text_chunk(key.to_string(), ascii_json(value))
+                .map_err(|e| EncodeError(e.to_string()))?;
+        }
+        let mut writer = encoder
+            .write_header()
+            .map_err(|e| EncodeError(e.to_string()))?;
+        writer
+            .write_image_data(image.as_raw())
+            .map_err(|e| EncodeError(e.to_string()))?;
+        writer.finish().map_err(|e| EncodeError(e.to_string()))?;
+    }
+    Ok(bytes)
+}
+
+/// The tEXt chunks of a PNG file, for tests and for reading provenance back.
+pub fn read_text_chunks(bytes: &[u8]) -> Result<Vec<(String, String)>, EncodeError> {
+    let decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+    let reader = decoder
+        .read_info()
+        .map_err(|e| EncodeError(e.to_string()))?;
+    Ok(reader
+        .info()
+        .uncompressed_latin1_text
+        .iter()
+        .map(|chunk| (chunk.keyword.clone(), chunk.text.clone()))
+        .collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn text_chunks_round_trip() {
+        let image = image::RgbaImage::from_pixel(4, 3, image::Rgba([10, 20, 30, 255]));
+        let bytes = encode_png(
+            &image,
+            &[
+                ("Software", "eulerlab 0.1.0".into()),
+                (PARAMS_KEY, "{\"a\":\"φ\"}".into()),
+            ],
+        )
+        .unwrap();
+        let chunks = read_text_chunks(&bytes).unwrap();
+        assert_eq!(
+            chunks[0],
+            ("Software".to_string(), "eulerlab 0.1.0".to_string())
+        );
+        let json: serde_json::Value = serde_json::from_str(&chunks[1].1).unwrap();
+        assert_eq!(json["a"], "φ");
+        let back = image::load_from_memory(&bytes).unwrap().to_rgba8();
+        assert_eq!(back, image);
+    }
+}

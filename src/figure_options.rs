@@ -1,0 +1,337 @@
+//! The options of one figure, as `eulerlab render` flags or as a table of a scene file (the
+//! same names), and their validation into what the renderer takes. Pure; no GPU.
+
+use crate::math::Sequence;
+use crate::rotation_input::{AngleUnit, InputError, RotationArgs, parse_numbers};
+use crate::scene::{Background, Camera, ElementSet, Params, Projection, camera};
+use serde::{Deserialize, Deserializer, Serialize};
+
+/// Figure options; every one may be left out (the defaults give the lecture's example in
+/// the textbook view at 800×600).
+#[derive(Clone, Debug, Default, PartialEq, clap::Args, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub struct FigureOptions {
+    #[command(flatten)]
+    #[serde(flatten)]
+    pub rotation: RotationArgs,
+    /// Angles of the rotation are in radians (default: degrees)
+    #[arg(long, num_args = 0..=1, default_missing_value = "true", value_name = "BOOL")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub radians: Option<bool>,
+    /// Image size in pixels (before --scale)
+    #[arg(long, value_name = "WxH")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub size: Option<String>,
+    /// Multiplies the size, line widths and text (2 for print)
+    #[arg(long, value_name = "S")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scale: Option<f64>,
+    /// Camera azimuth and elevation in degrees; the eye is along (cos EL cos AZ, cos EL sin AZ, sin EL) [default: 25,20]
+    #[arg(long, value_name = "AZ,EL", allow_hyphen_values = true)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub view: Option<String>,
+    /// Distance of the eye from the origin [default: 7]
+    #[arg(long, value_name = "D")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub distance: Option<f64>,
+    /// Vertical field of view in degrees [default: 30]
+    #[arg(long, value_name = "DEG")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fov: Option<f64>,
+    /// Orthographic projection instead of perspective
+    #[arg(long, num_args = 0..=1, default_missing_value = "true", value_name = "BOOL")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ortho: Option<bool>,
+    /// Show only these elements (comma-separated): sphere, grid, axes, frame, pole, q, path, spin, euler-axis, labels
+    #[arg(long, value_name = "LIST")]
+    #[serde(
+        default,
+        deserialize_with = "list_or_string",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub show: Option<String>,
+    /// Hide these elements (comma-separated)
+    #[arg(long, value_name = "LIST")]
+    #[serde(
+        default,
+        deserialize_with = "list_or_string",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub hide: Option<String>,
+    /// white, transparent or dark [default: white]
+    #[arg(long, value_name = "BG")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub background: Option<String>,
+    /// Keys of a scene-file table that are none of the above (an error there).
+    #[arg(skip)]
+    #[serde(flatten, skip_serializing)]
+    pub unknown: std::collections::BTreeMap<String, toml::Value>,
+}
+
+/// A list of names as a TOML array or as one comma-separated string, kept as the string.
+fn list_or_string<'de, D: Deserializer<'de>>(d: D) -> Result<Option<String>, D::Error> {
+    #[derive(Deserialize)]
+    #[serde(untagged)]
+    enum List {
+        One(String),
+        Many(Vec<String>),
+    }
+    Ok(Option::<List>::deserialize(d)?.map(|list| match list {
+        List::One(s) => s,
+        List::Many(v) => v.join(","),
+    }))
+}
+
+/// A figure ready to render.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FigureSpec {
+    pub params: Params,
+    /// Pixels, scale included.
+    pub width: u32,
+    pub height: u32,
+    pub scale: f32,
+    pub warnings: Vec<String>,
+}
+
+pub const DEFAULT_SIZE: (u32, u32) = (800, 600);
+
+fn invalid(flag: &str, message: String) -> InputError {
+    InputError::Invalid {
+        label: flag.to_string(),
+        message,
+    }
+}
+
+/// "WxH" with both sides at least 1.
+pub fn parse_size(text: &str) -> Result<(u32, u32), InputError> {
+    let bad = || {
+        invalid(
+            "--size",
+            format!("'{text}' is not WIDTHxHEIGHT, e.g. 800x600"),
+        )
+    };
+    let (w, h) = text.trim().split_once(['x', 'X']).ok_or_else(bad)?;
+    let (w, h): (u32, u32) = (
+        w.trim().parse().map_err(|_| bad())?,
+        h.trim().parse().map_err(|_| bad())?,
+    );
+    if w == 0 || h == 0 {
+        return Err(invalid("--size", format!("'{text}' has a zero side")));
+    }
+    Ok((w, h))
+}
+
+fn check_range(flag: &str, value: f64, low: f64, high: f64, what: &str) -> Result<f64, InputError> {
+    if !value.is_finite() || value < low || value > high {
+        return Err(invalid(flag, format!("{value} is out of range: {what}")));
+    }
+    Ok(value)
+}
+
+impl FigureOptions {
+    /// These options with `defaults` filling what they leave out (a scene file's figure
+    /// over its shared defaults). The rotation is taken whole from one or the other.
+    pub fn over(&self, defaults: &FigureOptions) -> FigureOptions {
+        let given = |a: &Option<String>, b: &Option<String>| a.clone().or_else(|| b.clone());
+        let rotation_given = self.rotation != RotationArgs::default();
+        FigureOptions {
+            rotation: if rotation_given {
+                self.rotation.clone()
+            } else {
+                defaults.rotation.clone()
+            },
+            radians: self.radians.or(defaults.radians),
+            size: given(&self.size, &defaults.size),
+            scale: self.scale.or(defaults.scale),
+            view: given(&self.view, &defaults.view),
+            distance: self.distance.or(defaults.distance),
+            fov: self.fov.or(defaults.fov),
+            ortho: self.ortho.or(defaults.ortho),
+            show: given(&self.show, &defaults.show),
+            hide: given(&self.hide, &defaults.hide),
+            background: given(&self.background, &defaults.background),
+            unknown: Default::default(),
+        }
+    }
+
+    /// Validates everything and builds the figure.
+    pub fn resolve(&self) -> Result<FigureSpec, InputError> {
+        let unit = AngleUnit::from_radians_flag(self.radians.unwrap_or(false));
+        let (mut params, warnings) = match self.rotation.text()? {
+            None => (Params::default(), Vec::new()),
+            Some(text) => {
+                let resolved = text.resolve(unit, None)?;
+                let params = match &self.rotation.zyz {
+                    Some(zyz) => Params::from_zyz(
+                        parse_numbers::<3>("--zyz", zyz, "PHI,THETA,PSI")?
+                            .map(|a| unit.to_radians(a)),
+                    ),
+                    None => Params::from_matrix(resolved.matrix),
+                };
+                (params, resolved.warnings)
+            }
+        };
+        debug_assert!(
+            crate::math::max_abs_difference(&params.rotation, &Sequence::ZYZ.compose(params.zyz))
+                < 1e-9
+        );
+        let scale = check_range(
+            "--scale",
+            self.scale.unwrap_or(1.0),
+            0.25,
+            8.0,
+            "give 0.25 to 8",
+        )?;
+        let (w, h) = match &self.size {
+            Some(text) => parse_size(text)?,
+            None => DEFAULT_SIZE,
+        };
+        let (width, height) = (
+            (w as f64 * scale).round() as u32,
+            (h as f64 * scale).round() as u32,
+        );
+        if width == 0 || height == 0 {
+            return Err(invalid(
+                "--scale",
+                format!("{scale} makes the {w}x{h} image vanish"),
+            ));
+        }
+        let mut camera = Camera::default();
+        if let Some(view) = &self.view {
+            let [az, el] = parse_numbers::<2>("--view", view, "AZ,EL")?;
+            camera.azimuth_deg = az;
+            camera.elevation_deg = check_range(
+                "--view",
+                el,
+                -90.0,
+                90.0,
+                "the elevation is -90 to 90 degrees",
+            )?;
+        }
+        if let Some(d) = self.distance {
+            camera.distance = check_range(
+                "--distance",
+                d,
+                2.5,
+                100.0,
+                "the eye must be 2.5 to 100 from the origin, outside the figure",
+            )?;
+        }
+        let fov_deg = check_range(
+            "--fov",
+            self.fov.unwrap_or(camera::DEFAULT_FOV_DEG),
+            1.0,
+            120.0,
+            "give 1 to 120 degrees",
+        )?;
+        camera.projection = if self.ortho.unwrap_or(false) {
+            Projection::Orthographic { fov_deg }
+        } else {
+            Projection::Perspective { fov_deg }
+        };
+        params.camera = camera;
+        params.show = ElementSet::from_show_hide(self.show.as_deref(), self.hide.as_deref())
+            .map_err(|e| {
+                invalid(
+                    if self.show.as_ref().is_some_and(|s| s.contains(&e.0)) {
+                        "--show"
+                    } else {
+                        "--hide"
+                    },
+                    e.to_string(),
+                )
+            })?;
+        params.background = match &self.background {
+            Some(text) => text
+                .parse::<Background>()
+                .map_err(|e| invalid("--background", e))?,
+            None => Background::White,
+        };
+        Ok(FigureSpec {
+            params,
+            width,
+            height,
+            scale: scale as f32,
+            warnings,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn options(f: impl FnOnce(&mut FigureOptions)) -> FigureOptions {
+        let mut o = FigureOptions::default();
+        f(&mut o);
+        o
+    }
+
+    #[test]
+    fn defaults_are_the_lecture_example() {
+        let spec = FigureOptions::default().resolve().unwrap();
+        assert_eq!(spec.params, Params::default());
+        assert_eq!((spec.width, spec.height, spec.scale), (800, 600, 1.0));
+    }
+
+    #[test]
+    fn typed_zyz_angles_are_kept_at_gimbal_lock() {
+        let spec = options(|o| o.rotation.zyz = Some("30,0,60".into()))
+            .resolve()
+            .unwrap();
+        assert_eq!(spec.params.zyz, [30f64, 0.0, 60.0].map(f64::to_radians));
+    }
+
+    #[test]
+    fn scale_multiplies_the_size() {
+        let spec = options(|o| {
+            o.size = Some("400x300".into());
+            o.scale = Some(2.0);
+        })
+        .resolve()
+        .unwrap();
+        assert_eq!((spec.width, spec.height), (800, 600));
+    }
+
+    #[test]
+    fn bad_values_name_their_flag() {
+        let err = |f: fn(&mut FigureOptions)| options(f).resolve().unwrap_err().to_string();
+        assert!(
+            err(|o| o.size = Some("0x600".into())).starts_with("--size: '0x600' has a zero side")
+        );
+        assert!(err(|o| o.size = Some("big".into())).starts_with("--size:"));
+        assert!(err(|o| o.scale = Some(0.0)).starts_with("--scale:"));
+        assert!(err(|o| o.scale = Some(f64::NAN)).starts_with("--scale:"));
+        assert!(err(|o| o.view = Some("10".into())).starts_with("--view:"));
+        assert!(err(|o| o.view = Some("10,95".into())).starts_with("--view:"));
+        assert!(err(|o| o.distance = Some(1.0)).starts_with("--distance:"));
+        assert!(err(|o| o.fov = Some(180.0)).starts_with("--fov:"));
+        assert!(
+            err(|o| o.show = Some("sphere,bogus".into()))
+                .starts_with("--show: unknown element 'bogus'")
+        );
+        assert!(
+            err(|o| o.hide = Some("nope".into())).starts_with("--hide: unknown element 'nope'")
+        );
+        assert!(err(|o| o.background = Some("pink".into())).starts_with("--background:"));
+        assert!(err(|o| o.rotation.zyx = Some("1,2".into())).starts_with("--zyx:"));
+    }
+
+    #[test]
+    fn figure_options_fall_back_to_defaults() {
+        let defaults = options(|o| {
+            o.size = Some("640x480".into());
+            o.rotation.zyz = Some("10,20,30".into());
+            o.ortho = Some(true);
+        });
+        let figure = options(|o| {
+            o.rotation.zyx = Some("1,2,3".into());
+            o.ortho = Some(false);
+        });
+        let merged = figure.over(&defaults);
+        assert_eq!(merged.size.as_deref(), Some("640x480"));
+        assert_eq!(merged.rotation.zyz, None);
+        assert_eq!(merged.rotation.zyx.as_deref(), Some("1,2,3"));
+        assert_eq!(merged.ortho, Some(false));
+    }
+}

@@ -1,0 +1,221 @@
+//! The scene as the GPU takes it: segment instances for lines and markers, triangles for the
+//! arrowheads, the static unit-sphere mesh, and the uniforms. Pure, so tested without a GPU.
+
+use crate::scene::{Rgba, Scene};
+use bytemuck::{Pod, Zeroable};
+use glam::{DMat4, DVec3};
+
+/// One segment of a thick line (or a round marker, when `p0 == p1`); see `lines.wgsl`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct SegmentInstance {
+    pub p0: [f32; 3],
+    pub p1: [f32; 3],
+    pub color: [f32; 4],
+    /// Half width (pixels), dash length (world, 0 = solid), distance along the line at p0,
+    /// world length of the segment.
+    pub style: [f32; 4],
+    /// 1 where the segment ends its polyline (a round cap), 0 where the next one goes on.
+    pub caps: [f32; 2],
+}
+
+/// A vertex of a lit mesh; see `mesh.wgsl`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct MeshVertex {
+    pub position: [f32; 3],
+    pub normal: [f32; 3],
+    pub color: [f32; 4],
+}
+
+/// The uniforms every shader reads.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct Globals {
+    pub clip_from_world: [[f32; 4]; 4],
+    pub eye: [f32; 4],
+    pub sphere_color: [f32; 4],
+    /// Width and height in pixels, pixels per point, unused.
+    pub viewport: [f32; 4],
+}
+
+fn f32x3(v: DVec3) -> [f32; 3] {
+    v.as_vec3().to_array()
+}
+
+pub fn globals(scene: &Scene, width: u32, height: u32, pixels_per_point: f32) -> Globals {
+    let m: DMat4 = scene.clip_from_world;
+    Globals {
+        clip_from_world: m.as_mat4().to_cols_array_2d(),
+        eye: scene.eye.as_vec3().extend(1.0).to_array(),
+        sphere_color: scene.sphere.unwrap_or([0.0; 4]),
+        viewport: [width as f32, height as f32, pixels_per_point, 0.0],
+    }
+}
+
+/// Markers sit this far towards the eye, so that lines ending on them do not cut them.
+const MARKER_LIFT: f64 = 0.03;
+
+/// Segments for every polyline, then every marker (an outline in the background colour
+/// under each, so points read on top of lines).
+pub fn segments(scene: &Scene, pixels_per_point: f32) -> Vec<SegmentInstance> {
+    let mut out = Vec::new();
+    for line in &scene.lines {
+        let half_width = line.width * pixels_per_point / 2.0;
+        let dash = line.dash.unwrap_or(0.0);
+        let mut along = 0.0f32;
+        let last = line.points.len().saturating_sub(2);
+        for (i, pair) in line.points.windows(2).enumerate() {
+            let length = (pair[1] - pair[0]).length() as f32;
+            // Dashes end square at every segment, so every segment is capped in a dashed line.
+            let capped = |end: bool| f32::from(u8::from(end || dash > 0.0));
+            out.push(SegmentInstance {
+                p0: f32x3(pair[0]),
+                p1: f32x3(pair[1]),
+                color: line.color,
+                style: [half_width, dash, along, length],
+                caps: [capped(i == 0), capped(i == last)],
+            });
+            along += length;
+        }
+    }
+    let outline: Rgba = if scene.background[3] > 0.0 {
+        scene.background
+    } else {
+        [1.0, 1.0, 1.0, 1.0]
+    };
+    for marker in &scene.markers {
+        let toward_eye = (scene.eye - marker.position).normalize_or_zero();
+        let p = f32x3(marker.position + toward_eye * MARKER_LIFT);
+        for (color, radius) in [
+            (outline, marker.radius + 1.5),
+            (marker.color, marker.radius),
+        ] {
+            out.push(SegmentInstance {
+                p0: p,
+                p1: p,
+                color,
+                style: [radius * pixels_per_point, 0.0, 0.0, 0.0],
+                caps: [1.0, 1.0],
+            });
+        }
+    }
+    out
+}
+
+/// Triangles of every arrowhead: the side, smooth-shaded, and the base disc.
+pub fn cone_triangles(scene: &Scene) -> Vec<MeshVertex> {
+    const SIDES: usize = 24;
+    let mut out = Vec::with_capacity(scene.cones.len() * SIDES * 6);
+    for cone in &scene.cones {
+        let Some(axis) = (cone.apex - cone.base).try_normalize() else {
+            continue;
+        };
+        let height = (cone.apex - cone.base).length();
+        let u = crate::scene::geometry::any_perpendicular(axis);
+        let v = axis.cross(u);
+        let rim = |i: usize| {
+            let a = std::f64::consts::TAU * i as f64 / SIDES as f64;
+            u * a.cos() + v * a.sin()
+        };
+        let vertex = |p: DVec3, n: DVec3| MeshVertex {
+            position: f32x3(p),
+            normal: f32x3(n),
+            color: cone.color,
+        };
+        for i in 0..SIDES {
+            let (r0, r1) = (rim(i), rim(i + 1));
+            let side_normal = |r: DVec3| (r * height + axis * cone.radius).normalize();
+            let apex_normal = side_normal((r0 + r1).normalize());
+            out.push(vertex(cone.base + r0 * cone.radius, side_normal(r0)));
+            out.push(vertex(cone.base + r1 * cone.radius, side_normal(r1)));
+            out.push(vertex(cone.apex, apex_normal));
+            out.push(vertex(cone.base, -axis));
+            out.push(vertex(cone.base + r1 * cone.radius, -axis));
+            out.push(vertex(cone.base + r0 * cone.radius, -axis));
+        }
+    }
+    out
+}
+
+/// The unit sphere as latitude–longitude triangles (vertices, indices), built once. It lies
+/// inside the true sphere, so curves drawn on the sphere stay in front of it.
+pub fn unit_sphere(stacks: u32, slices: u32) -> (Vec<MeshVertex>, Vec<u32>) {
+    let mut vertices = Vec::new();
+    for i in 0..=stacks {
+        let polar = std::f64::consts::PI * i as f64 / stacks as f64;
+        for j in 0..=slices {
+            let azimuth = std::f64::consts::TAU * j as f64 / slices as f64;
+            let n = DVec3::new(
+                polar.sin() * azimuth.cos(),
+                polar.sin() * azimuth.sin(),
+                polar.cos(),
+            );
+            vertices.push(MeshVertex {
+                position: f32x3(n),
+                normal: f32x3(n),
+                color: [1.0; 4],
+            });
+        }
+    }
+    let mut indices = Vec::new();
+    let row = slices + 1;
+    for i in 0..stacks {
+        for j in 0..slices {
+            let (a, b) = (i * row + j, (i + 1) * row + j);
+            // Counter-clockwise seen from outside.
+            indices.extend_from_slice(&[a, b, a + 1, a + 1, b, b + 1]);
+        }
+    }
+    (vertices, indices)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::{Params, build_scene};
+
+    #[test]
+    fn segments_carry_dash_distance_along_the_line() {
+        let scene = build_scene(&Params::default(), 1.0);
+        let segs = segments(&scene, 2.0);
+        let total: usize = scene.lines.iter().map(|l| l.points.len() - 1).sum();
+        assert_eq!(segs.len(), total + 2 * scene.markers.len());
+        let first = &scene.lines[0];
+        assert_eq!(segs[0].style[0], first.width);
+        assert_eq!(segs[0].style[2], 0.0);
+        assert!((segs[1].style[2] - segs[0].style[3]).abs() < 1e-6);
+        assert_eq!(segs[0].caps, [1.0, 0.0]);
+        let markers = &segs[total..];
+        assert!(markers.iter().all(|m| m.caps == [1.0, 1.0]));
+        assert!(markers.iter().all(|m| m.p0 == m.p1));
+    }
+
+    #[test]
+    fn cones_point_from_base_to_apex() {
+        let scene = build_scene(&Params::default(), 1.0);
+        let tris = cone_triangles(&scene);
+        assert_eq!(tris.len(), scene.cones.len() * 24 * 6);
+        let apex = scene.cones[0].apex.as_vec3();
+        assert!(
+            tris.iter()
+                .take(144)
+                .any(|v| glam::Vec3::from(v.position) == apex)
+        );
+    }
+
+    #[test]
+    fn sphere_mesh_is_closed_and_outward() {
+        let (v, i) = unit_sphere(8, 16);
+        assert_eq!(v.len(), 9 * 17);
+        assert_eq!(i.len(), 8 * 16 * 6);
+        for tri in i.chunks(3).filter(|t| {
+            let p = |k: u32| glam::Vec3::from(v[k as usize].position);
+            (p(t[1]) - p(t[0])).cross(p(t[2]) - p(t[0])).length() > 1e-6
+        }) {
+            let p = |k: u32| glam::Vec3::from(v[k as usize].position);
+            let normal = (p(tri[1]) - p(tri[0])).cross(p(tri[2]) - p(tri[0]));
+            assert!(normal.dot(p(tri[0]) + p(tri[1]) + p(tri[2])) > 0.0);
+        }
+    }
+}

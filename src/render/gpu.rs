@@ -1,0 +1,116 @@
+//! The GPU: instance, adapter, device and queue, found without a window (any backend,
+//! Mesa's software rasterisers included), and the errors of rendering.
+
+/// Why a figure could not be rendered.
+#[derive(Debug, thiserror::Error)]
+pub enum RenderError {
+    #[error(
+        "no GPU adapter found ({0}); on a machine without a GPU install Mesa's software drivers: apt-get install mesa-vulkan-drivers libegl-mesa0 libgl1-mesa-dri"
+    )]
+    NoAdapter(String),
+    #[error("the GPU adapter refused a device: {0}")]
+    NoDevice(String),
+    #[error("image size {width}x{height} is over this GPU's limit of {limit} pixels per side")]
+    TooLarge { width: u32, height: u32, limit: u32 },
+    #[error("image size {width}x{height} has a zero side")]
+    ZeroSize { width: u32, height: u32 },
+    #[error("reading the image back from the GPU failed: {0}")]
+    Readback(String),
+}
+
+/// The backends to try, in order: `WGPU_BACKEND` when set; else Vulkan, then GL. Without
+/// `XDG_RUNTIME_DIR` (a headless server) GL goes first, because Mesa's Vulkan device-select
+/// layer then prints errors on stderr while probing for a Wayland display.
+fn headless_backend_order() -> Vec<wgpu::Backends> {
+    if let Some(backends) = wgpu::Backends::from_env() {
+        return vec![backends];
+    }
+    let primary = wgpu::Backends::PRIMARY;
+    if std::env::var_os("XDG_RUNTIME_DIR").is_some() {
+        vec![primary, wgpu::Backends::GL]
+    } else {
+        vec![wgpu::Backends::GL, primary]
+    }
+}
+
+/// An adapter, its device and queue.
+pub struct GpuContext {
+    pub instance: wgpu::Instance,
+    pub adapter: wgpu::Adapter,
+    pub device: wgpu::Device,
+    pub queue: wgpu::Queue,
+}
+
+impl GpuContext {
+    /// A device for offscreen rendering on whatever adapter the machine has; on a machine
+    /// without a GPU that is Mesa's lavapipe (Vulkan) or llvmpipe (GL).
+    pub fn headless() -> Result<GpuContext, RenderError> {
+        let mut failures = Vec::new();
+        for backends in headless_backend_order() {
+            let mut descriptor = wgpu::InstanceDescriptor::new_without_display_handle();
+            descriptor.backends = backends;
+            let instance = wgpu::Instance::new(descriptor);
+            let options = wgpu::RequestAdapterOptions {
+                power_preference: wgpu::PowerPreference::HighPerformance,
+                force_fallback_adapter: false,
+                compatible_surface: None,
+                apply_limit_buckets: false,
+            };
+            match pollster::block_on(instance.request_adapter(&options)) {
+                Ok(adapter) => return GpuContext::with_adapter(instance, adapter),
+                Err(e) => failures.push(format!("{backends:?}: {e}")),
+            }
+        }
+        Err(RenderError::NoAdapter(failures.join("; ")))
+    }
+
+    /// A device on a chosen adapter (the window picks one that can present to its surface).
+    pub fn with_adapter(
+        instance: wgpu::Instance,
+        adapter: wgpu::Adapter,
+    ) -> Result<GpuContext, RenderError> {
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("eulerlab"),
+            required_features: wgpu::Features::empty(),
+            required_limits:
+                wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits()),
+            experimental_features: wgpu::ExperimentalFeatures::disabled(),
+            memory_hints: wgpu::MemoryHints::Performance,
+            trace: wgpu::Trace::Off,
+        }))
+        .map_err(|e| RenderError::NoDevice(e.to_string()))?;
+        Ok(GpuContext {
+            instance,
+            adapter,
+            device,
+            queue,
+        })
+    }
+
+    /// The largest side of a texture this device takes.
+    pub fn max_side(&self) -> u32 {
+        self.device.limits().max_texture_dimension_2d
+    }
+
+    /// Checks an image size against the device.
+    pub fn check_size(&self, width: u32, height: u32) -> Result<(), RenderError> {
+        if width == 0 || height == 0 {
+            return Err(RenderError::ZeroSize { width, height });
+        }
+        let limit = self.max_side();
+        if width > limit || height > limit {
+            return Err(RenderError::TooLarge {
+                width,
+                height,
+                limit,
+            });
+        }
+        Ok(())
+    }
+
+    /// "llvmpipe (LLVM 15.0.6, 256 bits) on Gl", for logs and provenance.
+    pub fn describe(&self) -> String {
+        let info = self.adapter.get_info();
+        format!("{} on {:?}", info.name, info.backend)
+    }
+}

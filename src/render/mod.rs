@@ -1,0 +1,19 @@
+//! The wgpu renderer: one `Renderer` draws a `Scene` into any texture view, for the window,
+//! the headless PNG and the test images alike. It knows no command line and no panel.
+
+pub mod draw_data;
+pub mod figure;
+pub mod gpu;
+pub mod labels;
+pub mod offscreen;
+pub mod renderer;
+
+pub use figure::FigureRenderer;
+pub use gpu::{GpuContext, RenderError};
+pub use renderer::Renderer;
+
+/// The colour format of every target: 8-bit sRGB, so blending happens in linear light.
+pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+/// Multisampling of the 3D pass.
+pub const SAMPLE_COUNT: u32 = 4;

@@ -1,0 +1,216 @@
+//! An offscreen target (multisampled colour, its resolved copy, depth) and the readback of
+//! the resolved image, rows padded to 256 bytes as wgpu copies them.
+
+use super::{COLOR_FORMAT, DEPTH_FORMAT, RenderError, SAMPLE_COUNT};
+use crate::scene::Rgba;
+
+pub struct OffscreenTarget {
+    pub width: u32,
+    pub height: u32,
+    msaa_view: wgpu::TextureView,
+    pub resolved: wgpu::Texture,
+    pub resolved_view: wgpu::TextureView,
+    depth_view: wgpu::TextureView,
+}
+
+fn texture(
+    device: &wgpu::Device,
+    label: &str,
+    width: u32,
+    height: u32,
+    samples: u32,
+    format: wgpu::TextureFormat,
+    usage: wgpu::TextureUsages,
+) -> wgpu::Texture {
+    device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(label),
+        size: wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: samples,
+        dimension: wgpu::TextureDimension::D2,
+        format,
+        usage,
+        view_formats: &[],
+    })
+}
+
+impl OffscreenTarget {
+    pub fn new(device: &wgpu::Device, width: u32, height: u32) -> OffscreenTarget {
+        let attachment = wgpu::TextureUsages::RENDER_ATTACHMENT;
+        let msaa = texture(
+            device,
+            "msaa colour",
+            width,
+            height,
+            SAMPLE_COUNT,
+            COLOR_FORMAT,
+            attachment,
+        );
+        let resolved = texture(
+            device,
+            "resolved colour",
+            width,
+            height,
+            1,
+            COLOR_FORMAT,
+            attachment | wgpu::TextureUsages::COPY_SRC | wgpu::TextureUsages::TEXTURE_BINDING,
+        );
+        let depth = texture(
+            device,
+            "depth",
+            width,
+            height,
+            SAMPLE_COUNT,
+            DEPTH_FORMAT,
+            attachment,
+        );
+        OffscreenTarget {
+            width,
+            height,
+            msaa_view: msaa.create_view(&Default::default()),
+            resolved_view: resolved.create_view(&Default::default()),
+            resolved,
+            depth_view: depth.create_view(&Default::default()),
+        }
+    }
+
+    /// Begins the 3D pass: clears to `background` (linear), resolves into `resolved`.
+    pub fn begin_pass<'e>(
+        &self,
+        encoder: &'e mut wgpu::CommandEncoder,
+        background: Rgba,
+    ) -> wgpu::RenderPass<'e> {
+        let [r, g, b, a] = background.map(f64::from);
+        encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("3d"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &self.msaa_view,
+                resolve_target: Some(&self.resolved_view),
+                depth_slice: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
+                    store: wgpu::StoreOp::Discard,
+                },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &self.depth_view,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Discard,
+                }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        })
+    }
+
+    /// Copies the resolved image back: RGBA8, sRGB-encoded, rows top to bottom.
+    pub fn read_back(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+    ) -> Result<Vec<u8>, RenderError> {
+        let unpadded = self.width as usize * 4;
+        let padded = unpadded.div_ceil(256) * 256;
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("readback"),
+            size: (padded * self.height as usize) as u64,
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let mut encoder = device.create_command_encoder(&Default::default());
+        encoder.copy_texture_to_buffer(
+            wgpu::TexelCopyTextureInfo {
+                texture: &self.resolved,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            wgpu::TexelCopyBufferInfo {
+                buffer: &buffer,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(padded as u32),
+                    rows_per_image: Some(self.height),
+                },
+            },
+            wgpu::Extent3d {
+                width: self.width,
+                height: self.height,
+                depth_or_array_layers: 1,
+            },
+        );
+        queue.submit([encoder.finish()]);
+        let slice = buffer.slice(..);
+        let (sender, receiver) = std::sync::mpsc::channel();
+        slice.map_async(wgpu::MapMode::Read, move |result| {
+            let _ = sender.send(result);
+        });
+        device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        receiver
+            .recv()
+            .map_err(|e| RenderError::Readback(e.to_string()))?
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        let mapped = slice
+            .get_mapped_range()
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        let mut pixels = Vec::with_capacity(unpadded * self.height as usize);
+        for row in mapped.chunks(padded) {
+            pixels.extend_from_slice(&row[..unpadded]);
+        }
+        drop(mapped);
+        buffer.unmap();
+        Ok(pixels)
+    }
+}
+
+/// On a transparent background the blended colours are premultiplied by their coverage;
+/// PNG wants straight alpha. Divides it out, in linear light.
+pub fn unpremultiply_srgb(pixels: &mut [u8]) {
+    let to_linear = |c: u8| {
+        let c = c as f32 / 255.0;
+        if c <= 0.04045 {
+            c / 12.92
+        } else {
+            ((c + 0.055) / 1.055).powf(2.4)
+        }
+    };
+    let to_srgb = |c: f32| {
+        let c = c.clamp(0.0, 1.0);
+        let s = if c <= 0.0031308 {
+            c * 12.92
+        } else {
+            1.055 * c.powf(1.0 / 2.4) - 0.055
+        };
+        (s * 255.0 + 0.5) as u8
+    };
+    for px in pixels.chunks_exact_mut(4) {
+        let alpha = px[3] as f32 / 255.0;
+        if alpha > 0.0 && alpha < 1.0 {
+            for c in &mut px[..3] {
+                *c = to_srgb(to_linear(*c) / alpha);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unpremultiply_leaves_opaque_and_clear_pixels() {
+        let mut px = [10, 20, 30, 255, 0, 0, 0, 0, 128, 128, 128, 128];
+        unpremultiply_srgb(&mut px);
+        assert_eq!(&px[..8], &[10, 20, 30, 255, 0, 0, 0, 0]);
+        assert!(px[8] > 128 && px[11] == 128);
+    }
+}

@@ -1,0 +1,332 @@
+//! The 3D pass: `prepare(&Scene)` uploads what changed, `draw` records the draw calls into a
+//! render pass on any target. The same calls serve the window, the PNG and the tests.
+//!
+//! Draw order: the opaque arrowheads, then the lines and markers (blended, depth-tested,
+//! depth-writing), then the translucent sphere (depth-tested, not writing), so everything
+//! behind the sphere is seen through it, dimmed.
+
+use super::draw_data::{self, Globals, MeshVertex, SegmentInstance};
+use super::{COLOR_FORMAT, DEPTH_FORMAT, SAMPLE_COUNT};
+use crate::scene::Scene;
+use wgpu::util::DeviceExt;
+
+/// A vertex buffer that grows as needed and is rewritten only when its contents change.
+struct DynamicBuffer<T: bytemuck::Pod + PartialEq> {
+    buffer: wgpu::Buffer,
+    capacity: usize,
+    contents: Vec<T>,
+    label: &'static str,
+}
+
+impl<T: bytemuck::Pod + PartialEq> DynamicBuffer<T> {
+    fn new(device: &wgpu::Device, label: &'static str) -> Self {
+        let capacity = 1024;
+        DynamicBuffer {
+            buffer: Self::allocate(device, label, capacity),
+            capacity,
+            contents: Vec::new(),
+            label,
+        }
+    }
+
+    fn allocate(device: &wgpu::Device, label: &'static str, capacity: usize) -> wgpu::Buffer {
+        device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(label),
+            size: (capacity * std::mem::size_of::<T>()) as u64,
+            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        })
+    }
+
+    /// Uploads `data` unless it is what the buffer already holds. Returns whether it wrote.
+    fn update(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, data: Vec<T>) -> bool {
+        if data == self.contents {
+            return false;
+        }
+        if data.len() > self.capacity {
+            self.capacity = data.len().next_power_of_two();
+            self.buffer = Self::allocate(device, self.label, self.capacity);
+        }
+        if !data.is_empty() {
+            queue.write_buffer(&self.buffer, 0, bytemuck::cast_slice(&data));
+        }
+        self.contents = data;
+        true
+    }
+
+    fn len(&self) -> u32 {
+        self.contents.len() as u32
+    }
+
+    fn slice(&self) -> wgpu::BufferSlice<'_> {
+        self.buffer
+            .slice(..(self.contents.len() * std::mem::size_of::<T>()).max(1) as u64)
+    }
+}
+
+/// What `prepare` uploaded, for tests and the frame benchmark.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Uploads {
+    pub segments: bool,
+    pub cones: bool,
+}
+
+pub struct Renderer {
+    lines: wgpu::RenderPipeline,
+    cones: wgpu::RenderPipeline,
+    sphere: wgpu::RenderPipeline,
+    globals_buffer: wgpu::Buffer,
+    globals_bind_group: wgpu::BindGroup,
+    sphere_vertices: wgpu::Buffer,
+    sphere_indices: wgpu::Buffer,
+    sphere_index_count: u32,
+    segments: DynamicBuffer<SegmentInstance>,
+    cone_vertices: DynamicBuffer<MeshVertex>,
+    draw_sphere: bool,
+}
+
+const LINES_WGSL: &str = include_str!("../../shaders/lines.wgsl");
+const MESH_WGSL: &str = include_str!("../../shaders/mesh.wgsl");
+
+fn blend() -> wgpu::BlendState {
+    wgpu::BlendState {
+        color: wgpu::BlendComponent {
+            src_factor: wgpu::BlendFactor::SrcAlpha,
+            dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
+            operation: wgpu::BlendOperation::Add,
+        },
+        alpha: wgpu::BlendComponent {
+            src_factor: wgpu::BlendFactor::One,
+            dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
+            operation: wgpu::BlendOperation::Add,
+        },
+    }
+}
+
+/// How one pipeline differs from the others.
+struct PipelineSpec<'a> {
+    label: &'static str,
+    module: &'a wgpu::ShaderModule,
+    constants: &'a [(&'a str, f64)],
+    buffer: wgpu::VertexBufferLayout<'a>,
+    cull_mode: Option<wgpu::Face>,
+    depth_write: bool,
+    blend: Option<wgpu::BlendState>,
+}
+
+fn pipeline(
+    device: &wgpu::Device,
+    layout: &wgpu::PipelineLayout,
+    spec: PipelineSpec<'_>,
+) -> wgpu::RenderPipeline {
+    let options = wgpu::PipelineCompilationOptions {
+        constants: spec.constants,
+        ..Default::default()
+    };
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(spec.label),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module: spec.module,
+            entry_point: Some("vs_main"),
+            compilation_options: options.clone(),
+            buffers: &[Some(spec.buffer)],
+        },
+        primitive: wgpu::PrimitiveState {
+            topology: wgpu::PrimitiveTopology::TriangleList,
+            cull_mode: spec.cull_mode,
+            ..Default::default()
+        },
+        depth_stencil: Some(wgpu::DepthStencilState {
+            format: DEPTH_FORMAT,
+            depth_write_enabled: Some(spec.depth_write),
+            depth_compare: Some(wgpu::CompareFunction::LessEqual),
+            stencil: wgpu::StencilState::default(),
+            bias: wgpu::DepthBiasState::default(),
+        }),
+        multisample: wgpu::MultisampleState {
+            count: SAMPLE_COUNT,
+            mask: !0,
+            alpha_to_coverage_enabled: false,
+        },
+        fragment: Some(wgpu::FragmentState {
+            module: spec.module,
+            entry_point: Some("fs_main"),
+            compilation_options: options,
+            targets: &[Some(wgpu::ColorTargetState {
+                format: COLOR_FORMAT,
+                blend: spec.blend,
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
+impl Renderer {
+    pub fn new(device: &wgpu::Device) -> Renderer {
+        let lines_module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("lines.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(LINES_WGSL.into()),
+        });
+        let mesh_module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("mesh.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(MESH_WGSL.into()),
+        });
+        let globals_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("globals"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let globals_buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("globals"),
+            size: std::mem::size_of::<Globals>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let globals_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("globals"),
+            layout: &globals_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: globals_buffer.as_entire_binding(),
+            }],
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("eulerlab"),
+            bind_group_layouts: &[Some(&globals_layout)],
+            immediate_size: 0,
+        });
+        let segment_layout = wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<SegmentInstance>() as u64,
+            step_mode: wgpu::VertexStepMode::Instance,
+            attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32x4, 4 => Float32x2],
+        };
+        let mesh_attributes =
+            wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4];
+        let mesh_layout = wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<MeshVertex>() as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &mesh_attributes,
+        };
+        let lines = pipeline(
+            device,
+            &layout,
+            PipelineSpec {
+                label: "lines",
+                module: &lines_module,
+                constants: &[],
+                buffer: segment_layout,
+                cull_mode: None,
+                depth_write: true,
+                blend: Some(blend()),
+            },
+        );
+        let cones = pipeline(
+            device,
+            &layout,
+            PipelineSpec {
+                label: "cones",
+                module: &mesh_module,
+                constants: &[("translucent", 0.0)],
+                buffer: mesh_layout.clone(),
+                cull_mode: None,
+                depth_write: true,
+                blend: None,
+            },
+        );
+        let sphere = pipeline(
+            device,
+            &layout,
+            PipelineSpec {
+                label: "sphere",
+                module: &mesh_module,
+                constants: &[("translucent", 1.0)],
+                buffer: mesh_layout,
+                cull_mode: Some(wgpu::Face::Back),
+                depth_write: false,
+                blend: Some(blend()),
+            },
+        );
+        let (vertices, indices) = draw_data::unit_sphere(64, 128);
+        let sphere_vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("sphere vertices"),
+            contents: bytemuck::cast_slice(&vertices),
+            usage: wgpu::BufferUsages::VERTEX,
+        });
+        let sphere_indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("sphere indices"),
+            contents: bytemuck::cast_slice(&indices),
+            usage: wgpu::BufferUsages::INDEX,
+        });
+        Renderer {
+            lines,
+            cones,
+            sphere,
+            globals_buffer,
+            globals_bind_group,
+            sphere_vertices,
+            sphere_indices,
+            sphere_index_count: indices.len() as u32,
+            segments: DynamicBuffer::new(device, "segments"),
+            cone_vertices: DynamicBuffer::new(device, "cones"),
+            draw_sphere: false,
+        }
+    }
+
+    /// Uploads the scene for a target of `width × height` pixels; only buffers whose
+    /// contents changed are written.
+    pub fn prepare(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        scene: &Scene,
+        width: u32,
+        height: u32,
+        pixels_per_point: f32,
+    ) -> Uploads {
+        let globals = draw_data::globals(scene, width, height, pixels_per_point);
+        queue.write_buffer(&self.globals_buffer, 0, bytemuck::bytes_of(&globals));
+        self.draw_sphere = scene.sphere.is_some();
+        Uploads {
+            segments: self.segments.update(
+                device,
+                queue,
+                draw_data::segments(scene, pixels_per_point),
+            ),
+            cones: self
+                .cone_vertices
+                .update(device, queue, draw_data::cone_triangles(scene)),
+        }
+    }
+
+    /// Records the draw calls of the prepared scene.
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        pass.set_bind_group(0, &self.globals_bind_group, &[]);
+        if self.cone_vertices.len() > 0 {
+            pass.set_pipeline(&self.cones);
+            pass.set_vertex_buffer(0, self.cone_vertices.slice());
+            pass.draw(0..self.cone_vertices.len(), 0..1);
+        }
+        if self.segments.len() > 0 {
+            pass.set_pipeline(&self.lines);
+            pass.set_vertex_buffer(0, self.segments.slice());
+            pass.draw(0..6, 0..self.segments.len());
+        }
+        if self.draw_sphere {
+            pass.set_pipeline(&self.sphere);
+            pass.set_vertex_buffer(0, self.sphere_vertices.slice(..));
+            pass.set_index_buffer(self.sphere_indices.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..self.sphere_index_count, 0, 0..1);
+        }
+    }
+}

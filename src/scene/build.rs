@@ -1,0 +1,595 @@
+//! `Params` → `Scene`: the lecture's figure as world-space primitives. Pure; no GPU.
+//!
+//! The points of interest, in drawing order:
+//! 1. the grid of meridians and circles of latitude (every 30°, the equator stronger);
+//! 2. the base axes x, y, z (solid) and the rotated frame n, o, a (dashed, same hues);
+//! 3. N's path to Q: θ down the meridian in the x–z plane, then φ along the latitude, each
+//!    angle marked at the origin;
+//! 4. the spin ψ about the axis through Q;
+//! 5. Euler's axis k and the arc a point sweeps turning by θ about it.
+
+use super::camera::Camera;
+use super::elements::Element;
+use super::geometry::{any_perpendicular, end_tangent, swept_arc, swept_arc_about};
+use super::palette::{self, Theme, srgb};
+use super::params::{Background, Params};
+use super::{Cone, Label, Marker, NamedPoint, Polyline, Rgba, Scene};
+use crate::math::lecture::{NORTH_POLE, meridian_point};
+use crate::math::rotation::{ry, rz};
+use crate::math::{AxisAngle, Sequence};
+use glam::DVec3;
+
+/// Curves on the sphere are lifted this much above it, so the tessellated sphere (which
+/// lies inside the true one) never covers them from the front.
+const ON_SPHERE: f64 = 1.004;
+/// The lecture's constructions lie on the sphere too, drawn a little above the grid that
+/// some of them run along (the meridian of the x–z plane).
+const ABOVE_GRID: f64 = 1.008;
+const AXIS_LENGTH: f64 = 1.45;
+const FRAME_LENGTH: f64 = 1.32;
+const EULER_AXIS_LENGTH: f64 = 1.55;
+const DASH: f32 = 0.045;
+
+/// Degrees for a label, with no needless decimals: 30°, 98.4°.
+pub fn degrees_label(radians: f64) -> String {
+    let deg = radians.to_degrees();
+    let rounded = (deg * 10.0).round() / 10.0;
+    if (rounded - rounded.round()).abs() < 1e-9 {
+        format!("{}°", rounded.round() as i64)
+    } else {
+        format!("{rounded:.1}°")
+    }
+}
+
+struct Builder {
+    scene: Scene,
+    camera: Camera,
+    theme: Theme,
+}
+
+impl Builder {
+    fn line(
+        &mut self,
+        element: Element,
+        points: Vec<DVec3>,
+        color: Rgba,
+        width: f32,
+        dash: Option<f32>,
+    ) {
+        self.scene.lines.push(Polyline {
+            points,
+            color,
+            width,
+            dash,
+            element,
+        });
+    }
+
+    fn cone(&mut self, element: Element, tip: DVec3, direction: DVec3, color: Rgba, size: f64) {
+        self.scene.cones.push(Cone {
+            base: tip - direction * size,
+            apex: tip,
+            radius: size * 0.38,
+            color,
+            element,
+        });
+    }
+
+    /// A shaft from `from` to `to` with an arrowhead at `to`.
+    fn arrow(
+        &mut self,
+        element: Element,
+        from: DVec3,
+        to: DVec3,
+        color: Rgba,
+        width: f32,
+        dash: Option<f32>,
+    ) {
+        let Some(direction) = (to - from).try_normalize() else {
+            return;
+        };
+        let head = 0.11;
+        self.line(
+            element,
+            vec![from, to - direction * head * 0.8],
+            color,
+            width,
+            dash,
+        );
+        self.cone(element, to, direction, color, head);
+    }
+
+    /// An arc with an arrowhead at its end showing the sense of the turn.
+    fn turning_arc(&mut self, element: Element, points: Vec<DVec3>, color: Rgba, width: f32) {
+        if let Some(tangent) = end_tangent(&points) {
+            let tip = *points.last().unwrap_or(&DVec3::ZERO);
+            if points.len() > 6 {
+                self.cone(element, tip, tangent, color, 0.075);
+            }
+        }
+        self.line(element, points, color, width, None);
+    }
+
+    fn marker(&mut self, element: Element, position: DVec3, color: Rgba, radius: f32) {
+        self.scene.markers.push(Marker {
+            position,
+            color,
+            radius,
+            element,
+        });
+    }
+
+    fn label(
+        &mut self,
+        element: Element,
+        anchor: DVec3,
+        text: impl Into<String>,
+        color: Rgba,
+        size: f32,
+    ) {
+        self.scene.labels.push(Label {
+            anchor,
+            text: text.into(),
+            color,
+            size,
+            visible: !self.camera.sphere_hides(anchor),
+            beside_radius: false,
+            element,
+        });
+    }
+
+    fn name_point(&mut self, name: &'static str, world: DVec3) {
+        self.scene.named_points.push(NamedPoint { name, world });
+    }
+}
+
+/// Builds the figure for a viewport of this aspect ratio (width / height).
+pub fn build_scene(params: &Params, aspect: f64) -> Scene {
+    let theme = match params.background {
+        Background::White => Theme::light(false),
+        Background::Transparent => Theme::light(true),
+        Background::Dark => Theme::dark(),
+    };
+    let mut b = Builder {
+        scene: Scene {
+            clip_from_world: params.camera.clip_from_world(aspect),
+            eye: params.camera.eye(),
+            background: theme.background,
+            sphere: params
+                .show
+                .contains(Element::Sphere)
+                .then_some(theme.sphere),
+            lines: Vec::new(),
+            markers: Vec::new(),
+            cones: Vec::new(),
+            labels: Vec::new(),
+            notes: Vec::new(),
+            named_points: Vec::new(),
+            text_color: theme.ink,
+        },
+        camera: params.camera,
+        theme,
+    };
+    let show = params.show;
+    let r = params.rotation;
+    let [phi, theta, psi] = params.zyz;
+    let q = r * NORTH_POLE;
+    let axis_angle = AxisAngle::from_matrix(&r);
+
+    b.name_point("origin", DVec3::ZERO);
+    b.name_point("N", NORTH_POLE);
+    b.name_point("Q", q);
+    b.name_point("k+", axis_angle.axis);
+    b.name_point("k-", -axis_angle.axis);
+    for (name, axis) in [("x", DVec3::X), ("y", DVec3::Y), ("z", DVec3::Z)] {
+        b.name_point(name, axis * AXIS_LENGTH);
+    }
+    for (name, column) in [("n", r.x_axis), ("o", r.y_axis), ("a", r.z_axis)] {
+        b.name_point(name, column * FRAME_LENGTH);
+    }
+
+    if show.contains(Element::Grid) {
+        grid(&mut b);
+    }
+    if show.contains(Element::Axes) {
+        for (name, axis, hex) in [
+            ("x", DVec3::X, palette::X),
+            ("y", DVec3::Y, palette::Y),
+            ("z", DVec3::Z, palette::Z),
+        ] {
+            let color = srgb(hex);
+            b.arrow(
+                Element::Axes,
+                DVec3::ZERO,
+                axis * AXIS_LENGTH,
+                color,
+                2.0,
+                None,
+            );
+            b.label(Element::Axes, axis * (AXIS_LENGTH + 0.1), name, color, 17.0);
+        }
+    }
+    if show.contains(Element::Frame) {
+        for (name, column, hex) in [
+            ("n", r.x_axis, palette::X),
+            ("o", r.y_axis, palette::Y),
+            ("a", r.z_axis, palette::Z),
+        ] {
+            let color = srgb(hex);
+            b.arrow(
+                Element::Frame,
+                DVec3::ZERO,
+                column * FRAME_LENGTH,
+                color,
+                3.0,
+                Some(DASH),
+            );
+            b.label(
+                Element::Frame,
+                column * (FRAME_LENGTH + 0.1),
+                name,
+                color,
+                17.0,
+            );
+        }
+    }
+    if show.contains(Element::Path) {
+        path(&mut b, phi, theta);
+    }
+    if show.contains(Element::Spin) {
+        spin(&mut b, phi, theta, psi);
+    }
+    if show.contains(Element::EulerAxis) {
+        euler_axis(&mut b, &axis_angle);
+    }
+    if show.contains(Element::Pole) {
+        b.marker(Element::Pole, NORTH_POLE, b.theme.ink, 5.0);
+        b.label(Element::Pole, NORTH_POLE * 1.09, "N", b.theme.ink, 17.0);
+    }
+    if show.contains(Element::Q) {
+        b.marker(Element::Q, q, b.theme.ink, 5.0);
+        b.label(Element::Q, q * 1.08, "Q", b.theme.ink, 17.0);
+        b.scene.labels.last_mut().expect("just added").beside_radius = true;
+    }
+    notes(&mut b, params, &axis_angle);
+    if !show.contains(Element::Labels) {
+        b.scene.labels.clear();
+        b.scene.notes.clear();
+    }
+    b.scene
+}
+
+/// 1. Meridians every 30° and circles of latitude every 30°, the equator stronger.
+fn grid(b: &mut Builder) {
+    let (grid, equator) = (b.theme.grid, b.theme.equator);
+    for i in 0..6 {
+        let azimuth = (i as f64 * 30.0).to_radians();
+        let start = DVec3::new(azimuth.cos(), azimuth.sin(), 0.0) * ON_SPHERE;
+        let axis = DVec3::new(-azimuth.sin(), azimuth.cos(), 0.0);
+        b.line(
+            Element::Grid,
+            swept_arc(start, axis, std::f64::consts::TAU),
+            grid,
+            1.0,
+            None,
+        );
+    }
+    for polar_deg in [30.0f64, 60.0, 90.0, 120.0, 150.0] {
+        let start = meridian_point(polar_deg.to_radians()) * ON_SPHERE;
+        let is_equator = polar_deg == 90.0;
+        let (color, width) = if is_equator {
+            (equator, 1.8)
+        } else {
+            (grid, 1.0)
+        };
+        b.line(
+            Element::Grid,
+            swept_arc(start, DVec3::Z, std::f64::consts::TAU),
+            color,
+            width,
+            None,
+        );
+    }
+}
+
+/// 3. N → (sin θ, 0, cos θ) down the meridian, then → Q along the latitude, with the angles
+///    θ (from z to OP) and φ (from x to the meridian plane of Q) marked at the origin.
+fn path(b: &mut Builder, phi: f64, theta: f64) {
+    let (theta_color, phi_color) = (srgb(palette::THETA), srgb(palette::PHI));
+    let p = meridian_point(theta);
+    let q = rz(phi) * p;
+    b.turning_arc(
+        Element::Path,
+        swept_arc(NORTH_POLE * ABOVE_GRID, DVec3::Y, theta),
+        theta_color,
+        3.5,
+    );
+    b.turning_arc(
+        Element::Path,
+        swept_arc(p * ABOVE_GRID, DVec3::Z, phi),
+        phi_color,
+        3.5,
+    );
+    b.marker(Element::Path, p, theta_color, 4.0);
+    // The angle marks: θ in the x–z plane, φ in the equatorial plane.
+    let thin = 1.5;
+    b.line(
+        Element::Path,
+        vec![DVec3::ZERO, p],
+        theta_color,
+        thin,
+        Some(DASH * 0.6),
+    );
+    b.line(
+        Element::Path,
+        vec![DVec3::ZERO, q],
+        b.theme.construction,
+        thin,
+        Some(DASH * 0.6),
+    );
+    let theta_mark = swept_arc(NORTH_POLE * 0.32, DVec3::Y, theta);
+    b.turning_arc(Element::Path, theta_mark, theta_color, 2.0);
+    let mid_theta = meridian_point(theta / 2.0) * 0.42;
+    b.label(
+        Element::Path,
+        mid_theta,
+        format!("θ = {}", degrees_label(theta)),
+        theta_color,
+        15.0,
+    );
+
+    let foot = DVec3::new(q.x, q.y, 0.0);
+    let meridian_dir = DVec3::new(phi.cos(), phi.sin(), 0.0);
+    b.line(
+        Element::Path,
+        vec![q, foot],
+        phi_color,
+        thin,
+        Some(DASH * 0.6),
+    );
+    b.line(
+        Element::Path,
+        vec![DVec3::ZERO, meridian_dir * ON_SPHERE],
+        phi_color,
+        thin,
+        Some(DASH * 0.6),
+    );
+    let phi_mark = swept_arc(DVec3::X * 0.45, DVec3::Z, phi);
+    b.turning_arc(Element::Path, phi_mark, phi_color, 2.0);
+    let mid_phi = DVec3::new((phi / 2.0).cos(), (phi / 2.0).sin(), 0.0) * 0.58;
+    b.label(
+        Element::Path,
+        mid_phi,
+        format!("φ = {}", degrees_label(phi)),
+        phi_color,
+        15.0,
+    );
+}
+
+/// 4. The spin ψ: the isotropy subgroup Rz(ψ) of N, carried to Q, turns the frame about
+///    the axis through Q; drawn as an arc around Q from n before the spin to n after it.
+fn spin(b: &mut Builder, phi: f64, theta: f64, psi: f64) {
+    let color = srgb(palette::PSI);
+    let carried = rz(phi) * ry(theta);
+    let q = carried * NORTH_POLE;
+    let n_before = carried * DVec3::X;
+    let center = q * ON_SPHERE;
+    let radius = 0.27;
+    b.line(
+        Element::Spin,
+        vec![center, center + n_before * radius],
+        color,
+        1.5,
+        Some(DASH * 0.5),
+    );
+    let arc = swept_arc_about(center, center + n_before * radius, q, psi);
+    let label_at =
+        center + crate::math::axis_angle::rodrigues(q, psi / 2.0) * n_before * (radius + 0.09);
+    b.turning_arc(Element::Spin, arc, color, 3.0);
+    b.label(
+        Element::Spin,
+        label_at,
+        format!("ψ = {}", degrees_label(psi)),
+        color,
+        15.0,
+    );
+}
+
+/// 5. Euler's axis k through the sphere (an arrowhead on +k), and the great-circle arc that
+///    a point perpendicular to k sweeps turning by θ about it, centred on the side that
+///    faces the viewer.
+fn euler_axis(b: &mut Builder, axis_angle: &AxisAngle) {
+    if !axis_angle.axis_defined {
+        return;
+    }
+    let (k, angle) = (axis_angle.axis, axis_angle.angle);
+    let color = b.theme.k;
+    b.line(
+        Element::EulerAxis,
+        vec![-k * EULER_AXIS_LENGTH, k * (EULER_AXIS_LENGTH - 0.09)],
+        color,
+        2.5,
+        None,
+    );
+    b.cone(
+        Element::EulerAxis,
+        k * (EULER_AXIS_LENGTH + 0.02),
+        k,
+        color,
+        0.11,
+    );
+    b.marker(Element::EulerAxis, k, color, 3.5);
+    b.marker(Element::EulerAxis, -k, color, 3.5);
+    b.label(
+        Element::EulerAxis,
+        k * (EULER_AXIS_LENGTH + 0.14),
+        "k",
+        color,
+        17.0,
+    );
+
+    let toward_eye = b.camera.eye_direction();
+    let facing = (toward_eye - k * toward_eye.dot(k))
+        .try_normalize()
+        .unwrap_or_else(|| any_perpendicular(k));
+    let start = crate::math::axis_angle::rodrigues(k, -angle / 2.0) * facing;
+    let arc = swept_arc(start * ABOVE_GRID, k, angle);
+    b.turning_arc(Element::EulerAxis, arc, color, 2.5);
+    b.label(
+        Element::EulerAxis,
+        facing * 1.13,
+        format!("θ = {}", degrees_label(angle)),
+        color,
+        15.0,
+    );
+}
+
+/// What the formulas cannot say at the singular places, as captions.
+fn notes(b: &mut Builder, params: &Params, axis_angle: &AxisAngle) {
+    let zyz = Sequence::ZYZ.decompose(&params.rotation);
+    if let Some(lock) = zyz.gimbal_lock {
+        let (sign, at) = match lock.combination {
+            crate::math::euler::Combination::Sum => ("+", "0"),
+            crate::math::euler::Combination::Difference => ("−", "180°"),
+        };
+        b.scene.notes.push(format!(
+            "Gimbal lock (θ = {at}): Rz(φ) and Rz(ψ) turn about one axis; only φ {sign} ψ = {} is fixed",
+            degrees_label(lock.value)
+        ));
+    }
+    if !axis_angle.axis_defined {
+        b.scene
+            .notes
+            .push("Euler's theorem at θ = 0: R = I, every axis k works".into());
+    } else if axis_angle.sign_arbitrary {
+        b.scene.notes.push(
+            "Euler's theorem at θ = 180°: sin θ = 0, k from (R + I)/2 = k kᵀ; k and −k both right"
+                .into(),
+        );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::lecture::north_pole_image;
+    use crate::scene::ElementSet;
+    use std::f64::consts::PI;
+
+    fn lines_of(scene: &Scene, element: Element) -> Vec<&Polyline> {
+        scene
+            .lines
+            .iter()
+            .filter(|l| l.element == element)
+            .collect()
+    }
+
+    #[test]
+    fn path_arcs_end_where_they_must() {
+        let params = Params::default();
+        let [phi, theta, _] = params.zyz;
+        let scene = build_scene(&params, 1.0);
+        let arcs = lines_of(&scene, Element::Path);
+        let meridian = &arcs[0].points;
+        let latitude = &arcs[1].points;
+        let lifted = |p: DVec3| p * ABOVE_GRID;
+        assert!((meridian[0] - lifted(NORTH_POLE)).length() < 1e-12);
+        let p = DVec3::new(theta.sin(), 0.0, theta.cos());
+        assert!((*meridian.last().unwrap() - lifted(p)).length() < 1e-12);
+        assert!((latitude[0] - lifted(p)).length() < 1e-12);
+        let q = north_pole_image(phi, theta);
+        assert!((*latitude.last().unwrap() - lifted(q)).length() < 1e-12);
+        assert!((q - params.rotation * NORTH_POLE).length() < 1e-15);
+        // The meridian stays in the x–z plane; the latitude at height cos θ.
+        assert!(meridian.iter().all(|p| p.y.abs() < 1e-12));
+        assert!(
+            latitude
+                .iter()
+                .all(|p| (p.z - theta.cos() * ABOVE_GRID).abs() < 1e-12)
+        );
+    }
+
+    #[test]
+    fn euler_axis_is_k() {
+        let params = Params::default();
+        let k = AxisAngle::from_matrix(&params.rotation).axis;
+        let scene = build_scene(&params, 1.0);
+        let axis = lines_of(&scene, Element::EulerAxis)[0];
+        let direction = (axis.points[1] - axis.points[0]).normalize();
+        assert!((direction - k).length() < 1e-12);
+        let sweep = lines_of(&scene, Element::EulerAxis)
+            .into_iter()
+            .find(|l| l.points.len() > 10)
+            .unwrap();
+        // The sweep turns a point perpendicular to k by θ about k.
+        let (start, end) = (sweep.points[0], *sweep.points.last().unwrap());
+        assert!(start.dot(k).abs() < 1e-12 && end.dot(k).abs() < 1e-12);
+        let theta = AxisAngle::from_matrix(&params.rotation).angle;
+        assert!((crate::math::axis_angle::rodrigues(k, theta) * start - end).length() < 1e-9);
+        let named = |n: &str| {
+            scene
+                .named_points
+                .iter()
+                .find(|p| p.name == n)
+                .unwrap()
+                .world
+        };
+        assert_eq!(named("k+"), k);
+        assert_eq!(named("k-"), -k);
+    }
+
+    #[test]
+    fn elements_obey_show_and_hide() {
+        for e in Element::ALL {
+            let mut params = Params::default();
+            params.show.set(e, false);
+            let scene = build_scene(&params, 1.0);
+            assert!(scene.lines.iter().all(|l| l.element != e), "{e}");
+            assert!(scene.markers.iter().all(|m| m.element != e), "{e}");
+            assert!(scene.cones.iter().all(|c| c.element != e), "{e}");
+            assert!(scene.labels.iter().all(|l| l.element != e), "{e}");
+            assert_eq!(scene.sphere.is_none(), e == Element::Sphere);
+            assert_eq!(scene.named_points.len(), 11);
+        }
+        let only_q = Params {
+            show: ElementSet::parse_list("q").unwrap(),
+            ..Params::default()
+        };
+        let scene = build_scene(&only_q, 1.0);
+        assert!(scene.lines.is_empty() && scene.cones.is_empty() && scene.labels.is_empty());
+        assert_eq!(scene.markers.len(), 1);
+    }
+
+    #[test]
+    fn hidden_labels_are_dimmed_not_dropped() {
+        // Seen from below, N is behind the sphere.
+        let mut params = Params::default();
+        params.camera.elevation_deg = -30.0;
+        let scene = build_scene(&params, 1.0);
+        let n = scene.labels.iter().find(|l| l.text == "N").unwrap();
+        assert!(!n.visible);
+        let params = Params::default();
+        let scene = build_scene(&params, 1.0);
+        assert!(scene.labels.iter().find(|l| l.text == "N").unwrap().visible);
+    }
+
+    #[test]
+    fn singular_cases_get_notes_and_no_axis() {
+        let identity = Params::from_zyz([0.0, 0.0, 0.0]);
+        let scene = build_scene(&identity, 1.0);
+        assert!(lines_of(&scene, Element::EulerAxis).is_empty());
+        assert!(scene.notes.iter().any(|n| n.contains("every axis")));
+        assert!(scene.notes.iter().any(|n| n.contains("Gimbal lock")));
+        let half_turn = Params::from_matrix(crate::math::rotation::rx(PI));
+        let scene = build_scene(&half_turn, 1.0);
+        assert!(scene.notes.iter().any(|n| n.contains("180°")));
+        assert!(!lines_of(&scene, Element::EulerAxis).is_empty());
+    }
+
+    #[test]
+    fn degree_labels_read_well() {
+        assert_eq!(degrees_label(30f64.to_radians()), "30°");
+        assert_eq!(degrees_label(98.421f64.to_radians()), "98.4°");
+        assert_eq!(degrees_label(0.0), "0°");
+    }
+}

@@ -1,0 +1,188 @@
+//! The named elements of a figure, shown or hidden with `--show` / `--hide` and the panel.
+
+use std::fmt;
+
+/// One named part of the figure.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Element {
+    Sphere,
+    Grid,
+    Axes,
+    Frame,
+    Pole,
+    Q,
+    Path,
+    Spin,
+    EulerAxis,
+    Labels,
+}
+
+impl Element {
+    pub const ALL: [Element; 10] = [
+        Element::Sphere,
+        Element::Grid,
+        Element::Axes,
+        Element::Frame,
+        Element::Pole,
+        Element::Q,
+        Element::Path,
+        Element::Spin,
+        Element::EulerAxis,
+        Element::Labels,
+    ];
+
+    /// The name used on the command line and in scene files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Element::Sphere => "sphere",
+            Element::Grid => "grid",
+            Element::Axes => "axes",
+            Element::Frame => "frame",
+            Element::Pole => "pole",
+            Element::Q => "q",
+            Element::Path => "path",
+            Element::Spin => "spin",
+            Element::EulerAxis => "euler-axis",
+            Element::Labels => "labels",
+        }
+    }
+
+    /// What the element shows, for the panel and `--help`.
+    pub fn description(self) -> &'static str {
+        match self {
+            Element::Sphere => "the unit sphere",
+            Element::Grid => "meridians and circles of latitude",
+            Element::Axes => "the base axes x, y, z",
+            Element::Frame => "the rotated frame n, o, a",
+            Element::Pole => "the north pole N",
+            Element::Q => "the point Q = R N",
+            Element::Path => "N's path to Q: θ down the meridian, φ along the latitude",
+            Element::Spin => "the spin ψ about Q",
+            Element::EulerAxis => "Euler's axis k and the turn θ about it",
+            Element::Labels => "text labels",
+        }
+    }
+}
+
+impl fmt::Display for Element {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// An element name that does not exist.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error(
+    "unknown element '{0}' (known: sphere, grid, axes, frame, pole, q, path, spin, euler-axis, labels)"
+)]
+pub struct UnknownElement(pub String);
+
+impl std::str::FromStr for Element {
+    type Err = UnknownElement;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Element::ALL
+            .into_iter()
+            .find(|e| e.name() == s.trim())
+            .ok_or_else(|| UnknownElement(s.trim().to_string()))
+    }
+}
+
+/// Which elements are shown.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ElementSet(u16);
+
+impl Default for ElementSet {
+    fn default() -> Self {
+        ElementSet::all()
+    }
+}
+
+impl ElementSet {
+    pub fn all() -> ElementSet {
+        ElementSet((1 << Element::ALL.len()) - 1)
+    }
+
+    pub fn none() -> ElementSet {
+        ElementSet(0)
+    }
+
+    pub fn contains(self, e: Element) -> bool {
+        self.0 & (1 << e as u16) != 0
+    }
+
+    pub fn set(&mut self, e: Element, shown: bool) {
+        if shown {
+            self.0 |= 1 << e as u16;
+        } else {
+            self.0 &= !(1 << e as u16);
+        }
+    }
+
+    /// Parses a comma-separated list of element names (spaces allowed).
+    pub fn parse_list(list: &str) -> Result<ElementSet, UnknownElement> {
+        let mut set = ElementSet::none();
+        for name in list.split(',').filter(|n| !n.trim().is_empty()) {
+            set.set(name.parse()?, true);
+        }
+        Ok(set)
+    }
+
+    /// `show` (or everything) less `hide`.
+    pub fn from_show_hide(
+        show: Option<&str>,
+        hide: Option<&str>,
+    ) -> Result<ElementSet, UnknownElement> {
+        let mut set = match show {
+            Some(list) => ElementSet::parse_list(list)?,
+            None => ElementSet::all(),
+        };
+        if let Some(list) = hide {
+            for e in Element::ALL {
+                if ElementSet::parse_list(list)?.contains(e) {
+                    set.set(e, false);
+                }
+            }
+        }
+        Ok(set)
+    }
+
+    /// The names shown, comma-separated, for provenance.
+    pub fn names(self) -> String {
+        Element::ALL
+            .into_iter()
+            .filter(|e| self.contains(*e))
+            .map(Element::name)
+            .collect::<Vec<_>>()
+            .join(",")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_round_trip() {
+        for e in Element::ALL {
+            assert_eq!(e.name().parse::<Element>().unwrap(), e);
+        }
+        assert!("spheres".parse::<Element>().is_err());
+    }
+
+    #[test]
+    fn show_then_hide() {
+        let set = ElementSet::from_show_hide(Some("sphere, path,q"), Some("q")).unwrap();
+        assert!(set.contains(Element::Sphere) && set.contains(Element::Path));
+        assert!(!set.contains(Element::Q) && !set.contains(Element::Grid));
+        let set = ElementSet::from_show_hide(None, Some("euler-axis")).unwrap();
+        assert!(!set.contains(Element::EulerAxis) && set.contains(Element::Frame));
+        assert_eq!(
+            ElementSet::from_show_hide(None, Some("sphere,bogus"))
+                .unwrap_err()
+                .to_string(),
+            "unknown element 'bogus' (known: sphere, grid, axes, frame, pole, q, path, spin, euler-axis, labels)"
+        );
+        assert_eq!(ElementSet::all().names().split(',').count(), 10);
+    }
+}

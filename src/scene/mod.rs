@@ -1,0 +1,95 @@
+//! The scene: what the user controls (`Params`) turned into primitives in world space (a
+//! `Scene`), with no GPU in sight, so that every figure can be checked without one.
+
+pub mod build;
+pub mod camera;
+pub mod elements;
+pub mod geometry;
+pub mod palette;
+pub mod params;
+
+pub use build::build_scene;
+pub use camera::{Camera, Projection};
+pub use elements::{Element, ElementSet};
+pub use params::{Background, Params};
+
+use glam::{DMat4, DVec3};
+
+/// An RGBA colour, linear, straight alpha.
+pub type Rgba = [f32; 4];
+
+/// A polyline in world space, drawn with a constant width in pixels.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Polyline {
+    pub points: Vec<DVec3>,
+    pub color: Rgba,
+    /// Width in points (pixels at scale 1).
+    pub width: f32,
+    /// Dash length in world units (dash and gap alike); `None` draws it solid.
+    pub dash: Option<f32>,
+    pub element: Element,
+}
+
+/// A round marker at a point, drawn with a radius in pixels.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Marker {
+    pub position: DVec3,
+    pub color: Rgba,
+    /// Radius in points.
+    pub radius: f32,
+    pub element: Element,
+}
+
+/// A solid cone (an arrowhead) from the centre of its base to its apex.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Cone {
+    pub base: DVec3,
+    pub apex: DVec3,
+    pub radius: f64,
+    pub color: Rgba,
+    pub element: Element,
+}
+
+/// A text label anchored at a world point; the text is set beside the point, away from
+/// the centre of the view.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Label {
+    pub anchor: DVec3,
+    pub text: String,
+    pub color: Rgba,
+    /// Font size in points.
+    pub size: f32,
+    /// False when the unit sphere hides the anchor from the eye: drawn dimmed.
+    pub visible: bool,
+    /// Set beside the anchor, off the line from the origin through it (for Q, whose radius
+    /// carries the frame's arrow a).
+    pub beside_radius: bool,
+    pub element: Element,
+}
+
+/// A named point of the figure, for `--annotations`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NamedPoint {
+    pub name: &'static str,
+    pub world: DVec3,
+}
+
+/// Everything a frame draws, in world space, for one aspect ratio.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    pub clip_from_world: DMat4,
+    pub eye: DVec3,
+    pub background: Rgba,
+    /// The translucent unit sphere's colour and opacity, when shown.
+    pub sphere: Option<Rgba>,
+    pub lines: Vec<Polyline>,
+    pub markers: Vec<Marker>,
+    pub cones: Vec<Cone>,
+    pub labels: Vec<Label>,
+    /// Captions for the corner of the figure: what the lecture's formulas cannot say here
+    /// (gimbal lock, an undefined axis).
+    pub notes: Vec<String>,
+    pub named_points: Vec<NamedPoint>,
+    /// The colour of the captions.
+    pub text_color: Rgba,
+}

@@ -1,0 +1,81 @@
+//! The figure's colours: the Okabe–Ito palette, which viewers with any common colour-vision
+//! deficiency can tell apart, with line style (solid for the base frame, dashed for the
+//! rotated one) as a second cue.
+
+use super::Rgba;
+
+/// An sRGB colour given as `0xRRGGBB`, as linear RGBA.
+pub fn srgb(hex: u32) -> Rgba {
+    let channel = |shift: u32| {
+        let c = ((hex >> shift) & 0xff) as f32 / 255.0;
+        if c <= 0.04045 {
+            c / 12.92
+        } else {
+            ((c + 0.055) / 1.055).powf(2.4)
+        }
+    };
+    [channel(16), channel(8), channel(0), 1.0]
+}
+
+/// The same colour with another opacity.
+pub fn with_alpha(color: Rgba, alpha: f32) -> Rgba {
+    [color[0], color[1], color[2], alpha]
+}
+
+/// x and n (the first column of R): vermillion.
+pub const X: u32 = 0xD55E00;
+/// y and o: bluish green.
+pub const Y: u32 = 0x009E73;
+/// z and a: blue.
+pub const Z: u32 = 0x0072B2;
+/// The meridian arc and θ: orange.
+pub const THETA: u32 = 0xE69F00;
+/// The arc of latitude and φ: reddish purple.
+pub const PHI: u32 = 0xCC79A7;
+/// The spin ψ about Q: sky blue.
+pub const PSI: u32 = 0x56B4E9;
+/// Euler's axis k and its sweep: near black.
+pub const K: u32 = 0x222222;
+
+/// Colours that depend on the background.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Theme {
+    pub background: Rgba,
+    pub ink: Rgba,
+    pub grid: Rgba,
+    pub equator: Rgba,
+    pub sphere: Rgba,
+    pub k: Rgba,
+    /// Thin construction lines (radii, projections).
+    pub construction: Rgba,
+}
+
+impl Theme {
+    pub fn light(transparent: bool) -> Theme {
+        let mut background = srgb(0xFFFFFF);
+        if transparent {
+            background = [0.0; 4];
+        }
+        Theme {
+            background,
+            ink: srgb(0x1A1A1A),
+            grid: srgb(0x9AA3B3),
+            equator: srgb(0x5A6476),
+            sphere: with_alpha(srgb(0xC9D6EA), 0.30),
+            k: srgb(K),
+            construction: srgb(0x707070),
+        }
+    }
+
+    pub fn dark() -> Theme {
+        Theme {
+            background: srgb(0x15181E),
+            ink: srgb(0xEDEDED),
+            grid: srgb(0x5B6577),
+            equator: srgb(0xA4ADBD),
+            sphere: with_alpha(srgb(0x3C5478), 0.35),
+            k: srgb(0xF0F0F0),
+            construction: srgb(0xA0A0A0),
+        }
+    }
+}
