@@ -1,9 +1,8 @@
 //! The options of one figure, as `eulerlab render` flags or as a table of a scene file (the
 //! same names), and their validation into what the renderer takes. Pure; no GPU.
 
-use crate::math::Sequence;
 use crate::rotation_input::{AngleUnit, InputError, RotationArgs, parse_numbers};
-use crate::scene::{Background, Camera, ElementSet, Params, Projection, camera};
+use crate::scene::{Background, Camera, Construction, ElementSet, Params, Projection, camera};
 use serde::{Deserialize, Deserializer, Serialize};
 
 /// Figure options; every one may be left out (the defaults give the lecture's example in
@@ -23,7 +22,7 @@ pub struct FigureOptions {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub size: Option<String>,
     /// Multiplies the size, line widths and text (2 for print)
-    #[arg(long, value_name = "S")]
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub scale: Option<f64>,
     /// Camera azimuth and elevation in degrees; the eye is along (cos EL cos AZ, cos EL sin AZ, sin EL) [default: 25,20]
@@ -31,11 +30,11 @@ pub struct FigureOptions {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub view: Option<String>,
     /// Distance of the eye from the origin [default: 7]
-    #[arg(long, value_name = "D")]
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub distance: Option<f64>,
     /// Vertical field of view in degrees [default: 30]
-    #[arg(long, value_name = "DEG")]
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fov: Option<f64>,
     /// Orthographic projection instead of perspective
@@ -58,6 +57,15 @@ pub struct FigureOptions {
         skip_serializing_if = "Option::is_none"
     )]
     pub hide: Option<String>,
+    /// Multisampling: 4 (the default, smoothest outlines) or 1 (about 3x faster on a
+    /// software rasteriser; lines stay anti-aliased)
+    #[arg(long, value_name = "N")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub msaa: Option<u32>,
+    /// The decomposition the path shows: zyz (the north pole to Q) or zyx (the tip of x to n) [default: zyx when --zyx gives the rotation, else zyz]
+    #[arg(long, value_name = "SEQ")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub construction: Option<String>,
     /// white, transparent or dark [default: white]
     #[arg(long, value_name = "BG")]
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -90,6 +98,8 @@ pub struct FigureSpec {
     pub width: u32,
     pub height: u32,
     pub scale: f32,
+    /// Samples per pixel of the 3D pass.
+    pub msaa: u32,
     pub warnings: Vec<String>,
 }
 
@@ -150,6 +160,8 @@ impl FigureOptions {
             show: given(&self.show, &defaults.show),
             hide: given(&self.hide, &defaults.hide),
             background: given(&self.background, &defaults.background),
+            construction: given(&self.construction, &defaults.construction),
+            msaa: self.msaa.or(defaults.msaa),
             unknown: Default::default(),
         }
     }
@@ -161,20 +173,29 @@ impl FigureOptions {
             None => (Params::default(), Vec::new()),
             Some(text) => {
                 let resolved = text.resolve(unit, None)?;
-                let params = match &self.rotation.zyz {
-                    Some(zyz) => Params::from_zyz(
-                        parse_numbers::<3>("--zyz", zyz, "PHI,THETA,PSI")?
-                            .map(|a| unit.to_radians(a)),
-                    ),
-                    None => Params::from_matrix(resolved.matrix),
+                let typed = |flag: &str, text: &str, construction| -> Result<Params, InputError> {
+                    let angles = parse_numbers::<3>(flag, text, "PHI,THETA,PSI")?;
+                    Ok(Params::from_angles(
+                        construction,
+                        angles.map(|a| unit.to_radians(a)),
+                    ))
+                };
+                let params = match (&self.rotation.zyz, &self.rotation.zyx) {
+                    (Some(zyz), _) => typed("--zyz", zyz, Construction::Zyz)?,
+                    (_, Some(zyx)) => typed("--zyx", zyx, Construction::Zyx)?,
+                    _ => Params::from_matrix(resolved.matrix),
                 };
                 (params, resolved.warnings)
             }
         };
-        debug_assert!(
-            crate::math::max_abs_difference(&params.rotation, &Sequence::ZYZ.compose(params.zyz))
-                < 1e-9
-        );
+        if let Some(text) = &self.construction {
+            let construction = text
+                .parse::<Construction>()
+                .map_err(|e| invalid("--construction", e))?;
+            if construction != params.construction {
+                params = params.with_construction(construction);
+            }
+        }
         let scale = check_range(
             "--scale",
             self.scale.unwrap_or(1.0),
@@ -247,11 +268,16 @@ impl FigureOptions {
                 .map_err(|e| invalid("--background", e))?,
             None => Background::White,
         };
+        let msaa = self.msaa.unwrap_or(crate::render::DEFAULT_SAMPLE_COUNT);
+        if ![1, 4].contains(&msaa) {
+            return Err(invalid("--msaa", format!("{msaa} samples: give 1 or 4")));
+        }
         Ok(FigureSpec {
             params,
             width,
             height,
             scale: scale as f32,
+            msaa,
             warnings,
         })
     }
@@ -279,7 +305,19 @@ mod tests {
         let spec = options(|o| o.rotation.zyz = Some("30,0,60".into()))
             .resolve()
             .unwrap();
-        assert_eq!(spec.params.zyz, [30f64, 0.0, 60.0].map(f64::to_radians));
+        assert_eq!(spec.params.angles, [30f64, 0.0, 60.0].map(f64::to_radians));
+        let spec = options(|o| o.rotation.zyx = Some("30,90,60".into()))
+            .resolve()
+            .unwrap();
+        assert_eq!(spec.params.construction, Construction::Zyx);
+        assert_eq!(spec.params.angles, [30f64, 90.0, 60.0].map(f64::to_radians));
+        let spec = options(|o| {
+            o.rotation.zyx = Some("30,20,60".into());
+            o.construction = Some("zyz".into());
+        })
+        .resolve()
+        .unwrap();
+        assert_eq!(spec.params.construction, Construction::Zyz);
     }
 
     #[test]
@@ -314,6 +352,8 @@ mod tests {
             err(|o| o.hide = Some("nope".into())).starts_with("--hide: unknown element 'nope'")
         );
         assert!(err(|o| o.background = Some("pink".into())).starts_with("--background:"));
+        assert!(err(|o| o.construction = Some("xyz".into())).starts_with("--construction:"));
+        assert!(err(|o| o.msaa = Some(3)).starts_with("--msaa:"));
         assert!(err(|o| o.rotation.zyx = Some("1,2".into())).starts_with("--zyx:"));
     }
 

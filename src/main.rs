@@ -17,14 +17,15 @@ fn main() -> ExitCode {
                     ExitCode::SUCCESS
                 }
                 _ => {
-                    // clap's message, without its usage block: one line.
+                    // clap's message, without its usage block, on one line.
                     let text = e.to_string();
-                    let line = text
+                    let message: Vec<&str> = text
                         .lines()
-                        .next()
-                        .unwrap_or("bad usage")
-                        .trim_start_matches("error: ");
-                    eprintln!("eulerlab: error: {line}");
+                        .take_while(|l| !l.trim().is_empty() && !l.starts_with("Usage:"))
+                        .map(str::trim)
+                        .collect();
+                    let line = message.join(" ");
+                    eprintln!("eulerlab: error: {}", line.trim_start_matches("error: "));
                     ExitCode::from(2)
                 }
             };

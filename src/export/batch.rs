@@ -112,6 +112,16 @@ impl SceneFile {
             )
         })?;
         table.remove("figure");
+        let default_annotations = match table.remove("annotations") {
+            None => false,
+            Some(toml::Value::Boolean(b)) => b,
+            Some(_) => {
+                return Err(error(
+                    line_of_key(text, "annotations"),
+                    "annotations must be true or false".into(),
+                ));
+            }
+        };
         let defaults = options_from(table).map_err(|message| {
             let key = message.split('\'').nth(1).unwrap_or("");
             error(
@@ -146,7 +156,7 @@ impl SceneFile {
                         return Err(format!("the name '{name}' is used twice"));
                     }
                     let annotations = match annotations {
-                        None => false,
+                        None => default_annotations,
                         Some(toml::Value::Boolean(b)) => b,
                         Some(_) => return Err("annotations must be true or false".into()),
                     };

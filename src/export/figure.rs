@@ -22,8 +22,10 @@ pub fn provenance(options: &FigureOptions, spec: &FigureSpec) -> String {
         "options": options,
         "size": [spec.width, spec.height],
         "scale": spec.scale,
+        "msaa": spec.msaa,
         "rotation": rows_of(&p.rotation),
-        "zyz_deg": p.zyz.map(f64::to_degrees),
+        "construction": p.construction,
+        "angles_deg": p.angles.map(f64::to_degrees),
         "camera": p.camera,
         "show": p.show.names(),
         "background": p.background,
@@ -39,7 +41,8 @@ pub fn write_figure(
     png_path: &Path,
     annotations_path: Option<&Path>,
 ) -> anyhow::Result<()> {
-    let figure = renderer.render(&spec.params, spec.width, spec.height, spec.scale)?;
+    let figure =
+        renderer.render_sampled(&spec.params, spec.width, spec.height, spec.scale, spec.msaa)?;
     let text = [
         ("Software", software()),
         (PARAMS_KEY, provenance(options, spec)),

@@ -22,7 +22,7 @@ pub struct FigureRenderer {
 
 impl FigureRenderer {
     pub fn new(gpu: GpuContext) -> FigureRenderer {
-        let renderer = Renderer::new(&gpu.device);
+        let renderer = Renderer::new(&gpu.device, super::DEFAULT_SAMPLE_COUNT);
         let labels = LabelOverlay::new(&gpu.device);
         FigureRenderer {
             gpu,
@@ -38,7 +38,7 @@ impl FigureRenderer {
     }
 
     /// Renders `params` at `width × height` pixels, `scale` pixels per point (line widths
-    /// and text grow with it).
+    /// and text grow with it), with 4× MSAA.
     pub fn render(
         &mut self,
         params: &Params,
@@ -46,15 +46,30 @@ impl FigureRenderer {
         height: u32,
         scale: f32,
     ) -> Result<RenderedFigure, RenderError> {
+        self.render_sampled(params, width, height, scale, super::DEFAULT_SAMPLE_COUNT)
+    }
+
+    /// `render` with another multisample count (1 or 4).
+    pub fn render_sampled(
+        &mut self,
+        params: &Params,
+        width: u32,
+        height: u32,
+        scale: f32,
+        sample_count: u32,
+    ) -> Result<RenderedFigure, RenderError> {
         self.gpu.check_size(width, height)?;
         let scene = build_scene(params, width as f64 / height as f64);
         let GpuContext { device, queue, .. } = &self.gpu;
+        if self.renderer.sample_count != sample_count {
+            self.renderer = Renderer::new(device, sample_count);
+        }
         if self
             .target
             .as_ref()
-            .is_none_or(|t| (t.width, t.height) != (width, height))
+            .is_none_or(|t| (t.width, t.height, t.sample_count) != (width, height, sample_count))
         {
-            self.target = Some(OffscreenTarget::new(device, width, height));
+            self.target = Some(OffscreenTarget::new(device, width, height, sample_count));
         }
         let target = self.target.as_ref().expect("target just made");
         self.renderer

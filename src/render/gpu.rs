@@ -45,8 +45,13 @@ impl GpuContext {
     /// A device for offscreen rendering on whatever adapter the machine has; on a machine
     /// without a GPU that is Mesa's lavapipe (Vulkan) or llvmpipe (GL).
     pub fn headless() -> Result<GpuContext, RenderError> {
+        GpuContext::headless_on(&headless_backend_order())
+    }
+
+    /// A device on the first of these backends that has an adapter.
+    pub fn headless_on(order: &[wgpu::Backends]) -> Result<GpuContext, RenderError> {
         let mut failures = Vec::new();
-        for backends in headless_backend_order() {
+        for &backends in order {
             let mut descriptor = wgpu::InstanceDescriptor::new_without_display_handle();
             descriptor.backends = backends;
             let instance = wgpu::Instance::new(descriptor);

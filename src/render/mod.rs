@@ -15,5 +15,6 @@ pub use renderer::Renderer;
 /// The colour format of every target: 8-bit sRGB, so blending happens in linear light.
 pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
-/// Multisampling of the 3D pass.
-pub const SAMPLE_COUNT: u32 = 4;
+/// Multisampling of the 3D pass, by default: 4× (lines are also anti-aliased by their own
+/// coverage; MSAA smooths the sphere's outline and the arrowheads).
+pub const DEFAULT_SAMPLE_COUNT: u32 = 4;

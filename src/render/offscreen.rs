@@ -1,13 +1,15 @@
 //! An offscreen target (multisampled colour, its resolved copy, depth) and the readback of
 //! the resolved image, rows padded to 256 bytes as wgpu copies them.
 
-use super::{COLOR_FORMAT, DEPTH_FORMAT, RenderError, SAMPLE_COUNT};
+use super::{COLOR_FORMAT, DEPTH_FORMAT, RenderError};
 use crate::scene::Rgba;
 
 pub struct OffscreenTarget {
     pub width: u32,
     pub height: u32,
-    msaa_view: wgpu::TextureView,
+    pub sample_count: u32,
+    /// The multisampled colour target; `None` when the pass draws straight into `resolved`.
+    msaa_view: Option<wgpu::TextureView>,
     pub resolved: wgpu::Texture,
     pub resolved_view: wgpu::TextureView,
     depth_view: wgpu::TextureView,
@@ -39,17 +41,24 @@ fn texture(
 }
 
 impl OffscreenTarget {
-    pub fn new(device: &wgpu::Device, width: u32, height: u32) -> OffscreenTarget {
+    pub fn new(
+        device: &wgpu::Device,
+        width: u32,
+        height: u32,
+        sample_count: u32,
+    ) -> OffscreenTarget {
         let attachment = wgpu::TextureUsages::RENDER_ATTACHMENT;
-        let msaa = texture(
-            device,
-            "msaa colour",
-            width,
-            height,
-            SAMPLE_COUNT,
-            COLOR_FORMAT,
-            attachment,
-        );
+        let msaa = (sample_count > 1).then(|| {
+            texture(
+                device,
+                "msaa colour",
+                width,
+                height,
+                sample_count,
+                COLOR_FORMAT,
+                attachment,
+            )
+        });
         let resolved = texture(
             device,
             "resolved colour",
@@ -64,14 +73,15 @@ impl OffscreenTarget {
             "depth",
             width,
             height,
-            SAMPLE_COUNT,
+            sample_count,
             DEPTH_FORMAT,
             attachment,
         );
         OffscreenTarget {
             width,
             height,
-            msaa_view: msaa.create_view(&Default::default()),
+            sample_count,
+            msaa_view: msaa.map(|t: wgpu::Texture| t.create_view(&Default::default())),
             resolved_view: resolved.create_view(&Default::default()),
             resolved,
             depth_view: depth.create_view(&Default::default()),
@@ -88,12 +98,16 @@ impl OffscreenTarget {
         encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("3d"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &self.msaa_view,
-                resolve_target: Some(&self.resolved_view),
+                view: self.msaa_view.as_ref().unwrap_or(&self.resolved_view),
+                resolve_target: self.msaa_view.as_ref().map(|_| &self.resolved_view),
                 depth_slice: None,
                 ops: wgpu::Operations {
                     load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
-                    store: wgpu::StoreOp::Discard,
+                    store: if self.msaa_view.is_some() {
+                        wgpu::StoreOp::Discard
+                    } else {
+                        wgpu::StoreOp::Store
+                    },
                 },
             })],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {

@@ -6,7 +6,7 @@
 //! behind the sphere is seen through it, dimmed.
 
 use super::draw_data::{self, Globals, MeshVertex, SegmentInstance};
-use super::{COLOR_FORMAT, DEPTH_FORMAT, SAMPLE_COUNT};
+use super::{COLOR_FORMAT, DEPTH_FORMAT};
 use crate::scene::Scene;
 use wgpu::util::DeviceExt;
 
@@ -83,6 +83,7 @@ pub struct Renderer {
     segments: DynamicBuffer<SegmentInstance>,
     cone_vertices: DynamicBuffer<MeshVertex>,
     draw_sphere: bool,
+    pub sample_count: u32,
 }
 
 const LINES_WGSL: &str = include_str!("../../shaders/lines.wgsl");
@@ -112,6 +113,7 @@ struct PipelineSpec<'a> {
     cull_mode: Option<wgpu::Face>,
     depth_write: bool,
     blend: Option<wgpu::BlendState>,
+    sample_count: u32,
 }
 
 fn pipeline(
@@ -145,7 +147,7 @@ fn pipeline(
             bias: wgpu::DepthBiasState::default(),
         }),
         multisample: wgpu::MultisampleState {
-            count: SAMPLE_COUNT,
+            count: spec.sample_count,
             mask: !0,
             alpha_to_coverage_enabled: false,
         },
@@ -165,7 +167,8 @@ fn pipeline(
 }
 
 impl Renderer {
-    pub fn new(device: &wgpu::Device) -> Renderer {
+    /// Pipelines for targets of this sample count.
+    pub fn new(device: &wgpu::Device, sample_count: u32) -> Renderer {
         let lines_module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("lines.wgsl"),
             source: wgpu::ShaderSource::Wgsl(LINES_WGSL.into()),
@@ -229,6 +232,7 @@ impl Renderer {
                 cull_mode: None,
                 depth_write: true,
                 blend: Some(blend()),
+                sample_count,
             },
         );
         let cones = pipeline(
@@ -242,6 +246,7 @@ impl Renderer {
                 cull_mode: None,
                 depth_write: true,
                 blend: None,
+                sample_count,
             },
         );
         let sphere = pipeline(
@@ -255,6 +260,7 @@ impl Renderer {
                 cull_mode: Some(wgpu::Face::Back),
                 depth_write: false,
                 blend: Some(blend()),
+                sample_count,
             },
         );
         let (vertices, indices) = draw_data::unit_sphere(64, 128);
@@ -280,6 +286,7 @@ impl Renderer {
             segments: DynamicBuffer::new(device, "segments"),
             cone_vertices: DynamicBuffer::new(device, "cones"),
             draw_sphere: false,
+            sample_count,
         }
     }
 

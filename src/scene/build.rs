@@ -12,11 +12,11 @@ use super::camera::Camera;
 use super::elements::Element;
 use super::geometry::{any_perpendicular, end_tangent, swept_arc, swept_arc_about};
 use super::palette::{self, Theme, srgb};
-use super::params::{Background, Params};
+use super::params::{Background, Construction, Params};
 use super::{Cone, Label, Marker, NamedPoint, Polyline, Rgba, Scene};
+use crate::math::AxisAngle;
 use crate::math::lecture::{NORTH_POLE, meridian_point};
 use crate::math::rotation::{ry, rz};
-use crate::math::{AxisAngle, Sequence};
 use glam::DVec3;
 
 /// Curves on the sphere are lifted this much above it, so the tessellated sphere (which
@@ -130,7 +130,7 @@ impl Builder {
         self.scene.labels.push(Label {
             anchor,
             text: text.into(),
-            color,
+            color: self.theme.text_tone(color),
             size,
             visible: !self.camera.sphere_hides(anchor),
             beside_radius: false,
@@ -172,7 +172,8 @@ pub fn build_scene(params: &Params, aspect: f64) -> Scene {
     };
     let show = params.show;
     let r = params.rotation;
-    let [phi, theta, psi] = params.zyz;
+    let [phi, theta, psi] = params.angles;
+    let construction = params.construction;
     let q = r * NORTH_POLE;
     let axis_angle = AxisAngle::from_matrix(&r);
 
@@ -206,7 +207,7 @@ pub fn build_scene(params: &Params, aspect: f64) -> Scene {
                 2.0,
                 None,
             );
-            b.label(Element::Axes, axis * (AXIS_LENGTH + 0.1), name, color, 17.0);
+            b.label(Element::Axes, axis * (AXIS_LENGTH + 0.1), name, color, 18.0);
         }
     }
     if show.contains(Element::Frame) {
@@ -229,26 +230,26 @@ pub fn build_scene(params: &Params, aspect: f64) -> Scene {
                 column * (FRAME_LENGTH + 0.1),
                 name,
                 color,
-                17.0,
+                18.0,
             );
         }
     }
     if show.contains(Element::Path) {
-        path(&mut b, phi, theta);
+        path(&mut b, construction, phi, theta);
     }
     if show.contains(Element::Spin) {
-        spin(&mut b, phi, theta, psi);
+        spin(&mut b, construction, phi, theta, psi);
     }
     if show.contains(Element::EulerAxis) {
         euler_axis(&mut b, &axis_angle);
     }
     if show.contains(Element::Pole) {
         b.marker(Element::Pole, NORTH_POLE, b.theme.ink, 5.0);
-        b.label(Element::Pole, NORTH_POLE * 1.09, "N", b.theme.ink, 17.0);
+        b.label(Element::Pole, NORTH_POLE * 1.09, "N", b.theme.ink, 18.0);
     }
     if show.contains(Element::Q) {
         b.marker(Element::Q, q, b.theme.ink, 5.0);
-        b.label(Element::Q, q * 1.08, "Q", b.theme.ink, 17.0);
+        b.label(Element::Q, q * 1.08, "Q", b.theme.ink, 18.0);
         b.scene.labels.last_mut().expect("just added").beside_radius = true;
     }
     notes(&mut b, params, &axis_angle);
@@ -292,15 +293,17 @@ fn grid(b: &mut Builder) {
     }
 }
 
-/// 3. N → (sin θ, 0, cos θ) down the meridian, then → Q along the latitude, with the angles
-///    θ (from z to OP) and φ (from x to the meridian plane of Q) marked at the origin.
-fn path(b: &mut Builder, phi: f64, theta: f64) {
+/// 3. The tip s of the last turn's axis (N for ZYZ, the tip of x for ZYX) carried by θ about
+///    y to P = Ry(θ) s (for ZYZ down the meridian to (sin θ, 0, cos θ)), then by φ about z
+///    along the latitude (to Q for ZYZ), with θ and φ marked at the origin.
+fn path(b: &mut Builder, construction: Construction, phi: f64, theta: f64) {
     let (theta_color, phi_color) = (srgb(palette::THETA), srgb(palette::PHI));
-    let p = meridian_point(theta);
-    let q = rz(phi) * p;
+    let start = construction.carried_axis().unit();
+    let p = ry(theta) * start;
+    let end = rz(phi) * p;
     b.turning_arc(
         Element::Path,
-        swept_arc(NORTH_POLE * ABOVE_GRID, DVec3::Y, theta),
+        swept_arc(start * ABOVE_GRID, DVec3::Y, theta),
         theta_color,
         3.5,
     );
@@ -311,6 +314,11 @@ fn path(b: &mut Builder, phi: f64, theta: f64) {
         3.5,
     );
     b.marker(Element::Path, p, theta_color, 4.0);
+    if construction != Construction::Zyz {
+        // N and Q mark the ends of the ZYZ path; mark this one's own.
+        b.marker(Element::Path, start, b.theme.ink, 4.0);
+        b.marker(Element::Path, end, b.theme.ink, 4.0);
+    }
     // The angle marks: θ in the x–z plane, φ in the equatorial plane.
     let thin = 1.5;
     b.line(
@@ -322,27 +330,27 @@ fn path(b: &mut Builder, phi: f64, theta: f64) {
     );
     b.line(
         Element::Path,
-        vec![DVec3::ZERO, q],
+        vec![DVec3::ZERO, end],
         b.theme.construction,
         thin,
         Some(DASH * 0.6),
     );
-    let theta_mark = swept_arc(NORTH_POLE * 0.32, DVec3::Y, theta);
+    let theta_mark = swept_arc(start * 0.32, DVec3::Y, theta);
     b.turning_arc(Element::Path, theta_mark, theta_color, 2.0);
-    let mid_theta = meridian_point(theta / 2.0) * 0.42;
+    let mid_theta = ry(theta / 2.0) * start * 0.42;
     b.label(
         Element::Path,
         mid_theta,
         format!("θ = {}", degrees_label(theta)),
         theta_color,
-        15.0,
+        16.0,
     );
 
-    let foot = DVec3::new(q.x, q.y, 0.0);
+    let foot = DVec3::new(end.x, end.y, 0.0);
     let meridian_dir = DVec3::new(phi.cos(), phi.sin(), 0.0);
     b.line(
         Element::Path,
-        vec![q, foot],
+        vec![end, foot],
         phi_color,
         thin,
         Some(DASH * 0.6),
@@ -362,37 +370,60 @@ fn path(b: &mut Builder, phi: f64, theta: f64) {
         mid_phi,
         format!("φ = {}", degrees_label(phi)),
         phi_color,
-        15.0,
+        16.0,
     );
 }
 
-/// 4. The spin ψ: the isotropy subgroup Rz(ψ) of N, carried to Q, turns the frame about
-///    the axis through Q; drawn as an arc around Q from n before the spin to n after it.
-fn spin(b: &mut Builder, phi: f64, theta: f64, psi: f64) {
+/// 4. The spin ψ: the last turn, about the axis its first two turns carried (Q for ZYZ, where
+///    it is the isotropy subgroup Rz(ψ) of N carried to Q), drawn as an arc around that point
+///    from a frame axis before the spin to the same axis after it.
+fn spin(b: &mut Builder, construction: Construction, phi: f64, theta: f64, psi: f64) {
     let color = srgb(palette::PSI);
     let carried = rz(phi) * ry(theta);
-    let q = carried * NORTH_POLE;
-    let n_before = carried * DVec3::X;
-    let center = q * ON_SPHERE;
-    let radius = 0.27;
+    let axis = carried * construction.carried_axis().unit();
+    let before = carried * construction.spin_reference().unit();
+    let center = axis * ON_SPHERE;
+    let locked = construction
+        .sequence()
+        .lock_angles()
+        .iter()
+        .any(|lock| (theta - lock).abs() < 1e-9);
+    let radius = if locked { 0.4 } else { 0.27 };
     b.line(
         Element::Spin,
-        vec![center, center + n_before * radius],
+        vec![center, center + before * radius],
         color,
         1.5,
         Some(DASH * 0.5),
     );
-    let arc = swept_arc_about(center, center + n_before * radius, q, psi);
+    let arc = swept_arc_about(center, center + before * radius, axis, psi);
     let label_at =
-        center + crate::math::axis_angle::rodrigues(q, psi / 2.0) * n_before * (radius + 0.09);
+        center + crate::math::axis_angle::rodrigues(axis, psi / 2.0) * before * (radius + 0.09);
     b.turning_arc(Element::Spin, arc, color, 3.0);
     b.label(
         Element::Spin,
         label_at,
         format!("ψ = {}", degrees_label(psi)),
         color,
-        15.0,
+        16.0,
     );
+    if locked {
+        // Gimbal lock: the axis carried here is ±z, so the first turn (φ about z) turns about
+        // it too. Drawn inside the spin, the two arcs are seen to add (or cancel).
+        let phi_color = srgb(palette::PHI);
+        let inner = radius * 0.6;
+        let reference = ry(theta) * construction.spin_reference().unit();
+        let phi_arc = swept_arc_about(center, center + reference * inner, DVec3::Z, phi);
+        let phi_at = center + rz(phi / 2.0) * reference * (inner - 0.08);
+        b.turning_arc(Element::Spin, phi_arc, phi_color, 3.0);
+        b.label(
+            Element::Spin,
+            phi_at,
+            format!("φ = {}", degrees_label(phi)),
+            phi_color,
+            16.0,
+        );
+    }
 }
 
 /// 5. Euler's axis k through the sphere (an arrowhead on +k), and the great-circle arc that
@@ -425,7 +456,7 @@ fn euler_axis(b: &mut Builder, axis_angle: &AxisAngle) {
         k * (EULER_AXIS_LENGTH + 0.14),
         "k",
         color,
-        17.0,
+        18.0,
     );
 
     let toward_eye = b.camera.eye_direction();
@@ -440,20 +471,23 @@ fn euler_axis(b: &mut Builder, axis_angle: &AxisAngle) {
         facing * 1.13,
         format!("θ = {}", degrees_label(angle)),
         color,
-        15.0,
+        16.0,
     );
 }
 
 /// What the formulas cannot say at the singular places, as captions.
 fn notes(b: &mut Builder, params: &Params, axis_angle: &AxisAngle) {
-    let zyz = Sequence::ZYZ.decompose(&params.rotation);
-    if let Some(lock) = zyz.gimbal_lock {
-        let (sign, at) = match lock.combination {
-            crate::math::euler::Combination::Sum => ("+", "0"),
-            crate::math::euler::Combination::Difference => ("−", "180°"),
+    let sequence = params.construction.sequence();
+    let angles = sequence.decompose(&params.rotation);
+    if let Some(lock) = angles.gimbal_lock {
+        let sign = match lock.combination {
+            crate::math::euler::Combination::Sum => "+",
+            crate::math::euler::Combination::Difference => "−",
         };
+        let last = sequence.axes[2].letter();
         b.scene.notes.push(format!(
-            "Gimbal lock (θ = {at}): Rz(φ) and Rz(ψ) turn about one axis; only φ {sign} ψ = {} is fixed",
+            "Gimbal lock (θ = {}): Rz(φ) and R{last}(ψ) turn about one axis; only φ {sign} ψ = {} is fixed",
+            degrees_label(angles.angles[1]),
             degrees_label(lock.value)
         ));
     }
@@ -463,7 +497,7 @@ fn notes(b: &mut Builder, params: &Params, axis_angle: &AxisAngle) {
             .push("Euler's theorem at θ = 0: R = I, every axis k works".into());
     } else if axis_angle.sign_arbitrary {
         b.scene.notes.push(
-            "Euler's theorem at θ = 180°: sin θ = 0, k from (R + I)/2 = k kᵀ; k and −k both right"
+            "Euler's theorem at θ = 180°: sin θ = 0, k from (R + I)/2 = k k^T; k and −k both right"
                 .into(),
         );
     }
@@ -487,7 +521,7 @@ mod tests {
     #[test]
     fn path_arcs_end_where_they_must() {
         let params = Params::default();
-        let [phi, theta, _] = params.zyz;
+        let [phi, theta, _] = params.angles;
         let scene = build_scene(&params, 1.0);
         let arcs = lines_of(&scene, Element::Path);
         let meridian = &arcs[0].points;
@@ -575,7 +609,7 @@ mod tests {
 
     #[test]
     fn singular_cases_get_notes_and_no_axis() {
-        let identity = Params::from_zyz([0.0, 0.0, 0.0]);
+        let identity = Params::from_angles(Construction::Zyz, [0.0, 0.0, 0.0]);
         let scene = build_scene(&identity, 1.0);
         assert!(lines_of(&scene, Element::EulerAxis).is_empty());
         assert!(scene.notes.iter().any(|n| n.contains("every axis")));
@@ -584,6 +618,25 @@ mod tests {
         let scene = build_scene(&half_turn, 1.0);
         assert!(scene.notes.iter().any(|n| n.contains("180°")));
         assert!(!lines_of(&scene, Element::EulerAxis).is_empty());
+    }
+
+    #[test]
+    fn tait_bryan_path_carries_x_to_n() {
+        let params = Params::from_angles(Construction::Zyx, [0.5, 0.3, 1.0]);
+        let scene = build_scene(&params, 1.0);
+        let arcs = lines_of(&scene, Element::Path);
+        assert!((arcs[0].points[0] - DVec3::X * ABOVE_GRID).length() < 1e-12);
+        let n = params.rotation * DVec3::X;
+        assert!((*arcs[1].points.last().unwrap() - n * ABOVE_GRID).length() < 1e-12);
+        let locked =
+            Params::from_angles(Construction::Zyx, [0.5, std::f64::consts::FRAC_PI_2, 1.0]);
+        let scene = build_scene(&locked, 1.0);
+        assert!(
+            scene
+                .notes
+                .iter()
+                .any(|n| n.contains("Gimbal lock (θ = 90°)") && n.contains("φ − ψ"))
+        );
     }
 
     #[test]

@@ -11,7 +11,7 @@ pub mod params;
 pub use build::build_scene;
 pub use camera::{Camera, Projection};
 pub use elements::{Element, ElementSet};
-pub use params::{Background, Params};
+pub use params::{Background, Construction, Params};
 
 use glam::{DMat4, DVec3};
 

@@ -51,6 +51,20 @@ pub struct Theme {
 }
 
 impl Theme {
+    /// A hue as text: darker on a light background, lighter on a dark one, so thin glyphs
+    /// keep the contrast of the thicker lines they label.
+    pub fn text_tone(&self, color: Rgba) -> Rgba {
+        let dark_background = self.background[3] > 0.0 && self.background[0] < 0.2;
+        let tone = |c: f32| {
+            if dark_background {
+                c + (1.0 - c) * 0.35
+            } else {
+                c * 0.55
+            }
+        };
+        [tone(color[0]), tone(color[1]), tone(color[2]), color[3]]
+    }
+
     pub fn light(transparent: bool) -> Theme {
         let mut background = srgb(0xFFFFFF);
         if transparent {

@@ -3,8 +3,58 @@
 
 use super::camera::Camera;
 use super::elements::ElementSet;
-use crate::math::Sequence;
+use crate::math::{Axis, Sequence};
 use glam::DMat3;
+
+/// Which of the lecture's two decompositions the figure constructs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Construction {
+    /// `R = Rz(φ) Ry(θ) Rz(ψ)`: the north pole goes down the meridian by θ, along the
+    /// latitude by φ to Q, and the frame spins by ψ about Q.
+    #[default]
+    Zyz,
+    /// `R = Rz(φ) Ry(θ) Rx(ψ)`: the tip of x goes by θ about y, by φ about z to n, and the
+    /// frame spins by ψ about n.
+    Zyx,
+}
+
+impl Construction {
+    pub fn sequence(self) -> Sequence {
+        match self {
+            Construction::Zyz => Sequence::ZYZ,
+            Construction::Zyx => Sequence::ZYX,
+        }
+    }
+
+    /// The axis of the last turn, whose tip the first two turns carry along the sphere.
+    pub fn carried_axis(self) -> Axis {
+        match self {
+            Construction::Zyz => Axis::Z,
+            Construction::Zyx => Axis::X,
+        }
+    }
+
+    /// The frame axis whose turn shows the spin ψ.
+    pub fn spin_reference(self) -> Axis {
+        match self {
+            Construction::Zyz => Axis::X,
+            Construction::Zyx => Axis::Y,
+        }
+    }
+}
+
+impl std::str::FromStr for Construction {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "zyz" => Ok(Construction::Zyz),
+            "zyx" => Ok(Construction::Zyx),
+            other => Err(format!("unknown construction '{other}' (known: zyz, zyx)")),
+        }
+    }
+}
 
 /// The figure's background.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -39,10 +89,11 @@ pub const LECTURE_ZYZ_DEG: [f64; 3] = [30.0, 45.0, 60.0];
 pub struct Params {
     /// The rotation R.
     pub rotation: DMat3,
-    /// The ZYZ angles (radians) the construction is drawn with: those typed, when the
-    /// rotation was given as ZYZ angles (so a gimbal-locked φ, ψ stay as typed), else the
-    /// decomposition of `rotation`.
-    pub zyz: [f64; 3],
+    pub construction: Construction,
+    /// The angles φ, θ, ψ (radians) of the construction's sequence it is drawn with: those
+    /// typed, when the rotation was given in that sequence (so gimbal-locked φ and ψ stay
+    /// as typed), else the decomposition of `rotation`.
+    pub angles: [f64; 3],
     pub show: ElementSet,
     pub camera: Camera,
     pub background: Background,
@@ -50,16 +101,17 @@ pub struct Params {
 
 impl Default for Params {
     fn default() -> Self {
-        Params::from_zyz(LECTURE_ZYZ_DEG.map(f64::to_radians))
+        Params::from_angles(Construction::Zyz, LECTURE_ZYZ_DEG.map(f64::to_radians))
     }
 }
 
 impl Params {
-    /// The rotation `Rz(φ) Ry(θ) Rz(ψ)` with these angles (radians), drawn with them.
-    pub fn from_zyz(zyz: [f64; 3]) -> Params {
+    /// The rotation with these angles (radians) of the construction's sequence, drawn with them.
+    pub fn from_angles(construction: Construction, angles: [f64; 3]) -> Params {
         Params {
-            rotation: Sequence::ZYZ.compose(zyz),
-            zyz,
+            rotation: construction.sequence().compose(angles),
+            construction,
+            angles,
             show: ElementSet::all(),
             camera: Camera::default(),
             background: Background::White,
@@ -68,19 +120,25 @@ impl Params {
 
     /// A rotation given any other way, drawn with its ZYZ decomposition.
     pub fn from_matrix(rotation: DMat3) -> Params {
-        Params {
-            rotation,
-            zyz: Sequence::ZYZ.decompose(&rotation).angles,
-            ..Params::default()
-        }
+        Params::default().with_matrix(rotation)
     }
 
-    /// Keeps everything but the rotation, which becomes `rotation`.
+    /// Keeps everything but the rotation, which becomes `rotation` (drawn with its
+    /// decomposition in the same construction).
     pub fn with_matrix(self, rotation: DMat3) -> Params {
         Params {
             rotation,
-            zyz: Sequence::ZYZ.decompose(&rotation).angles,
+            angles: self.construction.sequence().decompose(&rotation).angles,
             ..self
         }
+    }
+
+    /// Keeps the rotation, drawn with another construction.
+    pub fn with_construction(self, construction: Construction) -> Params {
+        Params {
+            construction,
+            ..self
+        }
+        .with_matrix(self.rotation)
     }
 }

@@ -1,0 +1,48 @@
+//! Where the time of one headless figure goes: device start, renderer set-up (pipelines,
+//! sphere mesh, fonts), the first frame, a steady frame, and PNG encoding, at 1600×1200.
+//! Run with `cargo bench --bench figure_timing`.
+
+use eulerlab::export::png::encode_png;
+use eulerlab::render::{FigureRenderer, GpuContext};
+use eulerlab::scene::Params;
+use std::time::Instant;
+
+fn ms(start: Instant) -> f64 {
+    start.elapsed().as_secs_f64() * 1000.0
+}
+
+fn main() {
+    let (w, h) = (1600, 1200);
+    let t = Instant::now();
+    let gpu = GpuContext::headless().expect("an adapter");
+    let device_ms = ms(t);
+    let adapter = gpu.describe();
+    let t = Instant::now();
+    let mut renderer = FigureRenderer::new(gpu);
+    let setup_ms = ms(t);
+    let t = Instant::now();
+    let first = renderer
+        .render(&Params::default(), w, h, 1.0)
+        .expect("renders");
+    let first_ms = ms(t);
+    let runs = 10;
+    let t = Instant::now();
+    for i in 0..runs {
+        let params = Params::default()
+            .with_matrix(eulerlab::math::rotation::rz(i as f64 * 0.1) * Params::default().rotation);
+        renderer.render(&params, w, h, 1.0).expect("renders");
+    }
+    let steady_ms = ms(t) / runs as f64;
+    let t = Instant::now();
+    let bytes = encode_png(&first.image, &[]).expect("encodes");
+    let encode_ms = ms(t);
+    println!("adapter: {adapter}");
+    println!("device start   {device_ms:8.1} ms");
+    println!("renderer setup {setup_ms:8.1} ms");
+    println!("first frame    {first_ms:8.1} ms (render + readback)");
+    println!("steady frame   {steady_ms:8.1} ms (render + readback, mean of {runs})");
+    println!(
+        "PNG encode     {encode_ms:8.1} ms ({} KiB)",
+        bytes.len() / 1024
+    );
+}

@@ -1,0 +1,226 @@
+//! `eulerlab render` run as a user runs it: PNGs of the right size with their provenance,
+//! annotations, scene-file batches, and every bad input with one line, a non-zero status and
+//! no file left behind.
+
+mod common;
+use common::{assert_bad_input, eulerlab, stderr};
+use std::path::Path;
+
+fn arg(path: &Path) -> &str {
+    path.to_str().unwrap()
+}
+
+fn files_in(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+#[test]
+fn renders_a_png_with_its_provenance() {
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("fig.png");
+    let json = dir.path().join("fig.json");
+    let out = eulerlab(&[
+        "render",
+        "--zyz",
+        "30,45,60",
+        "-o",
+        arg(&png),
+        "--size",
+        "320x240",
+        "--scale",
+        "2",
+        "--annotations",
+        arg(&json),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let bytes = std::fs::read(&png).unwrap();
+    let image = image::load_from_memory(&bytes).unwrap();
+    assert_eq!((image.width(), image.height()), (640, 480));
+    let chunks = eulerlab::export::png::read_text_chunks(&bytes).unwrap();
+    assert!(
+        chunks
+            .iter()
+            .any(|(k, v)| k == "Software" && v.starts_with("eulerlab "))
+    );
+    let params = &chunks
+        .iter()
+        .find(|(k, _)| k == "eulerlab:params")
+        .unwrap()
+        .1;
+    let params: serde_json::Value = serde_json::from_str(params).unwrap();
+    assert_eq!(params["options"]["zyz"], "30,45,60");
+    assert_eq!(params["size"], serde_json::json!([640, 480]));
+    let annotations: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    assert_eq!(annotations["width"], 640);
+    for name in ["origin", "N", "Q", "k+", "k-", "x", "y", "z", "n", "o", "a"] {
+        let p = &annotations["points"][name];
+        assert!(
+            p["pixel"][0].is_f64() && p["visible"].is_boolean(),
+            "{name}"
+        );
+    }
+    assert_eq!(files_in(dir.path()), ["fig.json", "fig.png"]);
+}
+
+#[test]
+fn transparent_background_is_transparent() {
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("t.png");
+    let out = eulerlab(&[
+        "render",
+        "-o",
+        arg(&png),
+        "--size",
+        "200x150",
+        "--background",
+        "transparent",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let image = image::open(&png).unwrap().to_rgba8();
+    assert_eq!(image.get_pixel(0, 0).0[3], 0);
+    assert_eq!(
+        image.get_pixel(100, 80).0[3],
+        255,
+        "the sphere's middle is covered"
+    );
+}
+
+#[test]
+fn bad_input_gets_one_line_a_status_and_no_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("x.png");
+    let out = arg(&png);
+    let cases: &[(&[&str], &str)] = &[
+        (&["render"], "render needs -o OUT.png"),
+        (
+            &["render", "-o", out, "--size", "0x600"],
+            "--size: '0x600' has a zero side",
+        ),
+        (
+            &["render", "-o", out, "--size", "800by600"],
+            "--size: '800by600' is not WIDTHxHEIGHT",
+        ),
+        (
+            &["render", "-o", out, "--size", "100000x100"],
+            "over this GPU's limit",
+        ),
+        (&["render", "-o", out, "--scale", "-1"], "--scale"),
+        (&["render", "-o", out, "--view", "10"], "--view"),
+        (&["render", "-o", out, "--distance", "0.5"], "--distance"),
+        (&["render", "-o", out, "--fov", "0"], "--fov"),
+        (
+            &["render", "-o", out, "--show", "sphere,ghost"],
+            "--show: unknown element 'ghost'",
+        ),
+        (
+            &["render", "-o", out, "--hide", "ghost"],
+            "--hide: unknown element 'ghost'",
+        ),
+        (
+            &["render", "-o", out, "--background", "pink"],
+            "unknown background 'pink'",
+        ),
+        (
+            &["render", "-o", out, "--zyz", "1,2"],
+            "--zyz: expected 3 numbers",
+        ),
+        (
+            &["render", "-o", out, "--matrix", "1 0 0; 0 1 0; 0 0 -1"],
+            "reflection",
+        ),
+        (
+            &["render", "-o", "/nonexistent-dir/x.png"],
+            "'/nonexistent-dir' does not exist",
+        ),
+        (&["render", "-o", arg(dir.path())], "not a file name"),
+        (
+            &["render", "--scene", "/nonexistent.toml"],
+            "cannot read scene file '/nonexistent.toml'",
+        ),
+        (&["render", "--out-dir", "x"], "--scene"),
+    ];
+    for (args, needle) in cases {
+        assert_bad_input(args, needle);
+    }
+    assert!(
+        files_in(dir.path()).is_empty(),
+        "{:?}",
+        files_in(dir.path())
+    );
+}
+
+#[test]
+fn malformed_scene_file_names_the_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("bad.toml");
+    std::fs::write(&scene, "size = \"100x100\"\n\n[[figure]\nname = \"a\"\n").unwrap();
+    assert_bad_input(
+        &[
+            "render",
+            "--scene",
+            arg(&scene),
+            "--out-dir",
+            arg(dir.path()),
+        ],
+        "bad.toml line 3:",
+    );
+}
+
+#[test]
+fn a_bad_figure_fails_alone() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("batch.toml");
+    std::fs::write(
+        &scene,
+        "size = \"160x120\"\n\n[[figure]]\nname = \"good\"\nzyz = \"10,20,30\"\nannotations = true\n\n[[figure]]\nname = \"bad\"\nzyz = \"10,20\"\n\n[[figure]]\nname = \"also-good\"\nhide = \"grid\"\n",
+    )
+    .unwrap();
+    let out_dir = dir.path().join("out");
+    let out = eulerlab(&["render", "--scene", arg(&scene), "--out-dir", arg(&out_dir)]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = stderr(&out);
+    assert!(
+        err.contains("figure 'bad' (line 8): zyz: expected 3 numbers"),
+        "{err}"
+    );
+    assert!(err.contains("1 of 3 figures failed"), "{err}");
+    assert_eq!(
+        files_in(&out_dir),
+        ["also-good.png", "good.json", "good.png"]
+    );
+}
+
+#[test]
+fn the_lecture_scene_file_renders() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/scenes/lecture.toml");
+    let out = eulerlab(&[
+        "render",
+        "--scene",
+        scene,
+        "--out-dir",
+        arg(dir.path()),
+        "--size",
+        "200x150",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let files = files_in(dir.path());
+    for name in [
+        "figure-1-north-pole",
+        "figure-2-euler-axis",
+        "zyz-decomposition",
+        "tait-bryan",
+        "gimbal-lock",
+        "half-turn",
+    ] {
+        assert!(files.contains(&format!("{name}.png")), "{name}: {files:?}");
+        let image = image::open(dir.path().join(format!("{name}.png"))).unwrap();
+        assert_eq!((image.width(), image.height()), (200, 150));
+    }
+}

@@ -1,0 +1,123 @@
+//! Golden images: small renders of the lecture's figures compared, with a tolerance, against
+//! the committed snapshots in tests/snapshots, on every software rasteriser the machine has
+//! (llvmpipe through GL, lavapipe through Vulkan). Refresh with `UPDATE_SNAPSHOTS=1`.
+//! And a geometry test through the image: Q lands where its annotation says.
+
+use egui_kittest::{SnapshotOptions, try_image_snapshot_options};
+use eulerlab::export::annotations::Annotations;
+use eulerlab::figure_options::FigureOptions;
+use eulerlab::render::{FigureRenderer, GpuContext};
+use eulerlab::scene::camera::pixel_of;
+use eulerlab::scene::{Element, Params};
+
+/// A renderer for each backend that has an adapter here; at least one must.
+fn renderers() -> Vec<(String, FigureRenderer)> {
+    let found: Vec<(String, FigureRenderer)> = [
+        ("gl", wgpu::Backends::GL),
+        ("vulkan", wgpu::Backends::VULKAN),
+    ]
+    .into_iter()
+    .filter_map(|(name, backends)| {
+        let gpu = GpuContext::headless_on(&[backends]).ok()?;
+        println!("{name}: {}", gpu.describe());
+        Some((name.to_string(), FigureRenderer::new(gpu)))
+    })
+    .collect();
+    assert!(
+        !found.is_empty(),
+        "no adapter on GL or Vulkan: install mesa-vulkan-drivers libegl-mesa0"
+    );
+    found
+}
+
+/// The figures, as scene-file options, at 400×300.
+fn figures() -> Vec<(&'static str, FigureOptions)> {
+    let figure = |f: fn(&mut FigureOptions)| {
+        let mut o = FigureOptions {
+            size: Some("400x300".into()),
+            ..Default::default()
+        };
+        f(&mut o);
+        o
+    };
+    vec![
+        ("lecture-example", figure(|_| {})),
+        (
+            "gimbal-lock",
+            figure(|o| o.rotation.zyz = Some("30,0,60".into())),
+        ),
+        (
+            "half-turn",
+            figure(|o| o.rotation.axis_angle = Some("1,1,1,180".into())),
+        ),
+        (
+            "tait-bryan-dark",
+            figure(|o| {
+                o.rotation.zyx = Some("30,45,60".into());
+                o.background = Some("dark".into());
+            }),
+        ),
+    ]
+}
+
+#[test]
+fn figures_match_their_snapshots_on_every_backend() {
+    let options = SnapshotOptions::new()
+        .output_path(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/snapshots"))
+        .threshold(1.0)
+        .max_failed_pixels(600);
+    let mut failures = Vec::new();
+    for (backend, mut renderer) in renderers() {
+        for (name, figure) in figures() {
+            let spec = figure.resolve().unwrap();
+            let rendered = renderer
+                .render(&spec.params, spec.width, spec.height, spec.scale)
+                .unwrap();
+            if let Err(e) = try_image_snapshot_options(&rendered.image, name, &options) {
+                failures.push(format!("{backend}/{name}: {e}"));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+fn q_lands_on_its_annotated_pixel_and_hiding_it_changes_only_its_neighbourhood() {
+    for (backend, mut renderer) in renderers() {
+        let params = Params::default();
+        let (w, h) = (400, 300);
+        let with_q = renderer.render(&params, w, h, 1.0).unwrap();
+        let mut hidden = params;
+        hidden.show.set(Element::Q, false);
+        let without_q = renderer.render(&hidden, w, h, 1.0).unwrap();
+
+        let annotations = Annotations::new(&with_q.scene, &params.camera, w, h);
+        let q = &annotations.points["Q"];
+        // The row-major matrix of the annotations maps Q to its pixel.
+        let m = glam::DMat4::from_cols_array_2d(&annotations.clip_from_world).transpose();
+        let expected = pixel_of(&m, glam::DVec3::from_array(q.world), w as f64, h as f64).unwrap();
+        assert!((expected[0] - q.pixel[0]).abs() < 1e-9 && (expected[1] - q.pixel[1]).abs() < 1e-9);
+
+        let mut changed = 0;
+        let mut nearest = f64::INFINITY;
+        for (x, y, a) in with_q.image.enumerate_pixels() {
+            let b = without_q.image.get_pixel(x, y);
+            if a.0.iter().zip(b.0).any(|(p, q)| p.abs_diff(q) > 8) {
+                let d = ((x as f64 + 0.5 - q.pixel[0]).powi(2)
+                    + (y as f64 + 0.5 - q.pixel[1]).powi(2))
+                .sqrt();
+                assert!(
+                    d < 40.0,
+                    "{backend}: pixel ({x}, {y}) changed, {d:.1} px from Q"
+                );
+                changed += 1;
+                nearest = nearest.min(d);
+            }
+        }
+        assert!(changed > 20, "{backend}: hiding Q changed {changed} pixels");
+        assert!(
+            nearest < 2.0,
+            "{backend}: the marker sits on Q's pixel ({nearest:.1} px)"
+        );
+    }
+}
