@@ -7,6 +7,7 @@ use crate::export::figure::write_figure;
 use crate::figure_options::FigureOptions;
 use crate::math::Sequence;
 use crate::render::FigureRenderer;
+use crate::render::gpu::Workload;
 use crate::rotation_input::{AngleUnit, RotationArgs};
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
@@ -125,7 +126,7 @@ fn convert(args: &ConvertArgs) -> Result<(), Failure> {
 }
 
 fn headless_renderer() -> Result<FigureRenderer, Failure> {
-    FigureRenderer::headless().map_err(Failure::failed)
+    FigureRenderer::headless(Workload::OneFigure).map_err(Failure::failed)
 }
 
 fn render_one(args: &RenderArgs) -> Result<(), Failure> {
@@ -180,7 +181,7 @@ fn render_scene_file(args: &RenderArgs, path: &std::path::Path) -> Result<(), Fa
     let report = render_batch(
         &file,
         &out_dir,
-        || FigureRenderer::headless().map_err(anyhow::Error::from),
+        || FigureRenderer::headless(Workload::Batch).map_err(anyhow::Error::from),
         |name| {
             bar.set_message(name.to_string());
             bar.inc(1);

@@ -6,6 +6,7 @@ use eulerlab::cli::{Cli, run};
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
+    quiet_vulkan_device_select();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
@@ -37,5 +38,15 @@ fn main() -> ExitCode {
             eprintln!("eulerlab: error: {:#}", failure.error);
             ExitCode::from(failure.code)
         }
+    }
+}
+
+/// Mesa's Vulkan device-select layer probes for a Wayland display and prints an error line
+/// on stderr where there is none (a headless server). It only chooses between several GPUs,
+/// which a figure does not need, so it is switched off unless the user set it.
+fn quiet_vulkan_device_select() {
+    if std::env::var_os("NODEVICE_SELECT").is_none() {
+        // SAFETY: called first thing in main, before any other thread exists.
+        unsafe { std::env::set_var("NODEVICE_SELECT", "1") };
     }
 }

@@ -12,7 +12,7 @@
 //! annotations = true        # also north-pole-path.json
 //! ```
 
-use super::figure::write_figure;
+use super::figure::{FinishedFigure, render_figure};
 use crate::figure_options::{FigureOptions, FigureSpec};
 use crate::render::FigureRenderer;
 use std::collections::BTreeSet;
@@ -197,7 +197,8 @@ pub fn resolve_all(file: &SceneFile) -> Vec<Result<(FigureOptions, FigureSpec), 
 }
 
 /// Renders every good figure of `file` into `out_dir`; `renderer` is made only if some
-/// figure is good. `progress` is told after each figure.
+/// figure is good. `progress` is told after each figure. The GPU renders one figure while a
+/// second thread encodes and writes the one before.
 pub fn render_batch(
     file: &SceneFile,
     out_dir: &Path,
@@ -206,37 +207,69 @@ pub fn render_batch(
 ) -> anyhow::Result<BatchReport> {
     let mut report = BatchReport::default();
     let resolved = resolve_all(file);
+    let mut outcomes: Vec<Result<Vec<PathBuf>, String>> = Vec::with_capacity(resolved.len());
     let mut renderer = None;
     let mut make_renderer = Some(make_renderer);
-    for (entry, figure) in file.figures.iter().zip(resolved) {
-        let outcome = figure.and_then(|(options, spec)| {
-            report.warnings.extend(
-                spec.warnings
-                    .iter()
-                    .map(|w| format!("figure '{}': {w}", entry.name)),
-            );
-            if renderer.is_none() {
-                let make = make_renderer.take().expect("made once");
-                renderer = Some(make().map_err(|e| format!("{e:#}"))?);
-            }
-            let renderer = renderer.as_mut().expect("just made");
-            let png = out_dir.join(format!("{}.png", entry.name));
-            let json = entry
-                .annotations
-                .then(|| out_dir.join(format!("{}.json", entry.name)));
-            write_figure(renderer, &options, &spec, &png, json.as_deref())
-                .map_err(|e| format!("{e:#}"))?;
-            report.written.push(png);
-            report.written.extend(json);
-            Ok(())
+    let (to_writer, finished) = std::sync::mpsc::sync_channel::<(usize, FinishedFigure)>(2);
+    let written = std::thread::scope(|scope| {
+        let writer = scope.spawn(move || {
+            finished
+                .into_iter()
+                .map(|(index, figure)| {
+                    let files = std::iter::once(figure.png_path.clone())
+                        .chain(figure.annotations_path.clone())
+                        .collect();
+                    (
+                        index,
+                        figure.write().map(|()| files).map_err(|e| format!("{e:#}")),
+                    )
+                })
+                .collect::<Vec<_>>()
         });
-        if let Err(message) = outcome {
-            report.failures.push(format!(
+        for (index, (entry, figure)) in file.figures.iter().zip(resolved).enumerate() {
+            let rendered = figure.and_then(|(options, spec)| {
+                report.warnings.extend(
+                    spec.warnings
+                        .iter()
+                        .map(|w| format!("figure '{}': {w}", entry.name)),
+                );
+                if renderer.is_none() {
+                    let make = make_renderer.take().expect("made once");
+                    renderer = Some(make().map_err(|e| format!("{e:#}"))?);
+                }
+                let renderer = renderer.as_mut().expect("just made");
+                let png = out_dir.join(format!("{}.png", entry.name));
+                let json = entry
+                    .annotations
+                    .then(|| out_dir.join(format!("{}.json", entry.name)));
+                render_figure(renderer, &options, &spec, &png, json.as_deref())
+                    .map_err(|e| format!("{e:#}"))
+            });
+            match rendered {
+                Ok(figure) => {
+                    outcomes.push(Ok(Vec::new()));
+                    if to_writer.send((index, figure)).is_err() {
+                        break;
+                    }
+                }
+                Err(message) => outcomes.push(Err(message)),
+            }
+            progress(&entry.name);
+        }
+        drop(to_writer);
+        writer.join().unwrap_or_default()
+    });
+    for (index, outcome) in written {
+        outcomes[index] = outcome;
+    }
+    for (entry, outcome) in file.figures.iter().zip(outcomes) {
+        match outcome {
+            Ok(files) => report.written.extend(files),
+            Err(message) => report.failures.push(format!(
                 "figure '{}' (line {}): {message}",
                 entry.name, entry.line
-            ));
+            )),
         }
-        progress(&entry.name);
     }
     Ok(report)
 }

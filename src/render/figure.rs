@@ -33,8 +33,8 @@ impl FigureRenderer {
     }
 
     /// A renderer on the machine's default adapter.
-    pub fn headless() -> Result<FigureRenderer, RenderError> {
-        Ok(FigureRenderer::new(GpuContext::headless()?))
+    pub fn headless(workload: super::gpu::Workload) -> Result<FigureRenderer, RenderError> {
+        Ok(FigureRenderer::new(GpuContext::headless(workload)?))
     }
 
     /// Renders `params` at `width × height` pixels, `scale` pixels per point (line widths
@@ -71,7 +71,7 @@ impl FigureRenderer {
         {
             self.target = Some(OffscreenTarget::new(device, width, height, sample_count));
         }
-        let target = self.target.as_ref().expect("target just made");
+        let target = self.target.as_mut().expect("target just made");
         self.renderer
             .prepare(device, queue, &scene, width, height, scale);
         let mut encoder = device.create_command_encoder(&Default::default());

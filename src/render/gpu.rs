@@ -18,18 +18,25 @@ pub enum RenderError {
     Readback(String),
 }
 
-/// The backends to try, in order: `WGPU_BACKEND` when set; else Vulkan, then GL. Without
-/// `XDG_RUNTIME_DIR` (a headless server) GL goes first, because Mesa's Vulkan device-select
-/// layer then prints errors on stderr while probing for a Wayland display.
-fn headless_backend_order() -> Vec<wgpu::Backends> {
+/// What the device is for, which decides the backend to try first.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Workload {
+    /// One figure from a cold process: GL first. On Mesa's software rasterisers llvmpipe's
+    /// GL driver compiles the pipelines in about a third of lavapipe's time.
+    OneFigure,
+    /// Many figures: Vulkan first, whose steady frames are faster.
+    Batch,
+}
+
+/// The backends to try, in order: `WGPU_BACKEND` when set, else by workload.
+fn headless_backend_order(workload: Workload) -> Vec<wgpu::Backends> {
     if let Some(backends) = wgpu::Backends::from_env() {
         return vec![backends];
     }
-    let primary = wgpu::Backends::PRIMARY;
-    if std::env::var_os("XDG_RUNTIME_DIR").is_some() {
-        vec![primary, wgpu::Backends::GL]
-    } else {
-        vec![wgpu::Backends::GL, primary]
+    let (gl, primary) = (wgpu::Backends::GL, wgpu::Backends::PRIMARY);
+    match workload {
+        Workload::OneFigure => vec![gl, primary],
+        Workload::Batch => vec![primary, gl],
     }
 }
 
@@ -44,8 +51,8 @@ pub struct GpuContext {
 impl GpuContext {
     /// A device for offscreen rendering on whatever adapter the machine has; on a machine
     /// without a GPU that is Mesa's lavapipe (Vulkan) or llvmpipe (GL).
-    pub fn headless() -> Result<GpuContext, RenderError> {
-        GpuContext::headless_on(&headless_backend_order())
+    pub fn headless(workload: Workload) -> Result<GpuContext, RenderError> {
+        GpuContext::headless_on(&headless_backend_order(workload))
     }
 
     /// A device on the first of these backends that has an adapter.

@@ -13,6 +13,8 @@ pub struct OffscreenTarget {
     pub resolved: wgpu::Texture,
     pub resolved_view: wgpu::TextureView,
     depth_view: wgpu::TextureView,
+    /// The buffer the image is copied into for reading, made on the first readback.
+    readback: Option<wgpu::Buffer>,
 }
 
 fn texture(
@@ -85,6 +87,7 @@ impl OffscreenTarget {
             resolved_view: resolved.create_view(&Default::default()),
             resolved,
             depth_view: depth.create_view(&Default::default()),
+            readback: None,
         }
     }
 
@@ -126,18 +129,24 @@ impl OffscreenTarget {
 
     /// Copies the resolved image back: RGBA8, sRGB-encoded, rows top to bottom.
     pub fn read_back(
-        &self,
+        &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
     ) -> Result<Vec<u8>, RenderError> {
         let unpadded = self.width as usize * 4;
         let padded = unpadded.div_ceil(256) * 256;
-        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("readback"),
-            size: (padded * self.height as usize) as u64,
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
+        let size = (padded * self.height as usize) as u64;
+        let buffer = self
+            .readback
+            .get_or_insert_with(|| {
+                device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some("readback"),
+                    size,
+                    usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+                    mapped_at_creation: false,
+                })
+            })
+            .clone();
         let mut encoder = device.create_command_encoder(&Default::default());
         encoder.copy_texture_to_buffer(
             wgpu::TexelCopyTextureInfo {
