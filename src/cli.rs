@@ -55,6 +55,26 @@ pub enum Command {
     Convert(ConvertArgs),
     /// Render the lecture's figure to PNG, without a screen (or a batch from a scene file)
     Render(Box<RenderArgs>),
+    /// Open the interactive window (what `eulerlab` with no command does)
+    View(Box<ViewArgs>),
+}
+
+#[derive(Debug, Default, Args)]
+pub struct ViewArgs {
+    #[command(flatten)]
+    pub rotation: RotationArgs,
+    /// Angles of the rotation are in radians (default: degrees)
+    #[arg(long)]
+    pub radians: bool,
+    /// Write the whole window (panel and view) as PNG when --exit-after-frames is reached
+    #[arg(long, value_name = "FILE.png", requires = "exit_after_frames")]
+    pub screenshot: Option<PathBuf>,
+    /// Close the window after this many frames
+    #[arg(long, value_name = "N")]
+    pub exit_after_frames: Option<u64>,
+    /// The window's size in logical pixels [default: 1280x800]
+    #[arg(long, value_name = "WxH")]
+    pub window_size: Option<String>,
 }
 
 #[derive(Debug, Args)]
@@ -98,9 +118,8 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             Some(scene) => render_scene_file(&args, scene),
             None => render_one(&args),
         },
-        None => Err(Failure::input(anyhow::anyhow!(
-            "no command given: try 'eulerlab convert --zyz 30,45,60' or 'eulerlab --help'"
-        ))),
+        Some(Command::View(args)) => view(&args),
+        None => view(&ViewArgs::default()),
     }
 }
 
@@ -208,4 +227,33 @@ fn render_scene_file(args: &RenderArgs, path: &std::path::Path) -> Result<(), Fa
         out_dir.display()
     );
     Ok(())
+}
+
+fn view(args: &ViewArgs) -> Result<(), Failure> {
+    let options = FigureOptions {
+        rotation: args.rotation.clone(),
+        radians: Some(args.radians),
+        ..Default::default()
+    };
+    let spec = options.resolve().map_err(Failure::input)?;
+    spec.warnings.iter().for_each(|w| warn(w));
+    let size = match &args.window_size {
+        Some(text) => crate::figure_options::parse_size(text).map_err(|e| {
+            Failure::input(anyhow::anyhow!(
+                "{}",
+                e.to_string().replace("--size", "--window-size")
+            ))
+        })?,
+        None => (1280, 800),
+    };
+    if let Some(path) = &args.screenshot {
+        check_writable(path).map_err(Failure::input)?;
+    }
+    crate::app::run(crate::app::ViewOptions {
+        state: crate::ui::PanelState::new(spec.params),
+        screenshot: args.screenshot.clone(),
+        exit_after_frames: args.exit_after_frames,
+        size,
+    })
+    .map_err(Failure::failed)
 }

@@ -1,6 +1,7 @@
 //! eulerlab: 3D rotations as taught in ME/SE 740, lecture 9 (Euler angles, Tait–Bryan
 //! angles, Euler's theorem), as a library behind the `eulerlab` program.
 
+pub mod app;
 pub mod cli;
 pub mod convert;
 pub mod export;
@@ -9,3 +10,4 @@ pub mod math;
 pub mod render;
 pub mod rotation_input;
 pub mod scene;
+pub mod ui;

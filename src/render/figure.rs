@@ -3,9 +3,10 @@
 //! so a batch pays for them once.
 
 use super::labels::LabelOverlay;
-use super::offscreen::{OffscreenTarget, unpremultiply_srgb};
-use super::{GpuContext, RenderError, Renderer};
-use crate::scene::{Params, Scene, build_scene};
+use super::offscreen::unpremultiply_srgb;
+use super::view3d::View3d;
+use super::{GpuContext, RenderError};
+use crate::scene::{Params, Scene};
 
 /// A rendered figure: its pixels and the scene they show (for annotations).
 pub struct RenderedFigure {
@@ -15,21 +16,15 @@ pub struct RenderedFigure {
 
 pub struct FigureRenderer {
     pub gpu: GpuContext,
-    renderer: Renderer,
+    view: View3d,
     labels: LabelOverlay,
-    target: Option<OffscreenTarget>,
 }
 
 impl FigureRenderer {
     pub fn new(gpu: GpuContext) -> FigureRenderer {
-        let renderer = Renderer::new(&gpu.device, super::DEFAULT_SAMPLE_COUNT);
+        let view = View3d::new(&gpu.device, super::DEFAULT_SAMPLE_COUNT);
         let labels = LabelOverlay::new(&gpu.device);
-        FigureRenderer {
-            gpu,
-            renderer,
-            labels,
-            target: None,
-        }
+        FigureRenderer { gpu, view, labels }
     }
 
     /// A renderer on the machine's default adapter.
@@ -58,27 +53,19 @@ impl FigureRenderer {
         scale: f32,
         sample_count: u32,
     ) -> Result<RenderedFigure, RenderError> {
-        self.gpu.check_size(width, height)?;
-        let scene = build_scene(params, width as f64 / height as f64);
+        let mut encoder = self.gpu.device.create_command_encoder(&Default::default());
+        self.view.draw(
+            &self.gpu,
+            &mut encoder,
+            params,
+            width,
+            height,
+            scale,
+            sample_count,
+        )?;
         let GpuContext { device, queue, .. } = &self.gpu;
-        if self.renderer.sample_count != sample_count {
-            self.renderer = Renderer::new(device, sample_count);
-        }
-        if self
-            .target
-            .as_ref()
-            .is_none_or(|t| (t.width, t.height, t.sample_count) != (width, height, sample_count))
-        {
-            self.target = Some(OffscreenTarget::new(device, width, height, sample_count));
-        }
-        let target = self.target.as_mut().expect("target just made");
-        self.renderer
-            .prepare(device, queue, &scene, width, height, scale);
-        let mut encoder = device.create_command_encoder(&Default::default());
-        {
-            let mut pass = target.begin_pass(&mut encoder, scene.background);
-            self.renderer.draw(&mut pass);
-        }
+        let scene = self.view.scene().expect("just drawn").clone();
+        let target = self.view.target_mut().expect("just drawn");
         let extra = self.labels.draw(
             device,
             queue,
@@ -95,6 +82,8 @@ impl FigureRenderer {
         }
         let image = image::RgbaImage::from_raw(width, height, pixels)
             .ok_or_else(|| RenderError::Readback("short image".into()))?;
+        // The labels were drawn over the target: the next figure must render afresh.
+        self.view.forget();
         Ok(RenderedFigure { image, scene })
     }
 }

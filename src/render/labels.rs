@@ -7,21 +7,8 @@ use egui::{Color32, FontId, Pos2, Rect};
 
 /// A linear RGBA colour as egui's sRGB colour.
 pub fn color32(c: Rgba) -> Color32 {
-    let encode = |v: f32| {
-        let v = v.clamp(0.0, 1.0);
-        let s = if v <= 0.0031308 {
-            v * 12.92
-        } else {
-            1.055 * v.powf(1.0 / 2.4) - 0.055
-        };
-        (s * 255.0 + 0.5) as u8
-    };
-    Color32::from_rgba_unmultiplied(
-        encode(c[0]),
-        encode(c[1]),
-        encode(c[2]),
-        (c[3].clamp(0.0, 1.0) * 255.0 + 0.5) as u8,
-    )
+    let [r, g, b, a] = crate::scene::palette::srgb8(c);
+    Color32::from_rgba_unmultiplied(r, g, b, a)
 }
 
 /// Opacity of a label the sphere hides.

@@ -7,6 +7,7 @@ pub mod gpu;
 pub mod labels;
 pub mod offscreen;
 pub mod renderer;
+pub mod view3d;
 
 pub use figure::FigureRenderer;
 pub use gpu::{GpuContext, RenderError};

@@ -8,8 +8,9 @@
 //! 4. the spin ψ about the axis through Q;
 //! 5. Euler's axis k and the arc a point sweeps turning by θ about it.
 
+use super::animation::AnimationKind;
 use super::camera::Camera;
-use super::elements::Element;
+use super::elements::{Element, ElementSet};
 use super::geometry::{any_perpendicular, end_tangent, swept_arc, swept_arc_about};
 use super::palette::{self, Theme, srgb};
 use super::params::{Background, Construction, Params};
@@ -45,6 +46,8 @@ struct Builder {
     scene: Scene,
     camera: Camera,
     theme: Theme,
+    /// Whether the rotated frame is shown (its animation steps go with it).
+    camera_shows_frames: bool,
 }
 
 impl Builder {
@@ -169,13 +172,16 @@ pub fn build_scene(params: &Params, aspect: f64) -> Scene {
         },
         camera: params.camera,
         theme,
+        camera_shows_frames: params.show.contains(Element::Frame),
     };
-    let show = params.show;
-    let r = params.rotation;
-    let [phi, theta, psi] = params.angles;
+    let animated = params.animation.map(|a| a.evaluate(params));
+    let show = shown_while_animating(params);
+    // The frame and Q as they are now (mid-animation, or the rotation itself).
+    let r = animated.as_ref().map_or(params.rotation, |a| a.rotation);
+    let [phi, theta, psi] = animated.as_ref().map_or(params.angles, |a| a.angles);
     let construction = params.construction;
     let q = r * NORTH_POLE;
-    let axis_angle = AxisAngle::from_matrix(&r);
+    let axis_angle = AxisAngle::from_matrix(&params.rotation);
 
     b.name_point("origin", DVec3::ZERO);
     b.name_point("N", NORTH_POLE);
@@ -234,6 +240,10 @@ pub fn build_scene(params: &Params, aspect: f64) -> Scene {
             );
         }
     }
+    if let Some(animated) = &animated {
+        steps_done(&mut b, &animated.steps_done);
+        b.scene.notes.push(animated.caption.clone());
+    }
     if show.contains(Element::Path) {
         path(&mut b, construction, phi, theta);
     }
@@ -258,6 +268,48 @@ pub fn build_scene(params: &Params, aspect: f64) -> Scene {
         b.scene.notes.clear();
     }
     b.scene
+}
+
+/// During an animation some elements would tell another story: the composition readings
+/// show the frame turning, not the path, and only Euler's theorem shows k.
+fn shown_while_animating(params: &Params) -> ElementSet {
+    let mut show = params.show;
+    if let Some(frame) = params.animation {
+        let hidden: &[Element] = match frame.kind {
+            AnimationKind::Construction => &[Element::EulerAxis],
+            AnimationKind::Intrinsic | AnimationKind::Extrinsic => {
+                &[Element::Path, Element::Spin, Element::EulerAxis]
+            }
+            AnimationKind::EulerTheorem => &[Element::Path, Element::Spin],
+        };
+        for e in hidden {
+            show.set(*e, false);
+        }
+    }
+    show
+}
+
+/// The frames after each finished step of an animation, thin and dashed.
+fn steps_done(b: &mut Builder, frames: &[glam::DMat3]) {
+    if !b.camera_shows_frames {
+        return;
+    }
+    for frame in frames {
+        for (column, hex) in [
+            (frame.x_axis, palette::X),
+            (frame.y_axis, palette::Y),
+            (frame.z_axis, palette::Z),
+        ] {
+            let faint = palette::with_alpha(srgb(hex), 0.45);
+            b.line(
+                Element::Frame,
+                vec![DVec3::ZERO, column * FRAME_LENGTH],
+                faint,
+                1.5,
+                Some(DASH * 0.5),
+            );
+        }
+    }
 }
 
 /// 1. Meridians every 30° and circles of latitude every 30°, the equator stronger.
@@ -507,7 +559,6 @@ fn notes(b: &mut Builder, params: &Params, axis_angle: &AxisAngle) {
 mod tests {
     use super::*;
     use crate::math::lecture::north_pole_image;
-    use crate::scene::ElementSet;
     use std::f64::consts::PI;
 
     fn lines_of(scene: &Scene, element: Element) -> Vec<&Polyline> {
@@ -636,6 +687,42 @@ mod tests {
                 .notes
                 .iter()
                 .any(|n| n.contains("Gimbal lock (θ = 90°)") && n.contains("φ − ψ"))
+        );
+    }
+
+    #[test]
+    fn animations_draw_the_frame_of_the_moment() {
+        use crate::scene::{AnimationFrame, AnimationKind};
+        let params = Params {
+            animation: Some(AnimationFrame {
+                kind: AnimationKind::Intrinsic,
+                t: 0.5,
+            }),
+            ..Params::default()
+        };
+        let scene = build_scene(&params, 1.0);
+        assert!(lines_of(&scene, Element::Path).is_empty());
+        assert!(lines_of(&scene, Element::EulerAxis).is_empty());
+        assert!(
+            scene
+                .notes
+                .iter()
+                .any(|n| n.starts_with("2. about the new axis y"))
+        );
+        let now = params.animation.unwrap().evaluate(&params).rotation;
+        let n_arrow = lines_of(&scene, Element::Frame)
+            .into_iter()
+            .find(|l| l.width == 3.0)
+            .unwrap();
+        let direction = (n_arrow.points[1] - n_arrow.points[0]).normalize();
+        assert!((direction - now.x_axis).length() < 1e-12);
+        // One finished step: its frame drawn faintly.
+        assert_eq!(
+            lines_of(&scene, Element::Frame)
+                .iter()
+                .filter(|l| l.width == 1.5)
+                .count(),
+            3
         );
     }
 

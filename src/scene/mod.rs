@@ -1,6 +1,7 @@
 //! The scene: what the user controls (`Params`) turned into primitives in world space (a
 //! `Scene`), with no GPU in sight, so that every figure can be checked without one.
 
+pub mod animation;
 pub mod build;
 pub mod camera;
 pub mod elements;
@@ -8,6 +9,7 @@ pub mod geometry;
 pub mod palette;
 pub mod params;
 
+pub use animation::{AnimationFrame, AnimationKind};
 pub use build::build_scene;
 pub use camera::{Camera, Projection};
 pub use elements::{Element, ElementSet};

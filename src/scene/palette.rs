@@ -17,6 +17,25 @@ pub fn srgb(hex: u32) -> Rgba {
     [channel(16), channel(8), channel(0), 1.0]
 }
 
+/// A linear RGBA colour as 8-bit sRGB with straight alpha.
+pub fn srgb8(c: Rgba) -> [u8; 4] {
+    let encode = |v: f32| {
+        let v = v.clamp(0.0, 1.0);
+        let s = if v <= 0.0031308 {
+            v * 12.92
+        } else {
+            1.055 * v.powf(1.0 / 2.4) - 0.055
+        };
+        (s * 255.0 + 0.5) as u8
+    };
+    [
+        encode(c[0]),
+        encode(c[1]),
+        encode(c[2]),
+        (c[3].clamp(0.0, 1.0) * 255.0 + 0.5) as u8,
+    ]
+}
+
 /// The same colour with another opacity.
 pub fn with_alpha(color: Rgba, alpha: f32) -> Rgba {
     [color[0], color[1], color[2], alpha]

@@ -97,6 +97,8 @@ pub struct Params {
     pub show: ElementSet,
     pub camera: Camera,
     pub background: Background,
+    /// A moment of an animation, when one is playing (the window only).
+    pub animation: Option<super::animation::AnimationFrame>,
 }
 
 impl Default for Params {
@@ -115,6 +117,7 @@ impl Params {
             show: ElementSet::all(),
             camera: Camera::default(),
             background: Background::White,
+            animation: None,
         }
     }
 

@@ -1,0 +1,9 @@
+//! The interactive window: winit and a wgpu surface around the `Studio`, which draws the panel
+//! and the 3D view with the same renderer as `render`.
+
+pub mod studio;
+pub mod view_input;
+pub mod window;
+
+pub use studio::Studio;
+pub use window::{ViewOptions, run};

@@ -1,0 +1,102 @@
+//! Input on the 3D view and the keyboard shortcuts, as changes to the panel's state: orbit
+//! with the left button, zoom with the wheel, and the keys of the help overlay.
+
+use crate::ui::PanelState;
+
+/// Degrees of orbit per point of drag.
+const ORBIT_DEG_PER_POINT: f64 = 0.4;
+
+/// Orbits the camera by a drag of `delta` points. The elevation stops at the poles, so the
+/// camera never flips over them.
+pub fn orbit(state: &mut PanelState, delta: egui::Vec2) {
+    let camera = &mut state.params.camera;
+    camera.azimuth_deg = (camera.azimuth_deg - delta.x as f64 * ORBIT_DEG_PER_POINT + 180.0)
+        .rem_euclid(360.0)
+        - 180.0;
+    camera.elevation_deg =
+        (camera.elevation_deg + delta.y as f64 * ORBIT_DEG_PER_POINT).clamp(-90.0, 90.0);
+}
+
+/// Zooms by a wheel scroll of `scroll` points (positive: closer).
+pub fn zoom(state: &mut PanelState, scroll: f32) {
+    let camera = &mut state.params.camera;
+    camera.distance = (camera.distance * (-(scroll as f64) * 0.002).exp()).clamp(3.0, 20.0);
+}
+
+/// What a frame's keys asked of the window itself.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct KeyActions {
+    pub quit: bool,
+}
+
+/// Applies the keyboard shortcuts (none while a text field has the keyboard).
+pub fn shortcuts(state: &mut PanelState, ctx: &egui::Context) -> KeyActions {
+    use egui::Key;
+    if ctx.egui_wants_keyboard_input() {
+        return KeyActions::default();
+    }
+    let pressed = |key| ctx.input(|i| i.key_pressed(key));
+    let mut actions = KeyActions::default();
+    if pressed(Key::Escape) {
+        actions.quit = true;
+    }
+    if pressed(Key::Space) {
+        state.animation.toggle();
+    }
+    if pressed(Key::R) {
+        state.reset();
+    }
+    if pressed(Key::H) {
+        state.show_help = !state.show_help;
+    }
+    if pressed(Key::S) {
+        state.screenshot_requested = true;
+    }
+    for (i, key) in [Key::Num1, Key::Num2, Key::Num3, Key::Num4]
+        .into_iter()
+        .enumerate()
+    {
+        if pressed(key) {
+            state.preset_view(i);
+        }
+    }
+    let one_degree = 1f64.to_radians();
+    if pressed(Key::ArrowRight) {
+        state.editor.nudge(one_degree, &mut state.params);
+    }
+    if pressed(Key::ArrowLeft) {
+        state.editor.nudge(-one_degree, &mut state.params);
+    }
+    if pressed(Key::ArrowUp) {
+        state.editor.selected = (state.editor.selected + 2) % 3;
+    }
+    if pressed(Key::ArrowDown) {
+        state.editor.selected = (state.editor.selected + 1) % 3;
+    }
+    actions
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn orbit_stops_at_the_poles() {
+        let mut state = PanelState::default();
+        orbit(&mut state, egui::vec2(0.0, 10_000.0));
+        assert_eq!(state.params.camera.elevation_deg, 90.0);
+        orbit(&mut state, egui::vec2(0.0, -100_000.0));
+        assert_eq!(state.params.camera.elevation_deg, -90.0);
+        orbit(&mut state, egui::vec2(450.0, 0.0));
+        assert!((-180.0..180.0).contains(&state.params.camera.azimuth_deg));
+    }
+
+    #[test]
+    fn zoom_stays_in_range() {
+        let mut state = PanelState::default();
+        zoom(&mut state, 1e6);
+        assert_eq!(state.params.camera.distance, 3.0);
+        zoom(&mut state, -1e6);
+        assert_eq!(state.params.camera.distance, 20.0);
+    }
+}

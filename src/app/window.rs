@@ -1,0 +1,313 @@
+//! The winit window: a wgpu surface, egui-winit input, and the `Studio` painted onto the
+//! surface each frame. Handles resizing, minimising, high-DPI scale factors and a lost or
+//! outdated surface; without a display it says so and points to `eulerlab render`.
+
+use super::studio::{Studio, UiFrame};
+use crate::export::atomic::write_atomically;
+use crate::export::png::encode_png;
+use crate::render::GpuContext;
+use crate::render::offscreen::read_texture;
+use crate::ui::PanelState;
+use std::path::PathBuf;
+use std::sync::Arc;
+use winit::application::ApplicationHandler;
+use winit::event::WindowEvent;
+use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
+use winit::window::{Window, WindowId};
+
+/// How the window is opened.
+#[derive(Clone, Debug)]
+pub struct ViewOptions {
+    pub state: PanelState,
+    /// Write the whole window (panel included) to this PNG after `exit_after_frames` frames.
+    pub screenshot: Option<PathBuf>,
+    /// Close after this many frames.
+    pub exit_after_frames: Option<u64>,
+    /// The window's inner size in logical pixels.
+    pub size: (u32, u32),
+}
+
+/// Why the window could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum WindowError {
+    #[error(
+        "no display to open a window on ({0}); to make figures without a screen, use 'eulerlab render -o OUT.png'"
+    )]
+    NoDisplay(String),
+    #[error("{0}")]
+    Failed(String),
+}
+
+fn failed(e: impl std::fmt::Display) -> WindowError {
+    WindowError::Failed(e.to_string())
+}
+
+struct Running {
+    window: Arc<Window>,
+    surface: wgpu::Surface<'static>,
+    config: wgpu::SurfaceConfiguration,
+    studio: Studio,
+    input: egui_winit::State,
+}
+
+struct WindowApp {
+    options: ViewOptions,
+    running: Option<Running>,
+    error: Option<WindowError>,
+    frames: u64,
+}
+
+/// Opens the window and runs until it is closed.
+pub fn run(options: ViewOptions) -> Result<(), WindowError> {
+    let no_display =
+        std::env::var_os("DISPLAY").is_none() && std::env::var_os("WAYLAND_DISPLAY").is_none();
+    if cfg!(target_os = "linux") && no_display {
+        return Err(WindowError::NoDisplay(
+            "neither DISPLAY nor WAYLAND_DISPLAY is set".into(),
+        ));
+    }
+    let event_loop = EventLoop::new().map_err(|e| WindowError::NoDisplay(e.to_string()))?;
+    let mut app = WindowApp {
+        options,
+        running: None,
+        error: None,
+        frames: 0,
+    };
+    event_loop.run_app(&mut app).map_err(failed)?;
+    match app.error {
+        Some(e) => Err(e),
+        None => Ok(()),
+    }
+}
+
+impl Running {
+    fn new(event_loop: &ActiveEventLoop, options: &ViewOptions) -> Result<Running, WindowError> {
+        let attributes = Window::default_attributes()
+            .with_title("eulerlab — Euler angles and Euler's theorem (ME/SE 740, lecture 9)")
+            .with_inner_size(winit::dpi::LogicalSize::new(options.size.0, options.size.1))
+            .with_min_inner_size(winit::dpi::LogicalSize::new(640, 400));
+        let window = Arc::new(
+            event_loop
+                .create_window(attributes)
+                .map_err(|e| WindowError::NoDisplay(e.to_string()))?,
+        );
+        let mut descriptor = wgpu::InstanceDescriptor::new_with_display_handle(Box::new(
+            event_loop.owned_display_handle(),
+        ));
+        descriptor.backends =
+            wgpu::Backends::from_env().unwrap_or(wgpu::Backends::PRIMARY | wgpu::Backends::GL);
+        let instance = wgpu::Instance::new(descriptor);
+        let surface = instance.create_surface(window.clone()).map_err(failed)?;
+        let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+            power_preference: wgpu::PowerPreference::HighPerformance,
+            force_fallback_adapter: false,
+            compatible_surface: Some(&surface),
+            apply_limit_buckets: false,
+        }))
+        .map_err(|e| failed(crate::render::RenderError::NoAdapter(e.to_string())))?;
+        let gpu = GpuContext::with_adapter(instance, adapter).map_err(failed)?;
+        let caps = surface.get_capabilities(&gpu.adapter);
+        // egui blends in gamma space: it wants a non-sRGB surface.
+        let format = caps
+            .formats
+            .iter()
+            .copied()
+            .find(|f| !f.is_srgb())
+            .or_else(|| caps.formats.first().copied())
+            .ok_or_else(|| failed("the surface offers no format"))?;
+        let size = window.inner_size();
+        let config = wgpu::SurfaceConfiguration {
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+            format,
+            color_space: wgpu::SurfaceColorSpace::Auto,
+            width: size.width.max(1),
+            height: size.height.max(1),
+            desired_maximum_frame_latency: 2,
+            present_mode: wgpu::PresentMode::AutoVsync,
+            alpha_mode: wgpu::CompositeAlphaMode::Auto,
+            view_formats: vec![],
+        };
+        surface.configure(&gpu.device, &config);
+        let max_side = gpu.max_side() as usize;
+        let studio = Studio::new(gpu, format, options.state.clone());
+        let input = egui_winit::State::new(
+            studio.ctx.clone(),
+            egui::ViewportId::ROOT,
+            &window,
+            Some(window.scale_factor() as f32),
+            None,
+            Some(max_side),
+        );
+        Ok(Running {
+            window,
+            surface,
+            config,
+            studio,
+            input,
+        })
+    }
+
+    fn resize(&mut self, width: u32, height: u32) {
+        // Minimised: a zero-sized surface cannot be configured; wait for a real size.
+        if width == 0 || height == 0 {
+            return;
+        }
+        self.config.width = width;
+        self.config.height = height;
+        self.surface
+            .configure(&self.studio.figures.gpu.device, &self.config);
+    }
+
+    /// Runs and paints one frame; returns it for the screenshot.
+    fn redraw(&mut self) -> Result<Option<UiFrame>, WindowError> {
+        if self.config.width == 0 || self.config.height == 0 {
+            return Ok(None);
+        }
+        let raw_input = self.input.take_egui_input(&self.window);
+        let mut frame = self
+            .studio
+            .run_ui(raw_input, [self.config.width, self.config.height]);
+        self.input
+            .handle_platform_output(&self.window, std::mem::take(&mut frame.platform_output));
+        let texture = match self.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(t)
+            | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
+            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
+                // Reconfigure and draw again on the next frame.
+                self.surface
+                    .configure(&self.studio.figures.gpu.device, &self.config);
+                self.window.request_redraw();
+                return Ok(None);
+            }
+            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => {
+                return Ok(None);
+            }
+            other => return Err(failed(format!("the window's surface failed: {other:?}"))),
+        };
+        let view = texture.texture.create_view(&Default::default());
+        self.studio.paint(&mut frame, &view);
+        self.window.pre_present_notify();
+        self.studio.figures.gpu.queue.present(texture);
+        Ok(Some(frame))
+    }
+
+    /// Paints `frame` once more, offscreen, and writes it as a PNG: the whole window.
+    fn save_window(
+        &mut self,
+        frame: &mut UiFrame,
+        path: &std::path::Path,
+    ) -> Result<(), WindowError> {
+        let (width, height) = (self.config.width, self.config.height);
+        let device = &self.studio.figures.gpu.device;
+        let texture = device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("window screenshot"),
+            size: wgpu::Extent3d {
+                width,
+                height,
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: self.config.format,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            view_formats: &[],
+        });
+        let view = texture.create_view(&Default::default());
+        self.studio.paint(frame, &view);
+        let gpu = &self.studio.figures.gpu;
+        let mut pixels = read_texture(&gpu.device, &gpu.queue, &texture, width, height, &mut None)
+            .map_err(failed)?;
+        if matches!(
+            self.config.format,
+            wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
+        ) {
+            pixels.chunks_exact_mut(4).for_each(|p| p.swap(0, 2));
+        }
+        let image = image::RgbaImage::from_raw(width, height, pixels)
+            .ok_or_else(|| failed("short screenshot"))?;
+        let params = crate::export::png::ascii_json(&format!(
+            "{{\"window\":[{width},{height}],\"rotation\":{:?}}}",
+            crate::math::rows_of(&self.studio.state.params.rotation)
+        ));
+        let text = [
+            ("Software", crate::export::figure::software()),
+            (crate::export::png::PARAMS_KEY, params),
+        ];
+        let bytes = encode_png(&image, &text).map_err(failed)?;
+        write_atomically(path, &bytes).map_err(failed)
+    }
+}
+
+impl ApplicationHandler for WindowApp {
+    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
+        if self.running.is_some() {
+            return;
+        }
+        match Running::new(event_loop, &self.options) {
+            Ok(running) => {
+                running.window.request_redraw();
+                self.running = Some(running);
+            }
+            Err(e) => {
+                self.error = Some(e);
+                event_loop.exit();
+            }
+        }
+    }
+
+    fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
+        let Some(running) = self.running.as_mut() else {
+            return;
+        };
+        let response = running.input.on_window_event(&running.window, &event);
+        match event {
+            WindowEvent::CloseRequested => event_loop.exit(),
+            WindowEvent::Resized(size) => running.resize(size.width, size.height),
+            WindowEvent::RedrawRequested => match running.redraw() {
+                Ok(Some(mut frame)) => {
+                    self.frames += 1;
+                    let done = self
+                        .options
+                        .exit_after_frames
+                        .is_some_and(|n| self.frames >= n);
+                    if let (true, Some(path)) = (done, self.options.screenshot.clone())
+                        && let Err(e) = running.save_window(&mut frame, &path)
+                    {
+                        self.error = Some(e);
+                    }
+                    if frame.quit || done {
+                        event_loop.exit();
+                    } else if frame.repaint_delay.is_zero()
+                        || self.options.exit_after_frames.is_some()
+                    {
+                        running.window.request_redraw();
+                    } else if frame.repaint_delay < std::time::Duration::from_secs(3600) {
+                        event_loop.set_control_flow(ControlFlow::WaitUntil(
+                            std::time::Instant::now() + frame.repaint_delay,
+                        ));
+                    }
+                }
+                Ok(None) => {}
+                Err(e) => {
+                    self.error = Some(e);
+                    event_loop.exit();
+                }
+            },
+            _ => {}
+        }
+        if response.repaint {
+            running.window.request_redraw();
+        }
+    }
+
+    fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
+        if let (Some(running), ControlFlow::WaitUntil(when)) =
+            (&self.running, event_loop.control_flow())
+            && std::time::Instant::now() >= when
+        {
+            running.window.request_redraw();
+            event_loop.set_control_flow(ControlFlow::Wait);
+        }
+    }
+}

@@ -1,0 +1,102 @@
+//! A 3D view: the renderer and its offscreen target, kept between frames. `draw` builds the
+//! scene for the target's size and records the 3D pass; it re-records only when the scene,
+//! the size or the sampling changed, so an idle window costs nothing.
+
+use super::offscreen::OffscreenTarget;
+use super::{GpuContext, RenderError, Renderer};
+use crate::scene::{Params, Scene, build_scene};
+
+/// What `View3d::draw` did.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Drawn {
+    /// The target was made anew (its texture view changed).
+    pub new_target: bool,
+    /// The 3D pass was recorded (something changed).
+    pub rendered: bool,
+}
+
+pub struct View3d {
+    renderer: Renderer,
+    target: Option<OffscreenTarget>,
+    last: Option<(Scene, f32)>,
+}
+
+impl View3d {
+    pub fn new(device: &wgpu::Device, sample_count: u32) -> View3d {
+        View3d {
+            renderer: Renderer::new(device, sample_count),
+            target: None,
+            last: None,
+        }
+    }
+
+    /// Records the 3D pass of `params` at `width × height` into `encoder`, unless the same
+    /// picture is already in the target.
+    #[allow(clippy::too_many_arguments)]
+    pub fn draw(
+        &mut self,
+        gpu: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        params: &Params,
+        width: u32,
+        height: u32,
+        scale: f32,
+        sample_count: u32,
+    ) -> Result<Drawn, RenderError> {
+        gpu.check_size(width, height)?;
+        let GpuContext { device, queue, .. } = gpu;
+        if self.renderer.sample_count != sample_count {
+            self.renderer = Renderer::new(device, sample_count);
+            self.last = None;
+        }
+        let new_target = self
+            .target
+            .as_ref()
+            .is_none_or(|t| (t.width, t.height, t.sample_count) != (width, height, sample_count));
+        if new_target {
+            self.target = Some(OffscreenTarget::new(device, width, height, sample_count));
+            self.last = None;
+        }
+        let scene = build_scene(params, width as f64 / height as f64);
+        if self
+            .last
+            .as_ref()
+            .is_some_and(|(s, k)| *s == scene && *k == scale)
+        {
+            return Ok(Drawn {
+                new_target,
+                rendered: false,
+            });
+        }
+        let target = self.target.as_ref().expect("target just made");
+        self.renderer
+            .prepare(device, queue, &scene, width, height, scale);
+        {
+            let mut pass = target.begin_pass(encoder, scene.background);
+            self.renderer.draw(&mut pass);
+        }
+        self.last = Some((scene, scale));
+        Ok(Drawn {
+            new_target,
+            rendered: true,
+        })
+    }
+
+    /// Forgets what the target holds, so the next `draw` records the pass again.
+    pub fn forget(&mut self) {
+        self.last = None;
+    }
+
+    /// The scene last drawn.
+    pub fn scene(&self) -> Option<&Scene> {
+        self.last.as_ref().map(|(s, _)| s)
+    }
+
+    pub fn target(&self) -> Option<&OffscreenTarget> {
+        self.target.as_ref()
+    }
+
+    pub fn target_mut(&mut self) -> Option<&mut OffscreenTarget> {
+        self.target.as_mut()
+    }
+}

@@ -1,0 +1,194 @@
+//! The egui side panel: a plain state struct and `fn panel(&mut PanelState, &mut Ui)`, with no
+//! wgpu in it, so it is tested with egui_kittest without a GPU.
+
+pub mod animation;
+pub mod readouts;
+pub mod rotation_editor;
+
+pub use animation::AnimationState;
+pub use rotation_editor::{InputMode, RotationEditor};
+
+use crate::rotation_input::AngleUnit;
+use crate::scene::camera::{Camera, TEXTBOOK_AZIMUTH_DEG, TEXTBOOK_ELEVATION_DEG};
+use crate::scene::{Element, Params};
+
+/// The preset views: name, azimuth, elevation (degrees).
+pub const PRESET_VIEWS: [(&str, f64, f64); 4] = [
+    ("Textbook", TEXTBOOK_AZIMUTH_DEG, TEXTBOOK_ELEVATION_DEG),
+    ("Top", 0.0, 90.0),
+    ("Front", 0.0, 0.0),
+    ("Side", 90.0, 0.0),
+];
+
+/// Everything the panel controls.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PanelState {
+    pub params: Params,
+    pub editor: RotationEditor,
+    pub animation: AnimationState,
+    /// The size a screenshot is written at, as typed ("1600x1200").
+    pub screenshot_size: String,
+    /// Set by the button or key; the window takes it.
+    pub screenshot_requested: bool,
+    /// The last thing worth telling (a screenshot written, its error).
+    pub status: Option<String>,
+    pub show_help: bool,
+}
+
+impl Default for PanelState {
+    fn default() -> Self {
+        PanelState::new(Params::default())
+    }
+}
+
+impl PanelState {
+    pub fn new(params: Params) -> PanelState {
+        PanelState {
+            editor: RotationEditor::new(&params, AngleUnit::Degrees),
+            params,
+            animation: AnimationState::default(),
+            screenshot_size: "1600x1200".into(),
+            screenshot_requested: false,
+            status: None,
+            show_help: false,
+        }
+    }
+
+    /// Back to the lecture's example, keeping the window's size and the unit.
+    pub fn reset(&mut self) {
+        let unit = self.editor.unit;
+        *self = PanelState::default();
+        self.editor = RotationEditor::new(&self.params, unit);
+    }
+
+    /// Looks from a preset direction.
+    pub fn preset_view(&mut self, index: usize) {
+        if let Some((_, az, el)) = PRESET_VIEWS.get(index) {
+            self.params.camera = Camera {
+                azimuth_deg: *az,
+                elevation_deg: *el,
+                ..self.params.camera
+            };
+        }
+    }
+
+    /// The parameters the view draws now (the animation's moment included).
+    pub fn shown(&self) -> Params {
+        Params {
+            animation: self.animation.frame(),
+            ..self.params
+        }
+    }
+}
+
+/// The whole panel.
+pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
+    ui.spacing_mut().slider_width = (ui.available_width() - 120.0).clamp(120.0, 260.0);
+    egui::ScrollArea::vertical()
+        .auto_shrink([false, false])
+        .show(ui, |ui| {
+            ui.heading("Rotation");
+            state.editor.ui(ui, &mut state.params);
+            ui.separator();
+            readouts::readouts(ui, &state.params, state.editor.unit);
+            ui.separator();
+            egui::CollapsingHeader::new("The lecture's steps, with numbers")
+                .default_open(true)
+                .show(ui, |ui| {
+                    readouts::lecture_steps(ui, &state.params, state.editor.unit)
+                });
+            ui.separator();
+            egui::CollapsingHeader::new("Animation")
+                .default_open(true)
+                .show(ui, |ui| {
+                    state.animation.ui(ui);
+                });
+            egui::CollapsingHeader::new("Show")
+                .default_open(false)
+                .show(ui, |ui| {
+                    for element in Element::ALL {
+                        let mut shown = state.params.show.contains(element);
+                        if ui
+                            .checkbox(&mut shown, element.name())
+                            .on_hover_text(element.description())
+                            .changed()
+                        {
+                            state.params.show.set(element, shown);
+                        }
+                    }
+                });
+            egui::CollapsingHeader::new("View")
+                .default_open(false)
+                .show(ui, |ui| {
+                    ui.horizontal_wrapped(|ui| {
+                        for (i, (name, _, _)) in PRESET_VIEWS.iter().enumerate() {
+                            if ui.button(format!("{} {name}", i + 1)).clicked() {
+                                state.preset_view(i);
+                            }
+                        }
+                    });
+                    let camera = &mut state.params.camera;
+                    ui.add(
+                        egui::Slider::new(&mut camera.azimuth_deg, -180.0..=180.0)
+                            .text("azimuth °"),
+                    );
+                    ui.add(
+                        egui::Slider::new(&mut camera.elevation_deg, -90.0..=90.0)
+                            .text("elevation °"),
+                    );
+                    ui.add(egui::Slider::new(&mut camera.distance, 3.0..=20.0).text("distance"));
+                });
+            ui.separator();
+            ui.horizontal(|ui| {
+                if ui.button("Reset (R)").clicked() {
+                    state.reset();
+                }
+                if ui.button("Help (H)").clicked() {
+                    state.show_help = !state.show_help;
+                }
+            });
+            ui.horizontal(|ui| {
+                if ui.button("Screenshot (S)").clicked() {
+                    state.screenshot_requested = true;
+                }
+                ui.add(egui::TextEdit::singleline(&mut state.screenshot_size).desired_width(90.0));
+            });
+            if let Some(status) = &state.status {
+                ui.label(status);
+            }
+        });
+}
+
+/// The keyboard shortcuts, for the help overlay.
+pub const SHORTCUTS: [(&str, &str); 8] = [
+    ("Space", "play / pause the animation"),
+    ("R", "reset to the lecture's example"),
+    ("1 – 4", "textbook, top, front, side view"),
+    ("← →", "nudge the selected angle by 1°"),
+    ("↑ ↓", "select φ, θ or ψ"),
+    ("S", "screenshot (PNG, the size in the panel)"),
+    ("H", "this help"),
+    ("Esc", "quit"),
+];
+
+/// The help overlay.
+pub fn help_window(ctx: &egui::Context, open: &mut bool) {
+    egui::Window::new("Keyboard and mouse")
+        .open(open)
+        .collapsible(false)
+        .show(ctx, |ui| {
+            egui::Grid::new("shortcuts").striped(true).show(ui, |ui| {
+                for (key, what) in SHORTCUTS {
+                    ui.strong(key);
+                    ui.label(what);
+                    ui.end_row();
+                }
+                ui.strong("Left drag");
+                ui.label("orbit the view");
+                ui.end_row();
+                ui.strong("Wheel");
+                ui.label("zoom");
+                ui.end_row();
+            });
+        });
+}

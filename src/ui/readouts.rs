@@ -1,0 +1,187 @@
+//! The live readouts (R with its columns n, o, a coloured as in the view, Q, the other
+//! representations) and the lecture's steps with their numbers, saying where a formula
+//! breaks (θ = 0, θ = 180°, gimbal lock) and what holds instead.
+
+use crate::math::euler::{Combination, EulerAngles};
+use crate::math::lecture::{NORTH_POLE, RecoveryCase, isotropy_check, recovery};
+use crate::math::quaternion::quaternion_from_matrix;
+use crate::math::{AxisAngle, Sequence, rows_of};
+use crate::rotation_input::AngleUnit;
+use crate::scene::Params;
+use crate::scene::palette;
+use egui::{Color32, RichText};
+
+fn color(hex: u32) -> Color32 {
+    let [r, g, b, a] = palette::srgb8(palette::srgb(hex));
+    Color32::from_rgba_unmultiplied(r, g, b, a)
+}
+
+fn angle(unit: AngleUnit, radians: f64) -> String {
+    match unit {
+        AngleUnit::Degrees => format!("{:.2}°", radians.to_degrees() + 0.0),
+        AngleUnit::Radians => format!("{:.4}", radians + 0.0),
+    }
+}
+
+fn vector(v: glam::DVec3) -> String {
+    format!("({:.4}, {:.4}, {:.4})", v.x + 0.0, v.y + 0.0, v.z + 0.0)
+}
+
+fn mono(text: impl Into<String>) -> RichText {
+    RichText::new(text).monospace()
+}
+
+/// A 3×3 matrix as a grid, its columns in the colours of n, o, a when `coloured`.
+pub fn matrix_grid(ui: &mut egui::Ui, id: &str, m: &glam::DMat3, coloured: bool) {
+    let columns = [palette::X, palette::Y, palette::Z].map(color);
+    egui::Grid::new(id).spacing([10.0, 2.0]).show(ui, |ui| {
+        for row in rows_of(m) {
+            for (value, c) in row.iter().zip(columns) {
+                let text = mono(format!("{:>8.4}", value + 0.0));
+                ui.label(if coloured { text.color(c) } else { text });
+            }
+            ui.end_row();
+        }
+    });
+}
+
+/// The gimbal-lock notice of a decomposition, with the family of equivalent triples.
+fn lock_notice(ui: &mut egui::Ui, e: &EulerAngles, unit: AngleUnit, names: [&str; 3]) {
+    let Some(lock) = e.gimbal_lock else {
+        return;
+    };
+    let sign = match lock.combination {
+        Combination::Sum => "+",
+        Combination::Difference => "−",
+    };
+    ui.colored_label(
+        ui.visuals().warn_fg_color,
+        format!(
+            "Gimbal lock at {} = {}: only {} {sign} {} = {} is fixed; {} = 0 is chosen. The same matrix:",
+            names[1],
+            angle(unit, e.angles[1]),
+            names[0],
+            names[2],
+            angle(unit, lock.value),
+            names[2],
+        ),
+    );
+    for t in [0.5f64, 1.0, 2.0] {
+        let [a, b, c] = lock.family(e.angles[1], t);
+        ui.label(mono(format!(
+            "  ({}, {}, {})",
+            angle(unit, a),
+            angle(unit, b),
+            angle(unit, c)
+        )));
+    }
+}
+
+/// R, Q and the other representations.
+pub fn readouts(ui: &mut egui::Ui, params: &Params, unit: AngleUnit) {
+    let r = params.rotation;
+    ui.horizontal(|ui| {
+        ui.label("R = [");
+        for (name, hex) in [("n", palette::X), ("o", palette::Y), ("a", palette::Z)] {
+            ui.label(RichText::new(name).strong().color(color(hex)));
+        }
+        ui.label("]");
+    });
+    matrix_grid(ui, "rotation", &r, true);
+    ui.label(mono(format!("Q = R N = {}", vector(r * NORTH_POLE))));
+    for (title, sequence) in [("ZYZ", Sequence::ZYZ), ("ZYX", Sequence::ZYX)] {
+        let e = sequence.decompose(&r);
+        let [a, b, c] = e.angles.map(|x| angle(unit, x));
+        ui.label(mono(format!("{title}: φ = {a}, θ = {b}, ψ = {c}")));
+        lock_notice(ui, &e, unit, ["φ", "θ", "ψ"]);
+    }
+    let aa = AxisAngle::from_matrix(&r);
+    if aa.axis_defined {
+        ui.label(mono(format!(
+            "k = {}, θ = {}",
+            vector(aa.axis),
+            angle(unit, aa.angle)
+        )));
+    } else {
+        ui.label(mono("θ = 0: R = I, no axis"));
+    }
+    let q = quaternion_from_matrix(&r);
+    ui.label(mono(format!(
+        "q = (w {:.4}, x {:.4}, y {:.4}, z {:.4})",
+        q.w,
+        q.x + 0.0,
+        q.y + 0.0,
+        q.z + 0.0
+    )));
+}
+
+/// The lecture's recovery of θ and k, the isotropy step, and X = C Rz(θ) C^T, with numbers.
+pub fn lecture_steps(ui: &mut egui::Ui, params: &Params, unit: AngleUnit) {
+    let x = params.rotation;
+    let rec = recovery(&x);
+    ui.label(RichText::new("Euler's theorem: θ and k from X").strong());
+    ui.label(mono(format!("tr X = X11 + X22 + X33 = {:.6}", rec.trace)));
+    ui.label(mono(format!("cos θ = (tr X − 1)/2 = {:.6}", rec.cos_theta)));
+    ui.label(mono(format!(
+        "θ = {} (acos gives {}; atan2 keeps every digit)",
+        angle(unit, rec.theta),
+        angle(unit, rec.theta_acos)
+    )));
+    ui.label(mono(format!(
+        "k sin θ = ((X32 − X23)/2, (X13 − X31)/2, (X21 − X12)/2) = {}",
+        vector(rec.k_sin_theta)
+    )));
+    match rec.case {
+        RecoveryCase::Zero => {
+            ui.colored_label(
+                ui.visuals().warn_fg_color,
+                "θ = 0: X = I and k sin θ = 0 — every axis works, k is undefined.",
+            );
+        }
+        RecoveryCase::General => {
+            ui.label(mono(format!(
+                "k = (k sin θ) / sin θ, sin θ = {:.6}",
+                rec.sin_theta
+            )));
+            ui.label(mono(format!("k = {}", vector(rec.k.unwrap_or_default()))));
+        }
+        RecoveryCase::HalfTurn => {
+            ui.colored_label(
+                ui.visuals().warn_fg_color,
+                "θ = 180°: sin θ = 0, the off-diagonal formulas read 0 = 0. The symmetric part gives k k^T = (X + I)/2, k up to sign (shown: first non-zero component positive).",
+            );
+            if let Some(kkt) = rec.outer_product {
+                matrix_grid(ui, "kkt", &kkt, false);
+            }
+            ui.label(mono(format!("k = {}", vector(rec.k.unwrap_or_default()))));
+        }
+    }
+    ui.label(mono("C has k as its third column; X = C Rz(θ) C^T:"));
+    matrix_grid(ui, "frame-c", &rec.c, false);
+    ui.label(mono(format!(
+        "max |C Rz(θ) C^T − X| = {:.1e}",
+        rec.c_residual
+    )));
+
+    ui.add_space(6.0);
+    ui.label(RichText::new("The isotropy step (ZYZ)").strong());
+    let iso = isotropy_check(&x);
+    ui.label(mono(format!(
+        "T = Ry(θ)^T Rz(φ)^T X with φ = {}, θ = {}:",
+        angle(unit, iso.phi),
+        angle(unit, iso.theta)
+    )));
+    matrix_grid(ui, "isotropy", &iso.t, false);
+    ui.label(mono(format!(
+        "T N = N, so T = Rz(ψ): ψ = {}, max |T − Rz(ψ)| = {:.1e}",
+        angle(unit, iso.psi),
+        iso.residual
+    )));
+    let zyz = Sequence::ZYZ.decompose(&x);
+    if zyz.gimbal_lock.is_some() {
+        ui.colored_label(
+            ui.visuals().warn_fg_color,
+            "Here Q = ±N: Rz(φ) and Rz(ψ) turn about the same axis, so φ is not determined by Q; the T step takes φ as chosen above.",
+        );
+    }
+}
