@@ -72,16 +72,12 @@ impl AnimationState {
         }
         ui.horizontal(|ui| {
             if ui
-                .button(if self.playing {
-                    "⏸ Pause"
-                } else {
-                    "▶ Play"
-                })
+                .button(if self.playing { "Pause" } else { "Play" })
                 .clicked()
             {
                 self.toggle();
             }
-            if ui.button("⏹ Off").clicked() {
+            if ui.button("Stop").clicked() {
                 self.playing = false;
                 self.active = false;
                 self.t = 0.0;

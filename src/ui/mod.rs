@@ -151,7 +151,9 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                 if ui.button("Screenshot (S)").clicked() {
                     state.screenshot_requested = true;
                 }
-                ui.add(egui::TextEdit::singleline(&mut state.screenshot_size).desired_width(90.0));
+                let label = ui.label("size");
+                ui.add(egui::TextEdit::singleline(&mut state.screenshot_size).desired_width(90.0))
+                    .labelled_by(label.id);
             });
             if let Some(status) = &state.status {
                 ui.label(status);
@@ -164,8 +166,8 @@ pub const SHORTCUTS: [(&str, &str); 8] = [
     ("Space", "play / pause the animation"),
     ("R", "reset to the lecture's example"),
     ("1 – 4", "textbook, top, front, side view"),
-    ("← →", "nudge the selected angle by 1°"),
-    ("↑ ↓", "select φ, θ or ψ"),
+    ("Left, Right", "nudge the selected angle by 1°"),
+    ("Up, Down", "select φ, θ or ψ"),
     ("S", "screenshot (PNG, the size in the panel)"),
     ("H", "this help"),
     ("Esc", "quit"),

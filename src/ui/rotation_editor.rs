@@ -227,8 +227,12 @@ impl RotationEditor {
         let mut value = unit.from_radians(self.angles[index]);
         let slider = egui::Slider::new(&mut value, unit.from_radians(lo)..=unit.from_radians(hi))
             .text(label)
-            .suffix(if unit == AngleUnit::Degrees { "°" } else { "" })
-            .max_decimals(if unit == AngleUnit::Degrees { 2 } else { 4 });
+            // Shown rounded, kept exact: rounding the value itself would move the rotation.
+            .custom_formatter(move |v, _| match unit {
+                AngleUnit::Degrees => format!("{v:.2}°"),
+                AngleUnit::Radians => format!("{v:.4}"),
+            })
+            .custom_parser(|text| text.trim().trim_end_matches('°').trim().parse().ok());
         let response = ui.add(slider);
         if response.has_focus() || response.dragged() {
             self.selected = index;
@@ -320,13 +324,14 @@ impl RotationEditor {
     }
 
     fn matrix_field(&mut self, ui: &mut egui::Ui, params: &mut Params) {
-        ui.label("R, rows split by ';' (four decimals are enough):");
+        let label = ui.label("R, rows split by ';' (four decimals are enough):");
         let response = ui.add(
             egui::TextEdit::multiline(&mut self.matrix_text)
                 .font(egui::TextStyle::Monospace)
                 .desired_rows(3)
                 .desired_width(f32::INFINITY),
         );
+        let response = response.labelled_by(label.id);
         if response.changed() {
             self.apply_matrix(params);
         }

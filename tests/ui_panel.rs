@@ -1,0 +1,123 @@
+//! The panel driven as a person drives it, through egui_kittest (no GPU, no window): moving a
+//! slider changes the rotation and the readouts, a bad matrix shows its message and keeps
+//! the rotation, switching modes keeps the rotation, and gimbal lock is announced at θ = 0.
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use eulerlab::math::max_abs_difference;
+use eulerlab::ui::{InputMode, PanelState, panel};
+
+/// Whether some widget shows text containing `text` (a label and its text run may both).
+fn shows(harness: &Harness<'_, PanelState>, text: &str) -> bool {
+    harness.query_all_by_label_contains(text).next().is_some()
+}
+
+fn harness() -> Harness<'static, PanelState> {
+    Harness::builder()
+        .with_size(egui::vec2(520.0, 1400.0))
+        .build_ui_state(
+            |ui, state: &mut PanelState| panel(state, ui),
+            PanelState::default(),
+        )
+}
+
+#[test]
+fn moving_a_slider_changes_the_rotation_and_the_readouts() {
+    let mut harness = harness();
+    let before = harness.state().params.rotation;
+    harness
+        .get_by_role_and_label(egui::accesskit::Role::Slider, "θ")
+        .set_value_accesskit(10.0);
+    harness.run();
+    let state = harness.state();
+    assert!((state.params.angles[1].to_degrees() - 10.0).abs() < 1e-9);
+    assert!(max_abs_difference(&state.params.rotation, &before) > 0.1);
+    assert!(
+        shows(&harness, "ZYZ: φ = 30.00°, θ = 10.00°, ψ = 60.00°"),
+        "ZYZ: φ = 30.00°, θ = 10.00°, ψ = 60.00°"
+    );
+    assert!(
+        shows(&harness, "cos θ = (tr X − 1)/2"),
+        "cos θ = (tr X − 1)/2"
+    );
+}
+
+#[test]
+fn gimbal_lock_is_announced_at_theta_zero() {
+    let mut harness = harness();
+    assert!(!shows(&harness, "Gimbal lock"));
+    harness
+        .get_by_role_and_label(egui::accesskit::Role::Slider, "θ")
+        .set_value_accesskit(0.0);
+    harness.run();
+    assert!(
+        shows(
+            &harness,
+            "Gimbal lock at θ = 0.00°: only φ + ψ = 90.00° is fixed"
+        ),
+        "Gimbal lock at θ = 0.00°: only φ + ψ = 90.00° is fixed"
+    );
+    assert!(
+        shows(&harness, "Here Q = ±N"),
+        "the isotropy step notes it too"
+    );
+}
+
+#[test]
+fn a_bad_matrix_shows_its_message_and_keeps_the_rotation() {
+    let mut harness = harness();
+    let before = harness.state().params.rotation;
+    {
+        let state = harness.state_mut();
+        let mut params = state.params;
+        state.editor.set_mode(InputMode::Matrix, &mut params);
+        state.params = params;
+    }
+    harness.run();
+    let field = harness.get_by_role(egui::accesskit::Role::MultilineTextInput);
+    field.focus();
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    harness
+        .get_by_role(egui::accesskit::Role::MultilineTextInput)
+        .type_text("1 0 0; 0 1 0; 0 0 -1");
+    harness.run();
+    assert!(shows(&harness, "reflection"), "reflection");
+    assert_eq!(harness.state().params.rotation, before);
+
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    harness
+        .get_by_role(egui::accesskit::Role::MultilineTextInput)
+        .type_text("0 -1 0; 1 0 0; 0 0 1");
+    harness.run();
+    assert!(!shows(&harness, "reflection"));
+    let r = harness.state().params.rotation;
+    assert!((r.x_axis.y - 1.0).abs() < 1e-12, "Rz(90°) typed: {r:?}");
+}
+
+#[test]
+fn switching_modes_in_the_panel_keeps_the_rotation() {
+    let mut harness = harness();
+    let before = harness.state().params.rotation;
+    for title in [
+        "Axis and angle",
+        "ZYX Tait–Bryan angles",
+        "Any of the 24 conventions",
+        "Matrix",
+        "ZYZ Euler angles",
+    ] {
+        harness
+            .get_by_role_and_label(egui::accesskit::Role::ComboBox, "input")
+            .click();
+        harness.run();
+        harness.get_by_label(title).click();
+        harness.run();
+        let state = harness.state();
+        assert_eq!(state.editor.mode.title(), title);
+        let gap = max_abs_difference(&state.params.rotation, &before);
+        assert!(
+            gap < 1e-12,
+            "{title}: {gap:e} {:?}",
+            state.params.angles.map(f64::to_degrees)
+        );
+    }
+}
