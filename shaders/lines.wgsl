@@ -11,6 +11,8 @@ struct Globals {
     sphere_color: vec4<f32>,
     // x, y: viewport in pixels; z: pixels per point.
     viewport: vec4<f32>,
+    // x, y: where the view starts in the framebuffer (pixels).
+    origin: vec4<f32>,
 };
 
 @group(0) @binding(0) var<uniform> globals: Globals;
@@ -79,7 +81,7 @@ fn vs_main(@builtin(vertex_index) index: u32, segment: Segment) -> VertexOutput 
 
 @fragment
 fn fs_main(in: VertexOutput) -> @location(0) vec4<f32> {
-    let p = in.position.xy;
+    let p = in.position.xy - globals.origin.xy;
     let ab = in.b - in.a;
     // Past a capped end the distance is to the end point (a round cap); past an open end it
     // stays the distance to the line, and the quad's edge (resolved per sample by MSAA)

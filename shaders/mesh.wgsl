@@ -7,6 +7,8 @@ struct Globals {
     eye: vec4<f32>,
     sphere_color: vec4<f32>,
     viewport: vec4<f32>,
+    // x, y: where the view starts in the framebuffer (pixels).
+    origin: vec4<f32>,
 };
 
 @group(0) @binding(0) var<uniform> globals: Globals;

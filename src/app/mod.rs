@@ -3,6 +3,7 @@
 
 pub mod studio;
 pub mod view_input;
+pub mod view_pane;
 pub mod window;
 
 pub use studio::Studio;

@@ -3,40 +3,19 @@
 //! the frame benchmark and the window screenshot onto offscreen textures.
 
 use super::view_input::{orbit, shortcuts, zoom};
+use super::view_pane::ViewPane;
 use crate::export::atomic::write_atomically;
 use crate::export::figure::provenance;
 use crate::export::png::{PARAMS_KEY, encode_png};
 use crate::figure_options::{FigureOptions, FigureSpec, parse_size};
-use crate::render::labels::paint_labels;
-use crate::render::view3d::View3d;
 use crate::render::{DEFAULT_SAMPLE_COUNT, FigureRenderer, GpuContext};
 use crate::ui::{PanelState, help_window, panel};
 use std::path::PathBuf;
-
-/// The texture the view's image is copied into for egui.
-fn display_texture(device: &wgpu::Device, width: u32, height: u32) -> wgpu::Texture {
-    device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("view for egui"),
-        size: wgpu::Extent3d {
-            width,
-            height,
-            depth_or_array_layers: 1,
-        },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format: wgpu::TextureFormat::Rgba8Unorm,
-        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-        view_formats: &[],
-    })
-}
 
 /// The egui pass of one frame, ready to paint.
 pub struct UiFrame {
     jobs: Vec<egui::ClippedPrimitive>,
     screen: egui_wgpu::ScreenDescriptor,
-    /// The 3D pass, submitted before the first painting.
-    view_commands: Option<wgpu::CommandBuffer>,
     pub platform_output: egui::PlatformOutput,
     /// How soon egui wants the next frame.
     pub repaint_delay: std::time::Duration,
@@ -48,16 +27,13 @@ pub struct Studio {
     pub ctx: egui::Context,
     pub figures: FigureRenderer,
     egui_renderer: egui_wgpu::Renderer,
-    view: View3d,
-    /// The view's image as egui samples it: a plain Rgba8Unorm copy of the sRGB target
-    /// (egui takes texture values as already gamma-encoded), and its egui id.
-    display: Option<(wgpu::Texture, egui::TextureId)>,
+    pane: ViewPane,
     last_time: Option<f64>,
-    pub background: egui::Color32,
 }
 
 impl Studio {
-    /// A studio on `gpu`, painting onto textures of `output_format`.
+    /// A studio on `gpu`, painting onto textures of `output_format`, an sRGB format (the 3D
+    /// view blends in linear light; egui adapts to it).
     pub fn new(gpu: GpuContext, output_format: wgpu::TextureFormat, state: PanelState) -> Studio {
         let egui_renderer = egui_wgpu::Renderer::new(
             &gpu.device,
@@ -65,11 +41,11 @@ impl Studio {
             egui_wgpu::RendererOptions {
                 msaa_samples: 1,
                 depth_stencil_format: None,
-                dithering: true,
+                dithering: false,
                 predictable_texture_filtering: false,
             },
         );
-        let view = View3d::new(&gpu.device, DEFAULT_SAMPLE_COUNT);
+        let pane = ViewPane::new(&gpu.device, output_format);
         let ctx = egui::Context::default();
         ctx.set_theme(egui::Theme::Light);
         ctx.style_mut_of(egui::Theme::Light, |style| {
@@ -82,10 +58,8 @@ impl Studio {
             ctx,
             figures: FigureRenderer::new(gpu),
             egui_renderer,
-            view,
-            display: None,
+            pane,
             last_time: None,
-            background: egui::Color32::from_gray(248),
         }
     }
 
@@ -97,14 +71,7 @@ impl Studio {
                 .advance((now - before).clamp(0.0, 0.25));
         }
         self.last_time = raw_input.time;
-        let gpu = &self.figures.gpu;
-        let mut encoder = gpu.device.create_command_encoder(&Default::default());
-        let (state, view, egui_renderer, display) = (
-            &mut self.state,
-            &mut self.view,
-            &mut self.egui_renderer,
-            &mut self.display,
-        );
+        let (state, pane) = (&mut self.state, &mut self.pane);
         let mut quit = false;
         let output = self.ctx.run_ui(raw_input, |ui| {
             egui::Panel::left("panel")
@@ -123,71 +90,7 @@ impl Studio {
                         zoom(state, scroll);
                     }
                 }
-                let ppp = ui.ctx().pixels_per_point();
-                let (w, h) = (
-                    (rect.width() * ppp).round() as u32,
-                    (rect.height() * ppp).round() as u32,
-                );
-                if w == 0 || h == 0 {
-                    return;
-                }
-                match view.draw(
-                    gpu,
-                    &mut encoder,
-                    &state.shown(),
-                    w,
-                    h,
-                    ppp,
-                    DEFAULT_SAMPLE_COUNT,
-                ) {
-                    Ok(drawn) => {
-                        let target = view.target().expect("drawn");
-                        if drawn.new_target || display.is_none() {
-                            let texture = display_texture(&gpu.device, w, h);
-                            let texture_view = texture.create_view(&Default::default());
-                            let id = match display.take() {
-                                Some((_, id)) => {
-                                    egui_renderer.update_egui_texture_from_wgpu_texture(
-                                        &gpu.device,
-                                        &texture_view,
-                                        wgpu::FilterMode::Linear,
-                                        id,
-                                    );
-                                    id
-                                }
-                                None => egui_renderer.register_native_texture(
-                                    &gpu.device,
-                                    &texture_view,
-                                    wgpu::FilterMode::Linear,
-                                ),
-                            };
-                            *display = Some((texture, id));
-                        }
-                        let (texture, id) = display.as_ref().expect("just made");
-                        let id = *id;
-                        if drawn.rendered || drawn.new_target {
-                            let extent = wgpu::Extent3d {
-                                width: w,
-                                height: h,
-                                depth_or_array_layers: 1,
-                            };
-                            encoder.copy_texture_to_texture(
-                                target.resolved.as_image_copy(),
-                                texture.as_image_copy(),
-                                extent,
-                            );
-                        }
-                        let uv =
-                            egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
-                        ui.painter().image(id, rect, uv, egui::Color32::WHITE);
-                        if let Some(scene) = view.scene() {
-                            paint_labels(ui.painter(), scene, rect);
-                        }
-                    }
-                    Err(e) => {
-                        ui.label(format!("the 3D view cannot be drawn: {e}"));
-                    }
-                }
+                pane.show(ui, rect, &state.shown());
             });
             let ctx = ui.ctx().clone();
             help_window(&ctx, &mut state.show_help);
@@ -224,7 +127,6 @@ impl Studio {
                 size_in_pixels,
                 pixels_per_point: output.pixels_per_point,
             },
-            view_commands: Some(encoder.finish()),
             platform_output: output.platform_output,
             repaint_delay: if self.state.animation.playing {
                 std::time::Duration::ZERO
@@ -235,28 +137,36 @@ impl Studio {
         }
     }
 
-    /// Paints a frame onto `target` (a texture of the output format, of the frame's size).
-    pub fn paint(&mut self, frame: &mut UiFrame, target: &wgpu::TextureView) {
-        let GpuContext { device, queue, .. } = &self.figures.gpu;
-        let mut encoder = device.create_command_encoder(&Default::default());
+    /// Paints a frame onto `target` (a texture of the output format and the frame's size,
+    /// usable as a render attachment and a copy destination): the 3D view first, then the
+    /// panel and the labels over it.
+    pub fn paint(&mut self, frame: &UiFrame, target_texture: &wgpu::Texture) {
+        let gpu = &self.figures.gpu;
+        let mut encoder = gpu.device.create_command_encoder(&Default::default());
+        self.pane.encode(
+            gpu,
+            &mut encoder,
+            target_texture,
+            frame.screen.size_in_pixels,
+        );
+        let target = &target_texture.create_view(&Default::default());
         let extra = self.egui_renderer.update_buffers(
-            device,
-            queue,
+            &gpu.device,
+            &gpu.queue,
             &mut encoder,
             &frame.jobs,
             &frame.screen,
         );
         {
-            let [r, g, b, a] = self.background.to_normalized_gamma_f32().map(f64::from);
             let mut pass = encoder
                 .begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("window"),
+                    label: Some("panel"),
                     color_attachments: &[Some(wgpu::RenderPassColorAttachment {
                         view: target,
                         resolve_target: None,
                         depth_slice: None,
                         ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
+                            load: wgpu::LoadOp::Load,
                             store: wgpu::StoreOp::Store,
                         },
                     })],
@@ -269,14 +179,8 @@ impl Studio {
             self.egui_renderer
                 .render(&mut pass, &frame.jobs, &frame.screen);
         }
-        queue.submit(
-            frame
-                .view_commands
-                .take()
-                .into_iter()
-                .chain(extra)
-                .chain([encoder.finish()]),
-        );
+        gpu.queue
+            .submit(extra.into_iter().chain([encoder.finish()]));
     }
 
     /// Writes the current view as a PNG through the headless path, at the panel's size,

@@ -107,17 +107,26 @@ impl Running {
         .map_err(|e| failed(crate::render::RenderError::NoAdapter(e.to_string())))?;
         let gpu = GpuContext::with_adapter(instance, adapter).map_err(failed)?;
         let caps = surface.get_capabilities(&gpu.adapter);
-        // egui blends in gamma space: it wants a non-sRGB surface.
+        // The 3D view is drawn straight into the frame and blends in linear light: an sRGB
+        // surface (egui draws on either).
         let format = caps
             .formats
             .iter()
             .copied()
-            .find(|f| !f.is_srgb())
-            .or_else(|| caps.formats.first().copied())
-            .ok_or_else(|| failed("the surface offers no format"))?;
+            .find(|f| f.is_srgb())
+            .ok_or_else(|| {
+                failed(format!(
+                    "the surface offers no sRGB format (it offers {:?})",
+                    caps.formats
+                ))
+            })?;
         let size = window.inner_size();
+        if !caps.usages.contains(wgpu::TextureUsages::COPY_DST) {
+            return Err(failed("the window's surface cannot be copied into"));
+        }
         let config = wgpu::SurfaceConfiguration {
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+            // The still 3D view is copied into the frame.
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_DST,
             format,
             color_space: wgpu::SurfaceColorSpace::Auto,
             width: size.width.max(1),
@@ -184,8 +193,7 @@ impl Running {
             }
             other => return Err(failed(format!("the window's surface failed: {other:?}"))),
         };
-        let view = texture.texture.create_view(&Default::default());
-        self.studio.paint(&mut frame, &view);
+        self.studio.paint(&frame, &texture.texture);
         self.window.pre_present_notify();
         self.studio.figures.gpu.queue.present(texture);
         Ok(Some(frame))
@@ -210,11 +218,12 @@ impl Running {
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
             format: self.config.format,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+                | wgpu::TextureUsages::COPY_SRC
+                | wgpu::TextureUsages::COPY_DST,
             view_formats: &[],
         });
-        let view = texture.create_view(&Default::default());
-        self.studio.paint(frame, &view);
+        self.studio.paint(frame, &texture);
         let gpu = &self.studio.figures.gpu;
         let mut pixels = read_texture(&gpu.device, &gpu.queue, &texture, width, height, &mut None)
             .map_err(failed)?;

@@ -37,19 +37,25 @@ pub struct Globals {
     pub sphere_color: [f32; 4],
     /// Width and height in pixels, pixels per point, unused.
     pub viewport: [f32; 4],
+    /// Where the view starts in its framebuffer (pixels), unused, unused.
+    pub origin: [f32; 4],
 }
 
 fn f32x3(v: DVec3) -> [f32; 3] {
     v.as_vec3().to_array()
 }
 
-pub fn globals(scene: &Scene, width: u32, height: u32, pixels_per_point: f32) -> Globals {
+/// The uniforms for a view at `view` in its framebuffer.
+pub fn globals(scene: &Scene, view: super::renderer::ViewRect) -> Globals {
+    let ([width, height], origin, pixels_per_point) =
+        (view.size, view.origin, view.pixels_per_point);
     let m: DMat4 = scene.clip_from_world;
     Globals {
         clip_from_world: m.as_mat4().to_cols_array_2d(),
         eye: scene.eye.as_vec3().extend(1.0).to_array(),
         sphere_color: scene.sphere.unwrap_or([0.0; 4]),
         viewport: [width as f32, height as f32, pixels_per_point, 0.0],
+        origin: [origin[0] as f32, origin[1] as f32, 0.0, 0.0],
     }
 }
 

@@ -5,8 +5,8 @@
 //! depth-writing), then the translucent sphere (depth-tested, not writing), so everything
 //! behind the sphere is seen through it, dimmed.
 
+use super::DEPTH_FORMAT;
 use super::draw_data::{self, Globals, MeshVertex, SegmentInstance};
-use super::{COLOR_FORMAT, DEPTH_FORMAT};
 use crate::scene::Scene;
 use wgpu::util::DeviceExt;
 
@@ -64,6 +64,25 @@ impl<T: bytemuck::Pod + PartialEq> DynamicBuffer<T> {
     }
 }
 
+/// Where a view lies in its target, in pixels, and how many pixels a point is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ViewRect {
+    pub origin: [u32; 2],
+    pub size: [u32; 2],
+    pub pixels_per_point: f32,
+}
+
+impl ViewRect {
+    /// A view filling a target of `width × height`.
+    pub fn whole(width: u32, height: u32, pixels_per_point: f32) -> ViewRect {
+        ViewRect {
+            origin: [0, 0],
+            size: [width, height],
+            pixels_per_point,
+        }
+    }
+}
+
 /// What `prepare` uploaded, for tests and the frame benchmark.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Uploads {
@@ -114,6 +133,7 @@ struct PipelineSpec<'a> {
     depth_write: bool,
     blend: Option<wgpu::BlendState>,
     sample_count: u32,
+    format: wgpu::TextureFormat,
 }
 
 fn pipeline(
@@ -156,7 +176,7 @@ fn pipeline(
             entry_point: Some("fs_main"),
             compilation_options: options,
             targets: &[Some(wgpu::ColorTargetState {
-                format: COLOR_FORMAT,
+                format: spec.format,
                 blend: spec.blend,
                 write_mask: wgpu::ColorWrites::ALL,
             })],
@@ -167,8 +187,9 @@ fn pipeline(
 }
 
 impl Renderer {
-    /// Pipelines for targets of this sample count.
-    pub fn new(device: &wgpu::Device, sample_count: u32) -> Renderer {
+    /// Pipelines for targets of this sample count and colour format (an sRGB one, so that
+    /// blending happens in linear light).
+    pub fn new(device: &wgpu::Device, sample_count: u32, format: wgpu::TextureFormat) -> Renderer {
         let lines_module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("lines.wgsl"),
             source: wgpu::ShaderSource::Wgsl(LINES_WGSL.into()),
@@ -233,6 +254,7 @@ impl Renderer {
                 depth_write: true,
                 blend: Some(blend()),
                 sample_count,
+                format,
             },
         );
         let cones = pipeline(
@@ -247,6 +269,7 @@ impl Renderer {
                 depth_write: true,
                 blend: None,
                 sample_count,
+                format,
             },
         );
         let sphere = pipeline(
@@ -261,6 +284,7 @@ impl Renderer {
                 depth_write: false,
                 blend: Some(blend()),
                 sample_count,
+                format,
             },
         );
         let (vertices, indices) = draw_data::unit_sphere(64, 128);
@@ -290,20 +314,19 @@ impl Renderer {
         }
     }
 
-    /// Uploads the scene for a target of `width × height` pixels; only buffers whose
-    /// contents changed are written.
+    /// Uploads the scene for `view` (set the pass's viewport to the same rectangle); only
+    /// buffers whose contents changed are written.
     pub fn prepare(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         scene: &Scene,
-        width: u32,
-        height: u32,
-        pixels_per_point: f32,
+        view: ViewRect,
     ) -> Uploads {
-        let globals = draw_data::globals(scene, width, height, pixels_per_point);
+        let globals = draw_data::globals(scene, view);
         queue.write_buffer(&self.globals_buffer, 0, bytemuck::bytes_of(&globals));
         self.draw_sphere = scene.sphere.is_some();
+        let pixels_per_point = view.pixels_per_point;
         Uploads {
             segments: self.segments.update(
                 device,

@@ -3,6 +3,7 @@
 //! the size or the sampling changed, so an idle window costs nothing.
 
 use super::offscreen::OffscreenTarget;
+use super::renderer::ViewRect;
 use super::{GpuContext, RenderError, Renderer};
 use crate::scene::{Params, Scene, build_scene};
 
@@ -24,7 +25,7 @@ pub struct View3d {
 impl View3d {
     pub fn new(device: &wgpu::Device, sample_count: u32) -> View3d {
         View3d {
-            renderer: Renderer::new(device, sample_count),
+            renderer: Renderer::new(device, sample_count, super::COLOR_FORMAT),
             target: None,
             last: None,
         }
@@ -46,7 +47,7 @@ impl View3d {
         gpu.check_size(width, height)?;
         let GpuContext { device, queue, .. } = gpu;
         if self.renderer.sample_count != sample_count {
-            self.renderer = Renderer::new(device, sample_count);
+            self.renderer = Renderer::new(device, sample_count, super::COLOR_FORMAT);
             self.last = None;
         }
         let new_target = self
@@ -70,7 +71,7 @@ impl View3d {
         }
         let target = self.target.as_ref().expect("target just made");
         self.renderer
-            .prepare(device, queue, &scene, width, height, scale);
+            .prepare(device, queue, &scene, ViewRect::whole(width, height, scale));
         {
             let mut pass = target.begin_pass(encoder, scene.background);
             self.renderer.draw(&mut pass);
