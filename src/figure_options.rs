@@ -17,7 +17,7 @@ pub struct FigureOptions {
     #[arg(long, num_args = 0..=1, default_missing_value = "true", value_name = "BOOL")]
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub radians: Option<bool>,
-    /// Image size in pixels (before --scale)
+    /// Image size in pixels, before --scale [default: 800x600]
     #[arg(long, value_name = "WxH")]
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub size: Option<String>,
@@ -33,7 +33,7 @@ pub struct FigureOptions {
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub distance: Option<f64>,
-    /// Vertical field of view in degrees [default: 30]
+    /// Vertical field of view in degrees [default: 27]
     #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fov: Option<f64>,
@@ -57,7 +57,7 @@ pub struct FigureOptions {
         skip_serializing_if = "Option::is_none"
     )]
     pub hide: Option<String>,
-    /// Multisampling: 4 (the default, smoothest outlines) or 1 (about 3x faster on a
+    /// Multisampling: 4 (the default, smoothest outlines) or 1 (about twice as fast on a
     /// software rasteriser; lines stay anti-aliased)
     #[arg(long, value_name = "N")]
     #[serde(default, skip_serializing_if = "Option::is_none")]

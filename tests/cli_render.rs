@@ -224,3 +224,35 @@ fn the_lecture_scene_file_renders() {
         assert_eq!((image.width(), image.height()), (200, 150));
     }
 }
+
+#[test]
+fn readme_render_examples_work() {
+    let readme = include_str!("../README.md");
+    let commands: Vec<Vec<String>> = readme
+        .lines()
+        .filter_map(|l| l.strip_prefix("eulerlab render "))
+        .filter(|l| !l.contains('[')) // the synopsis, not an example
+        .map(common::shell_words)
+        .collect();
+    assert!(
+        commands.len() >= 2,
+        "README render examples: {}",
+        commands.len()
+    );
+    for args in commands {
+        let dir = tempfile::tempdir().unwrap();
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_eulerlab"))
+            .arg("render")
+            .args(&args)
+            .current_dir(dir.path())
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{args:?}: {}", stderr(&out));
+        let png = args
+            .iter()
+            .skip_while(|a| *a != "-o")
+            .nth(1)
+            .expect("-o FILE");
+        assert!(dir.path().join(png).is_file(), "{args:?} wrote {png}");
+    }
+}

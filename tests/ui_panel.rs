@@ -121,3 +121,46 @@ fn switching_modes_in_the_panel_keeps_the_rotation() {
         );
     }
 }
+
+#[test]
+fn keyboard_shortcuts_drive_the_state() {
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(400.0, 300.0))
+        .build_ui_state(
+            |ui, state: &mut PanelState| {
+                let ctx = ui.ctx().clone();
+                let actions = eulerlab::app::view_input::shortcuts(state, &ctx);
+                if actions.quit {
+                    state.status = Some("quit".into());
+                }
+            },
+            PanelState::default(),
+        );
+    harness.key_press(egui::Key::Space);
+    harness.run();
+    assert!(harness.state().animation.playing);
+    harness.key_press(egui::Key::Num2);
+    harness.run();
+    assert_eq!(
+        harness.state().params.camera.elevation_deg,
+        90.0,
+        "2: the top view"
+    );
+    let theta = harness.state().params.angles[1];
+    harness.key_press(egui::Key::ArrowRight);
+    harness.run();
+    assert!(
+        (harness.state().params.angles[1] - theta - 1f64.to_radians()).abs() < 1e-12,
+        "→ nudges θ by 1°"
+    );
+    harness.key_press(egui::Key::R);
+    harness.run();
+    assert_eq!(
+        harness.state().params,
+        eulerlab::scene::Params::default(),
+        "R resets"
+    );
+    harness.key_press(egui::Key::Escape);
+    harness.run();
+    assert_eq!(harness.state().status.as_deref(), Some("quit"));
+}
