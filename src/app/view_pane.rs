@@ -9,6 +9,7 @@
 //! copy into place instead of drawing the view again.
 
 use crate::render::labels::paint_labels;
+use crate::render::passes::clearing_pass;
 use crate::render::renderer::ViewRect;
 use crate::render::{DEFAULT_SAMPLE_COUNT, DEPTH_FORMAT, GpuContext, Renderer};
 use crate::scene::{Params, Scene, build_scene};
@@ -81,40 +82,6 @@ fn attachment(
 ) -> wgpu::TextureView {
     texture(device, size, samples, format, wgpu::TextureUsages::empty())
         .create_view(&Default::default())
-}
-
-/// Begins a pass that clears `color` (resolving into `resolve`) and `depth`.
-fn clearing_pass<'e>(
-    encoder: &'e mut wgpu::CommandEncoder,
-    color: &wgpu::TextureView,
-    resolve: Option<&wgpu::TextureView>,
-    depth: Option<&wgpu::TextureView>,
-    background: [f32; 4],
-) -> wgpu::RenderPass<'e> {
-    let [r, g, b, a] = background.map(f64::from);
-    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-        label: Some("view"),
-        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-            view: color,
-            resolve_target: resolve,
-            depth_slice: None,
-            ops: wgpu::Operations {
-                load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
-                store: wgpu::StoreOp::Store,
-            },
-        })],
-        depth_stencil_attachment: depth.map(|view| wgpu::RenderPassDepthStencilAttachment {
-            view,
-            depth_ops: Some(wgpu::Operations {
-                load: wgpu::LoadOp::Clear(1.0),
-                store: wgpu::StoreOp::Discard,
-            }),
-            stencil_ops: None,
-        }),
-        timestamp_writes: None,
-        occlusion_query_set: None,
-        multiview_mask: None,
-    })
 }
 
 impl ViewPane {

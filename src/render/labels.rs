@@ -209,24 +209,7 @@ impl LabelOverlay {
             .renderer
             .update_buffers(device, queue, encoder, &jobs, &screen);
         {
-            let mut pass = encoder
-                .begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("labels"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view,
-                        resolve_target: None,
-                        depth_slice: None,
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Load,
-                            store: wgpu::StoreOp::Store,
-                        },
-                    })],
-                    depth_stencil_attachment: None,
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                })
-                .forget_lifetime();
+            let mut pass = super::passes::overlay_pass(encoder, view, "labels");
             self.renderer.render(&mut pass, &jobs, &screen);
         }
         for id in textures.free.drain() {

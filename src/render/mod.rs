@@ -6,6 +6,7 @@ pub mod figure;
 pub mod gpu;
 pub mod labels;
 pub mod offscreen;
+pub mod passes;
 pub mod renderer;
 pub mod view3d;
 

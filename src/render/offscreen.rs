@@ -97,34 +97,11 @@ impl OffscreenTarget {
         encoder: &'e mut wgpu::CommandEncoder,
         background: Rgba,
     ) -> wgpu::RenderPass<'e> {
-        let [r, g, b, a] = background.map(f64::from);
-        encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("3d"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: self.msaa_view.as_ref().unwrap_or(&self.resolved_view),
-                resolve_target: self.msaa_view.as_ref().map(|_| &self.resolved_view),
-                depth_slice: None,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
-                    store: if self.msaa_view.is_some() {
-                        wgpu::StoreOp::Discard
-                    } else {
-                        wgpu::StoreOp::Store
-                    },
-                },
-            })],
-            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &self.depth_view,
-                depth_ops: Some(wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(1.0),
-                    store: wgpu::StoreOp::Discard,
-                }),
-                stencil_ops: None,
-            }),
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        })
+        let (color, resolve) = match &self.msaa_view {
+            Some(msaa) => (msaa, Some(&self.resolved_view)),
+            None => (&self.resolved_view, None),
+        };
+        super::passes::clearing_pass(encoder, color, resolve, Some(&self.depth_view), background)
     }
 
     /// Copies the resolved image back: RGBA8, sRGB-encoded, rows top to bottom.
@@ -217,23 +194,9 @@ pub fn read_texture(
 /// On a transparent background the blended colours are premultiplied by their coverage;
 /// PNG wants straight alpha. Divides it out, in linear light.
 pub fn unpremultiply_srgb(pixels: &mut [u8]) {
-    let to_linear = |c: u8| {
-        let c = c as f32 / 255.0;
-        if c <= 0.04045 {
-            c / 12.92
-        } else {
-            ((c + 0.055) / 1.055).powf(2.4)
-        }
-    };
-    let to_srgb = |c: f32| {
-        let c = c.clamp(0.0, 1.0);
-        let s = if c <= 0.0031308 {
-            c * 12.92
-        } else {
-            1.055 * c.powf(1.0 / 2.4) - 0.055
-        };
-        (s * 255.0 + 0.5) as u8
-    };
+    use crate::scene::palette::{linear_to_srgb, srgb_to_linear};
+    let to_linear = |c: u8| srgb_to_linear(c as f32 / 255.0);
+    let to_srgb = |c: f32| (linear_to_srgb(c) * 255.0 + 0.5) as u8;
     for px in pixels.chunks_exact_mut(4) {
         let alpha = px[3] as f32 / 255.0;
         if alpha > 0.0 && alpha < 1.0 {

@@ -4,30 +4,34 @@
 
 use super::Rgba;
 
+/// The sRGB transfer function, inverted: an encoded value in [0, 1] to linear light.
+pub fn srgb_to_linear(c: f32) -> f32 {
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+/// The sRGB transfer function: linear light (clamped to [0, 1]) to an encoded value.
+pub fn linear_to_srgb(c: f32) -> f32 {
+    let c = c.clamp(0.0, 1.0);
+    if c <= 0.0031308 {
+        c * 12.92
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
+    }
+}
+
 /// An sRGB colour given as `0xRRGGBB`, as linear RGBA.
 pub fn srgb(hex: u32) -> Rgba {
-    let channel = |shift: u32| {
-        let c = ((hex >> shift) & 0xff) as f32 / 255.0;
-        if c <= 0.04045 {
-            c / 12.92
-        } else {
-            ((c + 0.055) / 1.055).powf(2.4)
-        }
-    };
+    let channel = |shift: u32| srgb_to_linear(((hex >> shift) & 0xff) as f32 / 255.0);
     [channel(16), channel(8), channel(0), 1.0]
 }
 
 /// A linear RGBA colour as 8-bit sRGB with straight alpha.
 pub fn srgb8(c: Rgba) -> [u8; 4] {
-    let encode = |v: f32| {
-        let v = v.clamp(0.0, 1.0);
-        let s = if v <= 0.0031308 {
-            v * 12.92
-        } else {
-            1.055 * v.powf(1.0 / 2.4) - 0.055
-        };
-        (s * 255.0 + 0.5) as u8
-    };
+    let encode = |v: f32| (linear_to_srgb(v) * 255.0 + 0.5) as u8;
     [
         encode(c[0]),
         encode(c[1]),
