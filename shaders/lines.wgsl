@@ -5,17 +5,7 @@
 // anti-aliased rim of one segment into the body of the next, and beads would show). A
 // marker is a segment of zero length, capped at both ends: a disc.
 
-struct Globals {
-    clip_from_world: mat4x4<f32>,
-    eye: vec4<f32>,
-    sphere_color: vec4<f32>,
-    // x, y: viewport in pixels; z: pixels per point.
-    viewport: vec4<f32>,
-    // x, y: where the view starts in the framebuffer (pixels).
-    origin: vec4<f32>,
-};
-
-@group(0) @binding(0) var<uniform> globals: Globals;
+// `Globals` and `globals` come from include/globals.wgsl.
 
 struct Segment {
     @location(0) p0: vec3<f32>,

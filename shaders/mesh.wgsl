@@ -2,16 +2,7 @@
 // whose opacity rises towards its silhouette so its outline reads on a slide while what is
 // behind it still shows through.
 
-struct Globals {
-    clip_from_world: mat4x4<f32>,
-    eye: vec4<f32>,
-    sphere_color: vec4<f32>,
-    viewport: vec4<f32>,
-    // x, y: where the view starts in the framebuffer (pixels).
-    origin: vec4<f32>,
-};
-
-@group(0) @binding(0) var<uniform> globals: Globals;
+// `Globals` and `globals` come from include/globals.wgsl.
 
 override translucent: bool = false;
 

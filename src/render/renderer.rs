@@ -105,8 +105,15 @@ pub struct Renderer {
     pub sample_count: u32,
 }
 
-const LINES_WGSL: &str = include_str!("../../shaders/lines.wgsl");
-const MESH_WGSL: &str = include_str!("../../shaders/mesh.wgsl");
+/// The shaders, each with the shared uniforms in front.
+pub const LINES_WGSL: &str = concat!(
+    include_str!("../../shaders/include/globals.wgsl"),
+    include_str!("../../shaders/lines.wgsl")
+);
+pub const MESH_WGSL: &str = concat!(
+    include_str!("../../shaders/include/globals.wgsl"),
+    include_str!("../../shaders/mesh.wgsl")
+);
 
 fn blend() -> wgpu::BlendState {
     wgpu::BlendState {
