@@ -45,6 +45,9 @@ pub struct AxisAngleReport {
     pub axis: [f64; 3],
     pub angle: f64,
     pub axis_defined: bool,
+    /// θ = 180°: k and −k are both right (the sign shown is the convention).
+    #[serde(skip)]
+    pub sign_arbitrary: bool,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -153,6 +156,7 @@ impl ConvertReport {
                 axis: axis_angle.axis.to_array(),
                 angle: unit.from_radians(axis_angle.angle),
                 axis_defined: axis_angle.axis_defined,
+                sign_arbitrary: axis_angle.sign_arbitrary,
             },
             quaternion: QuaternionReport {
                 w: q.w,
@@ -265,18 +269,9 @@ impl ConvertReport {
     /// The warnings about the rotation itself (gimbal lock, an arbitrary axis sign), for stderr.
     pub fn notes(&self) -> Vec<String> {
         let mut notes = Vec::new();
-        if self.axis_angle.axis_defined && (self.axis_angle.angle - self.half_turn()).abs() < 1e-12
-        {
+        if self.axis_angle.sign_arbitrary {
             notes.push("θ = 180°: k and −k give the same rotation; the sign shown is the convention (first non-zero component positive)".to_string());
         }
         notes
-    }
-
-    fn half_turn(&self) -> f64 {
-        if self.units == "degrees" {
-            180.0
-        } else {
-            std::f64::consts::PI
-        }
     }
 }

@@ -76,6 +76,21 @@ fn json_reports_gimbal_lock_and_the_undefined_axis() {
 }
 
 #[test]
+fn a_half_turn_warns_that_the_axis_sign_is_a_convention() {
+    let out = eulerlab(&["convert", "--axis-angle", "-1,0,0,180", "--json"]);
+    assert!(out.status.success());
+    assert!(
+        stderr(&out).contains("k and −k give the same rotation"),
+        "{}",
+        stderr(&out)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["axis_angle"]["axis"], serde_json::json!([1.0, 0.0, 0.0]));
+    let quiet = eulerlab(&["convert", "--axis-angle", "1,0,0,179", "--json"]);
+    assert!(stderr(&quiet).is_empty(), "{}", stderr(&quiet));
+}
+
+#[test]
 fn radians_in_and_out() {
     let v = json(&["convert", "--zyx", "0.5,-0.25,1", "--radians", "--json"]);
     assert_eq!(v["units"], "radians");

@@ -2,7 +2,7 @@
 //! intrinsically or extrinsically): composition, and one general decomposition for all of
 //! them, robust at and near gimbal lock.
 
-use super::quaternion::quaternion_from_matrix;
+use super::quaternion::scaled_quaternion_xyzw;
 use super::rotation::{Axis, elementary};
 use super::{SINGULAR_TOLERANCE, wrap_full_turn};
 use glam::DMat3;
@@ -128,8 +128,8 @@ impl Sequence {
     /// gimbal lock the poorly determined half is weighted by the small factor that makes it
     /// so. Every result rebuilds its input to rounding.
     pub fn decompose(&self, r: &DMat3) -> EulerAngles {
-        let q = quaternion_from_matrix(r);
-        let quat = [q.x, q.y, q.z, q.w];
+        // Every step below is a ratio or an atan2: the quaternion's scale does not matter.
+        let quat = scaled_quaternion_xyzw(r);
         // The extrinsic reading: R = R_e2(t2) R_e1(t1) R_e0(t0).
         let extrinsic_axes = match self.frame {
             Frame::Extrinsic => self.axes,
@@ -156,27 +156,35 @@ impl Sequence {
                 quat[k] * sign - quat[i],
             )
         };
-        let near = c.hypot(d);
-        let far = a.hypot(b);
-        let middle_raw = 2.0 * near.atan2(far);
-        let from_zero = middle_raw;
-        let from_half_turn = 2.0 * far.atan2(near);
+        // Plain square roots: the components are at most 4 in size, and a norm small enough
+        // to underflow is far inside the lock tolerance.
+        let near = (c * c + d * d).sqrt();
+        let far = (a * a + b * b).sqrt();
+        // The distance to the nearer singularity, from the smaller of the two norms over the
+        // larger: exact at both ends.
+        let near_zero = near <= far;
+        let lock_distance = 2.0 * near.min(far).atan2(near.max(far));
+        let middle_raw = if near_zero {
+            lock_distance
+        } else {
+            PI - lock_distance
+        };
         let half_sum = b.atan2(a);
         let half_diff = d.atan2(c);
 
-        let locked = from_zero.min(from_half_turn) <= SINGULAR_TOLERANCE;
+        let locked = lock_distance <= SINGULAR_TOLERANCE;
         let (mut first, mut third) = if !locked {
             (half_sum - half_diff, half_sum + half_diff)
         } else {
             // Only one combination of the outer angles is fixed; the angle written last
             // (the lecture's ψ) is set to zero and the other takes the whole turn.
-            let whole = if from_zero <= from_half_turn {
+            let whole = if near_zero {
                 2.0 * half_sum
             } else {
                 2.0 * half_diff
             };
             match self.frame {
-                Frame::Extrinsic if from_zero <= from_half_turn => (whole, 0.0),
+                Frame::Extrinsic if near_zero => (whole, 0.0),
                 Frame::Extrinsic => (-whole, 0.0),
                 Frame::Intrinsic => (0.0, whole),
             }
@@ -196,7 +204,7 @@ impl Sequence {
             sequence: *self,
             angles,
             gimbal_lock,
-            lock_distance: from_zero.min(from_half_turn),
+            lock_distance,
         }
     }
 }

@@ -20,7 +20,13 @@ pub const SINGULAR_TOLERANCE: f64 = 1e-15;
 
 /// Wraps an angle into `[0, 2π)`, never returning `2π` itself or `-0.0`.
 pub fn wrap_full_turn(angle: f64) -> f64 {
-    let wrapped = angle.rem_euclid(std::f64::consts::TAU);
+    use std::f64::consts::TAU;
+    // Most angles are within a turn of the range: a branch, not a floating remainder.
+    let wrapped = match angle {
+        a if (0.0..TAU).contains(&a) => a,
+        a if (-TAU..0.0).contains(&a) => a + TAU,
+        a => a.rem_euclid(TAU),
+    };
     if wrapped >= std::f64::consts::TAU {
         0.0
     } else {

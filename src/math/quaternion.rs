@@ -9,6 +9,16 @@ use glam::{DMat3, DQuat};
 /// diagonal) the largest is taken as the pivot, so no square root of a small number and no
 /// division by one is ever formed. Accurate to rounding for every rotation.
 pub fn quaternion_from_matrix(r: &DMat3) -> DQuat {
+    let q = scaled_quaternion_xyzw(r);
+    let norm = q.iter().map(|v| v * v).sum::<f64>().sqrt();
+    let sign = if q[3] < 0.0 { -1.0 } else { 1.0 };
+    let [x, y, z, w] = q.map(|v| sign * v / norm);
+    DQuat::from_xyzw(x, y, z, w)
+}
+
+/// The quaternion of `r` as (x, y, z, w), scaled by an unspecified positive factor and of
+/// either sign: all that ratios and `atan2` need (Shepperd's method, as above).
+pub fn scaled_quaternion_xyzw(r: &DMat3) -> [f64; 4] {
     let m = |row: usize, col: usize| r.col(col)[row];
     let trace = m(0, 0) + m(1, 1) + m(2, 2);
     let candidates = [m(0, 0), m(1, 1), m(2, 2), trace];
@@ -33,10 +43,7 @@ pub fn quaternion_from_matrix(r: &DMat3) -> DQuat {
         q[k] = m(k, i) + m(i, k);
         q[3] = m(k, j) - m(j, k);
     }
-    let norm = q.iter().map(|v| v * v).sum::<f64>().sqrt();
-    let sign = if q[3] < 0.0 { -1.0 } else { 1.0 };
-    let [x, y, z, w] = q.map(|v| sign * v / norm);
-    DQuat::from_xyzw(x, y, z, w)
+    q
 }
 
 /// The rotation matrix of a unit quaternion.

@@ -47,7 +47,7 @@ struct Builder {
     camera: Camera,
     theme: Theme,
     /// Whether the rotated frame is shown (its animation steps go with it).
-    camera_shows_frames: bool,
+    frame_shown: bool,
 }
 
 impl Builder {
@@ -172,7 +172,7 @@ pub fn build_scene(params: &Params, aspect: f64) -> Scene {
         },
         camera: params.camera,
         theme,
-        camera_shows_frames: params.show.contains(Element::Frame),
+        frame_shown: params.show.contains(Element::Frame),
     };
     let animated = params.animation.map(|a| a.evaluate(params));
     let show = shown_while_animating(params);
@@ -291,7 +291,7 @@ fn shown_while_animating(params: &Params) -> ElementSet {
 
 /// The frames after each finished step of an animation, thin and dashed.
 fn steps_done(b: &mut Builder, frames: &[glam::DMat3]) {
-    if !b.camera_shows_frames {
+    if !b.frame_shown {
         return;
     }
     for frame in frames {
