@@ -108,3 +108,72 @@ fn the_window_renders_its_panel_and_view_and_saves_them() {
         "sphere tint (blue over red) at the view's centre: {view_centre:?}"
     );
 }
+
+/// One frame of the window's UI, drawn offscreen (no window needed).
+fn studio_frame(studio: &mut eulerlab::app::Studio) {
+    let size = [640u32, 400];
+    let input = egui::RawInput {
+        screen_rect: Some(egui::Rect::from_min_size(
+            egui::Pos2::ZERO,
+            egui::vec2(640.0, 400.0),
+        )),
+        ..Default::default()
+    };
+    let frame = studio.run_ui(input, size);
+    let target = studio
+        .figures
+        .gpu
+        .device
+        .create_texture(&wgpu::TextureDescriptor {
+            label: None,
+            size: wgpu::Extent3d {
+                width: size[0],
+                height: size[1],
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: wgpu::TextureFormat::Rgba8UnormSrgb,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_DST,
+            view_formats: &[],
+        });
+    studio.paint(&frame, &target);
+}
+
+#[test]
+fn the_screenshot_button_writes_the_view_with_provenance() {
+    use eulerlab::render::gpu::{GpuContext, Workload};
+    let gpu =
+        GpuContext::headless(Workload::OneFigure).expect("an adapter (Mesa's software ones do)");
+    let mut studio = eulerlab::app::Studio::new(
+        gpu,
+        wgpu::TextureFormat::Rgba8UnormSrgb,
+        eulerlab::ui::PanelState::default(),
+    );
+    let dir = tempfile::tempdir().unwrap();
+    studio.screenshot_dir = dir.path().to_path_buf();
+    studio.state.screenshot_size = "0x5".into();
+    studio.state.screenshot_requested = true;
+    studio_frame(&mut studio);
+    let status = studio.state.status.clone().unwrap();
+    assert!(
+        status.starts_with("screenshot failed: --size: '0x5' has a zero side"),
+        "{status}"
+    );
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+
+    studio.state.screenshot_size = "320x240".into();
+    studio.state.screenshot_requested = true;
+    studio_frame(&mut studio);
+    let path = dir.path().join("eulerlab-screenshot-001.png");
+    assert_eq!(
+        studio.state.status.as_deref(),
+        Some(format!("wrote {}", path.display()).as_str())
+    );
+    let bytes = std::fs::read(&path).unwrap();
+    let image = image::load_from_memory(&bytes).unwrap();
+    assert_eq!((image.width(), image.height()), (320, 240));
+    let chunks = eulerlab::export::png::read_text_chunks(&bytes).unwrap();
+    assert!(chunks.iter().any(|(k, _)| k == "eulerlab:params"));
+}

@@ -29,6 +29,8 @@ pub struct Studio {
     egui_renderer: egui_wgpu::Renderer,
     pane: ViewPane,
     last_time: Option<f64>,
+    /// Where the screenshot button writes (the current directory by default).
+    pub screenshot_dir: PathBuf,
 }
 
 impl Studio {
@@ -60,6 +62,7 @@ impl Studio {
             egui_renderer,
             pane,
             last_time: None,
+            screenshot_dir: PathBuf::from("."),
         }
     }
 
@@ -188,7 +191,10 @@ impl Studio {
         ];
         let bytes = encode_png(&figure.image, &text)?;
         let path = (1..)
-            .map(|n| PathBuf::from(format!("eulerlab-screenshot-{n:03}.png")))
+            .map(|n| {
+                self.screenshot_dir
+                    .join(format!("eulerlab-screenshot-{n:03}.png"))
+            })
             .find(|p| !p.exists())
             .expect("a free name");
         write_atomically(&path, &bytes)?;

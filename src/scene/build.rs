@@ -12,7 +12,7 @@ use super::animation::AnimationKind;
 use super::camera::Camera;
 use super::elements::{Element, ElementSet};
 use super::geometry::{any_perpendicular, end_tangent, swept_arc, swept_arc_about};
-use super::palette::{self, Theme, srgb};
+use super::palette::{self, Theme};
 use super::params::{Background, Construction, Params};
 use super::{Cone, Label, Marker, NamedPoint, Polyline, Rgba, Scene};
 use crate::math::AxisAngle;
@@ -204,7 +204,7 @@ pub fn build_scene(params: &Params, aspect: f64) -> Scene {
             ("y", DVec3::Y, palette::Y),
             ("z", DVec3::Z, palette::Z),
         ] {
-            let color = srgb(hex);
+            let color = b.theme.hue(hex);
             b.arrow(
                 Element::Axes,
                 DVec3::ZERO,
@@ -222,7 +222,7 @@ pub fn build_scene(params: &Params, aspect: f64) -> Scene {
             ("o", r.y_axis, palette::Y),
             ("a", r.z_axis, palette::Z),
         ] {
-            let color = srgb(hex);
+            let color = b.theme.hue(hex);
             b.arrow(
                 Element::Frame,
                 DVec3::ZERO,
@@ -300,7 +300,7 @@ fn steps_done(b: &mut Builder, frames: &[glam::DMat3]) {
             (frame.y_axis, palette::Y),
             (frame.z_axis, palette::Z),
         ] {
-            let faint = palette::with_alpha(srgb(hex), 0.45);
+            let faint = palette::with_alpha(b.theme.hue(hex), 0.45);
             b.line(
                 Element::Frame,
                 vec![DVec3::ZERO, column * FRAME_LENGTH],
@@ -349,7 +349,7 @@ fn grid(b: &mut Builder) {
 ///    y to P = Ry(θ) s (for ZYZ down the meridian to (sin θ, 0, cos θ)), then by φ about z
 ///    along the latitude (to Q for ZYZ), with θ and φ marked at the origin.
 fn path(b: &mut Builder, construction: Construction, phi: f64, theta: f64) {
-    let (theta_color, phi_color) = (srgb(palette::THETA), srgb(palette::PHI));
+    let (theta_color, phi_color) = (b.theme.hue(palette::THETA), b.theme.hue(palette::PHI));
     let start = construction.carried_axis().unit();
     let p = ry(theta) * start;
     let end = rz(phi) * p;
@@ -430,7 +430,7 @@ fn path(b: &mut Builder, construction: Construction, phi: f64, theta: f64) {
 ///    it is the isotropy subgroup Rz(ψ) of N carried to Q), drawn as an arc around that point
 ///    from a frame axis before the spin to the same axis after it.
 fn spin(b: &mut Builder, construction: Construction, phi: f64, theta: f64, psi: f64) {
-    let color = srgb(palette::PSI);
+    let color = b.theme.hue(palette::PSI);
     let carried = rz(phi) * ry(theta);
     let axis = carried * construction.carried_axis().unit();
     let before = carried * construction.spin_reference().unit();
@@ -462,7 +462,7 @@ fn spin(b: &mut Builder, construction: Construction, phi: f64, theta: f64, psi: 
     if locked {
         // Gimbal lock: the axis carried here is ±z, so the first turn (φ about z) turns about
         // it too. Drawn inside the spin, the two arcs are seen to add (or cancel).
-        let phi_color = srgb(palette::PHI);
+        let phi_color = b.theme.hue(palette::PHI);
         let inner = radius * 0.6;
         let reference = ry(theta) * construction.spin_reference().unit();
         let phi_arc = swept_arc_about(center, center + reference * inner, DVec3::Z, phi);

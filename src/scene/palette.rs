@@ -74,6 +74,22 @@ pub struct Theme {
 }
 
 impl Theme {
+    /// A palette hue as this background shows it: as it is on a light background, a third
+    /// of the way to white on a dark one (the palette's blue is too dark to read on it).
+    pub fn hue(&self, hex: u32) -> Rgba {
+        let color = srgb(hex);
+        if self.is_dark() {
+            let lift = |c: f32| c + (1.0 - c) * 0.33;
+            [lift(color[0]), lift(color[1]), lift(color[2]), color[3]]
+        } else {
+            color
+        }
+    }
+
+    fn is_dark(&self) -> bool {
+        self.background[3] > 0.0 && self.background[0] < 0.2
+    }
+
     /// A hue as text: darker on a light background, lighter on a dark one, so thin glyphs
     /// keep the contrast of the thicker lines they label.
     pub fn text_tone(&self, color: Rgba) -> Rgba {
