@@ -28,20 +28,11 @@ fn input(time: f64) -> egui::RawInput {
 fn main() {
     let gpu = GpuContext::headless(Workload::OneFigure).expect("an adapter");
     println!("adapter: {}", gpu.describe());
-    let target = gpu.device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("frame"),
-        size: wgpu::Extent3d {
-            width: SIZE[0],
-            height: SIZE[1],
-            depth_or_array_layers: 1,
-        },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format: wgpu::TextureFormat::Rgba8UnormSrgb,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_DST,
-        view_formats: &[],
-    });
+    let target = eulerlab::app::studio::frame_texture(
+        &gpu.device,
+        wgpu::TextureFormat::Rgba8UnormSrgb,
+        SIZE,
+    );
     let mut studio = Studio::new(
         gpu,
         wgpu::TextureFormat::Rgba8UnormSrgb,

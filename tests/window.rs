@@ -120,24 +120,11 @@ fn studio_frame(studio: &mut eulerlab::app::Studio) {
         ..Default::default()
     };
     let frame = studio.run_ui(input, size);
-    let target = studio
-        .figures
-        .gpu
-        .device
-        .create_texture(&wgpu::TextureDescriptor {
-            label: None,
-            size: wgpu::Extent3d {
-                width: size[0],
-                height: size[1],
-                depth_or_array_layers: 1,
-            },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: wgpu::TextureFormat::Rgba8UnormSrgb,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_DST,
-            view_formats: &[],
-        });
+    let target = eulerlab::app::studio::frame_texture(
+        &studio.figures.gpu.device,
+        wgpu::TextureFormat::Rgba8UnormSrgb,
+        size,
+    );
     studio.paint(&frame, &target);
 }
 

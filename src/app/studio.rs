@@ -12,6 +12,31 @@ use crate::render::{DEFAULT_SAMPLE_COUNT, FigureRenderer, GpuContext};
 use crate::ui::{PanelState, help_window, panel};
 use std::path::PathBuf;
 
+/// A texture that a whole frame can be painted onto offscreen and read back from (the
+/// window's screenshot, the frame benchmark, tests).
+pub fn frame_texture(
+    device: &wgpu::Device,
+    format: wgpu::TextureFormat,
+    size: [u32; 2],
+) -> wgpu::Texture {
+    device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("offscreen frame"),
+        size: wgpu::Extent3d {
+            width: size[0],
+            height: size[1],
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+            | wgpu::TextureUsages::COPY_DST
+            | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    })
+}
+
 /// The egui pass of one frame, ready to paint.
 pub struct UiFrame {
     jobs: Vec<egui::ClippedPrimitive>,

@@ -207,22 +207,7 @@ impl Running {
     ) -> Result<(), WindowError> {
         let (width, height) = (self.config.width, self.config.height);
         let device = &self.studio.figures.gpu.device;
-        let texture = device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("window screenshot"),
-            size: wgpu::Extent3d {
-                width,
-                height,
-                depth_or_array_layers: 1,
-            },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: self.config.format,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT
-                | wgpu::TextureUsages::COPY_SRC
-                | wgpu::TextureUsages::COPY_DST,
-            view_formats: &[],
-        });
+        let texture = super::studio::frame_texture(device, self.config.format, [width, height]);
         self.studio.paint(frame, &texture);
         let gpu = &self.studio.figures.gpu;
         let mut pixels = read_texture(&gpu.device, &gpu.queue, &texture, width, height, &mut None)

@@ -42,6 +42,17 @@ pub fn degrees_label(radians: f64) -> String {
     }
 }
 
+/// A turn drawn as an arc: about `axis` through `center`, starting along the unit vector
+/// `from` at `radius`, by `angle`.
+#[derive(Clone, Copy)]
+struct Turn {
+    center: DVec3,
+    axis: DVec3,
+    from: DVec3,
+    radius: f64,
+    angle: f64,
+}
+
 struct Builder {
     scene: Scene,
     camera: Camera,
@@ -111,6 +122,36 @@ impl Builder {
             }
         }
         self.line(element, points, color, width, None);
+    }
+
+    /// A turn's arc with its arrowhead, labelled "name = angle" at its middle, `label_radius`
+    /// from its centre.
+    fn labelled_turn(
+        &mut self,
+        element: Element,
+        turn: Turn,
+        name: &str,
+        color: Rgba,
+        label_radius: f64,
+    ) {
+        let Turn {
+            center,
+            axis,
+            from,
+            radius,
+            angle,
+        } = turn;
+        let arc = swept_arc_about(center, center + from * radius, axis, angle);
+        let label_at =
+            center + crate::math::axis_angle::rodrigues(axis, angle / 2.0) * from * label_radius;
+        self.turning_arc(element, arc, color, 3.0);
+        self.label(
+            element,
+            label_at,
+            format!("{name} = {}", degrees_label(angle)),
+            color,
+            16.0,
+        );
     }
 
     fn marker(&mut self, element: Element, position: DVec3, color: Rgba, radius: f32) {
@@ -448,33 +489,28 @@ fn spin(b: &mut Builder, construction: Construction, phi: f64, theta: f64, psi: 
         1.5,
         Some(DASH * 0.5),
     );
-    let arc = swept_arc_about(center, center + before * radius, axis, psi);
-    let label_at =
-        center + crate::math::axis_angle::rodrigues(axis, psi / 2.0) * before * (radius + 0.09);
-    b.turning_arc(Element::Spin, arc, color, 3.0);
-    b.label(
-        Element::Spin,
-        label_at,
-        format!("ψ = {}", degrees_label(psi)),
-        color,
-        16.0,
-    );
+    let spin = Turn {
+        center,
+        axis,
+        from: before,
+        radius,
+        angle: psi,
+    };
+    b.labelled_turn(Element::Spin, spin, "ψ", color, radius + 0.09);
     if locked {
         // Gimbal lock: the axis carried here is ±z, so the first turn (φ about z) turns about
         // it too. Drawn inside the spin, the two arcs are seen to add (or cancel).
         let phi_color = b.theme.hue(palette::PHI);
         let inner = radius * 0.6;
         let reference = ry(theta) * construction.spin_reference().unit();
-        let phi_arc = swept_arc_about(center, center + reference * inner, DVec3::Z, phi);
-        let phi_at = center + rz(phi / 2.0) * reference * (inner - 0.08);
-        b.turning_arc(Element::Spin, phi_arc, phi_color, 3.0);
-        b.label(
-            Element::Spin,
-            phi_at,
-            format!("φ = {}", degrees_label(phi)),
-            phi_color,
-            16.0,
-        );
+        let first_turn = Turn {
+            center,
+            axis: DVec3::Z,
+            from: reference,
+            radius: inner,
+            angle: phi,
+        };
+        b.labelled_turn(Element::Spin, first_turn, "φ", phi_color, inner - 0.08);
     }
 }
 
