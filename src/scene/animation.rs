@@ -107,41 +107,38 @@ impl AnimationFrame {
                     caption,
                 }
             }
-            AnimationKind::Intrinsic => {
-                let first = r(0, phi * s0);
-                let second = r(1, theta * s1);
-                let third = r(2, psi * s2);
-                let done = [r(0, phi), r(0, phi) * r(1, theta)];
+            AnimationKind::Intrinsic | AnimationKind::Extrinsic => {
+                let intrinsic = self.kind == AnimationKind::Intrinsic;
+                // The turns in the order they happen: the product read left to right about
+                // the moving axes, or right to left about the fixed ones.
+                let order = if intrinsic { [0, 1, 2] } else { [2, 1, 0] };
+                let turn =
+                    |k: usize, fraction: f64| r(order[k], params.angles[order[k]] * fraction);
+                // A turn about a moving axis multiplies from the right, about a fixed one from the left.
+                let then =
+                    |done: DMat3, next: DMat3| if intrinsic { done * next } else { next * done };
+                let rotation = [s0, s1, s2]
+                    .iter()
+                    .enumerate()
+                    .fold(DMat3::IDENTITY, |done, (k, f)| then(done, turn(k, *f)));
+                let steps_done = (0..step)
+                    .scan(DMat3::IDENTITY, |done, k| {
+                        *done = then(*done, turn(k, 1.0));
+                        Some(*done)
+                    })
+                    .collect();
+                let (axis, angle) = (axes[order[step]].letter(), deg(params.angles[order[step]]));
+                let caption = if intrinsic {
+                    let which = ["the axis", "the new axis", "the newest axis"][step];
+                    format!("{}. about {which} {axis} by {angle}", step + 1)
+                } else {
+                    format!("{}. about the fixed {axis} axis by {angle}", step + 1)
+                };
                 Animated {
-                    rotation: first * second * third,
+                    rotation,
                     angles: params.angles,
-                    steps_done: done[..step].to_vec(),
-                    caption: format!(
-                        "{}. about the {} axis {} by {}",
-                        step + 1,
-                        ["", "new", "newest"][step],
-                        axes[step].letter(),
-                        deg([phi, theta, psi][step])
-                    )
-                    .replace("the  axis", "the axis"),
-                }
-            }
-            AnimationKind::Extrinsic => {
-                // The same product read right to left: the last factor turns first.
-                let first = r(2, psi * s0);
-                let second = r(1, theta * s1);
-                let third = r(0, phi * s2);
-                let done = [r(2, psi), r(1, theta) * r(2, psi)];
-                Animated {
-                    rotation: third * second * first,
-                    angles: params.angles,
-                    steps_done: done[..step].to_vec(),
-                    caption: format!(
-                        "{}. about the fixed {} axis by {}",
-                        step + 1,
-                        axes[2 - step].letter(),
-                        deg([psi, theta, phi][step])
-                    ),
+                    steps_done,
+                    caption,
                 }
             }
             AnimationKind::EulerTheorem => {
