@@ -3,7 +3,7 @@
 use crate::convert::ConvertReport;
 use crate::export::atomic::check_writable;
 use crate::export::batch::{SceneFile, render_batch};
-use crate::export::figure::write_figure;
+use crate::export::figure::{Destination, LazyRenderer, render_figure};
 use crate::figure_options::FigureOptions;
 use crate::math::Sequence;
 use crate::render::FigureRenderer;
@@ -53,7 +53,7 @@ pub struct Cli {
 pub enum Command {
     /// Print one rotation in every representation: matrix, ZYZ, ZYX, axis-angle, quaternion, Q
     Convert(ConvertArgs),
-    /// Render the lecture's figure to PNG, without a screen (or a batch from a scene file)
+    /// Render the lecture's figure to PNG, SVG, PDF, TikZ or an animation, without a screen (or a batch from a scene file)
     Render(Box<RenderArgs>),
     /// Open the interactive window (what `eulerlab` with no command does)
     View(Box<ViewArgs>),
@@ -81,8 +81,8 @@ pub struct ViewArgs {
 pub struct RenderArgs {
     #[command(flatten)]
     pub figure: FigureOptions,
-    /// The PNG to write
-    #[arg(short = 'o', long = "out", value_name = "OUT.png")]
+    /// The file to write: .png, .svg, .pdf, .tex (TikZ) or .gif (or see --format)
+    #[arg(short = 'o', long = "out", value_name = "OUT")]
     pub out: Option<PathBuf>,
     /// Also write the pixel position of every named point (N, Q, k+, k-, x, y, z, n, o, a, origin) as JSON
     #[arg(long, value_name = "OUT.json")]
@@ -144,35 +144,50 @@ fn convert(args: &ConvertArgs) -> Result<(), Failure> {
     Ok(())
 }
 
-fn headless_renderer() -> Result<FigureRenderer, Failure> {
-    FigureRenderer::headless(Workload::OneFigure).map_err(Failure::failed)
-}
-
 fn render_one(args: &RenderArgs) -> Result<(), Failure> {
     let spec = args.figure.resolve().map_err(Failure::input)?;
     spec.warnings.iter().for_each(|w| warn(w));
     let out = args.out.as_deref().ok_or_else(|| {
         Failure::input(anyhow::anyhow!(
-            "render needs -o OUT.png (or --scene FILE.toml)"
+            "render needs -o OUT.png (or .svg, .pdf, .tex, .gif; or --scene FILE.toml)"
         ))
     })?;
+    let format = spec.format_for(out).map_err(Failure::input)?;
     check_writable(out).map_err(Failure::input)?;
     if let Some(path) = &args.annotations {
         check_writable(path).map_err(Failure::input)?;
     }
-    let mut renderer = headless_renderer()?;
-    renderer
-        .gpu
-        .check_size(spec.width, spec.height)
-        .map_err(|e| Failure::input(anyhow::anyhow!("--size: {e}")))?;
-    write_figure(
-        &mut renderer,
-        &args.figure,
-        &spec,
-        out,
-        args.annotations.as_deref(),
-    )
-    .map_err(Failure::failed)
+    let mut renderer = LazyRenderer::new(|| {
+        let renderer = FigureRenderer::headless(Workload::OneFigure)?;
+        Ok(renderer)
+    });
+    if !format.is_vector() {
+        let gpu = &renderer.get().map_err(Failure::failed)?.gpu;
+        gpu.check_size(spec.width, spec.height)
+            .map_err(|e| Failure::input(anyhow::anyhow!("--size: {e}")))?;
+    }
+    let bar = progress_bar(spec.animation.map_or(0, |a| u64::from(a.frames)), "frames");
+    let to = Destination {
+        path: out,
+        format,
+        annotations: args.annotations.as_deref(),
+    };
+    let figure = render_figure(&mut renderer, &args.figure, &spec, &to, &mut || bar.inc(1))
+        .map_err(Failure::failed)?;
+    bar.finish_and_clear();
+    figure.write().map_err(Failure::failed)
+}
+
+/// A progress bar on stderr (drawn only on a terminal) for `length` steps.
+fn progress_bar(length: u64, unit: &str) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::new(length);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(&format!(
+            "{{bar:30}} {{pos}}/{{len}} {unit} {{msg}}"
+        ))
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    bar
 }
 
 fn render_scene_file(args: &RenderArgs, path: &std::path::Path) -> Result<(), Failure> {
@@ -192,11 +207,7 @@ fn render_scene_file(args: &RenderArgs, path: &std::path::Path) -> Result<(), Fa
             out_dir.display()
         ))
     })?;
-    let bar = indicatif::ProgressBar::new(file.figures.len() as u64);
-    bar.set_style(
-        indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}")
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-    );
+    let bar = progress_bar(file.figures.len() as u64, "figures");
     let report = render_batch(
         &file,
         &out_dir,

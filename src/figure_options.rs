@@ -1,6 +1,9 @@
 //! The options of one figure, as `eulerlab render` flags or as a table of a scene file (the
 //! same names), and their validation into what the renderer takes. Pure; no GPU.
 
+use crate::figure_format::{
+    AnimationSpec, DEFAULT_FPS, DEFAULT_FRAMES, MAX_FRAMES, OutputFormat, parse_animation_kind,
+};
 use crate::rotation_input::{AngleUnit, InputError, RotationArgs, parse_numbers};
 use crate::scene::{Background, Camera, Construction, ElementSet, Params, Projection, camera};
 use serde::{Deserialize, Deserializer, Serialize};
@@ -70,6 +73,26 @@ pub struct FigureOptions {
     #[arg(long, value_name = "BG")]
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub background: Option<String>,
+    /// The file format: png, svg, pdf, tikz or gif [default: from the output's extension: .png, .svg, .pdf, .tex, .gif]
+    #[arg(long, value_name = "FORMAT")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub format: Option<String>,
+    /// With TikZ: write a whole `standalone` LaTeX document, not just the tikzpicture
+    #[arg(long, num_args = 0..=1, default_missing_value = "true", value_name = "BOOL")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tikz_standalone: Option<bool>,
+    /// Write an animation (APNG for .png, or GIF): construction, intrinsic, extrinsic or euler-turn
+    #[arg(long, value_name = "KIND")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub animate: Option<String>,
+    /// Frames of the animation, 1 to 1000; the last is the still figure [default: 60]
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub frames: Option<i64>,
+    /// Frames per second of the animation, 1 to 60 [default: 20]
+    #[arg(long, value_name = "F", allow_negative_numbers = true)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fps: Option<i64>,
     /// Keys of a scene-file table that are none of the above (an error there).
     #[arg(skip)]
     #[serde(flatten, skip_serializing)]
@@ -100,7 +123,39 @@ pub struct FigureSpec {
     pub scale: f32,
     /// Samples per pixel of the 3D pass.
     pub msaa: u32,
+    /// The format asked for with `--format` (else the output's extension decides).
+    pub format: Option<OutputFormat>,
+    /// TikZ as a whole `standalone` document.
+    pub tikz_standalone: bool,
+    pub animation: Option<AnimationSpec>,
     pub warnings: Vec<String>,
+}
+
+impl FigureSpec {
+    /// The format this figure is written in to `path`: `--format`, else the extension; an
+    /// animation must be raster, and `--tikz-standalone` goes with TikZ only.
+    pub fn format_for(&self, path: &std::path::Path) -> Result<OutputFormat, InputError> {
+        let format = match self.format {
+            Some(format) => format,
+            None => OutputFormat::from_path(path).map_err(|e| invalid("-o", e))?,
+        };
+        if self.animation.is_some() && format.is_vector() {
+            return Err(invalid(
+                "--animate",
+                format!(
+                    "an animation is written as PNG (APNG) or GIF, not {}",
+                    format.name()
+                ),
+            ));
+        }
+        if self.tikz_standalone && format != OutputFormat::Tikz {
+            return Err(invalid(
+                "--tikz-standalone",
+                format!("only TikZ output (.tex) has it, not {}", format.name()),
+            ));
+        }
+        Ok(format)
+    }
 }
 
 pub const DEFAULT_SIZE: (u32, u32) = (800, 600);
@@ -162,6 +217,11 @@ impl FigureOptions {
             background: given(&self.background, &defaults.background),
             construction: given(&self.construction, &defaults.construction),
             msaa: self.msaa.or(defaults.msaa),
+            format: given(&self.format, &defaults.format),
+            tikz_standalone: self.tikz_standalone.or(defaults.tikz_standalone),
+            animate: given(&self.animate, &defaults.animate),
+            frames: self.frames.or(defaults.frames),
+            fps: self.fps.or(defaults.fps),
             unknown: Default::default(),
         }
     }
@@ -272,14 +332,53 @@ impl FigureOptions {
         if ![1, 4].contains(&msaa) {
             return Err(invalid("--msaa", format!("{msaa} samples: give 1 or 4")));
         }
+        let format = self
+            .format
+            .as_deref()
+            .map(|f| {
+                f.parse::<OutputFormat>()
+                    .map_err(|e| invalid("--format", e))
+            })
+            .transpose()?;
         Ok(FigureSpec {
             params,
             width,
             height,
             scale: scale as f32,
             msaa,
+            format,
+            tikz_standalone: self.tikz_standalone.unwrap_or(false),
+            animation: self.animation()?,
             warnings,
         })
+    }
+
+    /// `--animate`, `--frames` and `--fps`, checked.
+    fn animation(&self) -> Result<Option<AnimationSpec>, InputError> {
+        let Some(name) = &self.animate else {
+            for (flag, given) in [
+                ("--frames", self.frames.is_some()),
+                ("--fps", self.fps.is_some()),
+            ] {
+                if given {
+                    return Err(invalid(flag, "goes with --animate KIND".into()));
+                }
+            }
+            return Ok(None);
+        };
+        let kind = parse_animation_kind(name).map_err(|e| invalid("--animate", e))?;
+        let count = |flag: &str, value: Option<i64>, default: u32, high: u32| {
+            let value = value.unwrap_or(i64::from(default));
+            u32::try_from(value)
+                .ok()
+                .filter(|v| (1..=high).contains(v))
+                .ok_or_else(|| invalid(flag, format!("{value} is out of range: give 1 to {high}")))
+        };
+        Ok(Some(AnimationSpec {
+            kind,
+            frames: count("--frames", self.frames, DEFAULT_FRAMES, MAX_FRAMES)?,
+            fps: count("--fps", self.fps, DEFAULT_FPS, 60)?,
+        }))
     }
 }
 
@@ -355,6 +454,73 @@ mod tests {
         assert!(err(|o| o.construction = Some("xyz".into())).starts_with("--construction:"));
         assert!(err(|o| o.msaa = Some(3)).starts_with("--msaa:"));
         assert!(err(|o| o.rotation.zyx = Some("1,2".into())).starts_with("--zyx:"));
+        assert_eq!(
+            err(|o| o.format = Some("jpg".into())),
+            "--format: unknown format 'jpg' (known: png, svg, pdf, tikz, gif)"
+        );
+        assert!(
+            err(|o| o.animate = Some("spin".into()))
+                .starts_with("--animate: unknown animation 'spin'")
+        );
+        assert!(err(|o| o.frames = Some(10)).starts_with("--frames: goes with --animate"));
+        let animated = |frames: Option<i64>, fps: Option<i64>| {
+            options(|o| {
+                o.animate = Some("construction".into());
+                o.frames = frames;
+                o.fps = fps;
+            })
+            .resolve()
+            .map_err(|e| e.to_string())
+        };
+        assert_eq!(
+            animated(Some(0), None).unwrap_err(),
+            "--frames: 0 is out of range: give 1 to 1000"
+        );
+        assert!(
+            animated(Some(1001), None)
+                .unwrap_err()
+                .starts_with("--frames:")
+        );
+        assert!(animated(None, Some(0)).unwrap_err().starts_with("--fps:"));
+        assert!(animated(None, Some(61)).unwrap_err().starts_with("--fps:"));
+        assert!(animated(Some(1000), Some(60)).is_ok());
+    }
+
+    #[test]
+    fn the_format_follows_the_flag_then_the_extension() {
+        use std::path::Path;
+        let spec = FigureOptions::default().resolve().unwrap();
+        assert_eq!(spec.format_for(Path::new("f.svg")), Ok(OutputFormat::Svg));
+        assert!(
+            spec.format_for(Path::new("f.jpg"))
+                .unwrap_err()
+                .to_string()
+                .starts_with("-o: unknown extension '.jpg'")
+        );
+        let spec = options(|o| o.format = Some("tikz".into()))
+            .resolve()
+            .unwrap();
+        assert_eq!(spec.format_for(Path::new("f.png")), Ok(OutputFormat::Tikz));
+        let spec = options(|o| o.animate = Some("euler-turn".into()))
+            .resolve()
+            .unwrap();
+        assert_eq!(spec.format_for(Path::new("f.gif")), Ok(OutputFormat::Gif));
+        assert!(
+            spec.format_for(Path::new("f.pdf"))
+                .unwrap_err()
+                .to_string()
+                .starts_with("--animate: an animation is written as PNG (APNG) or GIF, not pdf")
+        );
+        let spec = options(|o| o.tikz_standalone = Some(true))
+            .resolve()
+            .unwrap();
+        assert!(spec.format_for(Path::new("f.tex")).is_ok());
+        assert!(
+            spec.format_for(Path::new("f.svg"))
+                .unwrap_err()
+                .to_string()
+                .starts_with("--tikz-standalone:")
+        );
     }
 
     #[test]

@@ -205,6 +205,9 @@ impl Studio {
             height,
             scale: 1.0,
             msaa: DEFAULT_SAMPLE_COUNT,
+            format: None,
+            tikz_standalone: false,
+            animation: None,
             warnings: Vec::new(),
         };
         let figure =

@@ -1,7 +1,7 @@
-//! `--annotations`: the pixel position of every named point of a figure, for placing LaTeX
-//! labels over the PNG.
+//! `--annotations`: the pixel position of every named point of a figure (from the same
+//! projection the vector figures are drawn with), for placing LaTeX labels over a figure.
 
-use crate::scene::camera::pixel_of;
+use crate::projected::named_points;
 use crate::scene::{Camera, Scene};
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -28,19 +28,17 @@ impl Annotations {
     pub fn new(scene: &Scene, camera: &Camera, width: u32, height: u32) -> Annotations {
         let m = scene.clip_from_world;
         let rows = m.transpose().to_cols_array_2d();
-        let points = scene
-            .named_points
-            .iter()
-            .filter_map(|p| {
-                let pixel = pixel_of(&m, p.world, width as f64, height as f64)?;
-                Some((
+        let points = named_points(scene, camera, width, height)
+            .into_iter()
+            .map(|p| {
+                (
                     p.name.to_string(),
                     AnnotatedPoint {
                         world: p.world.to_array(),
-                        pixel,
-                        visible: !camera.sphere_hides(p.world),
+                        pixel: p.pixel,
+                        visible: p.visible,
                     },
-                ))
+                )
             })
             .collect();
         Annotations {

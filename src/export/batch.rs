@@ -8,11 +8,13 @@
 //! [[figure]]
 //! name = "north-pole-path"  # written as north-pole-path.png
 //! zyz = "30,45,60"
+//! format = "pdf"            # or png (the default), svg, tikz, gif; also at the top
 //! hide = ["euler-axis", "spin"]
 //! annotations = true        # also north-pole-path.json
 //! ```
 
-use super::figure::{FinishedFigure, render_figure};
+use super::figure::{Destination, FinishedFigure, LazyRenderer, render_figure};
+use crate::figure_format::OutputFormat;
 use crate::figure_options::{FigureOptions, FigureSpec};
 use crate::render::FigureRenderer;
 use std::collections::BTreeSet;
@@ -196,8 +198,8 @@ pub fn resolve_all(file: &SceneFile) -> Vec<Result<(FigureOptions, FigureSpec), 
         .collect()
 }
 
-/// Renders every good figure of `file` into `out_dir`; `renderer` is made only if some
-/// figure is good. `progress` is told after each figure. The GPU renders one figure while a
+/// Renders every good figure of `file` into `out_dir` (each as `NAME.EXT` for its format);
+/// `renderer` is made only if some good figure is raster. `progress` is told after each figure. The GPU renders one figure while a
 /// second thread encodes and writes the one before.
 pub fn render_batch(
     file: &SceneFile,
@@ -208,17 +210,14 @@ pub fn render_batch(
     let mut report = BatchReport::default();
     let resolved = resolve_all(file);
     let mut outcomes: Vec<Result<Vec<PathBuf>, String>> = Vec::with_capacity(resolved.len());
-    let mut renderer = None;
-    let mut make_renderer = Some(make_renderer);
+    let mut renderer = LazyRenderer::new(make_renderer);
     let (to_writer, finished) = std::sync::mpsc::sync_channel::<(usize, FinishedFigure)>(2);
     let written = std::thread::scope(|scope| {
         let writer = scope.spawn(move || {
             finished
                 .into_iter()
                 .map(|(index, figure)| {
-                    let files = std::iter::once(figure.png_path.clone())
-                        .chain(figure.annotations_path.clone())
-                        .collect();
+                    let files = figure.files();
                     (
                         index,
                         figure.write().map(|()| files).map_err(|e| format!("{e:#}")),
@@ -233,16 +232,19 @@ pub fn render_batch(
                         .iter()
                         .map(|w| format!("figure '{}': {w}", entry.name)),
                 );
-                if renderer.is_none() {
-                    let make = make_renderer.take().expect("made once");
-                    renderer = Some(make().map_err(|e| format!("{e:#}"))?);
-                }
-                let renderer = renderer.as_mut().expect("just made");
-                let png = out_dir.join(format!("{}.png", entry.name));
+                let format = spec.format.unwrap_or(OutputFormat::Png);
+                let path = out_dir.join(format!("{}.{}", entry.name, format.extension()));
+                spec.format_for(&path)
+                    .map_err(|e| one_line(&e.to_string()))?;
                 let json = entry
                     .annotations
                     .then(|| out_dir.join(format!("{}.json", entry.name)));
-                render_figure(renderer, &options, &spec, &png, json.as_deref())
+                let to = Destination {
+                    path: &path,
+                    format,
+                    annotations: json.as_deref(),
+                };
+                render_figure(&mut renderer, &options, &spec, &to, &mut || {})
                     .map_err(|e| format!("{e:#}"))
             });
             match rendered {

@@ -31,25 +31,46 @@ pub fn encode_png(
     image: &image::RgbaImage,
     text: &[(&str, String)],
 ) -> Result<Vec<u8>, EncodeError> {
+    encode_frames(std::slice::from_ref(image), None, text)
+}
+
+/// Frames of one size as PNG bytes: one frame is a still PNG; more, with `delay` (seconds
+/// as numerator and denominator), an animated PNG (APNG) that loops for ever. Browsers,
+/// and viewers without APNG, show the first frame as the still image.
+pub fn encode_frames(
+    frames: &[image::RgbaImage],
+    delay: Option<(u16, u16)>,
+    text: &[(&str, String)],
+) -> Result<Vec<u8>, EncodeError> {
+    let error = |e: png::EncodingError| EncodeError(e.to_string());
+    let first = frames
+        .first()
+        .ok_or_else(|| EncodeError("no frames".into()))?;
     let mut bytes = Vec::new();
     {
-        let mut encoder = png::Encoder::new(&mut bytes, image.width(), image.height());
+        let mut encoder = png::Encoder::new(&mut bytes, first.width(), first.height());
         encoder.set_color(png::ColorType::Rgba);
         encoder.set_depth(png::BitDepth::Eight);
         encoder.set_compression(png::Compression::Fast);
         encoder.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
+        if let (true, Some((numerator, denominator))) = (frames.len() > 1, delay) {
+            encoder
+                .set_animated(frames.len() as u32, 0)
+                .map_err(error)?;
+            encoder
+                .set_frame_delay(numerator, denominator)
+                .map_err(error)?;
+        }
         for (key, value) in text {
             encoder
                 .add_text_chunk(key.to_string(), ascii_json(value))
-                .map_err(|e| EncodeError(e.to_string()))?;
+                .map_err(error)?;
         }
-        let mut writer = encoder
-            .write_header()
-            .map_err(|e| EncodeError(e.to_string()))?;
-        writer
-            .write_image_data(image.as_raw())
-            .map_err(|e| EncodeError(e.to_string()))?;
-        writer.finish().map_err(|e| EncodeError(e.to_string()))?;
+        let mut writer = encoder.write_header().map_err(error)?;
+        for frame in frames {
+            writer.write_image_data(frame.as_raw()).map_err(error)?;
+        }
+        writer.finish().map_err(error)?;
     }
     Ok(bytes)
 }

@@ -2,6 +2,7 @@
 //! own painter, the headless path runs a private egui pass over the rendered image, and both
 //! call `paint_labels`, so the window and the PNG share one text path.
 
+use crate::projected::layout::{Rect as Rect2, beside_offset, free_spot};
 use crate::scene::{Rgba, Scene, camera::pixel_of};
 use egui::{Color32, FontId, Pos2, Rect};
 
@@ -44,53 +45,18 @@ fn haloed_galley(
     painter.galley(at, galley, color);
 }
 
-/// Where a label of `size` goes: centred on its anchor if that space is free, else the
-/// nearest free spot around it (labels never cover each other).
-fn free_spot(center: Pos2, size: egui::Vec2, placed: &[Rect]) -> Rect {
-    let step = size.y * 0.8;
-    let rings = [(0.0, 0.0)].into_iter().chain((1..=3).flat_map(|ring| {
-        [
-            (0.0, -1.0),
-            (1.0, 0.0),
-            (0.0, 1.0),
-            (-1.0, 0.0),
-            (1.0, -1.0),
-            (1.0, 1.0),
-            (-1.0, 1.0),
-            (-1.0, -1.0),
-        ]
-        .map(|(x, y)| (x * ring as f32, y * ring as f32))
-    }));
-    let mut first = None;
-    for (dx, dy) in rings {
-        let rect = Rect::from_center_size(
-            center + egui::vec2(dx * (size.x * 0.5 + step * 0.5), dy * step),
-            size,
-        );
-        first.get_or_insert(rect);
-        if !placed.iter().any(|p| p.expand(1.0).intersects(rect)) {
-            return rect;
-        }
-    }
-    first.unwrap_or(Rect::from_center_size(center, size))
+fn to_egui(rect: Rect2) -> Rect {
+    Rect::from_min_max(
+        Pos2::new(rect.min[0] as f32, rect.min[1] as f32),
+        Pos2::new(rect.max[0] as f32, rect.max[1] as f32),
+    )
 }
 
-/// An offset (points) that moves a label off the radius through its anchor, to the side
-/// away from the middle of the view.
-fn beside_offset(scene: &Scene, anchor: glam::DVec3, rect: Rect, size: egui::Vec2) -> egui::Vec2 {
-    let (w, h) = (rect.width() as f64, rect.height() as f64);
-    let (Some(o), Some(p)) = (
-        pixel_of(&scene.clip_from_world, glam::DVec3::ZERO, w, h),
-        pixel_of(&scene.clip_from_world, anchor, w, h),
-    ) else {
-        return egui::Vec2::ZERO;
-    };
-    let radial = egui::vec2((p[0] - o[0]) as f32, (p[1] - o[1]) as f32).normalized();
-    let mut side = egui::vec2(-radial.y, radial.x);
-    if side.x < 0.0 {
-        side = -side;
+fn from_egui(rect: Rect) -> Rect2 {
+    Rect2 {
+        min: [f64::from(rect.min.x), f64::from(rect.min.y)],
+        max: [f64::from(rect.max.x), f64::from(rect.max.y)],
     }
-    side * (size.x * 0.5 + 6.0)
 }
 
 /// Paints the scene's labels and notes into `rect` (points), where the 3D view lies.
@@ -102,11 +68,11 @@ pub fn paint_labels(painter: &egui::Painter, scene: &Scene, rect: Rect) {
     };
     let ink = color32(scene.text_color);
     let halo = |alpha: f32| color32([background[0], background[1], background[2], 0.85 * alpha]);
-    let mut placed: Vec<Rect> = Vec::new();
+    let mut placed: Vec<Rect2> = Vec::new();
     for (i, note) in scene.notes.iter().enumerate() {
         let galley = painter.layout_no_wrap(note.clone(), FontId::proportional(14.0), ink);
         let at = rect.min + egui::vec2(14.0, 12.0 + 20.0 * i as f32);
-        placed.push(Rect::from_min_size(at, galley.size()));
+        placed.push(from_egui(Rect::from_min_size(at, galley.size())));
         haloed_galley(painter, at, galley, 14.0, ink, halo(1.0));
     }
     for label in &scene.labels {
@@ -127,12 +93,21 @@ pub fn paint_labels(painter: &egui::Painter, scene: &Scene, rect: Rect) {
         ]);
         let galley =
             painter.layout_no_wrap(label.text.clone(), FontId::proportional(label.size), color);
-        let mut center = rect.min + egui::vec2(x as f32, y as f32);
+        let size = [f64::from(galley.size().x), f64::from(galley.size().y)];
+        let mut center = [f64::from(rect.min.x) + x, f64::from(rect.min.y) + y];
         if label.beside_radius {
-            center += beside_offset(scene, label.anchor, rect, galley.size());
+            let [dx, dy] = beside_offset(
+                scene,
+                label.anchor,
+                f64::from(rect.width()),
+                f64::from(rect.height()),
+                size,
+            );
+            center = [center[0] + dx, center[1] + dy];
         }
-        let spot = free_spot(center, galley.size(), &placed);
+        let spot = free_spot(center, size, &placed);
         placed.push(spot);
+        let spot = to_egui(spot);
         haloed_galley(painter, spot.min, galley, label.size, color, halo(alpha));
     }
 }
@@ -222,16 +197,6 @@ impl LabelOverlay {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn labels_move_aside_rather_than_overlap() {
-        let size = egui::vec2(30.0, 16.0);
-        let first = free_spot(Pos2::new(100.0, 100.0), size, &[]);
-        assert_eq!(first.center(), Pos2::new(100.0, 100.0));
-        let second = free_spot(Pos2::new(104.0, 102.0), size, &[first]);
-        assert!(!second.expand(1.0).intersects(first));
-        assert!(second.center().distance(Pos2::new(104.0, 102.0)) < 40.0);
-    }
 
     #[test]
     fn colours_convert_to_srgb() {

@@ -40,6 +40,12 @@ pub fn srgb8(c: Rgba) -> [u8; 4] {
     ]
 }
 
+/// A linear RGBA colour as an sRGB hex triple, `RRGGBB` (the alpha left out).
+pub fn srgb_hex(c: Rgba) -> String {
+    let [r, g, b, _] = srgb8(c);
+    format!("{r:02X}{g:02X}{b:02X}")
+}
+
 /// The same colour with another opacity.
 pub fn with_alpha(color: Rgba, alpha: f32) -> Rgba {
     [color[0], color[1], color[2], alpha]

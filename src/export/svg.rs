@@ -1,0 +1,263 @@
+//! SVG: the projected figure as an SVG document, every element in a `<g>` named as `--show`
+//! names it (what the sphere covers in `NAME-behind-sphere`, both with `class="NAME"`), so
+//! it can be restyled in Inkscape; text as `<text>`.
+
+use super::figure::Provenance;
+use crate::projected::font::FONT_FAMILY;
+use crate::projected::{Projected, Shape, ShapeKind, Text};
+use crate::scene::Rgba;
+use crate::scene::palette::srgb_hex;
+use svg::node::element::path::Data;
+use svg::node::element::{
+    Circle, Definitions, Description, Group, Path, Polygon, RadialGradient, Rectangle, Stop,
+    Text as SvgText, Title,
+};
+use svg::{Document, Node};
+
+/// A number for SVG: two decimals at most (a hundredth of a pixel).
+fn number(value: f64) -> String {
+    super::decimal(value, 2)
+}
+
+/// A coordinate rounded to a hundredth of a pixel, for path data.
+fn hundredths(value: f64) -> f32 {
+    ((value * 100.0).round() / 100.0) as f32
+}
+
+fn points(points: &[[f64; 2]]) -> String {
+    points
+        .iter()
+        .map(|p| format!("{},{}", number(p[0]), number(p[1])))
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+fn hex(color: Rgba) -> String {
+    format!("#{}", srgb_hex(color))
+}
+
+fn with_fill<T: svg::Node>(mut node: T, color: Rgba) -> T {
+    node.assign("fill", hex(color));
+    if color[3] < 1.0 {
+        node.assign("fill-opacity", number(f64::from(color[3])));
+    }
+    node
+}
+
+const SPHERE_GRADIENT: &str = "sphere-shading";
+
+fn shape_node(shape: &Shape) -> Box<dyn svg::Node> {
+    match &shape.kind {
+        ShapeKind::Stroke {
+            points: line,
+            width,
+            dash,
+        } => {
+            let mut data = Data::new();
+            for (i, p) in line.iter().enumerate() {
+                let at = (hundredths(p[0]), hundredths(p[1]));
+                data = if i == 0 {
+                    data.move_to(at)
+                } else {
+                    data.line_to(at)
+                };
+            }
+            let mut path = Path::new()
+                .set("d", data)
+                .set("fill", "none")
+                .set("stroke", hex(shape.color))
+                .set("stroke-width", number(*width))
+                .set("stroke-linejoin", "round")
+                .set(
+                    "stroke-linecap",
+                    if dash.is_some() { "butt" } else { "round" },
+                );
+            if shape.color[3] < 1.0 {
+                path = path.set("stroke-opacity", number(f64::from(shape.color[3])));
+            }
+            if let Some(dash) = dash {
+                path = path
+                    .set("stroke-dasharray", format!("{0} {0}", number(dash.length)))
+                    .set("stroke-dashoffset", number(dash.offset));
+            }
+            Box::new(path)
+        }
+        ShapeKind::Polygon { points: hull } => Box::new(with_fill(
+            Polygon::new().set("points", points(hull)),
+            shape.color,
+        )),
+        ShapeKind::Disc { center, radius } => Box::new(with_fill(
+            Circle::new()
+                .set("cx", number(center[0]))
+                .set("cy", number(center[1]))
+                .set("r", number(*radius)),
+            shape.color,
+        )),
+        ShapeKind::Sphere { outline, .. } => Box::new(
+            Polygon::new()
+                .set("points", points(outline))
+                .set("fill", format!("url(#{SPHERE_GRADIENT})")),
+        ),
+    }
+}
+
+fn gradient(shape: &Shape) -> Option<RadialGradient> {
+    let ShapeKind::Sphere {
+        center,
+        radius,
+        stops,
+        ..
+    } = &shape.kind
+    else {
+        return None;
+    };
+    let mut gradient = RadialGradient::new()
+        .set("id", SPHERE_GRADIENT)
+        .set("gradientUnits", "userSpaceOnUse")
+        .set("cx", number(center[0]))
+        .set("cy", number(center[1]))
+        .set("r", number(*radius));
+    for stop in stops {
+        gradient = gradient.add(
+            Stop::new()
+                .set("offset", number(stop.offset))
+                .set("stop-color", hex(stop.color))
+                .set("stop-opacity", number(f64::from(stop.color[3]))),
+        );
+    }
+    Some(gradient)
+}
+
+fn text_node(text: &Text) -> SvgText {
+    let [x, y] = text.start();
+    let mut node = SvgText::new(text.text.clone())
+        .set("x", number(x))
+        .set("y", number(y))
+        .set("font-size", number(text.size))
+        .set("stroke", hex(text.halo))
+        .set("stroke-opacity", number(f64::from(text.halo[3])))
+        .set("stroke-width", number((text.size / 6.0).max(1.5)))
+        .set("stroke-linejoin", "round")
+        .set("paint-order", "stroke")
+        .set("class", text.element.name());
+    node = with_fill(node, text.color);
+    node
+}
+
+/// The group id of a run of shapes.
+fn group_id(shape: &Shape) -> String {
+    if shape.behind_sphere {
+        format!("{}-behind-sphere", shape.element.name())
+    } else {
+        shape.element.name().to_string()
+    }
+}
+
+/// The figure as an SVG document, the program in its `<title>` and the parameters (JSON)
+/// in its `<desc>`.
+pub fn svg_document(figure: &Projected, provenance: &Provenance) -> String {
+    let (w, h) = (figure.width, figure.height);
+    let mut document = Document::new()
+        .set("width", number(w))
+        .set("height", number(h))
+        .set("viewBox", format!("0 0 {} {}", number(w), number(h)))
+        .add(Title::new(provenance.software.clone()))
+        .add(Description::new().add(svg::node::Text::new(provenance.params.clone())));
+    let mut definitions = Definitions::new();
+    for gradient in figure.shapes.iter().filter_map(gradient) {
+        definitions = definitions.add(gradient);
+    }
+    document = document.add(definitions);
+    if figure.background[3] > 0.0 {
+        document = document.add(with_fill(
+            Rectangle::new()
+                .set("id", "background")
+                .set("width", number(w))
+                .set("height", number(h)),
+            figure.background,
+        ));
+    }
+    let mut current: Option<(String, Group)> = None;
+    for shape in &figure.shapes {
+        let id = group_id(shape);
+        if current.as_ref().is_none_or(|(open, _)| *open != id) {
+            if let Some((_, group)) = current.take() {
+                document = document.add(group);
+            }
+            let group = Group::new()
+                .set("id", id.clone())
+                .set("class", shape.element.name());
+            current = Some((id, group));
+        }
+        if let Some((_, group)) = current.as_mut() {
+            group.append(shape_node(shape));
+        }
+    }
+    if let Some((_, group)) = current {
+        document = document.add(group);
+    }
+    if !figure.texts.is_empty() {
+        let mut labels = Group::new()
+            .set("id", "labels")
+            .set("font-family", FONT_FAMILY);
+        for text in &figure.texts {
+            labels = labels.add(text_node(text));
+        }
+        document = document.add(labels);
+    }
+    document.to_string()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::projected::project;
+    use crate::scene::{Element, Params, build_scene};
+
+    fn lecture_svg() -> String {
+        let params = Params::default();
+        let scene = build_scene(&params, 4.0 / 3.0);
+        let provenance = Provenance {
+            software: "eulerlab test".into(),
+            params: "{\"a\": \"<&>\"}".into(),
+        };
+        svg_document(&project(&scene, &params.camera, 800, 600, 1.0), &provenance)
+    }
+
+    #[test]
+    fn every_element_has_its_group_and_text_is_text() {
+        let svg = lecture_svg();
+        for e in Element::ALL {
+            assert!(
+                svg.contains(&format!("<g class=\"{0}\" id=\"{0}\"", e.name()))
+                    || svg.contains(&format!("id=\"{}\"", e.name())),
+                "{e}"
+            );
+        }
+        assert!(svg.contains("id=\"axes-behind-sphere\""));
+        assert!(svg.contains(">\nQ\n</text>"));
+        assert!(svg.contains(">\nθ = 45°\n</text>"));
+        assert!(svg.contains("<radialGradient"));
+        assert!(svg.contains("stroke-dasharray"));
+    }
+
+    #[test]
+    fn ids_are_unique() {
+        let svg = lecture_svg();
+        let ids: Vec<&str> = svg
+            .split("id=\"")
+            .skip(1)
+            .map(|s| s.split('"').next().unwrap())
+            .collect();
+        let unique: std::collections::BTreeSet<&&str> = ids.iter().collect();
+        assert_eq!(ids.len(), unique.len(), "{ids:?}");
+    }
+
+    #[test]
+    fn numbers_are_short() {
+        assert_eq!(number(1.0), "1");
+        assert_eq!(number(1.256), "1.26");
+        assert_eq!(number(-0.001), "0");
+        assert_eq!(number(400.5), "400.5");
+    }
+}

@@ -1,0 +1,127 @@
+//! Where labels go: each beside its anchor, moved aside where it would cover a label already
+//! placed. One rule for the PNG's label pass and the vector back ends, so both agree.
+
+use crate::scene::Scene;
+use crate::scene::camera::pixel_of;
+
+/// An axis-aligned box in image coordinates (x right, y down).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rect {
+    pub min: [f64; 2],
+    pub max: [f64; 2],
+}
+
+impl Rect {
+    pub fn from_center_size(center: [f64; 2], size: [f64; 2]) -> Rect {
+        Rect {
+            min: [center[0] - size[0] / 2.0, center[1] - size[1] / 2.0],
+            max: [center[0] + size[0] / 2.0, center[1] + size[1] / 2.0],
+        }
+    }
+
+    pub fn from_min_size(min: [f64; 2], size: [f64; 2]) -> Rect {
+        Rect {
+            min,
+            max: [min[0] + size[0], min[1] + size[1]],
+        }
+    }
+
+    pub fn center(&self) -> [f64; 2] {
+        [
+            (self.min[0] + self.max[0]) / 2.0,
+            (self.min[1] + self.max[1]) / 2.0,
+        ]
+    }
+
+    fn expand(&self, by: f64) -> Rect {
+        Rect {
+            min: [self.min[0] - by, self.min[1] - by],
+            max: [self.max[0] + by, self.max[1] + by],
+        }
+    }
+
+    fn intersects(&self, other: &Rect) -> bool {
+        self.min[0] <= other.max[0]
+            && other.min[0] <= self.max[0]
+            && self.min[1] <= other.max[1]
+            && other.min[1] <= self.max[1]
+    }
+}
+
+/// Where a label of `size` goes: centred on `center` if that space is free, else the nearest
+/// free spot in rings around it (labels never cover each other).
+pub fn free_spot(center: [f64; 2], size: [f64; 2], placed: &[Rect]) -> Rect {
+    let step = size[1] * 0.8;
+    let rings = [(0.0, 0.0)].into_iter().chain((1..=3).flat_map(|ring| {
+        [
+            (0.0, -1.0),
+            (1.0, 0.0),
+            (0.0, 1.0),
+            (-1.0, 0.0),
+            (1.0, -1.0),
+            (1.0, 1.0),
+            (-1.0, 1.0),
+            (-1.0, -1.0),
+        ]
+        .map(|(x, y)| (x * f64::from(ring), y * f64::from(ring)))
+    }));
+    let mut first = None;
+    for (dx, dy) in rings {
+        let rect = Rect::from_center_size(
+            [
+                center[0] + dx * (size[0] * 0.5 + step * 0.5),
+                center[1] + dy * step,
+            ],
+            size,
+        );
+        first.get_or_insert(rect);
+        if !placed.iter().any(|p| p.expand(1.0).intersects(&rect)) {
+            return rect;
+        }
+    }
+    first.unwrap_or(Rect::from_center_size(center, size))
+}
+
+/// An offset that moves a label of `size` off the radius through its anchor, to the side
+/// away from the middle of a view of `width × height`.
+pub fn beside_offset(
+    scene: &Scene,
+    anchor: glam::DVec3,
+    width: f64,
+    height: f64,
+    size: [f64; 2],
+) -> [f64; 2] {
+    let (Some(o), Some(p)) = (
+        pixel_of(&scene.clip_from_world, glam::DVec3::ZERO, width, height),
+        pixel_of(&scene.clip_from_world, anchor, width, height),
+    ) else {
+        return [0.0, 0.0];
+    };
+    let (dx, dy) = (p[0] - o[0], p[1] - o[1]);
+    let length = dx.hypot(dy);
+    if length < 1e-9 {
+        return [0.0, 0.0];
+    }
+    let mut side = [-dy / length, dx / length];
+    if side[0] < 0.0 {
+        side = [-side[0], -side[1]];
+    }
+    let reach = size[0] * 0.5 + 6.0;
+    [side[0] * reach, side[1] * reach]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn labels_move_aside_rather_than_overlap() {
+        let size = [30.0, 16.0];
+        let first = free_spot([100.0, 100.0], size, &[]);
+        assert_eq!(first.center(), [100.0, 100.0]);
+        let second = free_spot([104.0, 102.0], size, &[first]);
+        assert!(!second.expand(1.0).intersects(&first));
+        let c = second.center();
+        assert!((c[0] - 104.0).hypot(c[1] - 102.0) < 40.0);
+    }
+}

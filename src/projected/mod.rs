@@ -1,0 +1,401 @@
+//! The figure as a flat picture: `Scene` + camera → 2D primitives in image coordinates
+//! (pixels, x right, y down, from the top-left corner), in painting order, each line split
+//! where it passes behind the sphere. Pure (no GPU): the SVG, PDF and TikZ writers are thin
+//! back ends over it, and the annotations take their points from it.
+//!
+//! Painting order, which stands in for the GPU's depth test:
+//! 1. what the sphere's front surface covers (inside it or behind it), element by element;
+//! 2. the translucent sphere, a radial gradient that thickens towards its outline, so what
+//!    lies behind it shows through dimmed exactly where the PNG dims it;
+//! 3. what is in front, element by element (strokes, then arrowheads, then markers);
+//! 4. the labels and captions, each with a halo in the background's colour.
+
+pub mod font;
+pub mod layout;
+mod split;
+
+use crate::scene::camera::pixel_of;
+use crate::scene::{Camera, Element, Rgba, Scene};
+use font::FontMetrics;
+use glam::DVec3;
+use layout::{Rect, beside_offset, free_spot};
+
+/// A point in the image, in pixels.
+pub type Point2 = [f64; 2];
+
+/// A dash pattern: dashes and gaps of one length (pixels), starting `offset` pixels into
+/// the pattern.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Dash {
+    pub length: f64,
+    pub offset: f64,
+}
+
+/// One colour stop of the sphere's radial gradient: `offset` 0 at the centre, 1 at the
+/// outline; the colour's alpha is the stop's opacity.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GradientStop {
+    pub offset: f64,
+    pub color: Rgba,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum ShapeKind {
+    /// An open polyline stroked `width` pixels wide: round caps and joins when solid, butt
+    /// caps when dashed (as the PNG cuts its dashes).
+    Stroke {
+        points: Vec<Point2>,
+        width: f64,
+        dash: Option<Dash>,
+    },
+    /// A filled convex polygon: an arrowhead's silhouette.
+    Polygon { points: Vec<Point2> },
+    /// A filled disc: a marker, or the ring in the background's colour under it.
+    Disc { center: Point2, radius: f64 },
+    /// The unit sphere: its outline (closed) and a radial gradient about `center`.
+    Sphere {
+        outline: Vec<Point2>,
+        center: Point2,
+        radius: f64,
+        stops: Vec<GradientStop>,
+    },
+}
+
+/// A primitive with the element it belongs to and its colour (linear, straight alpha).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Shape {
+    pub element: Element,
+    /// Covered by the sphere's front surface: painted before the sphere.
+    pub behind_sphere: bool,
+    pub color: Rgba,
+    pub kind: ShapeKind,
+}
+
+/// A line of text: a label beside its point, or a caption in the corner.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Text {
+    pub text: String,
+    /// The element the label belongs to (captions belong to `labels`).
+    pub element: Element,
+    pub caption: bool,
+    /// The box it is laid out in; the text is centred in it (labels) or starts at its left
+    /// edge (captions), on `baseline`.
+    pub rect: Rect,
+    pub baseline: f64,
+    /// Font size in pixels.
+    pub size: f64,
+    pub color: Rgba,
+    /// The halo's colour (the background's), with its opacity.
+    pub halo: Rgba,
+}
+
+impl Text {
+    /// Where the text starts, on its baseline.
+    pub fn start(&self) -> Point2 {
+        if self.caption {
+            [self.rect.min[0], self.baseline]
+        } else {
+            let width = FontMetrics::get().width(&self.text, self.size);
+            [self.rect.center()[0] - width / 2.0, self.baseline]
+        }
+    }
+}
+
+/// A named point of the figure (N, Q, k+, …) where it lands in the image.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ProjectedPoint {
+    pub name: &'static str,
+    pub world: DVec3,
+    pub pixel: Point2,
+    /// False when the unit sphere hides the point.
+    pub visible: bool,
+}
+
+/// The figure as 2D primitives in painting order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Projected {
+    pub width: f64,
+    pub height: f64,
+    pub pixels_per_point: f64,
+    /// Linear RGBA; alpha 0 for a transparent background.
+    pub background: Rgba,
+    pub shapes: Vec<Shape>,
+    pub texts: Vec<Text>,
+    pub points: Vec<ProjectedPoint>,
+}
+
+/// Opacity of a label the sphere hides (as the PNG's label pass dims it).
+pub const HIDDEN_LABEL_ALPHA: f32 = 0.4;
+/// Markers sit this far towards the eye, so that lines ending on them do not cut them.
+pub const MARKER_LIFT: f64 = 0.03;
+/// The elements in the order their shapes are painted within a layer.
+const PAINT_ORDER: [Element; 9] = [
+    Element::Grid,
+    Element::Axes,
+    Element::Frame,
+    Element::Path,
+    Element::Spin,
+    Element::EulerAxis,
+    Element::Pole,
+    Element::Q,
+    Element::Labels,
+];
+
+fn paint_rank(shape: &Shape) -> (u8, usize, u8) {
+    let layer = match (shape.element, shape.behind_sphere) {
+        (Element::Sphere, _) => 1,
+        (_, true) => 0,
+        (_, false) => 2,
+    };
+    let element = PAINT_ORDER
+        .iter()
+        .position(|e| *e == shape.element)
+        .unwrap_or(0);
+    let kind = match shape.kind {
+        ShapeKind::Stroke { .. } | ShapeKind::Sphere { .. } => 0,
+        ShapeKind::Polygon { .. } => 1,
+        ShapeKind::Disc { .. } => 2,
+    };
+    (layer, element, kind)
+}
+
+/// The colour the outline of a marker (and a label's halo) takes: the background's, or
+/// white on a transparent one.
+pub fn halo_color(scene: &Scene) -> Rgba {
+    if scene.background[3] > 0.0 {
+        scene.background
+    } else {
+        [1.0, 1.0, 1.0, 1.0]
+    }
+}
+
+struct Projector<'a> {
+    scene: &'a Scene,
+    camera: &'a Camera,
+    width: f64,
+    height: f64,
+}
+
+impl Projector<'_> {
+    fn pixel(&self, p: DVec3) -> Option<Point2> {
+        pixel_of(&self.scene.clip_from_world, p, self.width, self.height)
+    }
+
+    /// Whether the sphere's front surface lies between the eye and `p`.
+    fn covered(&self, p: DVec3) -> bool {
+        self.scene.sphere.is_some() && split::behind_front_surface(self.camera, p)
+    }
+}
+
+/// Projects `scene` (built for `camera` at this aspect) into an image of `width × height`
+/// pixels with `pixels_per_point` pixels per point (`--scale`).
+pub fn project(
+    scene: &Scene,
+    camera: &Camera,
+    width: u32,
+    height: u32,
+    pixels_per_point: f64,
+) -> Projected {
+    let p = Projector {
+        scene,
+        camera,
+        width: f64::from(width),
+        height: f64::from(height),
+    };
+    let mut shapes = Vec::new();
+    for line in &scene.lines {
+        strokes(&p, line, pixels_per_point, &mut shapes);
+    }
+    for cone in &scene.cones {
+        if let Some(points) = split::cone_silhouette(cone, |q| p.pixel(q)) {
+            let middle = (cone.base + cone.apex) / 2.0;
+            let shade = 0.85;
+            shapes.push(Shape {
+                element: cone.element,
+                behind_sphere: p.covered(middle),
+                color: [
+                    cone.color[0] * shade,
+                    cone.color[1] * shade,
+                    cone.color[2] * shade,
+                    cone.color[3],
+                ],
+                kind: ShapeKind::Polygon { points },
+            });
+        }
+    }
+    let outline = halo_color(scene);
+    for marker in &scene.markers {
+        let toward_eye = (scene.eye - marker.position).normalize_or_zero();
+        let lifted = marker.position + toward_eye * MARKER_LIFT;
+        let Some(center) = p.pixel(lifted) else {
+            continue;
+        };
+        let behind_sphere = p.covered(lifted);
+        for (color, radius) in [
+            (outline, marker.radius + 1.5),
+            (marker.color, marker.radius),
+        ] {
+            shapes.push(Shape {
+                element: marker.element,
+                behind_sphere,
+                color,
+                kind: ShapeKind::Disc {
+                    center,
+                    radius: f64::from(radius) * pixels_per_point,
+                },
+            });
+        }
+    }
+    if let Some(color) = scene.sphere {
+        let sphere = split::sphere_shape(camera, color, |q| p.pixel(q));
+        for shape in shapes.iter_mut().filter(|s| s.behind_sphere) {
+            split::compensate_for_srgb_blending(shape, &sphere);
+        }
+        shapes.push(sphere);
+    }
+    shapes.sort_by_key(paint_rank);
+    let points = named_points(scene, camera, width, height);
+    Projected {
+        width: p.width,
+        height: p.height,
+        pixels_per_point,
+        background: scene.background,
+        shapes,
+        texts: texts(&p, pixels_per_point),
+        points,
+    }
+}
+
+/// The scene's named points in an image of `width × height` (those behind the eye left out).
+pub fn named_points(
+    scene: &Scene,
+    camera: &Camera,
+    width: u32,
+    height: u32,
+) -> Vec<ProjectedPoint> {
+    scene
+        .named_points
+        .iter()
+        .filter_map(|n| {
+            Some(ProjectedPoint {
+                name: n.name,
+                world: n.world,
+                pixel: pixel_of(
+                    &scene.clip_from_world,
+                    n.world,
+                    f64::from(width),
+                    f64::from(height),
+                )?,
+                visible: !camera.sphere_hides(n.world),
+            })
+        })
+        .collect()
+}
+
+/// A polyline as strokes, split where it passes behind the sphere; a dashed one keeps its
+/// pattern running across the splits.
+fn strokes(p: &Projector, line: &crate::scene::Polyline, ppp: f64, out: &mut Vec<Shape>) {
+    let runs = split::runs(&line.points, |q| p.covered(q));
+    let projected: Vec<(bool, Vec<Point2>)> = runs
+        .into_iter()
+        .filter_map(|(covered, points)| {
+            let pixels: Option<Vec<Point2>> = points.iter().map(|q| p.pixel(*q)).collect();
+            Some((covered, pixels?))
+        })
+        .collect();
+    let screen_length: f64 = projected.iter().map(|(_, run)| split::length(run)).sum();
+    let world_length: f64 = line.points.windows(2).map(|w| (w[1] - w[0]).length()).sum();
+    let dash_px = line.dash.and_then(|dash| {
+        (world_length > 0.0).then(|| f64::from(dash) * screen_length / world_length)
+    });
+    let mut along = 0.0;
+    for (covered, points) in projected {
+        let run_length = split::length(&points);
+        out.push(Shape {
+            element: line.element,
+            behind_sphere: covered,
+            color: line.color,
+            kind: ShapeKind::Stroke {
+                width: f64::from(line.width) * ppp,
+                dash: dash_px.map(|length| Dash {
+                    length,
+                    offset: along,
+                }),
+                points,
+            },
+        });
+        along += run_length;
+    }
+}
+
+/// The captions in the top-left corner, then the labels, each placed where it covers no
+/// other (as the PNG's label pass places them).
+fn texts(p: &Projector, ppp: f64) -> Vec<Text> {
+    let metrics = FontMetrics::get();
+    let halo = halo_color(p.scene);
+    let mut placed: Vec<Rect> = Vec::new();
+    let mut out = Vec::new();
+    for (i, note) in p.scene.notes.iter().enumerate() {
+        let size = 14.0 * ppp;
+        let rect = Rect::from_min_size(
+            [14.0 * ppp, (12.0 + 20.0 * i as f64) * ppp],
+            [metrics.width(note, size), metrics.line_height(size)],
+        );
+        placed.push(rect);
+        out.push(Text {
+            text: note.clone(),
+            element: Element::Labels,
+            caption: true,
+            rect,
+            baseline: rect.center()[1] + metrics.baseline_below_middle(size),
+            size,
+            color: p.scene.text_color,
+            halo: [halo[0], halo[1], halo[2], 0.85],
+        });
+    }
+    for label in &p.scene.labels {
+        let Some(anchor) = p.pixel(label.anchor) else {
+            continue;
+        };
+        let alpha = if label.visible {
+            1.0
+        } else {
+            HIDDEN_LABEL_ALPHA
+        };
+        let size = f64::from(label.size) * ppp;
+        let extent = [metrics.width(&label.text, size), metrics.line_height(size)];
+        let mut center = anchor;
+        if label.beside_radius {
+            // The rule works in points, as the PNG's label pass does.
+            let [dx, dy] = beside_offset(
+                p.scene,
+                label.anchor,
+                p.width / ppp,
+                p.height / ppp,
+                [extent[0] / ppp, extent[1] / ppp],
+            );
+            center = [center[0] + dx * ppp, center[1] + dy * ppp];
+        }
+        let rect = free_spot(center, extent, &placed);
+        placed.push(rect);
+        out.push(Text {
+            text: label.text.clone(),
+            element: label.element,
+            caption: false,
+            rect,
+            baseline: rect.center()[1] + metrics.baseline_below_middle(size),
+            size,
+            color: [
+                label.color[0],
+                label.color[1],
+                label.color[2],
+                label.color[3] * alpha,
+            ],
+            halo: [halo[0], halo[1], halo[2], 0.85 * alpha],
+        });
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests;

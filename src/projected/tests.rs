@@ -1,0 +1,148 @@
+use super::*;
+use crate::scene::{Params, build_scene};
+
+fn projected(params: &Params) -> (Scene, Projected) {
+    let scene = build_scene(params, 800.0 / 600.0);
+    let flat = project(&scene, &params.camera, 800, 600, 1.0);
+    (scene, flat)
+}
+
+#[test]
+fn the_sphere_is_painted_once_between_what_it_covers_and_what_is_in_front() {
+    let (_, flat) = projected(&Params::default());
+    let sphere_at = flat
+        .shapes
+        .iter()
+        .position(|s| matches!(s.kind, ShapeKind::Sphere { .. }))
+        .expect("a sphere");
+    assert_eq!(
+        flat.shapes
+            .iter()
+            .filter(|s| matches!(s.kind, ShapeKind::Sphere { .. }))
+            .count(),
+        1
+    );
+    assert!(flat.shapes[..sphere_at].iter().all(|s| s.behind_sphere));
+    assert!(
+        flat.shapes[sphere_at + 1..]
+            .iter()
+            .all(|s| !s.behind_sphere)
+    );
+    assert!(sphere_at > 0 && sphere_at + 1 < flat.shapes.len());
+}
+
+#[test]
+fn an_axis_is_split_where_it_leaves_the_sphere() {
+    let (_, flat) = projected(&Params::default());
+    let z_axis: Vec<&Shape> = flat
+        .shapes
+        .iter()
+        .filter(|s| s.element == Element::Axes && matches!(s.kind, ShapeKind::Stroke { .. }))
+        .collect();
+    // Three shafts, each partly inside the sphere (covered) and partly outside.
+    assert!(z_axis.iter().filter(|s| s.behind_sphere).count() >= 3);
+    assert!(z_axis.iter().filter(|s| !s.behind_sphere).count() >= 3);
+    // Where a shaft leaves the sphere, the covered run ends where the uncovered one starts.
+    let ends = |s: &Shape| match &s.kind {
+        ShapeKind::Stroke { points, .. } => (points[0], *points.last().unwrap()),
+        _ => unreachable!(),
+    };
+    let (_, inner_end) = ends(z_axis.iter().find(|s| s.behind_sphere).unwrap());
+    assert!(
+        z_axis
+            .iter()
+            .filter(|s| !s.behind_sphere)
+            .any(|s| ends(s).0 == inner_end)
+    );
+}
+
+#[test]
+fn without_the_sphere_nothing_is_behind_it() {
+    let mut params = Params::default();
+    params.show.set(Element::Sphere, false);
+    let (_, flat) = projected(&params);
+    assert!(flat.shapes.iter().all(|s| !s.behind_sphere));
+    assert!(
+        !flat
+            .shapes
+            .iter()
+            .any(|s| matches!(s.kind, ShapeKind::Sphere { .. }))
+    );
+}
+
+#[test]
+fn named_points_land_where_the_camera_puts_them() {
+    let (scene, flat) = projected(&Params::default());
+    assert_eq!(flat.points.len(), scene.named_points.len());
+    for point in &flat.points {
+        let pixel = pixel_of(&scene.clip_from_world, point.world, 800.0, 600.0).unwrap();
+        assert_eq!(point.pixel, pixel);
+    }
+    let n = flat.points.iter().find(|p| p.name == "N").unwrap();
+    assert!(n.visible);
+}
+
+#[test]
+fn every_label_and_caption_is_placed_without_overlap() {
+    let params = Params::from_angles(
+        crate::scene::Construction::Zyz,
+        [30f64, 0.0, 60.0].map(f64::to_radians),
+    );
+    let (scene, flat) = projected(&params);
+    assert_eq!(flat.texts.len(), scene.labels.len() + scene.notes.len());
+    assert!(flat.texts.iter().any(|t| t.caption));
+    for (i, a) in flat.texts.iter().enumerate() {
+        for b in &flat.texts[i + 1..] {
+            let overlap = a.rect.min[0] < b.rect.max[0]
+                && b.rect.min[0] < a.rect.max[0]
+                && a.rect.min[1] < b.rect.max[1]
+                && b.rect.min[1] < a.rect.max[1];
+            assert!(!overlap, "'{}' covers '{}'", a.text, b.text);
+        }
+    }
+}
+
+#[test]
+fn a_dashed_line_keeps_its_pattern_across_the_split() {
+    let (_, flat) = projected(&Params::default());
+    let dashed: Vec<(f64, f64, f64)> = flat
+        .shapes
+        .iter()
+        .filter_map(|s| match &s.kind {
+            ShapeKind::Stroke {
+                points,
+                dash: Some(d),
+                ..
+            } if s.element == Element::Frame => Some((d.offset, d.length, split::length(points))),
+            _ => None,
+        })
+        .collect();
+    assert!(dashed.len() >= 6, "each of n, o, a crosses the sphere");
+    // A later run of a shaft starts where the run before it stopped the pattern.
+    assert!(dashed.iter().any(|later| {
+        later.0 > 0.0
+            && dashed
+                .iter()
+                .any(|before| (later.0 - (before.0 + before.2)).abs() < 1e-9)
+    }));
+    assert!(dashed.iter().all(|d| d.1 > 1.0 && d.1 < 20.0));
+}
+
+#[test]
+fn scale_grows_widths_and_text_with_the_image() {
+    let params = Params::default();
+    let scene = build_scene(&params, 4.0 / 3.0);
+    let one = project(&scene, &params.camera, 400, 300, 1.0);
+    let two = project(&scene, &params.camera, 800, 600, 2.0);
+    let width = |p: &Projected| {
+        p.shapes
+            .iter()
+            .find_map(|s| match s.kind {
+                ShapeKind::Stroke { width, .. } => Some(width),
+                _ => None,
+            })
+            .unwrap()
+    };
+    assert_eq!(width(&two), 2.0 * width(&one));
+    assert_eq!(two.texts[0].size, 2.0 * one.texts[0].size);
+}
