@@ -1,14 +1,18 @@
 #!/usr/bin/env bash
 # Whole processes side by side with the peer baseline (matplotlib, ../shared/bench):
-#   1. one 1600×1200 figure from a cold process;
-#   2. 100 figures at 1600×1200 from one scene file, against peer_matplotlib_batch.py.
+#   raster:    one 1600×1200 figure from a cold process; 100 figures at 1600×1200 from one
+#              scene file, against peer_matplotlib_batch.py;
+#   vector:    one 640×480 figure as SVG and as PDF;
+#   animation: the construction as 60 frames at 800×600, APNG and GIF, against
+#              peer_matplotlib_anim.py's GIF.
 # Needs hyperfine (apt-get install hyperfine) and matplotlib in a venv:
-#   python3 -m venv /tmp/peer && /tmp/peer/bin/pip install matplotlib numpy
-# Usage: benches/compare_peer.sh [PEER_PYTHON] [PEER_DIR]
+#   python3 -m venv /tmp/peer && /tmp/peer/bin/pip install matplotlib numpy pillow
+# Usage: benches/compare_peer.sh [PEER_PYTHON] [PEER_DIR] [all|raster|vector|animation]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 python=${1:-/tmp/peer/bin/python}
 peer=${2:-../shared/bench}
+rows=${3:-all}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -22,6 +26,9 @@ bin=target/release/eulerlab
   done
 } > "$work/batch.toml"
 
+runs=()
+if [ "$rows" = all ] || [ "$rows" = raster ]; then
+runs+=("$work/one.json" "$work/batch.json")
 hyperfine --warmup 2 --runs 10 --export-json "$work/one.json" \
   -n matplotlib "$python $peer/peer_matplotlib.py $work/b.png 1600 1200" \
   -n "eulerlab --msaa 4" "$bin render -o $work/a.png --size 1600x1200 --msaa 4" \
@@ -31,12 +38,30 @@ hyperfine --warmup 1 --runs 3 --export-json "$work/batch.json" \
   -n "matplotlib, 100 figures" "$python $peer/peer_matplotlib_batch.py $work/theirs 100 1600 1200" \
   -n "eulerlab --msaa 4, 100 figures" "$bin render --scene $work/batch.toml --out-dir $work/ours --msaa 4" \
   -n "eulerlab --msaa 1, 100 figures" "$bin render --scene $work/batch.toml --out-dir $work/ours --msaa 1"
+fi
 
-python3 - "$work/one.json" "$work/batch.json" <<'PY'
+if [ "$rows" = all ] || [ "$rows" = vector ]; then
+  for format in svg pdf; do
+    runs+=("$work/$format.json")
+    hyperfine --warmup 2 --runs 10 --export-json "$work/$format.json" \
+      -n "matplotlib $format" "$python $peer/peer_matplotlib.py $work/b.$format 640 480" \
+      -n "eulerlab $format" "$bin render -o $work/a.$format --size 640x480"
+  done
+fi
+
+if [ "$rows" = all ] || [ "$rows" = animation ]; then
+  runs+=("$work/animation.json")
+  hyperfine --warmup 1 --runs 5 --export-json "$work/animation.json" \
+    -n "matplotlib GIF, 60 frames" "$python $peer/peer_matplotlib_anim.py $work/b.gif 60 800 600" \
+    -n "eulerlab APNG, 60 frames" "$bin render --animate construction --frames 60 --size 800x600 -o $work/a.png" \
+    -n "eulerlab GIF, 60 frames" "$bin render --animate construction --frames 60 --size 800x600 -o $work/a.gif"
+fi
+
+python3 - "${runs[@]}" <<'PY'
 import json, sys
 for path in sys.argv[1:]:
-    (peer, base), *ours = [(x["command"], x["mean"]) for x in json.load(open(path))["results"]]
-    print(f"{peer}: {base * 1000:.0f} ms")
-    for name, mean in ours:
-        print(f"  {name}: {mean * 1000:.0f} ms -> {base / mean:.1f}x faster than matplotlib")
+    (peer, base), *ours = [(x["command"], x["median"]) for x in json.load(open(path))["results"]]
+    print(f"{peer}: {base * 1000:.0f} ms (median)")
+    for name, median in ours:
+        print(f"  {name}: {median * 1000:.0f} ms = {median / base:.3f}x matplotlib's time ({base / median:.1f}x faster)")
 PY

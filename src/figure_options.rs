@@ -121,8 +121,8 @@ pub struct FigureSpec {
     pub width: u32,
     pub height: u32,
     pub scale: f32,
-    /// Samples per pixel of the 3D pass.
-    pub msaa: u32,
+    /// Samples per pixel of the 3D pass, as given (`sample_count` fills in the default).
+    pub msaa: Option<u32>,
     /// The format asked for with `--format` (else the output's extension decides).
     pub format: Option<OutputFormat>,
     /// TikZ as a whole `standalone` document.
@@ -132,6 +132,21 @@ pub struct FigureSpec {
 }
 
 impl FigureSpec {
+    /// Samples per pixel on `gpu`: as given, else 4; an animation's frames on a software
+    /// rasteriser (llvmpipe, lavapipe, WARP) take 1, where 4× would double its time (the
+    /// lines and the sphere's outline stay anti-aliased by their own coverage).
+    pub fn sample_count(&self, gpu: &crate::render::GpuContext) -> u32 {
+        self.msaa.unwrap_or(
+            if self.animation.is_some()
+                && gpu.adapter.get_info().device_type == wgpu::DeviceType::Cpu
+            {
+                1
+            } else {
+                crate::render::DEFAULT_SAMPLE_COUNT
+            },
+        )
+    }
+
     /// The format this figure is written in to `path`: `--format`, else the extension; an
     /// animation must be raster, and `--tikz-standalone` goes with TikZ only.
     pub fn format_for(&self, path: &std::path::Path) -> Result<OutputFormat, InputError> {
@@ -328,9 +343,9 @@ impl FigureOptions {
                 .map_err(|e| invalid("--background", e))?,
             None => Background::White,
         };
-        let msaa = self.msaa.unwrap_or(crate::render::DEFAULT_SAMPLE_COUNT);
-        if ![1, 4].contains(&msaa) {
-            return Err(invalid("--msaa", format!("{msaa} samples: give 1 or 4")));
+        let msaa = self.msaa;
+        if let Some(samples) = msaa.filter(|m| ![1, 4].contains(m)) {
+            return Err(invalid("--msaa", format!("{samples} samples: give 1 or 4")));
         }
         let format = self
             .format

@@ -204,7 +204,7 @@ impl Studio {
             width,
             height,
             scale: 1.0,
-            msaa: DEFAULT_SAMPLE_COUNT,
+            msaa: Some(DEFAULT_SAMPLE_COUNT),
             format: None,
             tikz_standalone: false,
             animation: None,
@@ -215,7 +215,10 @@ impl Studio {
                 .render_sampled(&params, width, height, 1.0, DEFAULT_SAMPLE_COUNT)?;
         let text = [
             ("Software", crate::export::figure::software()),
-            (PARAMS_KEY, provenance(&FigureOptions::default(), &spec)),
+            (
+                PARAMS_KEY,
+                provenance(&FigureOptions::default(), &spec, Some(DEFAULT_SAMPLE_COUNT)),
+            ),
         ];
         let bytes = encode_png(&figure.image, &text)?;
         let path = (1..)

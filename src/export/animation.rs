@@ -1,6 +1,9 @@
-//! Animations as files: the frames of `--animate` as an animated PNG (APNG) or a GIF. The
-//! GIF takes one palette for every frame, learned (NeuQuant) from pixels sampled evenly
-//! across all of them.
+//! Animations as files: the frames of `--animate`, encoded one by one as they are rendered
+//! (on a second thread, so a long animation is never held in memory whole), as an animated
+//! PNG (APNG) or a GIF. The GIF takes one palette for every frame: the figure's own colours
+//! exactly, and the rest learned (NeuQuant) from the still figure, whose pixels sampled
+//! once each and whose every distinct colour weigh alike, so thin lines' saturated hues
+//! count as much as the large pale areas.
 
 use super::png::{EncodeError, encode_frames};
 use image::RgbaImage;
@@ -23,69 +26,121 @@ pub fn encode_apng(
     fps: u32,
     text: &[(&str, String)],
 ) -> Result<Vec<u8>, EncodeError> {
-    encode_frames(frames, Some(apng_delay(fps)), text)
+    let mut out = Vec::new();
+    let size = frames.first().map_or([1, 1], |f| [f.width(), f.height()]);
+    encode_frames(
+        frames.iter().cloned(),
+        frames.len() as u32,
+        size,
+        Some(apng_delay(fps)),
+        text,
+        &mut out,
+    )?;
+    Ok(out)
 }
 
 /// A palette of at most 256 colours for all frames, and the index of each colour.
-struct Palette {
-    quantizer: color_quant::NeuQuant,
-    /// The transparent index, when some pixel is transparent.
+pub struct Palette {
+    /// The colours, `[r, g, b]`; the transparent index (if any) comes after them.
+    colors: Vec<[u8; 3]>,
     transparent: Option<u8>,
     cache: HashMap<[u8; 3], u8>,
 }
 
 impl Palette {
-    /// The most pixels the palette is learned from.
+    /// The most pixels the learned part of the palette is learned from.
     const SAMPLES: usize = 400_000;
 
-    fn learn(frames: &[RgbaImage]) -> Palette {
+    /// `key_colors` (the figure's own hues, drawn solid in the middle of its lines) are
+    /// kept exactly; the rest of the palette is learned (NeuQuant) from `frames`.
+    pub fn learn(frames: &[&RgbaImage], key_colors: &[[u8; 3]]) -> Palette {
         let total: usize = frames.iter().map(|f| f.pixels().len()).sum();
         let stride = total.div_ceil(Self::SAMPLES).max(1);
         let transparent = frames.iter().any(|f| f.pixels().any(|p| p.0[3] < 128));
         let mut pixels = Vec::new();
+        let mut distinct = std::collections::HashSet::new();
         for frame in frames {
-            pixels.extend(
-                frame
-                    .pixels()
-                    .step_by(stride)
-                    .filter(|p| p.0[3] >= 128)
-                    .flat_map(|p| {
-                        let [r, g, b, _] = p.0;
-                        [r, g, b, 255]
-                    }),
+            for (i, p) in frame.pixels().enumerate() {
+                let [r, g, b, a] = p.0;
+                if a < 128 {
+                    continue;
+                }
+                if i % stride == 0 || distinct.insert([r, g, b]) {
+                    pixels.extend_from_slice(&[r, g, b, 255]);
+                }
+            }
+        }
+        let mut colors: Vec<[u8; 3]> = Vec::new();
+        for key in key_colors.iter().take(64) {
+            if !colors.contains(key) {
+                colors.push(*key);
+            }
+        }
+        let room = 256 - usize::from(transparent) - colors.len();
+        if !pixels.is_empty() && room > 0 {
+            let learned = color_quant::NeuQuant::new(10, room, &pixels);
+            colors.extend(
+                learned
+                    .color_map_rgb()
+                    .chunks_exact(3)
+                    .map(|c| [c[0], c[1], c[2]]),
             );
         }
-        if pixels.is_empty() {
-            pixels.extend_from_slice(&[255, 255, 255, 255]);
+        if colors.is_empty() {
+            colors.push([255, 255, 255]);
         }
-        let colors = if transparent { 255 } else { 256 };
         Palette {
-            quantizer: color_quant::NeuQuant::new(10, colors, &pixels),
-            transparent: transparent.then_some(255),
+            transparent: transparent.then_some(colors.len() as u8),
+            colors,
             cache: HashMap::new(),
         }
     }
 
     fn rgb(&self) -> Vec<u8> {
-        let mut rgb = self.quantizer.color_map_rgb();
-        if self.transparent.is_some() {
-            rgb.resize(256 * 3, 0);
-        }
+        let mut rgb: Vec<u8> = self.colors.iter().flatten().copied().collect();
+        // A GIF palette has a power-of-two size.
+        let entries = (self.colors.len() + usize::from(self.transparent.is_some()))
+            .next_power_of_two()
+            .max(2);
+        rgb.resize(entries * 3, 0);
         rgb
     }
 
+    /// The palette entry nearest to `color` (squared distance, weighted as the eye weighs
+    /// the channels).
+    fn nearest(colors: &[[u8; 3]], color: [u8; 3]) -> u8 {
+        let distance = |c: &[u8; 3]| {
+            let d = |i: usize| i32::from(c[i]) - i32::from(color[i]);
+            2 * d(0) * d(0) + 4 * d(1) * d(1) + 3 * d(2) * d(2)
+        };
+        colors
+            .iter()
+            .enumerate()
+            .min_by_key(|(_, c)| distance(c))
+            .map_or(0, |(i, _)| i as u8)
+    }
+
     fn indices(&mut self, frame: &RgbaImage) -> Vec<u8> {
+        // Most pixels repeat their left neighbour: look those up once.
+        let mut last: Option<([u8; 4], u8)> = None;
         frame
             .pixels()
             .map(|p| {
+                if let Some((color, index)) = last
+                    && color == p.0
+                {
+                    return index;
+                }
                 let [r, g, b, a] = p.0;
-                match self.transparent {
+                let index = match self.transparent {
                     Some(index) if a < 128 => index,
                     _ => *self
                         .cache
                         .entry([r, g, b])
-                        .or_insert_with(|| self.quantizer.index_of(&[r, g, b, 255]) as u8),
-                }
+                        .or_insert_with(|| Self::nearest(&self.colors, [r, g, b])),
+                };
+                last = Some((p.0, index));
+                index
             })
             .collect()
     }
@@ -100,34 +155,77 @@ pub enum GifError {
     Encode(#[from] gif::EncodingError),
 }
 
-/// The frames as a GIF that loops for ever (one frame: a still GIF).
-pub fn encode_gif(frames: &[RgbaImage], fps: u32) -> Result<Vec<u8>, GifError> {
+/// The frames as a GIF that loops for ever (one frame: a still GIF), with `key_colors`
+/// exactly in its palette (learned from all the frames).
+pub fn encode_gif(
+    frames: &[RgbaImage],
+    fps: u32,
+    key_colors: &[[u8; 3]],
+) -> Result<Vec<u8>, GifError> {
+    let mut out = Vec::new();
     let Some(first) = frames.first() else {
-        return Ok(Vec::new());
+        return Ok(out);
     };
-    let (Ok(width), Ok(height)) = (u16::try_from(first.width()), u16::try_from(first.height()))
-    else {
-        return Err(GifError::TooLarge(first.width(), first.height()));
+    let palette = Palette::learn(&frames.iter().collect::<Vec<_>>(), key_colors);
+    let size = [first.width(), first.height()];
+    encode_gif_frames(frames.iter().cloned(), size, fps, palette, &mut out)?;
+    Ok(out)
+}
+
+/// Frames of `size` into `out` as a GIF in `palette`, each written as it arrives; more than
+/// one loops for ever.
+pub fn encode_gif_frames(
+    frames: impl IntoIterator<Item = RgbaImage>,
+    size: [u32; 2],
+    fps: u32,
+    mut palette: Palette,
+    out: &mut Vec<u8>,
+) -> Result<(), GifError> {
+    let (Ok(width), Ok(height)) = (u16::try_from(size[0]), u16::try_from(size[1])) else {
+        return Err(GifError::TooLarge(size[0], size[1]));
     };
-    let mut palette = Palette::learn(frames);
-    let mut bytes = Vec::new();
-    {
-        let mut encoder = gif::Encoder::new(&mut bytes, width, height, &palette.rgb())?;
-        if frames.len() > 1 {
+    let mut encoder = gif::Encoder::new(out, width, height, &palette.rgb())?;
+    let mut frames = frames.into_iter().peekable();
+    let mut first = true;
+    while let Some(frame) = frames.next() {
+        if first && frames.peek().is_some() {
             encoder.set_repeat(gif::Repeat::Infinite)?;
         }
-        for frame in frames {
-            let mut out = gif::Frame::from_indexed_pixels(
-                width,
-                height,
-                palette.indices(frame),
-                palette.transparent,
-            );
-            out.delay = gif_delay(fps);
-            encoder.write_frame(&out)?;
-        }
+        first = false;
+        let mut out = gif::Frame::from_indexed_pixels(
+            width,
+            height,
+            palette.indices(&frame),
+            palette.transparent,
+        );
+        out.delay = gif_delay(fps);
+        encoder.write_frame(&out)?;
     }
-    Ok(bytes)
+    Ok(())
+}
+
+/// An animation's encoder, fed frame by frame.
+pub enum FrameFormat {
+    Apng { text: Vec<(&'static str, String)> },
+    Gif { palette: Palette },
+}
+
+/// Encodes `count` frames of `size` from `frames` in `format` into `out`.
+pub fn encode_animation(
+    format: FrameFormat,
+    frames: impl IntoIterator<Item = RgbaImage>,
+    count: u32,
+    size: [u32; 2],
+    fps: u32,
+    out: &mut Vec<u8>,
+) -> anyhow::Result<()> {
+    match format {
+        FrameFormat::Apng { text } => {
+            encode_frames(frames, count, size, Some(apng_delay(fps)), &text, out)?
+        }
+        FrameFormat::Gif { palette } => encode_gif_frames(frames, size, fps, palette, out)?,
+    }
+    Ok(())
 }
 
 #[cfg(test)]
@@ -168,7 +266,7 @@ mod tests {
     #[test]
     fn gif_keeps_its_frames_and_colours() {
         let frames = frames();
-        let bytes = encode_gif(&frames, 10).unwrap();
+        let bytes = encode_gif(&frames, 10, &[[213, 94, 0]]).unwrap();
         let mut options = gif::DecodeOptions::new();
         options.set_color_output(gif::ColorOutput::RGBA);
         let mut decoder = options.read_info(std::io::Cursor::new(&bytes)).unwrap();
@@ -177,6 +275,9 @@ mod tests {
             assert_eq!(frame.delay, 10);
             let original = &frames[count];
             for (got, want) in frame.buffer.chunks(4).zip(original.pixels()) {
+                if want.0[..3] == [213, 94, 0] {
+                    assert_eq!(got[..3], want.0[..3], "a key colour is kept exactly");
+                }
                 for c in 0..3 {
                     assert!((i32::from(got[c]) - i32::from(want.0[c])).abs() <= 12);
                 }
@@ -197,7 +298,7 @@ mod tests {
                 [200, 10, 10, 255]
             })
         });
-        let bytes = encode_gif(&[frame], 10).unwrap();
+        let bytes = encode_gif(&[frame], 10, &[]).unwrap();
         let mut options = gif::DecodeOptions::new();
         options.set_color_output(gif::ColorOutput::RGBA);
         let mut decoder = options.read_info(std::io::Cursor::new(&bytes)).unwrap();

@@ -2,7 +2,7 @@
 //! for SVG, PDF and TikZ), encode it with its provenance, write it (and its annotations)
 //! atomically. Shared by `render` and scene-file batches.
 
-use super::animation::{encode_apng, encode_gif};
+use super::animation::{FrameFormat, Palette, encode_animation, encode_gif};
 use super::annotations::Annotations;
 use super::atomic::write_atomically;
 use super::png::{PARAMS_KEY, encode_png};
@@ -19,15 +19,16 @@ pub fn software() -> String {
     format!("eulerlab {}", env!("CARGO_PKG_VERSION"))
 }
 
-/// The exact parameters of a figure: the options as given and what they resolved to.
-pub fn provenance(options: &FigureOptions, spec: &FigureSpec) -> String {
+/// The exact parameters of a figure: the options as given and what they resolved to
+/// (`msaa`: the samples per pixel it was rendered with; none for a vector figure).
+pub fn provenance(options: &FigureOptions, spec: &FigureSpec, msaa: Option<u32>) -> String {
     let p = &spec.params;
     serde_json::json!({
         "version": env!("CARGO_PKG_VERSION"),
         "options": options,
         "size": [spec.width, spec.height],
         "scale": spec.scale,
-        "msaa": spec.msaa,
+        "msaa": msaa,
         "rotation": rows_of(&p.rotation),
         "construction": p.construction,
         "angles_deg": p.angles.map(f64::to_degrees),
@@ -82,18 +83,18 @@ impl<F: FnOnce() -> anyhow::Result<FigureRenderer>> LazyRenderer<F> {
 
 /// A figure's content on its way to its file.
 pub enum Content {
-    /// Rendered frames: one for a still figure.
-    Frames(Vec<image::RgbaImage>),
-    /// A vector file, already written out.
+    /// A rendered still figure, and its own colours (sRGB), which a GIF's palette keeps
+    /// exactly.
+    Still(image::RgbaImage, Vec<[u8; 3]>),
+    /// A file already encoded: a vector figure, or an animation.
     Bytes(Vec<u8>),
 }
 
-/// A figure ready to be encoded and written: everything the encoder needs, so encoding and
-/// writing can run on another thread while the GPU renders the next figure.
+/// A figure ready to be written: everything the encoder needs, so encoding and writing can
+/// run on another thread while the GPU renders the next figure.
 pub struct FinishedFigure {
     pub content: Content,
     pub format: OutputFormat,
-    pub fps: u32,
     pub provenance: Provenance,
     pub path: PathBuf,
     pub annotations: Option<(PathBuf, Annotations)>,
@@ -115,10 +116,6 @@ pub fn render_figure<F: FnOnce() -> anyhow::Result<FigureRenderer>>(
     to: &Destination,
     frame_done: &mut dyn FnMut(),
 ) -> anyhow::Result<FinishedFigure> {
-    let provenance = Provenance {
-        software: software(),
-        params: provenance(options, spec),
-    };
     let (width, height) = (spec.width, spec.height);
     let camera = spec.params.camera;
     let annotate = |scene: &crate::scene::Scene| {
@@ -129,7 +126,18 @@ pub fn render_figure<F: FnOnce() -> anyhow::Result<FigureRenderer>>(
             )
         })
     };
-    let (content, annotations) = if to.format.is_vector() {
+    let finished = |content, provenance, annotations| FinishedFigure {
+        content,
+        format: to.format,
+        provenance,
+        path: to.path.to_path_buf(),
+        annotations,
+    };
+    if to.format.is_vector() {
+        let provenance = Provenance {
+            software: software(),
+            params: provenance(options, spec, None),
+        };
         let scene = build_scene(&spec.params, f64::from(width) / f64::from(height));
         let flat = project(&scene, &camera, width, height, f64::from(spec.scale));
         let bytes = match to.format {
@@ -137,55 +145,139 @@ pub fn render_figure<F: FnOnce() -> anyhow::Result<FigureRenderer>>(
             OutputFormat::Pdf => super::pdf::pdf_document(&flat, &provenance)?,
             _ => super::tikz::tikz_picture(&flat, &provenance, spec.tikz_standalone).into_bytes(),
         };
-        (Content::Bytes(bytes), annotate(&scene))
-    } else {
-        let renderer = renderer.get()?;
-        renderer.gpu.check_size(width, height)?;
-        let mut frames = Vec::new();
-        let mut still = None;
-        let count = spec.animation.map_or(1, |a| a.frames);
-        for index in 0..count {
-            let mut params = spec.params;
-            params.animation = spec.animation.and_then(|a| a.moment(index));
-            let figure = renderer.render_sampled(&params, width, height, spec.scale, spec.msaa)?;
-            frames.push(figure.image);
-            still = Some(figure.scene);
-            if spec.animation.is_some() {
-                frame_done();
+        return Ok(finished(
+            Content::Bytes(bytes),
+            provenance,
+            annotate(&scene),
+        ));
+    }
+    let renderer = renderer.get()?;
+    renderer.gpu.check_size(width, height)?;
+    let samples = spec.sample_count(&renderer.gpu);
+    let provenance = Provenance {
+        software: software(),
+        params: provenance(options, spec, Some(samples)),
+    };
+    // The still figure: the whole figure, or an animation's last frame (rendered first, so
+    // its annotations and a GIF's palette are known before the frames stream out).
+    let still = renderer.render_sampled(&spec.params, width, height, spec.scale, samples)?;
+    let annotations = annotate(&still.scene);
+    let colors = key_colors(&still.scene);
+    let content = match spec.animation {
+        None => Content::Still(still.image, colors),
+        Some(animation) => {
+            let format = match to.format {
+                OutputFormat::Gif => FrameFormat::Gif {
+                    palette: Palette::learn(&[&still.image], &colors),
+                },
+                _ => FrameFormat::Apng {
+                    text: provenance.text_chunks().to_vec(),
+                },
+            };
+            let frames = (0..animation.frames.saturating_sub(1)).map(|index| {
+                let mut params = spec.params;
+                params.animation = animation.moment(index);
+                renderer
+                    .render_sampled(&params, width, height, spec.scale, samples)
+                    .map(|figure| figure.image)
+            });
+            let frames = frames.chain(std::iter::once(Ok(still.image)));
+            Content::Bytes(encode_while_rendering(
+                frames,
+                format,
+                animation.frames,
+                [width, height],
+                animation.fps,
+                frame_done,
+            )?)
+        }
+    };
+    Ok(finished(content, provenance, annotations))
+}
+
+/// Renders `frames` here while a second thread encodes them, two frames in flight at most.
+fn encode_while_rendering(
+    frames: impl Iterator<Item = Result<image::RgbaImage, crate::render::RenderError>>,
+    format: FrameFormat,
+    count: u32,
+    size: [u32; 2],
+    fps: u32,
+    frame_done: &mut dyn FnMut(),
+) -> anyhow::Result<Vec<u8>> {
+    let mut bytes = Vec::new();
+    let out = &mut bytes;
+    std::thread::scope(|scope| {
+        let (to_encoder, received) = std::sync::mpsc::sync_channel(2);
+        let encoder =
+            scope.spawn(move || encode_animation(format, received, count, size, fps, out));
+        let mut rendering = Ok(());
+        for frame in frames {
+            match frame {
+                Ok(image) => {
+                    if to_encoder.send(image).is_err() {
+                        break;
+                    }
+                    frame_done();
+                }
+                Err(e) => {
+                    rendering = Err(e);
+                    break;
+                }
             }
         }
-        let annotations = still.as_ref().and_then(annotate);
-        (Content::Frames(frames), annotations)
-    };
-    Ok(FinishedFigure {
-        content,
-        format: to.format,
-        fps: spec.animation.map_or(1, |a| a.fps),
-        provenance,
-        path: to.path.to_path_buf(),
-        annotations,
-    })
+        drop(to_encoder);
+        let encoded = encoder
+            .join()
+            .unwrap_or_else(|_| Err(anyhow::anyhow!("the encoder stopped")));
+        rendering?;
+        encoded
+    })?;
+    Ok(bytes)
+}
+
+impl Provenance {
+    /// As PNG tEXt chunks.
+    pub fn text_chunks(&self) -> [(&'static str, String); 2] {
+        [
+            ("Software", self.software.clone()),
+            (PARAMS_KEY, self.params.clone()),
+        ]
+    }
+}
+
+/// The colours a figure draws solid: its background, lines, markers and text, in sRGB.
+fn key_colors(scene: &crate::scene::Scene) -> Vec<[u8; 3]> {
+    let linear = std::iter::once(scene.background)
+        .chain(scene.lines.iter().map(|l| l.color))
+        .chain(scene.markers.iter().map(|m| m.color))
+        .chain(scene.labels.iter().map(|l| l.color))
+        .chain(std::iter::once(scene.text_color));
+    let mut colors: Vec<[u8; 3]> = Vec::new();
+    for color in linear.filter(|c| c[3] >= 1.0) {
+        let [r, g, b, _] = crate::scene::palette::srgb8(color);
+        if !colors.contains(&[r, g, b]) {
+            colors.push([r, g, b]);
+        }
+    }
+    colors
 }
 
 impl FinishedFigure {
     /// Encodes the figure and writes it (and the annotations) atomically.
     pub fn write(&self) -> anyhow::Result<()> {
-        let text = [
-            ("Software", self.provenance.software.clone()),
-            (PARAMS_KEY, self.provenance.params.clone()),
-        ];
+        let encoded;
         let bytes = match (&self.content, self.format) {
-            (Content::Bytes(bytes), _) => bytes.clone(),
-            (Content::Frames(frames), OutputFormat::Gif) => encode_gif(frames, self.fps)?,
-            (Content::Frames(frames), _) if frames.len() > 1 => {
-                encode_apng(frames, self.fps, &text)?
+            (Content::Bytes(bytes), _) => bytes,
+            (Content::Still(image, colors), OutputFormat::Gif) => {
+                encoded = encode_gif(std::slice::from_ref(image), 1, colors)?;
+                &encoded
             }
-            (Content::Frames(frames), _) => match frames.first() {
-                Some(image) => encode_png(image, &text)?,
-                None => anyhow::bail!("no frames were rendered"),
-            },
+            (Content::Still(image, _), _) => {
+                encoded = encode_png(image, &self.provenance.text_chunks())?;
+                &encoded
+            }
         };
-        write_atomically(&self.path, &bytes)?;
+        write_atomically(&self.path, bytes)?;
         if let Some((path, annotations)) = &self.annotations {
             write_atomically(path, annotations.to_json().as_bytes())?;
         }

@@ -31,48 +31,60 @@ pub fn encode_png(
     image: &image::RgbaImage,
     text: &[(&str, String)],
 ) -> Result<Vec<u8>, EncodeError> {
-    encode_frames(std::slice::from_ref(image), None, text)
+    let mut bytes = Vec::new();
+    let size = [image.width(), image.height()];
+    encode_frames(
+        std::iter::once(image.clone()),
+        1,
+        size,
+        None,
+        text,
+        &mut bytes,
+    )?;
+    Ok(bytes)
 }
 
-/// Frames of one size as PNG bytes: one frame is a still PNG; more, with `delay` (seconds
-/// as numerator and denominator), an animated PNG (APNG) that loops for ever. Browsers,
-/// and viewers without APNG, show the first frame as the still image.
+/// `count` frames of `size` into `out` as PNG, each written as it arrives: one frame is a
+/// still PNG; more, with `delay` (seconds as numerator and denominator), an animated PNG
+/// (APNG) that loops for ever. Viewers without APNG show the first frame.
 pub fn encode_frames(
-    frames: &[image::RgbaImage],
+    frames: impl IntoIterator<Item = image::RgbaImage>,
+    count: u32,
+    size: [u32; 2],
     delay: Option<(u16, u16)>,
     text: &[(&str, String)],
-) -> Result<Vec<u8>, EncodeError> {
+    out: &mut Vec<u8>,
+) -> Result<(), EncodeError> {
     let error = |e: png::EncodingError| EncodeError(e.to_string());
-    let first = frames
-        .first()
-        .ok_or_else(|| EncodeError("no frames".into()))?;
-    let mut bytes = Vec::new();
-    {
-        let mut encoder = png::Encoder::new(&mut bytes, first.width(), first.height());
-        encoder.set_color(png::ColorType::Rgba);
-        encoder.set_depth(png::BitDepth::Eight);
-        encoder.set_compression(png::Compression::Fast);
-        encoder.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
-        if let (true, Some((numerator, denominator))) = (frames.len() > 1, delay) {
-            encoder
-                .set_animated(frames.len() as u32, 0)
-                .map_err(error)?;
-            encoder
-                .set_frame_delay(numerator, denominator)
-                .map_err(error)?;
-        }
-        for (key, value) in text {
-            encoder
-                .add_text_chunk(key.to_string(), ascii_json(value))
-                .map_err(error)?;
-        }
-        let mut writer = encoder.write_header().map_err(error)?;
-        for frame in frames {
-            writer.write_image_data(frame.as_raw()).map_err(error)?;
-        }
-        writer.finish().map_err(error)?;
+    let mut encoder = png::Encoder::new(out, size[0], size[1]);
+    encoder.set_color(png::ColorType::Rgba);
+    encoder.set_depth(png::BitDepth::Eight);
+    encoder.set_compression(png::Compression::Fast);
+    encoder.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
+    if let (true, Some((numerator, denominator))) = (count > 1, delay) {
+        encoder.set_animated(count, 0).map_err(error)?;
+        encoder
+            .set_frame_delay(numerator, denominator)
+            .map_err(error)?;
     }
-    Ok(bytes)
+    for (key, value) in text {
+        encoder
+            .add_text_chunk(key.to_string(), ascii_json(value))
+            .map_err(error)?;
+    }
+    let mut writer = encoder.write_header().map_err(error)?;
+    let mut written = 0;
+    for frame in frames.into_iter().take(count as usize) {
+        if frame.dimensions() != (size[0], size[1]) {
+            return Err(EncodeError("frames of different sizes".into()));
+        }
+        writer.write_image_data(frame.as_raw()).map_err(error)?;
+        written += 1;
+    }
+    if written != count {
+        return Err(EncodeError(format!("{written} of {count} frames arrived")));
+    }
+    writer.finish().map_err(error)
 }
 
 /// The tEXt chunks of a PNG file, for tests and for reading provenance back.

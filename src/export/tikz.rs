@@ -1,6 +1,6 @@
 //! TikZ: the projected figure as a `tikzpicture` to `\input` into a LaTeX document whose
-//! preamble has `\usepackage{tikz}` (and `amsmath`): coordinates in cm (a pixel is 0.75 pt,
-//! as in the SVG and PDF), colours defined once with `\definecolor`, every label LaTeX
+//! preamble has `\usepackage{tikz}` (and `amsmath`): coordinates in cm (a pixel is 1/96 in,
+//! 0.75 bp, as in the SVG and PDF), colours defined once with `\definecolor`, every label LaTeX
 //! math so it is set in the document's font. `standalone` wraps it in a whole document.
 
 use super::figure::Provenance;
@@ -10,23 +10,24 @@ use crate::scene::palette::srgb_hex;
 use std::collections::BTreeSet;
 use std::fmt::Write;
 
-/// Centimetres per pixel: 0.75 pt a pixel, 72.27 pt to 2.54 cm.
-const CM_PER_PIXEL: f64 = 0.75 * 2.54 / 72.27;
-/// TeX points per pixel.
-const PT_PER_PIXEL: f64 = 0.75;
+/// Centimetres per pixel: 96 pixels to the inch, as in the SVG and the PDF.
+const CM_PER_PIXEL: f64 = 2.54 / 96.0;
+/// Big (PostScript) points per pixel, the PDF's unit.
+const BP_PER_PIXEL: f64 = 0.75;
 const SPHERE_FADING: &str = "eulerlabspherefading";
 
 fn number(value: f64) -> String {
     super::decimal(value, 2)
 }
 
-/// Pixels as centimetres, to a thousandth (0.04 px).
+/// Pixels as centimetres, to 1/10000 cm (0.004 px), so a page of the figure's size
+/// rasterises to the PNG's size.
 fn cm(pixels: f64) -> String {
-    super::decimal(pixels * CM_PER_PIXEL, 3)
+    super::decimal(pixels * CM_PER_PIXEL, 4)
 }
 
 fn pt(pixels: f64) -> String {
-    format!("{}pt", number(pixels * PT_PER_PIXEL))
+    format!("{}bp", number(pixels * BP_PER_PIXEL))
 }
 
 fn color_name(c: Rgba) -> String {
@@ -200,7 +201,7 @@ fn sphere_fading(shape: &Shape) -> Option<String> {
         })
         .collect();
     Some(format!(
-        "\\pgfdeclareradialshading{{{SPHERE_FADING}shading}}{{\\pgfpointorigin}}{{{}; color(100bp)=(pgftransparent!{})}}\n\\pgfdeclarefading{{{SPHERE_FADING}}}{{\\pgfuseshading{{{SPHERE_FADING}shading}}}}\n",
+        "\\pgfdeclareradialshading{{{SPHERE_FADING}shading}}{{\\pgfpointorigin}}{{{}; color(100bp)=(pgftransparent!{})}}%\n\\pgfdeclarefading{{{SPHERE_FADING}}}{{\\pgfuseshading{{{SPHERE_FADING}shading}}}}%\n",
         colors.join("; "),
         number(f64::from(100.0 - stops.last()?.color[3] * 100.0)),
     ))
@@ -243,16 +244,19 @@ pub fn tikz_picture(figure: &Projected, provenance: &Provenance, standalone: boo
     writeln!(out, "% {}", super::png::ascii_json(&provenance.params)).ok();
     if standalone {
         out.push_str(
-            "\\documentclass[tikz]{standalone}\n\\usepackage{amsmath}\n\\begin{document}\n",
+            "\\documentclass[tikz,border=0pt]{standalone}\n\\usepackage{amsmath}\n\\begin{document}\n",
         );
     }
+    // Outside the picture each line ends in '%', so that \\input adds no spaces.
     for hex in colors(figure) {
-        writeln!(out, "\\definecolor{{el{hex}}}{{HTML}}{{{hex}}}").ok();
+        writeln!(out, "\\definecolor{{el{hex}}}{{HTML}}{{{hex}}}%").ok();
     }
     for fading in figure.shapes.iter().filter_map(sphere_fading) {
         out.push_str(&fading);
     }
-    let (w, h) = (cm(figure.width), cm(figure.height));
+    // The box rounded down: TeX's rounding must not make the page a pixel wider.
+    let inside = |pixels: f64| super::decimal((pixels * CM_PER_PIXEL * 1e4).floor() / 1e4, 4);
+    let (w, h) = (inside(figure.width), inside(figure.height));
     writeln!(
         out,
         "\\begin{{tikzpicture}}[line join=round, line cap=round]"
@@ -291,7 +295,7 @@ pub fn tikz_picture(figure: &Projected, provenance: &Provenance, standalone: boo
     for text in &figure.texts {
         writeln!(out, "{}", text_command(figure, text)).ok();
     }
-    out.push_str("\\end{tikzpicture}\n");
+    out.push_str("\\end{tikzpicture}%\n");
     if standalone {
         out.push_str("\\end{document}\n");
     }
@@ -329,7 +333,7 @@ mod tests {
             &provenance,
             false,
         );
-        assert!(tex.contains("\\begin{tikzpicture}") && tex.ends_with("\\end{tikzpicture}\n"));
+        assert!(tex.contains("\\begin{tikzpicture}") && tex.ends_with("\\end{tikzpicture}%\n"));
         let defined: Vec<&str> = tex
             .lines()
             .filter(|l| l.starts_with("\\definecolor"))
@@ -337,8 +341,12 @@ mod tests {
         let unique: BTreeSet<&&str> = defined.iter().collect();
         assert_eq!(defined.len(), unique.len());
         assert!(tex.contains("\\definecolor{elD55E00}{HTML}{D55E00}"));
-        // 800 px at 0.75 pt is 21.08 cm.
-        assert!(tex.contains("rectangle (21.088,15.816)"), "{}", &tex[..600]);
+        // 800 px at 96 to the inch is 21.17 cm.
+        assert!(
+            tex.contains("rectangle (21.1666,15.875)"),
+            "{}",
+            &tex[..600]
+        );
         assert!(tex.contains("{$\\theta = 45^\\circ$}"));
         assert!(!tex.contains("documentclass"));
         assert!(!tex.chars().any(|c| !c.is_ascii()), "pdflatex reads ASCII");

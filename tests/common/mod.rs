@@ -86,3 +86,39 @@ pub fn readme_examples() -> Vec<(Vec<String>, String)> {
     }
     examples
 }
+
+/// An outside program the test checks its output with (rsvg-convert, pdflatex, …): its
+/// name when it is on the PATH. When it is missing the test says why and skips, unless
+/// `EULERLAB_REQUIRE_TOOLS=1` (as CI sets it), where a missing tool fails the test.
+pub fn outside_tool(name: &str, package: &str) -> Option<&'static str> {
+    let found = std::process::Command::new("sh")
+        .args(["-c", &format!("command -v {name}")])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if found {
+        return Some(Box::leak(name.to_string().into_boxed_str()));
+    }
+    let required = std::env::var("EULERLAB_REQUIRE_TOOLS").is_ok_and(|v| v == "1");
+    assert!(
+        !required,
+        "{name} is missing (apt-get install {package}) and EULERLAB_REQUIRE_TOOLS=1"
+    );
+    println!("skipped: {name} is missing (apt-get install {package})");
+    None
+}
+
+/// Runs an outside program and asserts that it succeeded.
+pub fn run_tool(program: &str, args: &[&str], dir: &std::path::Path) -> Output {
+    let out = Command::new(program)
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .unwrap_or_else(|e| panic!("{program} runs: {e}"));
+    assert!(
+        out.status.success(),
+        "{program} {args:?} failed: {}{}",
+        stdout(&out),
+        stderr(&out)
+    );
+    out
+}
