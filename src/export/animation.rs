@@ -49,7 +49,7 @@ pub struct Palette {
 
 impl Palette {
     /// The most pixels the learned part of the palette is learned from.
-    const SAMPLES: usize = 400_000;
+    const SAMPLES: usize = 100_000;
 
     /// `key_colors` (the figure's own hues, drawn solid in the middle of its lines) are
     /// kept exactly; the rest of the palette is learned (NeuQuant) from `frames`.
@@ -78,7 +78,7 @@ impl Palette {
         }
         let room = 256 - usize::from(transparent) - colors.len();
         if !pixels.is_empty() && room > 0 {
-            let learned = color_quant::NeuQuant::new(10, room, &pixels);
+            let learned = color_quant::NeuQuant::new(1, room, &pixels);
             colors.extend(
                 learned
                     .color_map_rgb()

@@ -1,0 +1,196 @@
+//! `eulerlab render --animate` as a user runs it: an APNG and a GIF with the frame count and
+//! delays asked for, whose first frame shows the unrotated frame and whose last frame is the
+//! still figure (within the golden images' tolerance); bad animation flags are in
+//! cli_vector.rs.
+
+mod common;
+use common::{eulerlab, stderr};
+use std::path::Path;
+
+fn arg(path: &Path) -> &str {
+    path.to_str().unwrap()
+}
+
+fn render(args: &[&str]) {
+    let out = eulerlab(args);
+    assert!(out.status.success(), "{args:?}: {}", stderr(&out));
+}
+
+/// The frames of an APNG (each a whole image), their delays, and the number of plays.
+fn apng_frames(path: &Path) -> (Vec<image::RgbaImage>, Vec<(u16, u16)>, u32) {
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
+    let mut reader = decoder.read_info().unwrap();
+    let control = reader.info().animation_control.expect("an animated PNG");
+    let (width, height) = (reader.info().width, reader.info().height);
+    let mut frames = Vec::new();
+    let mut delays = Vec::new();
+    let mut buffer = vec![0; reader.output_buffer_size().unwrap()];
+    for _ in 0..control.num_frames {
+        let info = reader.next_frame(&mut buffer).unwrap();
+        let fc = reader.info().frame_control.unwrap();
+        assert_eq!((fc.width, fc.height), (width, height), "whole frames");
+        delays.push((fc.delay_num, fc.delay_den));
+        frames.push(
+            image::RgbaImage::from_raw(width, height, buffer[..info.buffer_size()].to_vec())
+                .unwrap(),
+        );
+    }
+    (frames, delays, control.num_plays)
+}
+
+/// The frames of a GIF as RGBA, their delays (hundredths of a second) and its size.
+fn gif_frames(path: &Path) -> (Vec<image::RgbaImage>, Vec<u16>) {
+    let mut options = gif::DecodeOptions::new();
+    options.set_color_output(gif::ColorOutput::RGBA);
+    let mut decoder = options
+        .read_info(std::fs::File::open(path).unwrap())
+        .unwrap();
+    let (width, height) = (u32::from(decoder.width()), u32::from(decoder.height()));
+    let mut frames = Vec::new();
+    let mut delays = Vec::new();
+    while let Some(frame) = decoder.read_next_frame().unwrap() {
+        assert_eq!(
+            (u32::from(frame.width), u32::from(frame.height)),
+            (width, height)
+        );
+        delays.push(frame.delay);
+        frames.push(image::RgbaImage::from_raw(width, height, frame.buffer.to_vec()).unwrap());
+    }
+    (frames, delays)
+}
+
+/// How many pixels differ by more than `levels` in some channel.
+fn pixels_off(a: &image::RgbaImage, b: &image::RgbaImage, levels: u8) -> usize {
+    assert_eq!(a.dimensions(), b.dimensions());
+    a.pixels()
+        .zip(b.pixels())
+        .filter(|(p, q)| p.0.iter().zip(q.0).any(|(x, y)| x.abs_diff(y) > levels))
+        .count()
+}
+
+/// The golden images' tolerance: at most 600 pixels of a 400×300 figure off.
+const TOLERANCE_PIXELS: usize = 600;
+
+#[test]
+fn apng_has_the_frames_and_delays_asked_for_and_ends_on_the_still_figure() {
+    let dir = tempfile::tempdir().unwrap();
+    let (animation, still) = (dir.path().join("a.png"), dir.path().join("still.png"));
+    let size = ["--size", "400x300"];
+    render(
+        &[
+            &[
+                "render",
+                "--animate",
+                "construction",
+                "--frames",
+                "12",
+                "--fps",
+                "12",
+                "-o",
+                arg(&animation),
+            ][..],
+            &size,
+        ]
+        .concat(),
+    );
+    render(&[&["render", "-o", arg(&still)][..], &size].concat());
+    let (frames, delays, plays) = apng_frames(&animation);
+    assert_eq!(frames.len(), 12);
+    assert!(delays.iter().all(|d| *d == (1, 12)), "{delays:?}");
+    assert_eq!(plays, 0, "loops for ever");
+    let still = image::open(&still).unwrap().to_rgba8();
+    let off = pixels_off(frames.last().unwrap(), &still, 8);
+    println!("APNG: the last frame differs from the still PNG in {off} pixels");
+    assert!(off <= TOLERANCE_PIXELS, "{off} pixels off");
+    assert!(
+        pixels_off(&frames[0], &still, 8) > 5000,
+        "the first frame is not the still one"
+    );
+    let chunks =
+        eulerlab::export::png::read_text_chunks(&std::fs::read(&animation).unwrap()).unwrap();
+    let params = &chunks
+        .iter()
+        .find(|(k, _)| k == "eulerlab:params")
+        .unwrap()
+        .1;
+    let params: serde_json::Value = serde_json::from_str(params).unwrap();
+    assert_eq!(params["animation"]["kind"], "construction");
+    assert_eq!(params["animation"]["frames"], 12);
+}
+
+#[test]
+fn gif_has_the_frames_and_delays_asked_for_and_ends_on_the_still_figure() {
+    let dir = tempfile::tempdir().unwrap();
+    let (animation, still) = (dir.path().join("a.gif"), dir.path().join("still.png"));
+    let size = ["--size", "400x300"];
+    render(
+        &[
+            &[
+                "render",
+                "--animate",
+                "euler-turn",
+                "--frames",
+                "7",
+                "--fps",
+                "25",
+                "-o",
+                arg(&animation),
+            ][..],
+            &size,
+        ]
+        .concat(),
+    );
+    render(&[&["render", "-o", arg(&still)][..], &size].concat());
+    let (frames, delays) = gif_frames(&animation);
+    assert_eq!(frames.len(), 7);
+    assert!(
+        delays.iter().all(|d| *d == 4),
+        "1/25 s is 4 hundredths: {delays:?}"
+    );
+    let still = image::open(&still).unwrap().to_rgba8();
+    // A palette of 256 colours moves pale shades by a few levels.
+    let off = pixels_off(frames.last().unwrap(), &still, 24);
+    println!("GIF: the last frame differs from the still PNG in {off} pixels");
+    assert!(off <= TOLERANCE_PIXELS, "{off} pixels off");
+}
+
+#[test]
+fn every_animation_starts_from_the_unrotated_frame() {
+    let dir = tempfile::tempdir().unwrap();
+    let unrotated = dir.path().join("identity.png");
+    let common = ["--size", "400x300", "--show", "frame", "--msaa", "1"];
+    render(
+        &[
+            &["render", "--zyz", "0,0,0", "-o", arg(&unrotated)][..],
+            &common,
+        ]
+        .concat(),
+    );
+    let unrotated = image::open(&unrotated).unwrap().to_rgba8();
+    for kind in ["construction", "intrinsic", "extrinsic", "euler-turn"] {
+        let path = dir.path().join(format!("{kind}.png"));
+        render(
+            &[
+                &[
+                    "render",
+                    "--animate",
+                    kind,
+                    "--frames",
+                    "3",
+                    "-o",
+                    arg(&path),
+                ][..],
+                &common,
+            ]
+            .concat(),
+        );
+        let (frames, _, _) = apng_frames(&path);
+        let off = pixels_off(&frames[0], &unrotated, 8);
+        println!("{kind}: the first frame differs from R = I in {off} pixels");
+        assert!(off <= TOLERANCE_PIXELS, "{kind}: {off} pixels off");
+        assert!(
+            pixels_off(&frames[2], &unrotated, 8) > 1000,
+            "{kind} moves the frame"
+        );
+    }
+}
