@@ -152,8 +152,8 @@ fn render_one(args: &RenderArgs) -> Result<(), Failure> {
             "render needs -o OUT.png (or .svg, .pdf, .tex, .gif; or --scene FILE.toml)"
         ))
     })?;
-    let format = spec.format_for(out).map_err(Failure::input)?;
     check_writable(out).map_err(Failure::input)?;
+    let format = spec.format_for(out).map_err(Failure::input)?;
     if let Some(path) = &args.annotations {
         check_writable(path).map_err(Failure::input)?;
     }

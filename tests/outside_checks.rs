@@ -270,3 +270,55 @@ fn tikz_figures_compile_in_a_document_that_inputs_them() {
         );
     }
 }
+
+#[test]
+fn the_readmes_latex_documents_compile_with_the_figures_its_commands_make() {
+    let Some(pdflatex) = outside_tool("pdflatex", "texlive-latex-base texlive-pictures") else {
+        return;
+    };
+    let readme = include_str!("../README.md");
+    let section = readme
+        .split("## Figures for LaTeX notes")
+        .nth(1)
+        .and_then(|rest| rest.split("\n## ").next())
+        .expect("the README has a section 'Figures for LaTeX notes'");
+    let dir = tempfile::tempdir().unwrap();
+    for command in section
+        .lines()
+        .filter_map(|l| l.strip_prefix("eulerlab render "))
+    {
+        let args = common::shell_words(command);
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_eulerlab"))
+            .arg("render")
+            .args(&args)
+            .current_dir(dir.path())
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{args:?}: {}", stderr(&out));
+    }
+    let documents: Vec<&str> = section
+        .split("```latex\n")
+        .skip(1)
+        .filter_map(|block| block.split("```").next())
+        .collect();
+    assert_eq!(
+        documents.len(),
+        2,
+        "one document for the TikZ figure, one for the PDF"
+    );
+    for (i, document) in documents.iter().enumerate() {
+        let name = format!("readme-{i}.tex");
+        std::fs::write(dir.path().join(&name), document).unwrap();
+        run_tool(
+            pdflatex,
+            &["-interaction=nonstopmode", "-halt-on-error", &name],
+            dir.path(),
+        );
+        let log = std::fs::read_to_string(dir.path().join(format!("readme-{i}.log"))).unwrap();
+        assert!(log.contains("Output written on"), "{name}");
+        assert!(
+            !log.contains("Overfull"),
+            "{name}: the figure fits the page"
+        );
+    }
+}

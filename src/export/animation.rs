@@ -278,8 +278,8 @@ mod tests {
                 if want.0[..3] == [213, 94, 0] {
                     assert_eq!(got[..3], want.0[..3], "a key colour is kept exactly");
                 }
-                for c in 0..3 {
-                    assert!((i32::from(got[c]) - i32::from(want.0[c])).abs() <= 12);
+                for (g, w) in got.iter().zip(want.0).take(3) {
+                    assert!(g.abs_diff(w) <= 12);
                 }
             }
             count += 1;

@@ -214,14 +214,11 @@ pub fn pdf_document(figure: &Projected, provenance: &Provenance) -> Result<Vec<u
         surface.push_transform(&Transform::from_scale(k as f32, k as f32));
         if figure.background[3] > 0.0 {
             let rect = Rect::from_xywh(0.0, 0.0, figure.width as f32, figure.height as f32);
-            if let Some(path) = rect
-                .map(|r| {
-                    let mut b = PathBuilder::new();
-                    b.push_rect(r);
-                    b.finish()
-                })
-                .flatten()
-            {
+            if let Some(path) = rect.and_then(|r| {
+                let mut b = PathBuilder::new();
+                b.push_rect(r);
+                b.finish()
+            }) {
                 surface.set_fill(Some(fill(figure.background)));
                 surface.draw_path(&path);
             }

@@ -60,10 +60,8 @@ fn opacity_key(key: &str, alpha: f32) -> String {
 /// is running text with math where it needs it (a caption).
 pub fn latex(text: &str, math: bool) -> String {
     let mut out = String::new();
-    if math {
-        if let Some(vector) = ["k", "n", "o", "a"].iter().find(|v| **v == text) {
-            return format!("$\\mathbf{{{vector}}}$");
-        }
+    if math && ["k", "n", "o", "a"].contains(&text) {
+        return format!("$\\mathbf{{{text}}}$");
     }
     let symbol = |c: char| -> Option<&'static str> {
         Some(match c {
@@ -349,6 +347,6 @@ mod tests {
         );
         assert!(tex.contains("{$\\theta = 45^\\circ$}"));
         assert!(!tex.contains("documentclass"));
-        assert!(!tex.chars().any(|c| !c.is_ascii()), "pdflatex reads ASCII");
+        assert!(tex.is_ascii(), "pdflatex reads ASCII");
     }
 }

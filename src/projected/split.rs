@@ -241,10 +241,10 @@ pub fn compensate_for_srgb_blending(shape: &mut Shape, sphere: &Shape) {
     let s = (at[0] - center[0]).hypot(at[1] - center[1]) / radius.max(1e-9);
     let layer = gradient_at(stops, s);
     let alpha = layer[3].clamp(0.0, 0.95);
-    for i in 0..3 {
-        let seen = srgb_encode((1.0 - alpha) * shape.color[i] + alpha * layer[i]);
-        let under = (seen - alpha * srgb_encode(layer[i])) / (1.0 - alpha);
-        shape.color[i] = crate::scene::palette::srgb_to_linear(under.clamp(0.0, 1.0));
+    for (channel, sphere) in shape.color.iter_mut().zip(layer).take(3) {
+        let seen = srgb_encode((1.0 - alpha) * *channel + alpha * sphere);
+        let under = (seen - alpha * srgb_encode(sphere)) / (1.0 - alpha);
+        *channel = crate::scene::palette::srgb_to_linear(under.clamp(0.0, 1.0));
     }
 }
 
