@@ -113,103 +113,67 @@ fn scene_files_take_formats_at_the_top_and_per_figure() {
 #[test]
 fn bad_formats_and_animation_flags_are_one_line_and_leave_no_file() {
     let dir = tempfile::tempdir().unwrap();
-    let at = |name: &str| dir.path().join(name).to_string_lossy().into_owned();
-    let cases: Vec<(Vec<String>, &str)> = vec![
+    // Each case's output file is named relative to `dir` (or is absolute).
+    let cases: [(&[&str], &str); 14] = [
         (
-            vec!["-o".into(), at("f.jpg")],
+            &["-o", "f.jpg"],
             "-o: unknown extension '.jpg' (known: .png, .svg, .pdf, .tex, .gif",
         ),
-        (vec!["-o".into(), at("f")], "has no extension"),
+        (&["-o", "f"], "has no extension"),
         (
-            vec!["-o".into(), at("f.png"), "--format".into(), "bmp".into()],
+            &["-o", "f.png", "--format", "bmp"],
             "--format: unknown format 'bmp' (known: png, svg, pdf, tikz, gif)",
         ),
         (
-            vec![
-                "-o".into(),
-                at("f.svg"),
-                "--animate".into(),
-                "construction".into(),
-            ],
+            &["-o", "f.svg", "--animate", "construction"],
             "--animate: an animation is written as PNG (APNG) or GIF, not svg",
         ),
+        (&["-o", "f.tex", "--animate", "euler-turn"], "not tikz"),
         (
-            vec![
-                "-o".into(),
-                at("f.tex"),
-                "--animate".into(),
-                "euler-turn".into(),
-            ],
-            "not tikz",
-        ),
-        (
-            vec!["-o".into(), at("f.png"), "--animate".into(), "twirl".into()],
+            &["-o", "f.png", "--animate", "twirl"],
             "--animate: unknown animation 'twirl'",
         ),
         (
-            vec![
-                "-o".into(),
-                at("f.png"),
-                "--animate".into(),
-                "construction".into(),
-                "--frames".into(),
-                "0".into(),
-            ],
+            &["-o", "f.png", "--animate", "construction", "--frames", "0"],
             "--frames: 0 is out of range: give 1 to 1000",
         ),
         (
-            vec![
-                "-o".into(),
-                at("f.gif"),
-                "--animate".into(),
-                "construction".into(),
-                "--frames".into(),
-                "1001".into(),
+            &[
+                "-o",
+                "f.gif",
+                "--animate",
+                "construction",
+                "--frames",
+                "1001",
             ],
             "--frames: 1001 is out of range",
         ),
         (
-            vec![
-                "-o".into(),
-                at("f.gif"),
-                "--animate".into(),
-                "construction".into(),
-                "--fps".into(),
-                "0".into(),
-            ],
+            &["-o", "f.gif", "--animate", "construction", "--fps", "0"],
             "--fps: 0 is out of range: give 1 to 60",
         ),
         (
-            vec![
-                "-o".into(),
-                at("f.gif"),
-                "--animate".into(),
-                "construction".into(),
-                "--fps".into(),
-                "61".into(),
-            ],
+            &["-o", "f.gif", "--animate", "construction", "--fps", "61"],
             "--fps: 61 is out of range",
         ),
         (
-            vec!["-o".into(), at("f.png"), "--frames".into(), "10".into()],
+            &["-o", "f.png", "--frames", "10"],
             "--frames: goes with --animate",
         ),
+        (&["-o", "f.png", "--frames", "ten"], "--frames"),
         (
-            vec!["-o".into(), at("f.png"), "--frames".into(), "ten".into()],
-            "--frames",
-        ),
-        (
-            vec!["-o".into(), at("f.svg"), "--tikz-standalone".into()],
+            &["-o", "f.svg", "--tikz-standalone"],
             "--tikz-standalone: only TikZ output",
         ),
         (
-            vec!["-o".into(), "/nonexistent-dir/f.tex".into()],
+            &["-o", "/nonexistent-dir/f.tex"],
             "cannot write '/nonexistent-dir/f.tex'",
         ),
     ];
     for (args, needle) in cases {
-        let mut all = vec!["render"];
-        all.extend(args.iter().map(String::as_str));
+        let out = dir.path().join(args[1]).to_string_lossy().into_owned();
+        let mut all = vec!["render", "-o", &out];
+        all.extend(&args[2..]);
         assert_bad_input(&all, needle);
     }
     assert_eq!(

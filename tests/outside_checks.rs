@@ -36,6 +36,29 @@ fn lecture_in(format: &str, dir: &Path) {
     assert!(out.status.success(), "{}", stderr(&out));
 }
 
+/// Rasterises the first page of `dir/NAME.pdf` at 96 dpi (a pixel of the figure is 0.75 pt)
+/// into `dir/OUT.png`, and loads it.
+fn rasterise_pdf(pdftoppm: &str, dir: &Path, name: &str, out: &str) -> image::RgbaImage {
+    let pdf = format!("{name}.pdf");
+    run_tool(
+        pdftoppm,
+        &["-r", "96", "-png", "-singlefile", &pdf, out],
+        dir,
+    );
+    load(&dir.join(format!("{out}.png")))
+}
+
+/// Compiles `dir/NAME.tex` with pdflatex, stopping at the first error; returns its log.
+fn compile(pdflatex: &str, dir: &Path, name: &str) -> String {
+    let tex = format!("{name}.tex");
+    run_tool(
+        pdflatex,
+        &["-interaction=nonstopmode", "-halt-on-error", &tex],
+        dir,
+    );
+    std::fs::read_to_string(dir.join(format!("{name}.log"))).unwrap()
+}
+
 fn load(path: &Path) -> image::RgbaImage {
     image::open(path)
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
@@ -150,27 +173,10 @@ fn pdf_figures_rasterise_at_the_pngs_size_and_keep_their_text() {
     let dir = tempfile::tempdir().unwrap();
     lecture_in("pdf", dir.path());
     for name in LECTURE_FIGURES {
-        // 96 dpi: a pixel of the figure is 0.75 pt.
-        run_tool(
-            pdftoppm,
-            &[
-                "-r",
-                "96",
-                "-png",
-                "-singlefile",
-                &format!("{name}.pdf"),
-                name,
-            ],
-            dir.path(),
-        );
-        assert_eq!(
-            load(&dir.path().join(format!("{name}.png"))).dimensions(),
-            (800, 600),
-            "{name}"
-        );
+        let image = rasterise_pdf(pdftoppm, dir.path(), name, name);
+        assert_eq!(image.dimensions(), (800, 600), "{name}");
     }
     let text = |name: &str| {
-        run_tool(pdftotext, &[&format!("{name}.pdf"), "-"], dir.path());
         let out = run_tool(pdftotext, &[&format!("{name}.pdf"), "-"], dir.path());
         String::from_utf8_lossy(&out.stdout).into_owned()
     };
@@ -184,23 +190,8 @@ fn pdf_figures_rasterise_at_the_pngs_size_and_keep_their_text() {
     let gimbal = text("gimbal-lock");
     assert!(gimbal.contains("Gimbal lock"), "{gimbal:?}");
     let annotations = marker_figure(dir.path(), "markers.pdf");
-    run_tool(
-        pdftoppm,
-        &[
-            "-r",
-            "96",
-            "-png",
-            "-singlefile",
-            "markers.pdf",
-            "markers-pdf",
-        ],
-        dir.path(),
-    );
-    assert_markers_where_annotated(
-        &load(&dir.path().join("markers-pdf.png")),
-        &annotations,
-        "PDF",
-    );
+    let image = rasterise_pdf(pdftoppm, dir.path(), "markers", "markers-pdf");
+    assert_markers_where_annotated(&image, &annotations, "PDF");
 }
 
 #[test]
@@ -221,12 +212,7 @@ fn tikz_figures_compile_in_a_document_that_inputs_them() {
         ),
     )
     .unwrap();
-    run_tool(
-        pdflatex,
-        &["-interaction=nonstopmode", "-halt-on-error", "notes.tex"],
-        dir.path(),
-    );
-    let log = std::fs::read_to_string(dir.path().join("notes.log")).unwrap();
+    let log = compile(pdflatex, dir.path(), "notes");
     assert!(
         log.contains("Output written on notes.pdf (6 pages"),
         "one page a figure"
@@ -246,28 +232,9 @@ fn tikz_figures_compile_in_a_document_that_inputs_them() {
             arg(&dir.path().join("markers.tex")),
         ]);
         assert!(out.status.success(), "{}", stderr(&out));
-        run_tool(
-            pdflatex,
-            &["-interaction=nonstopmode", "-halt-on-error", "markers.tex"],
-            dir.path(),
-        );
-        run_tool(
-            pdftoppm,
-            &[
-                "-r",
-                "96",
-                "-png",
-                "-singlefile",
-                "markers.pdf",
-                "markers-tikz",
-            ],
-            dir.path(),
-        );
-        assert_markers_where_annotated(
-            &load(&dir.path().join("markers-tikz.png")),
-            &annotations,
-            "TikZ",
-        );
+        compile(pdflatex, dir.path(), "markers");
+        let image = rasterise_pdf(pdftoppm, dir.path(), "markers", "markers-tikz");
+        assert_markers_where_annotated(&image, &annotations, "TikZ");
     }
 }
 
@@ -307,14 +274,9 @@ fn the_readmes_latex_documents_compile_with_the_figures_its_commands_make() {
         "one document for the TikZ figure, one for the PDF"
     );
     for (i, document) in documents.iter().enumerate() {
-        let name = format!("readme-{i}.tex");
-        std::fs::write(dir.path().join(&name), document).unwrap();
-        run_tool(
-            pdflatex,
-            &["-interaction=nonstopmode", "-halt-on-error", &name],
-            dir.path(),
-        );
-        let log = std::fs::read_to_string(dir.path().join(format!("readme-{i}.log"))).unwrap();
+        let name = format!("readme-{i}");
+        std::fs::write(dir.path().join(format!("{name}.tex")), document).unwrap();
+        let log = compile(pdflatex, dir.path(), &name);
         assert!(log.contains("Output written on"), "{name}");
         assert!(
             !log.contains("Overfull"),

@@ -236,6 +236,15 @@ fn encode_while_rendering(
 }
 
 impl Provenance {
+    /// A provenance for tests, with these parameters.
+    #[cfg(test)]
+    pub fn for_tests(params: &str) -> Provenance {
+        Provenance {
+            software: "eulerlab test".into(),
+            params: params.into(),
+        }
+    }
+
     /// As PNG tEXt chunks.
     pub fn text_chunks(&self) -> [(&'static str, String); 2] {
         [

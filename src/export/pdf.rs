@@ -239,19 +239,14 @@ pub fn pdf_document(figure: &Projected, provenance: &Provenance) -> Result<Vec<u
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::projected::project;
-    use crate::scene::{Params, build_scene};
 
     #[test]
     fn a_figure_is_one_page_of_its_size_with_text() {
-        let params = Params::default();
-        let scene = build_scene(&params, 4.0 / 3.0);
-        let provenance = Provenance {
-            software: "eulerlab test".into(),
-            params: "{}".into(),
-        };
-        let bytes =
-            pdf_document(&project(&scene, &params.camera, 800, 600, 1.0), &provenance).unwrap();
+        let bytes = pdf_document(
+            &crate::projected::lecture_example(),
+            &Provenance::for_tests("{}"),
+        )
+        .unwrap();
         assert!(bytes.starts_with(b"%PDF-"));
         let text = String::from_utf8_lossy(&bytes);
         assert!(

@@ -211,17 +211,13 @@ pub fn svg_document(figure: &Projected, provenance: &Provenance) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::projected::project;
-    use crate::scene::{Element, Params, build_scene};
+    use crate::scene::Element;
 
     fn lecture_svg() -> String {
-        let params = Params::default();
-        let scene = build_scene(&params, 4.0 / 3.0);
-        let provenance = Provenance {
-            software: "eulerlab test".into(),
-            params: "{\"a\": \"<&>\"}".into(),
-        };
-        svg_document(&project(&scene, &params.camera, 800, 600, 1.0), &provenance)
+        svg_document(
+            &crate::projected::lecture_example(),
+            &Provenance::for_tests("{\"a\": \"<&>\"}"),
+        )
     }
 
     #[test]

@@ -303,8 +303,6 @@ pub fn tikz_picture(figure: &Projected, provenance: &Provenance, standalone: boo
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::projected::project;
-    use crate::scene::{Params, build_scene};
 
     #[test]
     fn labels_become_latex_math() {
@@ -320,15 +318,9 @@ mod tests {
 
     #[test]
     fn a_picture_defines_each_colour_once_and_is_in_cm() {
-        let params = Params::default();
-        let scene = build_scene(&params, 4.0 / 3.0);
-        let provenance = Provenance {
-            software: "eulerlab test".into(),
-            params: "{\"θ\": 1}".into(),
-        };
         let tex = tikz_picture(
-            &project(&scene, &params.camera, 800, 600, 1.0),
-            &provenance,
+            &crate::projected::lecture_example(),
+            &Provenance::for_tests("{\"θ\": 1}"),
             false,
         );
         assert!(tex.contains("\\begin{tikzpicture}") && tex.ends_with("\\end{tikzpicture}%\n"));

@@ -397,5 +397,13 @@ fn texts(p: &Projector, ppp: f64) -> Vec<Text> {
     out
 }
 
+/// The lecture's example at 800×600, for the back ends' tests.
+#[cfg(test)]
+pub fn lecture_example() -> Projected {
+    let params = crate::scene::Params::default();
+    let scene = crate::scene::build_scene(&params, 4.0 / 3.0);
+    project(&scene, &params.camera, 800, 600, 1.0)
+}
+
 #[cfg(test)]
 mod tests;
