@@ -197,17 +197,13 @@ fn every_animation_starts_from_the_unrotated_frame() {
 
 #[test]
 fn scene_files_hold_animated_figures() {
-    let dir = tempfile::tempdir().unwrap();
-    let scene = dir.path().join("slides.toml");
-    std::fs::write(
-        &scene,
+    let run = common::render_scene(
         "size = \"200x150\"\nanimate = \"construction\"\nframes = 4\n\n[[figure]]\nname = \"apng\"\n\n[[figure]]\nname = \"gif\"\nformat = \"gif\"\nfps = 10\n\n[[figure]]\nname = \"bad\"\nformat = \"svg\"\n",
-    )
-    .unwrap();
-    let out_dir = dir.path().join("out");
-    let out = eulerlab(&["render", "--scene", arg(&scene), "--out-dir", arg(&out_dir)]);
+        &[],
+    );
+    let (out, out_dir) = (&run.output, &run.out_dir);
     assert_eq!(out.status.code(), Some(1), "one figure is bad");
-    let err = stderr(&out);
+    let err = stderr(out);
     assert!(
         err.contains(
             "figure 'bad' (line 13): animate: an animation is written as PNG (APNG) or GIF, not svg"

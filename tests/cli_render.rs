@@ -174,15 +174,11 @@ fn malformed_scene_file_names_the_line() {
 
 #[test]
 fn a_bad_figure_fails_alone() {
-    let dir = tempfile::tempdir().unwrap();
-    let scene = dir.path().join("batch.toml");
-    std::fs::write(
-        &scene,
+    let run = common::render_scene(
         "size = \"160x120\"\n\n[[figure]]\nname = \"good\"\nzyz = \"10,20,30\"\nannotations = true\n\n[[figure]]\nname = \"bad\"\nzyz = \"10,20\"\n\n[[figure]]\nname = \"also-good\"\nhide = \"grid\"\n",
-    )
-    .unwrap();
-    let out_dir = dir.path().join("out");
-    let out = eulerlab(&["render", "--scene", arg(&scene), "--out-dir", arg(&out_dir)]);
+        &[],
+    );
+    let (out, out_dir) = (run.output, run.out_dir.clone());
     assert_eq!(out.status.code(), Some(1));
     let err = stderr(&out);
     assert!(

@@ -78,36 +78,30 @@ fn each_format_is_what_it_claims() {
 
 #[test]
 fn scene_files_take_formats_at_the_top_and_per_figure() {
-    let dir = tempfile::tempdir().unwrap();
-    let scene = dir.path().join("s.toml");
-    std::fs::write(
-        &scene,
+    let no_gpu = [("WGPU_BACKEND", "metal")];
+    let run = common::render_scene(
         "size = \"200x150\"\nformat = \"svg\"\n\n[[figure]]\nname = \"a\"\n\n[[figure]]\nname = \"b\"\nformat = \"tikz\"\nannotations = true\n\n[[figure]]\nname = \"c\"\nformat = \"pdf\"\n",
-    )
-    .unwrap();
-    let out_dir = dir.path().join("out");
-    let out = eulerlab_without_gpu(&["render", "--scene", arg(&scene), "--out-dir", arg(&out_dir)]);
-    assert!(out.status.success(), "{}", stderr(&out));
-    let mut names: Vec<String> = std::fs::read_dir(&out_dir)
+        &no_gpu,
+    );
+    assert!(run.output.status.success(), "{}", stderr(&run.output));
+    let mut names: Vec<String> = std::fs::read_dir(&run.out_dir)
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
     names.sort();
     assert_eq!(names, ["a.svg", "b.json", "b.tex", "c.pdf"]);
     // A bad format in one figure is reported with its line; the rest are written.
-    std::fs::write(
-        &scene,
+    let run = common::render_scene(
         "[[figure]]\nname = \"good\"\nformat = \"svg\"\n\n[[figure]]\nname = \"bad\"\nformat = \"jpeg\"\n",
-    )
-    .unwrap();
-    let out = eulerlab_without_gpu(&["render", "--scene", arg(&scene), "--out-dir", arg(&out_dir)]);
-    assert_eq!(out.status.code(), Some(1));
-    let err = stderr(&out);
+        &no_gpu,
+    );
+    assert_eq!(run.output.status.code(), Some(1));
+    let err = stderr(&run.output);
     assert!(
         err.contains("figure 'bad' (line 5): format: unknown format 'jpeg'"),
         "{err}"
     );
-    assert!(out_dir.join("good.svg").exists());
+    assert!(run.out_dir.join("good.svg").exists());
 }
 
 #[test]

@@ -122,3 +122,31 @@ pub fn run_tool(program: &str, args: &[&str], dir: &std::path::Path) -> Output {
     );
     out
 }
+
+/// A scene file's figures rendered into a fresh folder: `scene.toml` holding `text`, the
+/// figures in `out/`, with these environment variables set.
+pub struct SceneRun {
+    pub dir: tempfile::TempDir,
+    pub out_dir: std::path::PathBuf,
+    pub output: Output,
+}
+
+pub fn render_scene(text: &str, envs: &[(&str, &str)]) -> SceneRun {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("scene.toml");
+    std::fs::write(&scene, text).unwrap();
+    let out_dir = dir.path().join("out");
+    let output = Command::new(env!("CARGO_BIN_EXE_eulerlab"))
+        .args(["render", "--scene"])
+        .arg(&scene)
+        .arg("--out-dir")
+        .arg(&out_dir)
+        .envs(envs.iter().copied())
+        .output()
+        .expect("the eulerlab binary runs");
+    SceneRun {
+        dir,
+        out_dir,
+        output,
+    }
+}
