@@ -16,7 +16,24 @@ fn render(args: &[&str]) {
     assert!(out.status.success(), "{args:?}: {}", stderr(&out));
 }
 
-/// The frames of an APNG (each a whole image), their delays, and the number of plays.
+/// Places a frame's rectangle of RGBA `pixels` at `(x, y)` over a copy of `canvas`, as APNG
+/// (blending by source) and GIF (disposal: keep) show it.
+fn composite(
+    canvas: &image::RgbaImage,
+    pixels: &[u8],
+    x: u32,
+    y: u32,
+    width: u32,
+    height: u32,
+) -> image::RgbaImage {
+    let mut out = canvas.clone();
+    let part = image::RgbaImage::from_raw(width, height, pixels.to_vec()).unwrap();
+    image::imageops::replace(&mut out, &part, i64::from(x), i64::from(y));
+    out
+}
+
+/// The frames of an APNG as shown (each rectangle placed over the frame before), their
+/// delays, and the number of plays.
 fn apng_frames(path: &Path) -> (Vec<image::RgbaImage>, Vec<(u16, u16)>, u32) {
     let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
     let mut reader = decoder.read_info().unwrap();
@@ -25,20 +42,26 @@ fn apng_frames(path: &Path) -> (Vec<image::RgbaImage>, Vec<(u16, u16)>, u32) {
     let mut frames = Vec::new();
     let mut delays = Vec::new();
     let mut buffer = vec![0; reader.output_buffer_size().unwrap()];
+    let mut canvas = image::RgbaImage::new(width, height);
     for _ in 0..control.num_frames {
         let info = reader.next_frame(&mut buffer).unwrap();
         let fc = reader.info().frame_control.unwrap();
-        assert_eq!((fc.width, fc.height), (width, height), "whole frames");
+        assert_eq!(fc.blend_op, png::BlendOp::Source);
         delays.push((fc.delay_num, fc.delay_den));
-        frames.push(
-            image::RgbaImage::from_raw(width, height, buffer[..info.buffer_size()].to_vec())
-                .unwrap(),
+        canvas = composite(
+            &canvas,
+            &buffer[..info.buffer_size()],
+            fc.x_offset,
+            fc.y_offset,
+            fc.width,
+            fc.height,
         );
+        frames.push(canvas.clone());
     }
     (frames, delays, control.num_plays)
 }
 
-/// The frames of a GIF as RGBA, their delays (hundredths of a second) and its size.
+/// The frames of a GIF as shown, RGBA, and their delays (hundredths of a second).
 fn gif_frames(path: &Path) -> (Vec<image::RgbaImage>, Vec<u16>) {
     let mut options = gif::DecodeOptions::new();
     options.set_color_output(gif::ColorOutput::RGBA);
@@ -48,13 +71,19 @@ fn gif_frames(path: &Path) -> (Vec<image::RgbaImage>, Vec<u16>) {
     let (width, height) = (u32::from(decoder.width()), u32::from(decoder.height()));
     let mut frames = Vec::new();
     let mut delays = Vec::new();
+    let mut canvas = image::RgbaImage::new(width, height);
     while let Some(frame) = decoder.read_next_frame().unwrap() {
-        assert_eq!(
-            (u32::from(frame.width), u32::from(frame.height)),
-            (width, height)
-        );
         delays.push(frame.delay);
-        frames.push(image::RgbaImage::from_raw(width, height, frame.buffer.to_vec()).unwrap());
+        let (x, y, w, h) = (frame.left, frame.top, frame.width, frame.height);
+        canvas = composite(
+            &canvas,
+            &frame.buffer,
+            x.into(),
+            y.into(),
+            w.into(),
+            h.into(),
+        );
+        frames.push(canvas.clone());
     }
     (frames, delays)
 }

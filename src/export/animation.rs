@@ -5,6 +5,7 @@
 //! once each and whose every distinct colour weigh alike, so thin lines' saturated hues
 //! count as much as the large pale areas.
 
+use super::frame_diff::{PixelRect, changed_rect, crop};
 use super::png::{EncodeError, encode_frames};
 use image::RgbaImage;
 use std::collections::HashMap;
@@ -120,18 +121,19 @@ impl Palette {
             .map_or(0, |(i, _)| i as u8)
     }
 
-    fn indices(&mut self, frame: &RgbaImage) -> Vec<u8> {
+    /// The palette index of each RGBA pixel.
+    fn indices(&mut self, rgba: &[u8]) -> Vec<u8> {
         // Most pixels repeat their left neighbour: look those up once.
         let mut last: Option<([u8; 4], u8)> = None;
-        frame
-            .pixels()
+        rgba.chunks_exact(4)
             .map(|p| {
+                let p = [p[0], p[1], p[2], p[3]];
                 if let Some((color, index)) = last
-                    && color == p.0
+                    && color == p
                 {
                     return index;
                 }
-                let [r, g, b, a] = p.0;
+                let [r, g, b, a] = p;
                 let index = match self.transparent {
                     Some(index) if a < 128 => index,
                     _ => *self
@@ -139,7 +141,7 @@ impl Palette {
                         .entry([r, g, b])
                         .or_insert_with(|| Self::nearest(&self.colors, [r, g, b])),
                 };
-                last = Some((p.0, index));
+                last = Some((p, index));
                 index
             })
             .collect()
@@ -172,8 +174,8 @@ pub fn encode_gif(
     Ok(out)
 }
 
-/// Frames of `size` into `out` as a GIF in `palette`, each written as it arrives; more than
-/// one loops for ever.
+/// Frames of `size` into `out` as a GIF in `palette`, each written as it arrives, each after
+/// the first as the rectangle that changed; more than one loops for ever.
 pub fn encode_gif_frames(
     frames: impl IntoIterator<Item = RgbaImage>,
     size: [u32; 2],
@@ -186,20 +188,32 @@ pub fn encode_gif_frames(
     };
     let mut encoder = gif::Encoder::new(out, width, height, &palette.rgb())?;
     let mut frames = frames.into_iter().peekable();
-    let mut first = true;
+    let mut previous: Option<RgbaImage> = None;
     while let Some(frame) = frames.next() {
-        if first && frames.peek().is_some() {
+        if previous.is_none() && frames.peek().is_some() {
             encoder.set_repeat(gif::Repeat::Infinite)?;
         }
-        first = false;
+        let rect = match &previous {
+            None => PixelRect {
+                x: 0,
+                y: 0,
+                width: size[0],
+                height: size[1],
+            },
+            Some(before) => changed_rect(before, &frame),
+        };
+        // A rectangle of a GIF no wider than 65535 fits its u16 fields.
         let mut out = gif::Frame::from_indexed_pixels(
-            width,
-            height,
-            palette.indices(&frame),
+            rect.width as u16,
+            rect.height as u16,
+            palette.indices(&crop(&frame, rect)),
             palette.transparent,
         );
+        (out.left, out.top) = (rect.x as u16, rect.y as u16);
+        out.dispose = gif::DisposalMethod::Keep;
         out.delay = gif_delay(fps);
         encoder.write_frame(&out)?;
+        previous = Some(frame);
     }
     Ok(())
 }

@@ -7,6 +7,7 @@ pub mod annotations;
 pub mod atomic;
 pub mod batch;
 pub mod figure;
+pub mod frame_diff;
 pub mod pdf;
 pub mod png;
 pub mod svg;

@@ -1,6 +1,8 @@
 //! PNG encoding with the figure's provenance in tEXt chunks: the program and version
 //! (`Software`) and the exact parameters (`eulerlab:params`, JSON).
 
+use super::frame_diff::{changed_rect, crop};
+
 /// The tEXt chunk that holds the parameters.
 pub const PARAMS_KEY: &str = "eulerlab:params";
 
@@ -46,7 +48,8 @@ pub fn encode_png(
 
 /// `count` frames of `size` into `out` as PNG, each written as it arrives: one frame is a
 /// still PNG; more, with `delay` (seconds as numerator and denominator), an animated PNG
-/// (APNG) that loops for ever. Viewers without APNG show the first frame.
+/// (APNG) that loops for ever, each frame after the first stored as the rectangle that
+/// changed. Viewers without APNG show the first frame.
 pub fn encode_frames(
     frames: impl IntoIterator<Item = image::RgbaImage>,
     count: u32,
@@ -74,11 +77,26 @@ pub fn encode_frames(
     }
     let mut writer = encoder.write_header().map_err(error)?;
     let mut written = 0;
+    let mut previous: Option<image::RgbaImage> = None;
     for frame in frames.into_iter().take(count as usize) {
         if frame.dimensions() != (size[0], size[1]) {
             return Err(EncodeError("frames of different sizes".into()));
         }
-        writer.write_image_data(frame.as_raw()).map_err(error)?;
+        match &previous {
+            None => writer.write_image_data(frame.as_raw()).map_err(error)?,
+            Some(before) => {
+                let rect = changed_rect(before, &frame);
+                writer.reset_frame_position().map_err(error)?;
+                writer
+                    .set_frame_dimension(rect.width, rect.height)
+                    .map_err(error)?;
+                writer.set_frame_position(rect.x, rect.y).map_err(error)?;
+                writer
+                    .write_image_data(&crop(&frame, rect))
+                    .map_err(error)?;
+            }
+        }
+        previous = Some(frame);
         written += 1;
     }
     if written != count {
