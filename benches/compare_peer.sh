@@ -51,7 +51,7 @@ fi
 
 if [ "$rows" = all ] || [ "$rows" = animation ]; then
   runs+=("$work/animation.json")
-  hyperfine --warmup 1 --runs 5 --export-json "$work/animation.json" \
+  hyperfine --warmup 1 --runs 9 --export-json "$work/animation.json" \
     -n "matplotlib GIF, 60 frames" "$python $peer/peer_matplotlib_anim.py $work/b.gif 60 800 600" \
     -n "eulerlab APNG, 60 frames" "$bin render --animate construction --frames 60 --size 800x600 -o $work/a.png" \
     -n "eulerlab GIF, 60 frames" "$bin render --animate construction --frames 60 --size 800x600 -o $work/a.gif"

@@ -8,7 +8,6 @@
 use super::frame_diff::{PixelRect, changed_rect, crop};
 use super::png::{EncodeError, encode_frames};
 use image::RgbaImage;
-use std::collections::HashMap;
 
 /// The APNG's frame delay for `fps` frames a second: exactly 1/fps seconds.
 pub fn apng_delay(fps: u32) -> (u16, u16) {
@@ -45,12 +44,16 @@ pub struct Palette {
     /// The colours, `[r, g, b]`; the transparent index (if any) comes after them.
     colors: Vec<[u8; 3]>,
     transparent: Option<u8>,
-    cache: HashMap<[u8; 3], u8>,
+    /// Colours already looked up, by a hash of the colour: (colour + 1, index), 0 empty.
+    cache: Vec<(u32, u8)>,
 }
 
 impl Palette {
+    /// Entries of the lookup cache (a power of two).
+    const CACHE: usize = 1 << 14;
+
     /// The most pixels the learned part of the palette is learned from.
-    const SAMPLES: usize = 100_000;
+    const SAMPLES: usize = 25_000;
 
     /// `key_colors` (the figure's own hues, drawn solid in the middle of its lines) are
     /// kept exactly; the rest of the palette is learned (NeuQuant) from `frames`.
@@ -59,14 +62,19 @@ impl Palette {
         let stride = total.div_ceil(Self::SAMPLES).max(1);
         let transparent = frames.iter().any(|f| f.pixels().any(|p| p.0[3] < 128));
         let mut pixels = Vec::new();
-        let mut distinct = std::collections::HashSet::new();
+        // One bit for each of the 2^24 colours: whether it is in the sample yet.
+        let mut seen = vec![0u64; 1 << 18];
         for frame in frames {
             for (i, p) in frame.pixels().enumerate() {
                 let [r, g, b, a] = p.0;
                 if a < 128 {
                     continue;
                 }
-                if i % stride == 0 || distinct.insert([r, g, b]) {
+                let color = usize::from(r) << 16 | usize::from(g) << 8 | usize::from(b);
+                let (word, bit) = (color >> 6, 1u64 << (color & 63));
+                let new = seen[word] & bit == 0;
+                seen[word] |= bit;
+                if i % stride == 0 || new {
                     pixels.extend_from_slice(&[r, g, b, 255]);
                 }
             }
@@ -93,7 +101,7 @@ impl Palette {
         Palette {
             transparent: transparent.then_some(colors.len() as u8),
             colors,
-            cache: HashMap::new(),
+            cache: vec![(0, 0); Self::CACHE],
         }
     }
 
@@ -121,6 +129,19 @@ impl Palette {
             .map_or(0, |(i, _)| i as u8)
     }
 
+    /// The palette index of an opaque colour, through the cache.
+    fn lookup(&mut self, rgb: [u8; 3]) -> u8 {
+        let key = u32::from_le_bytes([rgb[0], rgb[1], rgb[2], 0]) + 1;
+        let slot = (key.wrapping_mul(0x9E37_79B1) >> (32 - Self::CACHE.trailing_zeros())) as usize;
+        let (stored, index) = self.cache[slot];
+        if stored == key {
+            return index;
+        }
+        let index = Self::nearest(&self.colors, rgb);
+        self.cache[slot] = (key, index);
+        index
+    }
+
     /// The palette index of each RGBA pixel.
     fn indices(&mut self, rgba: &[u8]) -> Vec<u8> {
         // Most pixels repeat their left neighbour: look those up once.
@@ -136,10 +157,7 @@ impl Palette {
                 let [r, g, b, a] = p;
                 let index = match self.transparent {
                     Some(index) if a < 128 => index,
-                    _ => *self
-                        .cache
-                        .entry([r, g, b])
-                        .or_insert_with(|| Self::nearest(&self.colors, [r, g, b])),
+                    _ => self.lookup([r, g, b]),
                 };
                 last = Some((p, index));
                 index
@@ -220,8 +238,15 @@ pub fn encode_gif_frames(
 
 /// An animation's encoder, fed frame by frame.
 pub enum FrameFormat {
-    Apng { text: Vec<(&'static str, String)> },
-    Gif { palette: Palette },
+    Apng {
+        text: Vec<(&'static str, String)>,
+    },
+    /// A GIF whose palette is learned (on the encoder's thread) from `still` and keeps
+    /// `key_colors`.
+    Gif {
+        still: RgbaImage,
+        key_colors: Vec<[u8; 3]>,
+    },
 }
 
 /// Encodes `count` frames of `size` from `frames` in `format` into `out`.
@@ -237,7 +262,10 @@ pub fn encode_animation(
         FrameFormat::Apng { text } => {
             encode_frames(frames, count, size, Some(apng_delay(fps)), &text, out)?
         }
-        FrameFormat::Gif { palette } => encode_gif_frames(frames, size, fps, palette, out)?,
+        FrameFormat::Gif { still, key_colors } => {
+            let palette = Palette::learn(&[&still], &key_colors);
+            encode_gif_frames(frames, size, fps, palette, out)?
+        }
     }
     Ok(())
 }

@@ -2,7 +2,7 @@
 //! for SVG, PDF and TikZ), encode it with its provenance, write it (and its annotations)
 //! atomically. Shared by `render` and scene-file batches.
 
-use super::animation::{FrameFormat, Palette, encode_animation, encode_gif};
+use super::animation::{FrameFormat, encode_animation, encode_gif};
 use super::annotations::Annotations;
 use super::atomic::write_atomically;
 use super::png::{PARAMS_KEY, encode_png};
@@ -10,7 +10,7 @@ use crate::figure_format::OutputFormat;
 use crate::figure_options::{FigureOptions, FigureSpec};
 use crate::math::rows_of;
 use crate::projected::project;
-use crate::render::FigureRenderer;
+use crate::render::{FigureRenderer, RenderError};
 use crate::scene::build_scene;
 use std::path::{Path, PathBuf};
 
@@ -168,41 +168,51 @@ pub fn render_figure<F: FnOnce() -> anyhow::Result<FigureRenderer>>(
         Some(animation) => {
             let format = match to.format {
                 OutputFormat::Gif => FrameFormat::Gif {
-                    palette: Palette::learn(&[&still.image], &colors),
+                    still: still.image.clone(),
+                    key_colors: colors,
                 },
                 _ => FrameFormat::Apng {
                     text: provenance.text_chunks().to_vec(),
                 },
             };
-            let frames = (0..animation.frames.saturating_sub(1)).map(|index| {
+            let moments = (0..animation.frames.saturating_sub(1)).map(|index| {
                 let mut params = spec.params;
                 params.animation = animation.moment(index);
-                renderer
-                    .render_sampled(&params, width, height, spec.scale, samples)
-                    .map(|figure| figure.image)
+                params
             });
-            let frames = frames.chain(std::iter::once(Ok(still.image)));
+            let size = [width, height];
             Content::Bytes(encode_while_rendering(
-                frames,
                 format,
                 animation.frames,
-                [width, height],
+                size,
                 animation.fps,
-                frame_done,
+                |send| {
+                    for params in moments {
+                        let figure =
+                            renderer.render_sampled(&params, width, height, spec.scale, samples)?;
+                        frame_done();
+                        if !send(figure.image) {
+                            return Ok(());
+                        }
+                    }
+                    frame_done();
+                    send(still.image);
+                    Ok(())
+                },
             )?)
         }
     };
     Ok(finished(content, provenance, annotations))
 }
 
-/// Renders `frames` here while a second thread encodes them, two frames in flight at most.
+/// Runs `render` here, which hands each frame to the function it is given (false: stop),
+/// while a second thread encodes the frames, two in flight at most.
 fn encode_while_rendering(
-    frames: impl Iterator<Item = Result<image::RgbaImage, crate::render::RenderError>>,
     format: FrameFormat,
     count: u32,
     size: [u32; 2],
     fps: u32,
-    frame_done: &mut dyn FnMut(),
+    render: impl FnOnce(&mut dyn FnMut(image::RgbaImage) -> bool) -> Result<(), RenderError>,
 ) -> anyhow::Result<Vec<u8>> {
     let mut bytes = Vec::new();
     let out = &mut bytes;
@@ -210,26 +220,12 @@ fn encode_while_rendering(
         let (to_encoder, received) = std::sync::mpsc::sync_channel(2);
         let encoder =
             scope.spawn(move || encode_animation(format, received, count, size, fps, out));
-        let mut rendering = Ok(());
-        for frame in frames {
-            match frame {
-                Ok(image) => {
-                    if to_encoder.send(image).is_err() {
-                        break;
-                    }
-                    frame_done();
-                }
-                Err(e) => {
-                    rendering = Err(e);
-                    break;
-                }
-            }
-        }
+        let rendered = render(&mut |frame| to_encoder.send(frame).is_ok());
         drop(to_encoder);
         let encoded = encoder
             .join()
             .unwrap_or_else(|_| Err(anyhow::anyhow!("the encoder stopped")));
-        rendering?;
+        rendered?;
         encoded
     })?;
     Ok(bytes)
