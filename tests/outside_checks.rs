@@ -92,23 +92,42 @@ fn dark_centroid(image: &image::RgbaImage, at: [f64; 2], radius: f64) -> Option<
     (sum > 0.0).then(|| [x / sum, y / sum])
 }
 
-/// A figure of only the markers N, Q and k± (and k's axis), its annotations, and the
-/// points' pixels.
-fn marker_figure(dir: &Path, name: &str) -> serde_json::Value {
-    let json = dir.join(format!("{name}.json"));
-    let out = eulerlab(&[
+/// Every lecture figure with only its markers N, Q and k± (and k's axis) shown, in
+/// `format`, into `dir/markers/`; returns each figure's annotations.
+fn lecture_markers(
+    format: &str,
+    dir: &Path,
+    extra: &[&str],
+) -> Vec<(&'static str, serde_json::Value)> {
+    let scene = std::fs::read_to_string(LECTURE)
+        .unwrap()
+        .replace("annotations = false", "annotations = true");
+    let scene_path = dir.join("markers.toml");
+    std::fs::write(&scene_path, scene).unwrap();
+    let out_dir = dir.join("markers");
+    let mut args = vec![
         "render",
-        "--zyz",
-        "30,45,60",
+        "--scene",
+        arg(&scene_path),
+        "--out-dir",
+        arg(&out_dir),
+        "--format",
+        format,
         "--show",
         "pole,q,euler-axis",
-        "-o",
-        arg(&dir.join(name)),
-        "--annotations",
-        arg(&json),
-    ]);
+        "--hide",
+        "",
+    ];
+    args.extend(extra);
+    let out = eulerlab(&args);
     assert!(out.status.success(), "{}", stderr(&out));
-    serde_json::from_slice(&std::fs::read(json).unwrap()).unwrap()
+    LECTURE_FIGURES
+        .iter()
+        .map(|name| {
+            let json = std::fs::read(out_dir.join(format!("{name}.json"))).unwrap();
+            (*name, serde_json::from_slice(&json).unwrap())
+        })
+        .collect()
 }
 
 fn assert_markers_where_annotated(
@@ -153,13 +172,16 @@ fn svg_figures_render_in_rsvg_at_the_pngs_size_with_markers_where_annotated() {
         let image = load(&dir.path().join(format!("{name}.png")));
         assert_eq!(image.dimensions(), (800, 600), "{name}");
     }
-    let annotations = marker_figure(dir.path(), "markers.svg");
-    run_tool(rsvg, &["markers.svg", "-o", "markers-svg.png"], dir.path());
-    assert_markers_where_annotated(
-        &load(&dir.path().join("markers-svg.png")),
-        &annotations,
-        "SVG",
-    );
+    for (name, annotations) in lecture_markers("svg", dir.path(), &[]) {
+        let markers = dir.path().join("markers");
+        run_tool(
+            rsvg,
+            &[&format!("{name}.svg"), "-o", &format!("{name}.png")],
+            &markers,
+        );
+        let image = load(&markers.join(format!("{name}.png")));
+        assert_markers_where_annotated(&image, &annotations, &format!("SVG {name}"));
+    }
 }
 
 #[test]
@@ -189,9 +211,10 @@ fn pdf_figures_rasterise_at_the_pngs_size_and_keep_their_text() {
     }
     let gimbal = text("gimbal-lock");
     assert!(gimbal.contains("Gimbal lock"), "{gimbal:?}");
-    let annotations = marker_figure(dir.path(), "markers.pdf");
-    let image = rasterise_pdf(pdftoppm, dir.path(), "markers", "markers-pdf");
-    assert_markers_where_annotated(&image, &annotations, "PDF");
+    for (name, annotations) in lecture_markers("pdf", dir.path(), &[]) {
+        let image = rasterise_pdf(pdftoppm, &dir.path().join("markers"), name, name);
+        assert_markers_where_annotated(&image, &annotations, &format!("PDF {name}"));
+    }
 }
 
 #[test]
@@ -220,21 +243,12 @@ fn tikz_figures_compile_in_a_document_that_inputs_them() {
     assert!(!log.contains("Overfull \\hbox"), "the figures fit the page");
     if let Some(pdftoppm) = outside_tool("pdftoppm", "poppler-utils") {
         // A standalone figure's page is the figure, so its markers land where annotated.
-        let annotations = marker_figure(dir.path(), "markers.tex");
-        let out = eulerlab(&[
-            "render",
-            "--zyz",
-            "30,45,60",
-            "--show",
-            "pole,q,euler-axis",
-            "--tikz-standalone",
-            "-o",
-            arg(&dir.path().join("markers.tex")),
-        ]);
-        assert!(out.status.success(), "{}", stderr(&out));
-        compile(pdflatex, dir.path(), "markers");
-        let image = rasterise_pdf(pdftoppm, dir.path(), "markers", "markers-tikz");
-        assert_markers_where_annotated(&image, &annotations, "TikZ");
+        for (name, annotations) in lecture_markers("tikz", dir.path(), &["--tikz-standalone"]) {
+            let markers = dir.path().join("markers");
+            compile(pdflatex, &markers, name);
+            let image = rasterise_pdf(pdftoppm, &markers, name, name);
+            assert_markers_where_annotated(&image, &annotations, &format!("TikZ {name}"));
+        }
     }
 }
 
