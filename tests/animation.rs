@@ -16,19 +16,22 @@ fn render(args: &[&str]) {
     assert!(out.status.success(), "{args:?}: {}", stderr(&out));
 }
 
-/// Places a frame's rectangle of RGBA `pixels` at `(x, y)` over a copy of `canvas`, as APNG
-/// (blending by source) and GIF (disposal: keep) show it.
+/// Places a frame's rectangle of RGBA `pixels` at `[x, y, width, height]` over a copy of
+/// `canvas`, as APNG (blending by source: every pixel replaced) and GIF (disposal keep:
+/// transparent pixels let the frame before show) show it.
 fn composite(
     canvas: &image::RgbaImage,
     pixels: &[u8],
-    x: u32,
-    y: u32,
-    width: u32,
-    height: u32,
+    [x, y, width, height]: [u32; 4],
+    see_through: bool,
 ) -> image::RgbaImage {
     let mut out = canvas.clone();
     let part = image::RgbaImage::from_raw(width, height, pixels.to_vec()).unwrap();
-    image::imageops::replace(&mut out, &part, i64::from(x), i64::from(y));
+    for (px, py, p) in part.enumerate_pixels() {
+        if !(see_through && p.0[3] == 0) {
+            out.put_pixel(x + px, y + py, *p);
+        }
+    }
     out
 }
 
@@ -48,14 +51,8 @@ fn apng_frames(path: &Path) -> (Vec<image::RgbaImage>, Vec<(u16, u16)>, u32) {
         let fc = reader.info().frame_control.unwrap();
         assert_eq!(fc.blend_op, png::BlendOp::Source);
         delays.push((fc.delay_num, fc.delay_den));
-        canvas = composite(
-            &canvas,
-            &buffer[..info.buffer_size()],
-            fc.x_offset,
-            fc.y_offset,
-            fc.width,
-            fc.height,
-        );
+        let rect = [fc.x_offset, fc.y_offset, fc.width, fc.height];
+        canvas = composite(&canvas, &buffer[..info.buffer_size()], rect, false);
         frames.push(canvas.clone());
     }
     (frames, delays, control.num_plays)
@@ -74,15 +71,8 @@ fn gif_frames(path: &Path) -> (Vec<image::RgbaImage>, Vec<u16>) {
     let mut canvas = image::RgbaImage::new(width, height);
     while let Some(frame) = decoder.read_next_frame().unwrap() {
         delays.push(frame.delay);
-        let (x, y, w, h) = (frame.left, frame.top, frame.width, frame.height);
-        canvas = composite(
-            &canvas,
-            &frame.buffer,
-            x.into(),
-            y.into(),
-            w.into(),
-            h.into(),
-        );
+        let rect = [frame.left, frame.top, frame.width, frame.height].map(u32::from);
+        canvas = composite(&canvas, &frame.buffer, rect, true);
         frames.push(canvas.clone());
     }
     (frames, delays)

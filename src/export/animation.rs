@@ -43,14 +43,18 @@ pub fn encode_apng(
 pub struct Palette {
     /// The colours, `[r, g, b]`; the transparent index (if any) comes after them.
     colors: Vec<[u8; 3]>,
+    /// The index of transparent pixels, for a figure on a transparent background.
     transparent: Option<u8>,
+    /// For an opaque figure, the index (shown transparent) of a pixel that did not change
+    /// since the frame before, which stays on show beneath: such runs cost LZW little.
+    unchanged: Option<u8>,
     /// Colours already looked up, by a hash of the colour: (colour + 1, index), 0 empty.
     cache: Vec<(u32, u8)>,
 }
 
 impl Palette {
     /// Entries of the lookup cache (a power of two).
-    const CACHE: usize = 1 << 14;
+    const CACHE: usize = 1 << 18;
 
     /// The most pixels the learned part of the palette is learned from.
     const SAMPLES: usize = 25_000;
@@ -85,7 +89,8 @@ impl Palette {
                 colors.push(*key);
             }
         }
-        let room = 256 - usize::from(transparent) - colors.len();
+        // One entry for transparent pixels, or for unchanged ones in an opaque figure.
+        let room = 255 - colors.len();
         if !pixels.is_empty() && room > 0 {
             let learned = color_quant::NeuQuant::new(1, room, &pixels);
             colors.extend(
@@ -98,8 +103,10 @@ impl Palette {
         if colors.is_empty() {
             colors.push([255, 255, 255]);
         }
+        let reserved = colors.len() as u8;
         Palette {
-            transparent: transparent.then_some(colors.len() as u8),
+            transparent: transparent.then_some(reserved),
+            unchanged: (!transparent).then_some(reserved),
             colors,
             cache: vec![(0, 0); Self::CACHE],
         }
@@ -107,10 +114,8 @@ impl Palette {
 
     fn rgb(&self) -> Vec<u8> {
         let mut rgb: Vec<u8> = self.colors.iter().flatten().copied().collect();
-        // A GIF palette has a power-of-two size.
-        let entries = (self.colors.len() + usize::from(self.transparent.is_some()))
-            .next_power_of_two()
-            .max(2);
+        // A GIF palette has a power-of-two size, the reserved entry included.
+        let entries = (self.colors.len() + 1).next_power_of_two().max(2);
         rgb.resize(entries * 3, 0);
         rgb
     }
@@ -142,27 +147,31 @@ impl Palette {
         index
     }
 
-    /// The palette index of each RGBA pixel.
-    fn indices(&mut self, rgba: &[u8]) -> Vec<u8> {
+    /// The palette index of each RGBA pixel; with `before` (the same pixels in the frame
+    /// before), `unchanged` where a pixel is as it was.
+    fn indices(&mut self, rgba: &[u8], before: Option<&[u8]>) -> Vec<u8> {
+        let unchanged = before.zip(self.unchanged);
+        let mut out = Vec::with_capacity(rgba.len() / 4);
         // Most pixels repeat their left neighbour: look those up once.
-        let mut last: Option<([u8; 4], u8)> = None;
-        rgba.chunks_exact(4)
-            .map(|p| {
-                let p = [p[0], p[1], p[2], p[3]];
-                if let Some((color, index)) = last
-                    && color == p
-                {
-                    return index;
-                }
-                let [r, g, b, a] = p;
-                let index = match self.transparent {
-                    Some(index) if a < 128 => index,
-                    _ => self.lookup([r, g, b]),
+        let (mut last, mut index) = (None, 0);
+        for (i, p) in rgba.chunks_exact(4).enumerate() {
+            if let Some((before, same)) = unchanged
+                && before[i * 4..i * 4 + 4] == *p
+            {
+                out.push(same);
+                continue;
+            }
+            let pixel = [p[0], p[1], p[2], p[3]];
+            if last != Some(pixel) {
+                index = match self.transparent {
+                    Some(transparent) if pixel[3] < 128 => transparent,
+                    _ => self.lookup([pixel[0], pixel[1], pixel[2]]),
                 };
-                last = Some((p, index));
-                index
-            })
-            .collect()
+                last = Some(pixel);
+            }
+            out.push(index);
+        }
+        out
     }
 }
 
@@ -220,12 +229,18 @@ pub fn encode_gif_frames(
             },
             Some(before) => changed_rect(before, &frame),
         };
+        let before = previous.as_ref().map(|b| crop(b, rect));
+        let indices = palette.indices(&crop(&frame, rect), before.as_deref());
+        let see_through = match before {
+            Some(_) => palette.unchanged.or(palette.transparent),
+            None => palette.transparent,
+        };
         // A rectangle of a GIF no wider than 65535 fits its u16 fields.
         let mut out = gif::Frame::from_indexed_pixels(
             rect.width as u16,
             rect.height as u16,
-            palette.indices(&crop(&frame, rect)),
-            palette.transparent,
+            indices,
+            see_through,
         );
         (out.left, out.top) = (rect.x as u16, rect.y as u16);
         out.dispose = gif::DisposalMethod::Keep;
