@@ -15,7 +15,7 @@ pub mod layout;
 mod split;
 
 use crate::scene::camera::pixel_of;
-use crate::scene::{Camera, Element, Rgba, Scene};
+use crate::scene::{Camera, Element, HIDDEN_LABEL_ALPHA, MARKER_LIFT, Rgba, Scene};
 use font::FontMetrics;
 use glam::DVec3;
 use layout::{Rect, beside_offset, free_spot};
@@ -124,10 +124,6 @@ pub struct Projected {
     pub points: Vec<ProjectedPoint>,
 }
 
-/// Opacity of a label the sphere hides (as the PNG's label pass dims it).
-pub const HIDDEN_LABEL_ALPHA: f32 = 0.4;
-/// Markers sit this far towards the eye, so that lines ending on them do not cut them.
-pub const MARKER_LIFT: f64 = 0.03;
 /// The elements in the order their shapes are painted within a layer.
 const PAINT_ORDER: [Element; 9] = [
     Element::Grid,
@@ -157,16 +153,6 @@ fn paint_rank(shape: &Shape) -> (u8, usize, u8) {
         ShapeKind::Disc { .. } => 2,
     };
     (layer, element, kind)
-}
-
-/// The colour the outline of a marker (and a label's halo) takes: the background's, or
-/// white on a transparent one.
-pub fn halo_color(scene: &Scene) -> Rgba {
-    if scene.background[3] > 0.0 {
-        scene.background
-    } else {
-        [1.0, 1.0, 1.0, 1.0]
-    }
 }
 
 struct Projector<'a> {
@@ -223,7 +209,7 @@ pub fn project(
             });
         }
     }
-    let outline = halo_color(scene);
+    let outline = scene.halo_color();
     for marker in &scene.markers {
         let toward_eye = (scene.eye - marker.position).normalize_or_zero();
         let lifted = marker.position + toward_eye * MARKER_LIFT;
@@ -332,7 +318,7 @@ fn strokes(p: &Projector, line: &crate::scene::Polyline, ppp: f64, out: &mut Vec
 /// other (as the PNG's label pass places them).
 fn texts(p: &Projector, ppp: f64) -> Vec<Text> {
     let metrics = FontMetrics::get();
-    let halo = halo_color(p.scene);
+    let halo = p.scene.halo_color();
     let mut placed: Vec<Rect> = Vec::new();
     let mut out = Vec::new();
     for (i, note) in p.scene.notes.iter().enumerate() {

@@ -1,7 +1,7 @@
 //! The scene as the GPU takes it: segment instances for lines and markers, triangles for the
 //! arrowheads, the static unit-sphere mesh, and the uniforms. Pure, so tested without a GPU.
 
-use crate::scene::{Rgba, Scene};
+use crate::scene::{MARKER_LIFT, Scene};
 use bytemuck::{Pod, Zeroable};
 use glam::{DMat4, DVec3};
 
@@ -59,9 +59,6 @@ pub fn globals(scene: &Scene, view: super::renderer::ViewRect) -> Globals {
     }
 }
 
-/// Markers sit this far towards the eye, so that lines ending on them do not cut them.
-const MARKER_LIFT: f64 = 0.03;
-
 /// Segments for every polyline, then every marker (an outline in the background colour
 /// under each, so points read on top of lines).
 pub fn segments(scene: &Scene, pixels_per_point: f32) -> Vec<SegmentInstance> {
@@ -85,11 +82,7 @@ pub fn segments(scene: &Scene, pixels_per_point: f32) -> Vec<SegmentInstance> {
             along += length;
         }
     }
-    let outline: Rgba = if scene.background[3] > 0.0 {
-        scene.background
-    } else {
-        [1.0, 1.0, 1.0, 1.0]
-    };
+    let outline = scene.halo_color();
     for marker in &scene.markers {
         let toward_eye = (scene.eye - marker.position).normalize_or_zero();
         let p = f32x3(marker.position + toward_eye * MARKER_LIFT);

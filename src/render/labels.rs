@@ -3,7 +3,7 @@
 //! call `paint_labels`, so the window and the PNG share one text path.
 
 use crate::projected::layout::{Rect as Rect2, beside_offset, free_spot};
-use crate::scene::{Rgba, Scene, camera::pixel_of};
+use crate::scene::{HIDDEN_LABEL_ALPHA, Rgba, Scene, camera::pixel_of};
 use egui::{Color32, FontId, Pos2, Rect};
 
 /// A linear RGBA colour as egui's sRGB colour.
@@ -11,9 +11,6 @@ pub fn color32(c: Rgba) -> Color32 {
     let [r, g, b, a] = crate::scene::palette::srgb8(c);
     Color32::from_rgba_unmultiplied(r, g, b, a)
 }
-
-/// Opacity of a label the sphere hides.
-const HIDDEN_ALPHA: f32 = 0.4;
 
 /// Paints a laid-out text with its top-left corner at `at` and a halo in `halo`, so it
 /// reads over lines.
@@ -61,11 +58,7 @@ fn from_egui(rect: Rect) -> Rect2 {
 
 /// Paints the scene's labels and notes into `rect` (points), where the 3D view lies.
 pub fn paint_labels(painter: &egui::Painter, scene: &Scene, rect: Rect) {
-    let background = if scene.background[3] > 0.0 {
-        scene.background
-    } else {
-        [1.0; 4]
-    };
+    let background = scene.halo_color();
     let ink = color32(scene.text_color);
     let halo = |alpha: f32| color32([background[0], background[1], background[2], 0.85 * alpha]);
     let mut placed: Vec<Rect2> = Vec::new();
@@ -84,7 +77,11 @@ pub fn paint_labels(painter: &egui::Painter, scene: &Scene, rect: Rect) {
         ) else {
             continue;
         };
-        let alpha = if label.visible { 1.0 } else { HIDDEN_ALPHA };
+        let alpha = if label.visible {
+            1.0
+        } else {
+            HIDDEN_LABEL_ALPHA
+        };
         let color = color32([
             label.color[0],
             label.color[1],

@@ -76,6 +76,11 @@ pub struct NamedPoint {
     pub world: DVec3,
 }
 
+/// Markers sit this far towards the eye, so that lines ending on them do not cut them.
+pub const MARKER_LIFT: f64 = 0.03;
+/// Opacity of a label whose point the sphere hides.
+pub const HIDDEN_LABEL_ALPHA: f32 = 0.4;
+
 /// Everything a frame draws, in world space, for one aspect ratio.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
@@ -94,4 +99,16 @@ pub struct Scene {
     pub named_points: Vec<NamedPoint>,
     /// The colour of the captions.
     pub text_color: Rgba,
+}
+
+impl Scene {
+    /// The colour of the ring under each marker and of the labels' halo: the background's,
+    /// or white on a transparent one.
+    pub fn halo_color(&self) -> Rgba {
+        if self.background[3] > 0.0 {
+            self.background
+        } else {
+            [1.0, 1.0, 1.0, 1.0]
+        }
+    }
 }
