@@ -125,14 +125,7 @@ fn apng_has_the_frames_and_delays_asked_for_and_ends_on_the_still_figure() {
         pixels_off(&frames[0], &still, 8) > 5000,
         "the first frame is not the still one"
     );
-    let chunks =
-        eulerlab::export::png::read_text_chunks(&std::fs::read(&animation).unwrap()).unwrap();
-    let params = &chunks
-        .iter()
-        .find(|(k, _)| k == "eulerlab:params")
-        .unwrap()
-        .1;
-    let params: serde_json::Value = serde_json::from_str(params).unwrap();
+    let params = common::png_params(&animation);
     assert_eq!(params["animation"]["kind"], "construction");
     assert_eq!(params["animation"]["frames"], 12);
 }

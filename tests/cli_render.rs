@@ -47,12 +47,7 @@ fn renders_a_png_with_its_provenance() {
             .iter()
             .any(|(k, v)| k == "Software" && v.starts_with("eulerlab "))
     );
-    let params = &chunks
-        .iter()
-        .find(|(k, _)| k == "eulerlab:params")
-        .unwrap()
-        .1;
-    let params: serde_json::Value = serde_json::from_str(params).unwrap();
+    let params = common::png_params(&png);
     assert_eq!(params["options"]["zyz"], "30,45,60");
     assert_eq!(params["size"], serde_json::json!([640, 480]));
     let annotations: serde_json::Value =
@@ -237,12 +232,9 @@ fn readme_render_examples_work() {
     );
     for args in commands {
         let dir = tempfile::tempdir().unwrap();
-        let out = std::process::Command::new(env!("CARGO_BIN_EXE_eulerlab"))
-            .arg("render")
-            .args(&args)
-            .current_dir(dir.path())
-            .output()
-            .unwrap();
+        let mut all = vec!["render".to_string()];
+        all.extend(args.iter().cloned());
+        let out = common::eulerlab_in(dir.path(), &all);
         assert!(out.status.success(), "{args:?}: {}", stderr(&out));
         let png = args
             .iter()

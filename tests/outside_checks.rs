@@ -268,13 +268,8 @@ fn the_readmes_latex_documents_compile_with_the_figures_its_commands_make() {
         .lines()
         .filter_map(|l| l.strip_prefix("eulerlab render "))
     {
-        let args = common::shell_words(command);
-        let out = std::process::Command::new(env!("CARGO_BIN_EXE_eulerlab"))
-            .arg("render")
-            .args(&args)
-            .current_dir(dir.path())
-            .output()
-            .unwrap();
+        let args = common::shell_words(&format!("render {command}"));
+        let out = common::eulerlab_in(dir.path(), &args);
         assert!(out.status.success(), "{args:?}: {}", stderr(&out));
     }
     let documents: Vec<&str> = section

@@ -150,3 +150,23 @@ pub fn render_scene(text: &str, envs: &[(&str, &str)]) -> SceneRun {
         output,
     }
 }
+
+/// Runs `eulerlab` with these arguments in `dir`.
+pub fn eulerlab_in(dir: &std::path::Path, args: &[String]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_eulerlab"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("the eulerlab binary runs")
+}
+
+/// The parameters a PNG (or APNG) carries in its `eulerlab:params` chunk.
+pub fn png_params(path: &std::path::Path) -> serde_json::Value {
+    let bytes = std::fs::read(path).unwrap();
+    let chunks = eulerlab::export::png::read_text_chunks(&bytes).unwrap();
+    let (_, params) = chunks
+        .iter()
+        .find(|(k, _)| k == "eulerlab:params")
+        .expect("an eulerlab:params chunk");
+    serde_json::from_str(params).unwrap()
+}
