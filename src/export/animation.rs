@@ -6,7 +6,7 @@
 //! count as much as the large pale areas.
 
 use super::frame_diff::{PixelRect, changed_rect, crop};
-use super::png::{EncodeError, encode_frames};
+use super::png::encode_frames;
 use image::RgbaImage;
 
 /// The APNG's frame delay for `fps` frames a second: exactly 1/fps seconds.
@@ -18,25 +18,6 @@ pub fn apng_delay(fps: u32) -> (u16, u16) {
 /// viewers slow anything faster to a tenth of a second.
 pub fn gif_delay(fps: u32) -> u16 {
     ((100.0 / f64::from(fps.max(1))).round() as u16).max(2)
-}
-
-/// The frames as an animated PNG, with `text` chunks.
-pub fn encode_apng(
-    frames: &[RgbaImage],
-    fps: u32,
-    text: &[(&str, String)],
-) -> Result<Vec<u8>, EncodeError> {
-    let mut out = Vec::new();
-    let size = frames.first().map_or([1, 1], |f| [f.width(), f.height()]);
-    encode_frames(
-        frames.iter().cloned(),
-        frames.len() as u32,
-        size,
-        Some(apng_delay(fps)),
-        text,
-        &mut out,
-    )?;
-    Ok(out)
 }
 
 /// A palette of at most 256 colours for all frames, and the index of each colour.
@@ -310,7 +291,9 @@ mod tests {
 
     #[test]
     fn apng_has_the_frames_and_delay_asked_for() {
-        let bytes = encode_apng(&frames(), 12, &[]).unwrap();
+        let mut bytes = Vec::new();
+        let format = FrameFormat::Apng { text: Vec::new() };
+        encode_animation(format, frames(), 3, [64, 48], 12, &mut bytes).unwrap();
         let decoder = png::Decoder::new(std::io::Cursor::new(&bytes));
         let reader = decoder.read_info().unwrap();
         let control = reader.info().animation_control.unwrap();

@@ -51,7 +51,8 @@ impl FontMetrics {
     }
 
     /// Whether the font has a glyph for every character of `text`.
-    pub fn covers(&self, text: &str) -> bool {
+    #[cfg(test)]
+    fn covers(&self, text: &str) -> bool {
         text.chars()
             .all(|c| c.is_whitespace() || self.face.glyph_index(c).is_some())
     }

@@ -116,7 +116,6 @@ pub struct ProjectedPoint {
 pub struct Projected {
     pub width: f64,
     pub height: f64,
-    pub pixels_per_point: f64,
     /// Linear RGBA; alpha 0 for a transparent background.
     pub background: Rgba,
     pub shapes: Vec<Shape>,
@@ -244,7 +243,6 @@ pub fn project(
     Projected {
         width: p.width,
         height: p.height,
-        pixels_per_point,
         background: scene.background,
         shapes,
         texts: texts(&p, pixels_per_point),
