@@ -9,6 +9,7 @@ fn the_renderers_sources_validate() {
     for source in [
         eulerlab::render::renderer::LINES_WGSL,
         eulerlab::render::renderer::MESH_WGSL,
+        eulerlab::render::blit::BLIT_WGSL,
     ] {
         let module = naga::front::wgsl::parse_str(source)
             .unwrap_or_else(|e| panic!("{}", e.emit_to_string(source)));
@@ -52,7 +53,7 @@ fn every_shader_validates() {
         );
         count += 1;
     }
-    assert!(count >= 2, "shaders found: {count}");
+    assert!(count >= 3, "shaders found: {count}");
 }
 
 #[test]

@@ -51,17 +51,18 @@ fn bad_view_flags_are_input_errors() {
     }
 }
 
-#[test]
-fn the_window_renders_its_panel_and_view_and_saves_them() {
-    if std::env::var_os("DISPLAY").is_none() {
-        eprintln!(
-            "no DISPLAY: the window test runs under Xvfb (xvfb-run -a cargo test, as .ci/run does)"
-        );
-        return;
-    }
-    let dir = tempfile::tempdir().unwrap();
-    let png = dir.path().join("window.png");
+/// Whether a missing outside program (here: a display, a Vulkan driver) fails the test.
+fn tools_required() -> bool {
+    std::env::var("EULERLAB_REQUIRE_TOOLS").is_ok_and(|v| v == "1")
+}
+
+/// Opens the real window on `backend` (as `WGPU_BACKEND` names it), lets it draw its
+/// frames, and checks the screenshot it saves: kept as `target/tmp/window-BACKEND.png`.
+fn open_the_window_on(backend: &str) -> image::RgbaImage {
+    let png =
+        std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("window-{backend}.png"));
     let out = eulerlab()
+        .env("WGPU_BACKEND", backend)
         .args([
             "view",
             "--zyz",
@@ -77,10 +78,28 @@ fn the_window_renders_its_panel_and_view_and_saves_them() {
         .unwrap();
     assert!(
         out.status.success(),
-        "{}",
+        "the window on {backend} (DISPLAY={:?}): {}",
+        std::env::var("DISPLAY"),
         String::from_utf8_lossy(&out.stderr)
     );
-    let image = image::open(&png).unwrap().to_rgba8();
+    let bytes = std::fs::read(&png).unwrap();
+    let chunks = eulerlab::export::png::read_text_chunks(&bytes).unwrap();
+    let params = &chunks
+        .iter()
+        .find(|(k, _)| k == "eulerlab:params")
+        .unwrap()
+        .1;
+    let params: serde_json::Value = serde_json::from_str(params).unwrap();
+    let adapter = params["adapter"].as_str().unwrap().to_lowercase();
+    assert!(
+        adapter.ends_with(backend),
+        "asked for {backend}, drew on {adapter}"
+    );
+    image::load_from_memory(&bytes).unwrap().to_rgba8()
+}
+
+/// What a window screenshot must show: the panel's text on the left, the sphere in the view.
+fn assert_panel_and_view(image: &image::RgbaImage) {
     assert_eq!(
         (image.width(), image.height()),
         (1024, 640),
@@ -107,6 +126,74 @@ fn the_window_renders_its_panel_and_view_and_saves_them() {
         view_centre[2] >= view_centre[0] + 3,
         "sphere tint (blue over red) at the view's centre: {view_centre:?}"
     );
+}
+
+/// Under a display the window opens on GL and on Vulkan (each backend wgpu offers here) and
+/// draws the same picture on both; a display that cannot be opened fails the test. Without
+/// any display (a plain `cargo test`), what is checked instead is the no-display message.
+#[test]
+fn the_window_opens_on_gl_and_on_vulkan_and_saves_what_it_draws() {
+    if std::env::var_os("DISPLAY").is_none() {
+        assert!(
+            !tools_required(),
+            "no DISPLAY, and EULERLAB_REQUIRE_TOOLS=1: run the tests under Xvfb (xvfb-run -a cargo test)"
+        );
+        println!(
+            "no DISPLAY: the real window is not opened (run under xvfb-run -a, as .ci/run does); checking the no-display message instead"
+        );
+        without_a_display_it_says_so_and_points_to_render();
+        return;
+    }
+    let mut screenshots = Vec::new();
+    for (backend, backends) in [
+        ("gl", wgpu::Backends::GL),
+        ("vulkan", wgpu::Backends::VULKAN),
+    ] {
+        if eulerlab::render::GpuContext::headless_on(&[backends]).is_err() {
+            assert!(
+                !tools_required(),
+                "no {backend} adapter (apt-get install mesa-vulkan-drivers libegl-mesa0) and EULERLAB_REQUIRE_TOOLS=1"
+            );
+            println!(
+                "skipped on {backend}: no adapter (apt-get install mesa-vulkan-drivers libegl-mesa0)"
+            );
+            continue;
+        }
+        let image = open_the_window_on(backend);
+        assert_panel_and_view(&image);
+        screenshots.push(image);
+    }
+    assert!(
+        !screenshots.is_empty(),
+        "a display, but no backend to draw on"
+    );
+    if let [a, b] = &screenshots[..] {
+        let off = a
+            .pixels()
+            .zip(b.pixels())
+            .filter(|(p, q)| p.0.iter().zip(q.0).any(|(x, y)| x.abs_diff(y) > 32))
+            .count();
+        assert!(
+            off * 200 < (a.width() * a.height()) as usize,
+            "GL and Vulkan windows differ in {off} pixels"
+        );
+    }
+}
+
+/// A display that is named but cannot be opened is an error (status 1, one line), not a
+/// window test that passes without having opened anything.
+#[test]
+fn a_display_that_cannot_be_opened_is_an_error() {
+    let out = eulerlab()
+        .env("DISPLAY", ":93")
+        .env_remove("WAYLAND_DISPLAY")
+        .args(["view", "--exit-after-frames", "1"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("no display"), "{err}");
 }
 
 /// One frame of the window's UI, drawn offscreen (no window needed).

@@ -30,9 +30,7 @@ pub fn frame_texture(
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
         format,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT
-            | wgpu::TextureUsages::COPY_DST
-            | wgpu::TextureUsages::COPY_SRC,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
         view_formats: &[],
     })
 }
@@ -166,7 +164,7 @@ impl Studio {
     }
 
     /// Paints a frame onto `target` (a texture of the output format and the frame's size,
-    /// usable as a render attachment and a copy destination): the 3D view first, then the
+    /// usable as a render attachment): the 3D view first, then the
     /// panel and the labels over it.
     pub fn paint(&mut self, frame: &UiFrame, target_texture: &wgpu::Texture) {
         let gpu = &self.figures.gpu;

@@ -6,8 +6,10 @@
 //! the camera orbiting) it is drawn with one sample per pixel (its lines and the sphere's
 //! outline are anti-aliased by their own coverage); once it holds still it is drawn once
 //! more with 4× MSAA into a cache, which later frames (the panel redrawn for a hover, say)
-//! copy into place instead of drawing the view again.
+//! draw into place (a blit pass, not a copy: many surfaces cannot be copied into) instead of
+//! drawing the view again.
 
+use crate::render::blit::{Blit, BlitSource};
 use crate::render::labels::paint_labels;
 use crate::render::passes::clearing_pass;
 use crate::render::renderer::ViewRect;
@@ -32,8 +34,8 @@ struct Attachments {
 
 /// The still picture at 4× MSAA, the size of the view, and what it shows.
 struct Cache {
-    texture: wgpu::Texture,
     view: wgpu::TextureView,
+    source: BlitSource,
     msaa_color: wgpu::TextureView,
     msaa_depth: wgpu::TextureView,
     size: [u32; 2],
@@ -45,6 +47,7 @@ pub struct ViewPane {
     format: wgpu::TextureFormat,
     moving: Renderer,
     still: Renderer,
+    blit: Blit,
     attachments: Option<Attachments>,
     cache: Option<Cache>,
     request: Option<ViewRequest>,
@@ -91,6 +94,7 @@ impl ViewPane {
             format,
             moving: Renderer::new(device, 1, format),
             still: Renderer::new(device, DEFAULT_SAMPLE_COUNT, format),
+            blit: Blit::new(device, format),
             attachments: None,
             cache: None,
             request: None,
@@ -131,8 +135,8 @@ impl ViewPane {
         self.last = Some((*params, rect_px, ppp));
     }
 
-    /// Records the 3D pass onto `target` (the whole frame, `size` pixels; its texture must
-    /// allow copies into it): clears it and puts the view in its rectangle.
+    /// Records the 3D pass onto `target` (the whole frame, `size` pixels, a render
+    /// attachment): clears it and puts the view in its rectangle.
     pub fn encode(
         &mut self,
         gpu: &GpuContext,
@@ -189,11 +193,12 @@ impl ViewPane {
                 [w, h],
                 1,
                 self.format,
-                wgpu::TextureUsages::COPY_SRC,
+                wgpu::TextureUsages::TEXTURE_BINDING,
             );
+            let view = cache_texture.create_view(&Default::default());
             self.cache = Some(Cache {
-                view: cache_texture.create_view(&Default::default()),
-                texture: cache_texture,
+                source: self.blit.source(device, &view),
+                view,
                 msaa_color: attachment(device, [w, h], DEFAULT_SAMPLE_COUNT, self.format),
                 msaa_depth: attachment(device, [w, h], DEFAULT_SAMPLE_COUNT, DEPTH_FORMAT),
                 size: [w, h],
@@ -219,18 +224,7 @@ impl ViewPane {
             drop(pass);
             cache.holds = Some(request.clone());
         }
-        drop(clearing_pass(encoder, &target_view, None, None, background));
-        encoder.copy_texture_to_texture(
-            cache.texture.as_image_copy(),
-            wgpu::TexelCopyTextureInfo {
-                origin: wgpu::Origin3d { x, y, z: 0 },
-                ..target.as_image_copy()
-            },
-            wgpu::Extent3d {
-                width: w,
-                height: h,
-                depth_or_array_layers: 1,
-            },
-        );
+        let mut pass = clearing_pass(encoder, &target_view, None, None, background);
+        self.blit.draw(&mut pass, &cache.source, [x, y], [w, h]);
     }
 }

@@ -121,12 +121,9 @@ impl Running {
                 ))
             })?;
         let size = window.inner_size();
-        if !caps.usages.contains(wgpu::TextureUsages::COPY_DST) {
-            return Err(failed("the window's surface cannot be copied into"));
-        }
         let config = wgpu::SurfaceConfiguration {
-            // The still 3D view is copied into the frame.
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_DST,
+            // Everything is drawn into the frame, nothing copied: GL surfaces allow no copies.
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
             format,
             color_space: wgpu::SurfaceColorSpace::Auto,
             width: size.width.max(1),
@@ -220,10 +217,13 @@ impl Running {
         }
         let image = image::RgbaImage::from_raw(width, height, pixels)
             .ok_or_else(|| failed("short screenshot"))?;
-        let params = crate::export::png::ascii_json(&format!(
-            "{{\"window\":[{width},{height}],\"rotation\":{:?}}}",
-            crate::math::rows_of(&self.studio.state.params.rotation)
-        ));
+        let params = serde_json::json!({
+            "version": env!("CARGO_PKG_VERSION"),
+            "window": [width, height],
+            "adapter": gpu.describe(),
+            "rotation": crate::math::rows_of(&self.studio.state.params.rotation),
+        })
+        .to_string();
         let text = [
             ("Software", crate::export::figure::software()),
             (crate::export::png::PARAMS_KEY, params),
@@ -255,6 +255,9 @@ impl ApplicationHandler for WindowApp {
             return;
         };
         let response = running.input.on_window_event(&running.window, &event);
+        // egui asks for a repaint after every redraw; whether another frame follows is decided
+        // by the frame itself (its repaint delay), so an idle window draws nothing.
+        let wants_redraw = response.repaint && !matches!(event, WindowEvent::RedrawRequested);
         match event {
             WindowEvent::CloseRequested => event_loop.exit(),
             WindowEvent::Resized(size) => running.resize(size.width, size.height),
@@ -290,7 +293,7 @@ impl ApplicationHandler for WindowApp {
             },
             _ => {}
         }
-        if response.repaint {
+        if wants_redraw {
             running.window.request_redraw();
         }
     }

@@ -1,6 +1,7 @@
 //! The wgpu renderer: one `Renderer` draws a `Scene` into any texture view, for the window,
 //! the headless PNG and the test images alike. It knows no command line and no panel.
 
+pub mod blit;
 pub mod draw_data;
 pub mod figure;
 pub mod gpu;

@@ -1,0 +1,105 @@
+//! Puts a still picture into part of a frame by drawing it (a full-viewport triangle that
+//! loads each texel), so the window works on surfaces that cannot be copied into, as wgpu's
+//! GL surfaces cannot.
+
+/// The blit shader, with the shared uniforms in front as every shader is loaded.
+pub const BLIT_WGSL: &str = concat!(
+    include_str!("../../shaders/include/globals.wgsl"),
+    include_str!("../../shaders/blit.wgsl")
+);
+
+/// A pipeline that draws pictures into targets of one colour format.
+pub struct Blit {
+    layout: wgpu::BindGroupLayout,
+    pipeline: wgpu::RenderPipeline,
+}
+
+/// One picture, bound for drawing.
+pub struct BlitSource {
+    bind_group: wgpu::BindGroup,
+}
+
+impl Blit {
+    /// For targets of `format`; the pictures drawn must have the same format.
+    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Blit {
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("blit.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(BLIT_WGSL.into()),
+        });
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("blit"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 1,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: false,
+                },
+                count: None,
+            }],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("blit"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("blit"),
+            layout: Some(&pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs_main"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: None,
+            multisample: wgpu::MultisampleState::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs_main"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        Blit { layout, pipeline }
+    }
+
+    /// Binds `picture` (a view of a texture made with `TEXTURE_BINDING`).
+    pub fn source(&self, device: &wgpu::Device, picture: &wgpu::TextureView) -> BlitSource {
+        BlitSource {
+            bind_group: device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("blit picture"),
+                layout: &self.layout,
+                entries: &[wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::TextureView(picture),
+                }],
+            }),
+        }
+    }
+
+    /// Draws `source` into `pass` at `origin`, `size` pixels (the picture's own size).
+    pub fn draw(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        source: &BlitSource,
+        origin: [u32; 2],
+        size: [u32; 2],
+    ) {
+        let [x, y] = origin;
+        let [w, h] = size;
+        pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
+        pass.set_scissor_rect(x, y, w, h);
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, &source.bind_group, &[]);
+        pass.draw(0..3, 0..1);
+    }
+}
