@@ -2,13 +2,14 @@
 
 use crate::convert::ConvertReport;
 use crate::export::atomic::check_writable;
-use crate::export::batch::{SceneFile, render_batch};
+use crate::export::batch::render_batch;
 use crate::export::figure::{Destination, LazyRenderer, render_figure};
-use crate::figure_options::FigureOptions;
+use crate::input::figure_options::FigureOptions;
+use crate::input::rotation::{AngleUnit, RotationArgs};
+use crate::input::{Origin, SceneFile};
 use crate::math::Sequence;
 use crate::render::FigureRenderer;
 use crate::render::gpu::Workload;
-use crate::rotation_input::{AngleUnit, RotationArgs};
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
 
@@ -153,7 +154,9 @@ fn render_one(args: &RenderArgs) -> Result<(), Failure> {
         ))
     })?;
     check_writable(out).map_err(Failure::input)?;
-    let format = spec.format_for(out).map_err(Failure::input)?;
+    let format = spec
+        .format_for(out, Origin::CommandLine)
+        .map_err(Failure::input)?;
     if let Some(path) = &args.annotations {
         check_writable(path).map_err(Failure::input)?;
     }
@@ -246,12 +249,7 @@ fn view(args: &ViewArgs) -> Result<(), Failure> {
     let spec = options.resolve().map_err(Failure::input)?;
     spec.warnings.iter().for_each(|w| warn(w));
     let size = match &args.window_size {
-        Some(text) => crate::figure_options::parse_size(text).map_err(|e| {
-            Failure::input(anyhow::anyhow!(
-                "{}",
-                e.to_string().replace("--size", "--window-size")
-            ))
-        })?,
+        Some(text) => crate::input::parse_size("--window-size", text).map_err(Failure::input)?,
         None => (1280, 800),
     };
     if let Some(path) = &args.screenshot {

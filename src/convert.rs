@@ -1,11 +1,11 @@
 //! `eulerlab convert`: one rotation in every representation the lecture uses, as a readable
 //! summary or as one JSON object.
 
+use crate::input::rotation::AngleUnit;
 use crate::math::euler::{Combination, EulerAngles};
 use crate::math::lecture::NORTH_POLE;
 use crate::math::quaternion::quaternion_from_matrix;
 use crate::math::{AxisAngle, Sequence, rows_of};
-use crate::rotation_input::AngleUnit;
 use glam::DMat3;
 use serde::Serialize;
 use std::fmt::Write as _;

@@ -110,6 +110,26 @@ fn repaired_matrix_warns_on_stderr_only() {
     serde_json::from_slice::<serde_json::Value>(&out.stdout).expect("stdout stays pure JSON");
 }
 
+/// Huge and tiny components are scaled before they are normalised: the quaternion
+/// (1e300, 1e300, 0, 0) is a quarter turn about x, not "zero".
+#[test]
+fn huge_quaternions_and_axes_are_rotations() {
+    let out = eulerlab(&["convert", "--quaternion", "1e300,1e300,0,0", "--json"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let report: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let angle = report["axis_angle"]["angle"].as_f64().unwrap();
+    assert!((angle - 90.0).abs() < 1e-9, "{report}");
+    assert!(stderr(&out).contains("1.414214e300"), "{}", stderr(&out));
+    let out = eulerlab(&["convert", "--axis-angle", "1e300,1e300,0,30", "--json"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let report: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let axis = report["axis_angle"]["axis"].as_array().unwrap();
+    assert!(
+        (axis[0].as_f64().unwrap() - 0.5f64.sqrt()).abs() < 1e-12,
+        "{report}"
+    );
+}
+
 #[test]
 fn bad_input_gets_one_line_and_status_2() {
     let cases: &[(&[&str], &str)] = &[

@@ -139,6 +139,32 @@ fn bad_input_gets_one_line_a_status_and_no_file() {
             "cannot read scene file '/nonexistent.toml'",
         ),
         (&["render", "--out-dir", "x"], "--scene"),
+        (
+            &["render", "-o", out, "--view", "25,1e308"],
+            "--view: 1e308 is out of range",
+        ),
+        (
+            &[
+                "render",
+                "-o",
+                out,
+                "--show",
+                "sphere,frame",
+                "--hide",
+                "fram",
+            ],
+            "--hide: unknown element 'fram'",
+        ),
+        (
+            &[
+                "render",
+                "-o",
+                out,
+                "--zyz",
+                &format!("1,2,{}", "9".repeat(400)),
+            ],
+            "(400 characters)",
+        ),
     ];
     for (args, needle) in cases {
         assert_bad_input(args, needle);
@@ -147,6 +173,45 @@ fn bad_input_gets_one_line_a_status_and_no_file() {
         files_in(dir.path()).is_empty(),
         "{:?}",
         files_in(dir.path())
+    );
+}
+
+/// How far N is drawn above the origin, in pixels, from the figure's annotations.
+fn pixels_from_origin_to_n(dir: &Path, extra: &[&str]) -> f64 {
+    let png = dir.join("n.png");
+    let json = dir.join("n.json");
+    let mut args = vec![
+        "render",
+        "-o",
+        arg(&png),
+        "--annotations",
+        arg(&json),
+        "--size",
+        "200x200",
+    ];
+    args.extend_from_slice(extra);
+    let out = eulerlab(&args);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let notes: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let y = |name: &str| notes["points"][name]["pixel"][1].as_f64().unwrap();
+    y("origin") - y("N")
+}
+
+/// With --ortho, --fov still says how much is framed (what a perspective camera with that
+/// field of view frames at the origin), as --help says: half the field of view, about
+/// twice the picture.
+#[test]
+fn the_field_of_view_frames_an_orthographic_view_too() {
+    let dir = tempfile::tempdir().unwrap();
+    let seen_with = |fov: &str| {
+        pixels_from_origin_to_n(dir.path(), &["--ortho", "--fov", fov, "--view", "0,0"])
+    };
+    let ratio = seen_with("13.5") / seen_with("27");
+    let expected = 13.5f64.to_radians().tan() / 6.75f64.to_radians().tan();
+    assert!(
+        (ratio - expected).abs() < 1e-6,
+        "{ratio} against {expected}"
     );
 }
 

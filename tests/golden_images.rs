@@ -5,7 +5,7 @@
 
 use egui_kittest::{SnapshotOptions, try_image_snapshot_options};
 use eulerlab::export::annotations::Annotations;
-use eulerlab::figure_options::FigureOptions;
+use eulerlab::input::figure_options::FigureOptions;
 use eulerlab::render::{FigureRenderer, GpuContext};
 use eulerlab::scene::camera::pixel_of;
 use eulerlab::scene::{Element, Params};

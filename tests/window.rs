@@ -232,7 +232,7 @@ fn the_screenshot_button_writes_the_view_with_provenance() {
     studio_frame(&mut studio);
     let status = studio.state.status.clone().unwrap();
     assert!(
-        status.starts_with("screenshot failed: --size: '0x5' has a zero side"),
+        status.starts_with("screenshot failed: screenshot size: '0x5' has a zero side"),
         "{status}"
     );
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);

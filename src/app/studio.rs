@@ -7,7 +7,7 @@ use super::view_pane::ViewPane;
 use crate::export::atomic::write_atomically;
 use crate::export::figure::provenance;
 use crate::export::png::{PARAMS_KEY, encode_png};
-use crate::figure_options::{FigureOptions, FigureSpec, parse_size};
+use crate::input::figure_options::{FigureOptions, FigureSpec, parse_size};
 use crate::render::{DEFAULT_SAMPLE_COUNT, FigureRenderer, GpuContext};
 use crate::ui::{PanelState, help_window, panel};
 use std::path::PathBuf;
@@ -195,7 +195,7 @@ impl Studio {
     /// Writes the current view as a PNG through the headless path, at the panel's size,
     /// with the provenance `render` writes; returns the file written.
     pub fn screenshot(&mut self) -> anyhow::Result<PathBuf> {
-        let (width, height) = parse_size(&self.state.screenshot_size)?;
+        let (width, height) = parse_size("screenshot size", &self.state.screenshot_size)?;
         let params = self.state.shown();
         let spec = FigureSpec {
             params,

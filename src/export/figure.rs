@@ -7,7 +7,7 @@ use super::annotations::Annotations;
 use super::atomic::write_atomically;
 use super::png::{PARAMS_KEY, encode_png};
 use crate::figure_format::OutputFormat;
-use crate::figure_options::{FigureOptions, FigureSpec};
+use crate::input::figure_options::{FigureOptions, FigureSpec};
 use crate::math::rows_of;
 use crate::projected::project;
 use crate::render::{FigureRenderer, RenderError};
@@ -153,7 +153,9 @@ pub fn render_figure<F: FnOnce() -> anyhow::Result<FigureRenderer>>(
     }
     let renderer = renderer.get()?;
     renderer.gpu.check_size(width, height)?;
-    let samples = spec.sample_count(&renderer.gpu);
+    let samples = spec
+        .msaa
+        .unwrap_or(renderer.gpu.default_sample_count(spec.animation.is_some()));
     let provenance = Provenance {
         software: software(),
         params: provenance(options, spec, Some(samples)),

@@ -96,7 +96,13 @@ impl AxisAngle {
     /// The rotation by `angle` about `axis` (need not be unit length); `None` for a zero or
     /// non-finite axis.
     pub fn new(axis: DVec3, angle: f64) -> Option<AxisAngle> {
-        let axis = axis.try_normalize()?;
+        // Scaled by its largest component first, so that neither 1e300 nor 1e-300 overflows
+        // or vanishes in the length.
+        let largest = axis.abs().max_element();
+        if largest == 0.0 || !largest.is_finite() {
+            return None;
+        }
+        let axis = (axis / largest).try_normalize()?;
         Some(AxisAngle::from_matrix(&rodrigues(axis, angle)))
     }
 

@@ -121,6 +121,17 @@ impl GpuContext {
     }
 
     /// "llvmpipe (LLVM 15.0.6, 256 bits) on Gl", for logs and provenance.
+    /// Samples per pixel where none are asked for: 4; an animation's frames on a software
+    /// rasteriser (llvmpipe, lavapipe, WARP) take 1, where 4× would double its time (the
+    /// lines and the sphere's outline stay anti-aliased by their own coverage).
+    pub fn default_sample_count(&self, animated: bool) -> u32 {
+        if animated && self.adapter.get_info().device_type == wgpu::DeviceType::Cpu {
+            1
+        } else {
+            super::DEFAULT_SAMPLE_COUNT
+        }
+    }
+
     pub fn describe(&self) -> String {
         let info = self.adapter.get_info();
         format!("{} on {:?}", info.name, info.backend)

@@ -85,7 +85,7 @@ impl AnimationFrame {
         } else {
             2
         };
-        let deg = |a: f64| crate::scene::build::degrees_label(a);
+        let deg = |a: f64| crate::shown::degrees_label(a);
         match self.kind {
             AnimationKind::Construction => {
                 // θ first (about y), then φ (about z), then ψ (the spin).

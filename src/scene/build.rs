@@ -18,6 +18,7 @@ use super::{Cone, Label, Marker, NamedPoint, Polyline, Rgba, Scene};
 use crate::math::AxisAngle;
 use crate::math::lecture::{NORTH_POLE, meridian_point};
 use crate::math::rotation::{ry, rz};
+use crate::shown::degrees_label;
 use glam::DVec3;
 
 /// Curves on the sphere are lifted this much above it, so the tessellated sphere (which
@@ -30,17 +31,6 @@ const AXIS_LENGTH: f64 = 1.45;
 const FRAME_LENGTH: f64 = 1.32;
 const EULER_AXIS_LENGTH: f64 = 1.55;
 const DASH: f32 = 0.045;
-
-/// Degrees for a label, with no needless decimals: 30°, 98.4°.
-pub fn degrees_label(radians: f64) -> String {
-    let deg = radians.to_degrees();
-    let rounded = (deg * 10.0).round() / 10.0;
-    if (rounded - rounded.round()).abs() < 1e-9 {
-        format!("{}°", rounded.round() as i64)
-    } else {
-        format!("{rounded:.1}°")
-    }
-}
 
 /// A turn drawn as an arc: about `axis` through `center`, starting along the unit vector
 /// `from` at `radius`, by `angle`.
@@ -760,12 +750,5 @@ mod tests {
                 .count(),
             3
         );
-    }
-
-    #[test]
-    fn degree_labels_read_well() {
-        assert_eq!(degrees_label(30f64.to_radians()), "30°");
-        assert_eq!(degrees_label(98.421f64.to_radians()), "98.4°");
-        assert_eq!(degrees_label(0.0), "0°");
     }
 }

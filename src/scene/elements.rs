@@ -84,7 +84,7 @@ impl std::str::FromStr for Element {
         Element::ALL
             .into_iter()
             .find(|e| e.name() == s.trim())
-            .ok_or_else(|| UnknownElement(s.trim().to_string()))
+            .ok_or_else(|| UnknownElement(crate::shown::shown_text(s.trim())))
     }
 }
 
@@ -107,6 +107,11 @@ impl ElementSet {
         ElementSet(0)
     }
 
+    /// These elements, less those of `hidden`.
+    pub fn without(self, hidden: ElementSet) -> ElementSet {
+        ElementSet(self.0 & !hidden.0)
+    }
+
     pub fn contains(self, e: Element) -> bool {
         self.0 & (1 << e as u16) != 0
     }
@@ -124,25 +129,6 @@ impl ElementSet {
         let mut set = ElementSet::none();
         for name in list.split(',').filter(|n| !n.trim().is_empty()) {
             set.set(name.parse()?, true);
-        }
-        Ok(set)
-    }
-
-    /// `show` (or everything) less `hide`.
-    pub fn from_show_hide(
-        show: Option<&str>,
-        hide: Option<&str>,
-    ) -> Result<ElementSet, UnknownElement> {
-        let mut set = match show {
-            Some(list) => ElementSet::parse_list(list)?,
-            None => ElementSet::all(),
-        };
-        if let Some(list) = hide {
-            for e in Element::ALL {
-                if ElementSet::parse_list(list)?.contains(e) {
-                    set.set(e, false);
-                }
-            }
         }
         Ok(set)
     }
@@ -172,13 +158,15 @@ mod tests {
 
     #[test]
     fn show_then_hide() {
-        let set = ElementSet::from_show_hide(Some("sphere, path,q"), Some("q")).unwrap();
+        let set = ElementSet::parse_list("sphere, path,q")
+            .unwrap()
+            .without(ElementSet::parse_list("q").unwrap());
         assert!(set.contains(Element::Sphere) && set.contains(Element::Path));
         assert!(!set.contains(Element::Q) && !set.contains(Element::Grid));
-        let set = ElementSet::from_show_hide(None, Some("euler-axis")).unwrap();
+        let set = ElementSet::all().without(ElementSet::parse_list("euler-axis").unwrap());
         assert!(!set.contains(Element::EulerAxis) && set.contains(Element::Frame));
         assert_eq!(
-            ElementSet::from_show_hide(None, Some("sphere,bogus"))
+            ElementSet::parse_list("sphere,bogus")
                 .unwrap_err()
                 .to_string(),
             "unknown element 'bogus' (known: sphere, grid, axes, frame, pole, q, path, spin, euler-axis, labels)"

@@ -8,7 +8,7 @@ pub mod rotation_editor;
 pub use animation::AnimationState;
 pub use rotation_editor::{InputMode, RotationEditor};
 
-use crate::rotation_input::AngleUnit;
+use crate::input::rotation::AngleUnit;
 use crate::scene::camera::{Camera, TEXTBOOK_AZIMUTH_DEG, TEXTBOOK_ELEVATION_DEG};
 use crate::scene::{Element, Params};
 

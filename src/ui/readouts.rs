@@ -2,11 +2,11 @@
 //! representations) and the lecture's steps with their numbers, saying where a formula
 //! breaks (θ = 0, θ = 180°, gimbal lock) and what holds instead.
 
+use crate::input::rotation::AngleUnit;
 use crate::math::euler::{Combination, EulerAngles};
 use crate::math::lecture::{NORTH_POLE, RecoveryCase, isotropy_check, recovery};
 use crate::math::quaternion::quaternion_from_matrix;
 use crate::math::{AxisAngle, Sequence, rows_of};
-use crate::rotation_input::AngleUnit;
 use crate::scene::Params;
 use crate::scene::palette;
 use egui::{Color32, RichText};

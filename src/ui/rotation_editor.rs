@@ -2,9 +2,9 @@
 //! conventions, an axis and angle, or a typed matrix (validated as `convert` validates it,
 //! the message shown beside the field). Switching modes keeps the rotation.
 
+use crate::input::rotation::{AngleUnit, parse_matrix};
 use crate::math::rotation::validate_rotation;
 use crate::math::{AxisAngle, Sequence, rows_of};
-use crate::rotation_input::{AngleUnit, parse_matrix};
 use crate::scene::{Construction, Params};
 use glam::DVec3;
 
@@ -180,7 +180,7 @@ impl RotationEditor {
 
     fn apply_matrix(&mut self, params: &mut Params) {
         let parsed = parse_matrix("R", &self.matrix_text).and_then(|m| {
-            validate_rotation(&m).map_err(|reason| crate::rotation_input::InputError::Matrix {
+            validate_rotation(&m).map_err(|reason| crate::input::InputError::Matrix {
                 label: "R".into(),
                 reason,
             })

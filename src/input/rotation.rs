@@ -2,10 +2,11 @@
 //! angle, a quaternion), shared by the command line, scene files and the panel, and its
 //! parsing into a validated rotation with one clear error naming what is wrong.
 
-use crate::math::euler::SequenceError;
+use super::{InputError, Origin, shown_text};
 use crate::math::rotation::validate_rotation;
-use crate::math::{AxisAngle, MatrixError, Sequence, from_rows};
-use glam::{DMat3, DQuat, DVec3};
+use crate::math::{AxisAngle, Sequence, from_rows};
+use crate::scene::Construction;
+use glam::{DMat3, DQuat, DVec3, DVec4};
 use serde::{Deserialize, Serialize};
 
 /// Degrees at the edges (the default), or radians.
@@ -57,55 +58,6 @@ impl AngleUnit {
     }
 }
 
-/// What is wrong with a typed rotation. Each names the input (`label`: the flag, the scene
-/// key or the panel field) and the problem.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum InputError {
-    #[error("{label}: '{token}' is not a number")]
-    NotANumber { label: String, token: String },
-    #[error("{label}: '{token}' is not finite")]
-    NotFinite { label: String, token: String },
-    #[error("{label}: expected {expected} numbers ({names}), found {found}")]
-    Count {
-        label: String,
-        expected: usize,
-        names: &'static str,
-        found: usize,
-    },
-    #[error("{label}: expected 3 rows separated by ';', found {found}")]
-    MatrixRows { label: String, found: usize },
-    #[error("{label}: row {row} has {found} entries, expected 3")]
-    MatrixRow {
-        label: String,
-        row: usize,
-        found: usize,
-    },
-    #[error("{label}: {reason}")]
-    Matrix { label: String, reason: MatrixError },
-    #[error("{label}: expected SEQ:A,B,C such as ZXZ:30,45,60")]
-    EulerForm { label: String },
-    #[error("{label}: {reason}")]
-    Sequence {
-        label: String,
-        reason: SequenceError,
-    },
-    #[error("{label}: the axis is zero; give a direction such as 0,0,1")]
-    ZeroAxis { label: String },
-    #[error("{label}: the quaternion is zero; give one such as 1,0,0,0")]
-    ZeroQuaternion { label: String },
-    #[error("{label}: {message}")]
-    Invalid { label: String, message: String },
-    #[error(
-        "no rotation given: use one of --matrix, --zyz, --zyx, --euler, --axis-angle, --quaternion"
-    )]
-    Missing,
-    #[error("{first} and {second} both give a rotation: give only one")]
-    TwoRotations {
-        first: &'static str,
-        second: &'static str,
-    },
-}
-
 /// Splits on commas and white space, ignoring empty pieces (so "1, 2  3" is three numbers).
 fn tokens(text: &str) -> impl Iterator<Item = &str> {
     text.split(|c: char| c == ',' || c.is_whitespace())
@@ -115,12 +67,12 @@ fn tokens(text: &str) -> impl Iterator<Item = &str> {
 fn parse_number(label: &str, token: &str) -> Result<f64, InputError> {
     let value: f64 = token.parse().map_err(|_| InputError::NotANumber {
         label: label.to_string(),
-        token: token.to_string(),
+        token: shown_text(token),
     })?;
     if !value.is_finite() {
         return Err(InputError::NotFinite {
             label: label.to_string(),
-            token: token.to_string(),
+            token: shown_text(token),
         });
     }
     Ok(value)
@@ -181,23 +133,33 @@ pub enum RotationText {
     Quaternion(String),
 }
 
+/// Angles typed for the ZYZ or ZYX construction, kept as typed (in radians): at gimbal lock
+/// they say more than the matrix does.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TypedAngles {
+    pub construction: Construction,
+    pub angles: [f64; 3],
+}
+
 /// A rotation accepted from the user, and the warnings to show about it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ResolvedRotation {
     pub matrix: DMat3,
+    /// The angles, where `--zyz` or `--zyx` gave them.
+    pub typed: Option<TypedAngles>,
     pub warnings: Vec<String>,
 }
 
 impl RotationText {
-    /// The command-line flag that gives this form (also the scene-file key, without dashes).
-    pub fn flag(&self) -> &'static str {
+    /// The scene-file key that gives this form (the flag, without its dashes).
+    pub fn key(&self) -> &'static str {
         match self {
-            RotationText::Matrix(_) => "--matrix",
-            RotationText::Zyz(_) => "--zyz",
-            RotationText::Zyx(_) => "--zyx",
-            RotationText::Euler(_) => "--euler",
-            RotationText::AxisAngle(_) => "--axis-angle",
-            RotationText::Quaternion(_) => "--quaternion",
+            RotationText::Matrix(_) => "matrix",
+            RotationText::Zyz(_) => "zyz",
+            RotationText::Zyx(_) => "zyx",
+            RotationText::Euler(_) => "euler",
+            RotationText::AxisAngle(_) => "axis-angle",
+            RotationText::Quaternion(_) => "quaternion",
         }
     }
 
@@ -207,8 +169,10 @@ impl RotationText {
         unit: AngleUnit,
         label: Option<&str>,
     ) -> Result<ResolvedRotation, InputError> {
-        let label = label.unwrap_or(self.flag());
+        let flag = Origin::CommandLine.name(self.key());
+        let label = label.unwrap_or(&flag);
         let mut warnings = Vec::new();
+        let mut typed = None;
         let angles = |text: &str, names| -> Result<[f64; 3], InputError> {
             Ok(parse_numbers::<3>(label, text, names)?.map(|a| unit.to_radians(a)))
         };
@@ -222,8 +186,18 @@ impl RotationText {
                 warnings.extend(valid.warning());
                 valid.rotation
             }
-            RotationText::Zyz(text) => Sequence::ZYZ.compose(angles(text, "PHI,THETA,PSI")?),
-            RotationText::Zyx(text) => Sequence::ZYX.compose(angles(text, "PHI,THETA,PSI")?),
+            RotationText::Zyz(text) | RotationText::Zyx(text) => {
+                let (construction, sequence) = match self {
+                    RotationText::Zyz(_) => (Construction::Zyz, Sequence::ZYZ),
+                    _ => (Construction::Zyx, Sequence::ZYX),
+                };
+                let angles = angles(text, "PHI,THETA,PSI")?;
+                typed = Some(TypedAngles {
+                    construction,
+                    angles,
+                });
+                sequence.compose(angles)
+            }
             RotationText::Euler(text) => {
                 let (name, rest) = text.split_once(':').ok_or_else(|| InputError::EulerForm {
                     label: label.to_string(),
@@ -245,22 +219,41 @@ impl RotationText {
             }
             RotationText::Quaternion(text) => {
                 let [w, x, y, z] = parse_numbers::<4>(label, text, "W,X,Y,Z")?;
-                let q = DQuat::from_xyzw(x, y, z, w);
-                let length = q.length();
-                if length == 0.0 || !length.is_finite() {
+                // Scaled by its largest component first, so that neither 1e300 nor 1e-300
+                // overflows or vanishes in the length.
+                let q = DVec4::new(x, y, z, w);
+                let largest = q.abs().max_element();
+                if largest == 0.0 {
                     return Err(InputError::ZeroQuaternion {
                         label: label.to_string(),
                     });
                 }
+                let scaled = q / largest;
+                let length = scaled.length() * largest;
                 if (length - 1.0).abs() > 1e-9 {
                     warnings.push(format!(
-                        "{label}: the quaternion has length {length:.6}; using it normalised"
+                        "{label}: the quaternion has length {}; using it normalised",
+                        six_digits(length)
                     ));
                 }
-                DMat3::from_quat(q / length)
+                DMat3::from_quat(DQuat::from_vec4(scaled.normalize()))
             }
         };
-        Ok(ResolvedRotation { matrix, warnings })
+        Ok(ResolvedRotation {
+            matrix,
+            typed,
+            warnings,
+        })
+    }
+}
+
+/// A length in a warning: six decimals, or six significant digits in e-notation where it is
+/// huge or tiny.
+fn six_digits(value: f64) -> String {
+    if (1e-4..1e9).contains(&value.abs()) {
+        format!("{value:.6}")
+    } else {
+        format!("{value:.6e}")
     }
 }
 
@@ -300,8 +293,9 @@ pub struct RotationArgs {
 }
 
 impl RotationArgs {
-    /// The one rotation given, `None` if none is, or an error if several are.
-    pub fn text(&self) -> Result<Option<RotationText>, InputError> {
+    /// The one rotation given, `None` if none is, or an error (naming them as typed in
+    /// `origin`) if several are.
+    pub fn text(&self, origin: Origin) -> Result<Option<RotationText>, InputError> {
         let given: Vec<RotationText> = [
             self.matrix.clone().map(RotationText::Matrix),
             self.zyz.clone().map(RotationText::Zyz),
@@ -317,15 +311,17 @@ impl RotationArgs {
             [] => Ok(None),
             [one] => Ok(Some(one.clone())),
             [first, second, ..] => Err(InputError::TwoRotations {
-                first: first.flag(),
-                second: second.flag(),
+                first: origin.name(first.key()),
+                second: origin.name(second.key()),
             }),
         }
     }
 
     /// The rotation given, or the error that none or several were.
     pub fn resolve_required(&self, unit: AngleUnit) -> Result<ResolvedRotation, InputError> {
-        self.text()?.ok_or(InputError::Missing)?.resolve(unit, None)
+        self.text(Origin::CommandLine)?
+            .ok_or(InputError::Missing)?
+            .resolve(unit, None)
     }
 }
 
@@ -438,6 +434,72 @@ mod tests {
     }
 
     #[test]
+    fn huge_and_tiny_axes_and_quaternions_are_accepted() {
+        let deg = AngleUnit::Degrees;
+        let half_turn_about_xy = crate::math::axis_angle::rodrigues(
+            DVec3::new(1.0, 1.0, 0.0).normalize(),
+            std::f64::consts::PI,
+        );
+        for text in [
+            "1e300,1e300,0,0",
+            "1e-300,1e-300,0,0",
+            "1.7e308,1.7e308,0,0",
+        ] {
+            let q = RotationText::Quaternion(text.into())
+                .resolve(deg, None)
+                .unwrap();
+            // w = x: a quarter turn about x.
+            assert!(
+                max_abs_difference(&q.matrix, &rx(std::f64::consts::FRAC_PI_2)) < 1e-15,
+                "{text}"
+            );
+            assert_eq!(q.warnings.len(), 1, "{text}");
+            assert!(q.warnings[0].len() < 90, "{}", q.warnings[0]);
+        }
+        for text in [
+            "1e300,1e300,0,180",
+            "1e-300,1e-300,0,180",
+            "1.7e308,1.7e308,0,180",
+        ] {
+            let aa = RotationText::AxisAngle(text.into())
+                .resolve(deg, None)
+                .unwrap();
+            assert!(
+                max_abs_difference(&aa.matrix, &half_turn_about_xy) < 1e-15,
+                "{text}"
+            );
+        }
+        let zero = RotationText::AxisAngle("0,0,0,30".into()).resolve(deg, None);
+        assert!(matches!(zero, Err(InputError::ZeroAxis { .. })));
+        let e = RotationText::Zyz(format!("1,2,{}", "9".repeat(400)))
+            .resolve(deg, None)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.chars().count() < 90 && e.contains("400 characters"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn typed_zyz_and_zyx_angles_come_back_as_typed() {
+        let r = RotationText::Zyx("30,90,60".into())
+            .resolve(AngleUnit::Degrees, None)
+            .unwrap();
+        assert_eq!(
+            r.typed,
+            Some(TypedAngles {
+                construction: Construction::Zyx,
+                angles: [30f64, 90.0, 60.0].map(f64::to_radians)
+            })
+        );
+        let r = RotationText::Euler("ZYZ:30,0,60".into())
+            .resolve(AngleUnit::Degrees, None)
+            .unwrap();
+        assert_eq!(r.typed, None);
+    }
+
+    #[test]
     fn at_most_one_rotation_flag() {
         let args = RotationArgs {
             zyz: Some("1,2,3".into()),
@@ -445,13 +507,20 @@ mod tests {
             ..Default::default()
         };
         assert_eq!(
-            args.text().unwrap_err(),
+            args.text(Origin::CommandLine).unwrap_err(),
             InputError::TwoRotations {
-                first: "--zyz",
-                second: "--quaternion"
+                first: "--zyz".into(),
+                second: "--quaternion".into()
             }
         );
-        assert_eq!(RotationArgs::default().text().unwrap(), None);
+        assert_eq!(
+            args.text(Origin::SceneFile).unwrap_err().to_string(),
+            "zyz and quaternion both give a rotation: give only one"
+        );
+        assert_eq!(
+            RotationArgs::default().text(Origin::CommandLine).unwrap(),
+            None
+        );
         assert_eq!(
             RotationArgs::default().resolve_required(AngleUnit::Degrees),
             Err(InputError::Missing)

@@ -1,10 +1,11 @@
 //! The options of one figure, as `eulerlab render` flags or as a table of a scene file (the
 //! same names), and their validation into what the renderer takes. Pure; no GPU.
 
+use super::rotation::{AngleUnit, RotationArgs, parse_numbers};
+use super::{InputError, Origin, shown_number};
 use crate::figure_format::{
     AnimationSpec, DEFAULT_FPS, DEFAULT_FRAMES, MAX_FRAMES, OutputFormat, parse_animation_kind,
 };
-use crate::rotation_input::{AngleUnit, InputError, RotationArgs, parse_numbers};
 use crate::scene::{Background, Camera, Construction, ElementSet, Params, Projection, camera};
 use serde::{Deserialize, Deserializer, Serialize};
 
@@ -36,11 +37,11 @@ pub struct FigureOptions {
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub distance: Option<f64>,
-    /// Vertical field of view in degrees [default: 27]
+    /// Vertical field of view in degrees; with --ortho, the height framed is what this field of view frames at the origin [default: 27]
     #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fov: Option<f64>,
-    /// Orthographic projection instead of perspective
+    /// Orthographic projection instead of perspective (--fov and --distance still set how much it frames)
     #[arg(long, num_args = 0..=1, default_missing_value = "true", value_name = "BOOL")]
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ortho: Option<bool>,
@@ -132,31 +133,21 @@ pub struct FigureSpec {
 }
 
 impl FigureSpec {
-    /// Samples per pixel on `gpu`: as given, else 4; an animation's frames on a software
-    /// rasteriser (llvmpipe, lavapipe, WARP) take 1, where 4× would double its time (the
-    /// lines and the sphere's outline stay anti-aliased by their own coverage).
-    pub fn sample_count(&self, gpu: &crate::render::GpuContext) -> u32 {
-        self.msaa.unwrap_or(
-            if self.animation.is_some()
-                && gpu.adapter.get_info().device_type == wgpu::DeviceType::Cpu
-            {
-                1
-            } else {
-                crate::render::DEFAULT_SAMPLE_COUNT
-            },
-        )
-    }
-
     /// The format this figure is written in to `path`: `--format`, else the extension; an
-    /// animation must be raster, and `--tikz-standalone` goes with TikZ only.
-    pub fn format_for(&self, path: &std::path::Path) -> Result<OutputFormat, InputError> {
+    /// animation must be raster, and `--tikz-standalone` goes with TikZ only. `origin` names
+    /// the options in errors.
+    pub fn format_for(
+        &self,
+        path: &std::path::Path,
+        origin: Origin,
+    ) -> Result<OutputFormat, InputError> {
         let format = match self.format {
             Some(format) => format,
-            None => OutputFormat::from_path(path).map_err(|e| invalid("-o", e))?,
+            None => OutputFormat::from_path(path).map_err(|e| InputError::invalid("-o", e))?,
         };
         if self.animation.is_some() && format.is_vector() {
-            return Err(invalid(
-                "--animate",
+            return Err(InputError::invalid(
+                origin.name("animate"),
                 format!(
                     "an animation is written as PNG (APNG) or GIF, not {}",
                     format.name()
@@ -164,8 +155,8 @@ impl FigureSpec {
             ));
         }
         if self.tikz_standalone && format != OutputFormat::Tikz {
-            return Err(invalid(
-                "--tikz-standalone",
+            return Err(InputError::invalid(
+                origin.name("tikz-standalone"),
                 format!("only TikZ output (.tex) has it, not {}", format.name()),
             ));
         }
@@ -175,19 +166,15 @@ impl FigureSpec {
 
 pub const DEFAULT_SIZE: (u32, u32) = (800, 600);
 
-fn invalid(flag: &str, message: String) -> InputError {
-    InputError::Invalid {
-        label: flag.to_string(),
-        message,
-    }
-}
-
-/// "WxH" with both sides at least 1.
-pub fn parse_size(text: &str) -> Result<(u32, u32), InputError> {
+/// "WxH" with both sides at least 1; `label` names the input in errors.
+pub fn parse_size(label: &str, text: &str) -> Result<(u32, u32), InputError> {
     let bad = || {
-        invalid(
-            "--size",
-            format!("'{text}' is not WIDTHxHEIGHT, e.g. 800x600"),
+        InputError::invalid(
+            label,
+            format!(
+                "'{}' is not WIDTHxHEIGHT, e.g. 800x600",
+                super::shown_text(text)
+            ),
         )
     };
     let (w, h) = text.trim().split_once(['x', 'X']).ok_or_else(bad)?;
@@ -196,14 +183,26 @@ pub fn parse_size(text: &str) -> Result<(u32, u32), InputError> {
         h.trim().parse().map_err(|_| bad())?,
     );
     if w == 0 || h == 0 {
-        return Err(invalid("--size", format!("'{text}' has a zero side")));
+        return Err(InputError::invalid(
+            label,
+            format!("'{text}' has a zero side"),
+        ));
     }
     Ok((w, h))
 }
 
-fn check_range(flag: &str, value: f64, low: f64, high: f64, what: &str) -> Result<f64, InputError> {
+fn check_range(
+    label: String,
+    value: f64,
+    low: f64,
+    high: f64,
+    what: &str,
+) -> Result<f64, InputError> {
     if !value.is_finite() || value < low || value > high {
-        return Err(invalid(flag, format!("{value} is out of range: {what}")));
+        return Err(InputError::invalid(
+            label,
+            format!("{} is out of range: {what}", shown_number(value)),
+        ));
     }
     Ok(value)
 }
@@ -241,24 +240,23 @@ impl FigureOptions {
         }
     }
 
-    /// Validates everything and builds the figure.
+    /// Validates everything and builds the figure, naming options as the command line does.
     pub fn resolve(&self) -> Result<FigureSpec, InputError> {
+        self.resolve_in(Origin::CommandLine)
+    }
+
+    /// Validates everything and builds the figure; errors name the options as typed in
+    /// `origin` (`--scale` or `scale`).
+    pub fn resolve_in(&self, origin: Origin) -> Result<FigureSpec, InputError> {
+        let name = |key: &str| origin.name(key);
         let unit = AngleUnit::from_radians_flag(self.radians.unwrap_or(false));
-        let (mut params, warnings) = match self.rotation.text()? {
+        let (mut params, warnings) = match self.rotation.text(origin)? {
             None => (Params::default(), Vec::new()),
             Some(text) => {
-                let resolved = text.resolve(unit, None)?;
-                let typed = |flag: &str, text: &str, construction| -> Result<Params, InputError> {
-                    let angles = parse_numbers::<3>(flag, text, "PHI,THETA,PSI")?;
-                    Ok(Params::from_angles(
-                        construction,
-                        angles.map(|a| unit.to_radians(a)),
-                    ))
-                };
-                let params = match (&self.rotation.zyz, &self.rotation.zyx) {
-                    (Some(zyz), _) => typed("--zyz", zyz, Construction::Zyz)?,
-                    (_, Some(zyx)) => typed("--zyx", zyx, Construction::Zyx)?,
-                    _ => Params::from_matrix(resolved.matrix),
+                let resolved = text.resolve(unit, Some(&name(text.key())))?;
+                let params = match resolved.typed {
+                    Some(typed) => Params::from_angles(typed.construction, typed.angles),
+                    None => Params::from_matrix(resolved.matrix),
                 };
                 (params, resolved.warnings)
             }
@@ -266,20 +264,20 @@ impl FigureOptions {
         if let Some(text) = &self.construction {
             let construction = text
                 .parse::<Construction>()
-                .map_err(|e| invalid("--construction", e))?;
+                .map_err(|e| InputError::invalid(name("construction"), e))?;
             if construction != params.construction {
                 params = params.with_construction(construction);
             }
         }
         let scale = check_range(
-            "--scale",
+            name("scale"),
             self.scale.unwrap_or(1.0),
             0.25,
             8.0,
             "give 0.25 to 8",
         )?;
         let (w, h) = match &self.size {
-            Some(text) => parse_size(text)?,
+            Some(text) => parse_size(&name("size"), text)?,
             None => DEFAULT_SIZE,
         };
         let (width, height) = (
@@ -287,17 +285,17 @@ impl FigureOptions {
             (h as f64 * scale).round() as u32,
         );
         if width == 0 || height == 0 {
-            return Err(invalid(
-                "--scale",
+            return Err(InputError::invalid(
+                name("scale"),
                 format!("{scale} makes the {w}x{h} image vanish"),
             ));
         }
         let mut camera = Camera::default();
         if let Some(view) = &self.view {
-            let [az, el] = parse_numbers::<2>("--view", view, "AZ,EL")?;
+            let [az, el] = parse_numbers::<2>(&name("view"), view, "AZ,EL")?;
             camera.azimuth_deg = az;
             camera.elevation_deg = check_range(
-                "--view",
+                name("view"),
                 el,
                 -90.0,
                 90.0,
@@ -306,7 +304,7 @@ impl FigureOptions {
         }
         if let Some(d) = self.distance {
             camera.distance = check_range(
-                "--distance",
+                name("distance"),
                 d,
                 2.5,
                 100.0,
@@ -314,7 +312,7 @@ impl FigureOptions {
             )?;
         }
         let fov_deg = check_range(
-            "--fov",
+            name("fov"),
             self.fov.unwrap_or(camera::DEFAULT_FOV_DEG),
             1.0,
             120.0,
@@ -326,33 +324,37 @@ impl FigureOptions {
             Projection::Perspective { fov_deg }
         };
         params.camera = camera;
-        params.show = ElementSet::from_show_hide(self.show.as_deref(), self.hide.as_deref())
-            .map_err(|e| {
-                invalid(
-                    if self.show.as_ref().is_some_and(|s| s.contains(&e.0)) {
-                        "--show"
-                    } else {
-                        "--hide"
-                    },
-                    e.to_string(),
-                )
-            })?;
+        let list = |key: &str, text: &str| {
+            ElementSet::parse_list(text).map_err(|e| InputError::invalid(name(key), e.to_string()))
+        };
+        let shown = match &self.show {
+            Some(text) => list("show", text)?,
+            None => ElementSet::all(),
+        };
+        let hidden = match &self.hide {
+            Some(text) => list("hide", text)?,
+            None => ElementSet::none(),
+        };
+        params.show = shown.without(hidden);
         params.background = match &self.background {
             Some(text) => text
                 .parse::<Background>()
-                .map_err(|e| invalid("--background", e))?,
+                .map_err(|e| InputError::invalid(name("background"), e))?,
             None => Background::White,
         };
         let msaa = self.msaa;
         if let Some(samples) = msaa.filter(|m| ![1, 4].contains(m)) {
-            return Err(invalid("--msaa", format!("{samples} samples: give 1 or 4")));
+            return Err(InputError::invalid(
+                name("msaa"),
+                format!("{samples} samples: give 1 or 4"),
+            ));
         }
         let format = self
             .format
             .as_deref()
             .map(|f| {
                 f.parse::<OutputFormat>()
-                    .map_err(|e| invalid("--format", e))
+                    .map_err(|e| InputError::invalid(name("format"), e))
             })
             .transpose()?;
         Ok(FigureSpec {
@@ -363,36 +365,45 @@ impl FigureOptions {
             msaa,
             format,
             tikz_standalone: self.tikz_standalone.unwrap_or(false),
-            animation: self.animation()?,
+            animation: self.animation(origin)?,
             warnings,
         })
     }
 
     /// `--animate`, `--frames` and `--fps`, checked.
-    fn animation(&self) -> Result<Option<AnimationSpec>, InputError> {
-        let Some(name) = &self.animate else {
-            for (flag, given) in [
-                ("--frames", self.frames.is_some()),
-                ("--fps", self.fps.is_some()),
+    fn animation(&self, origin: Origin) -> Result<Option<AnimationSpec>, InputError> {
+        let Some(kind_name) = &self.animate else {
+            for (key, given) in [
+                ("frames", self.frames.is_some()),
+                ("fps", self.fps.is_some()),
             ] {
                 if given {
-                    return Err(invalid(flag, "goes with --animate KIND".into()));
+                    return Err(InputError::invalid(
+                        origin.name(key),
+                        format!("goes with {} KIND", origin.name("animate")),
+                    ));
                 }
             }
             return Ok(None);
         };
-        let kind = parse_animation_kind(name).map_err(|e| invalid("--animate", e))?;
-        let count = |flag: &str, value: Option<i64>, default: u32, high: u32| {
+        let kind = parse_animation_kind(kind_name)
+            .map_err(|e| InputError::invalid(origin.name("animate"), e))?;
+        let count = |key: &str, value: Option<i64>, default: u32, high: u32| {
             let value = value.unwrap_or(i64::from(default));
             u32::try_from(value)
                 .ok()
                 .filter(|v| (1..=high).contains(v))
-                .ok_or_else(|| invalid(flag, format!("{value} is out of range: give 1 to {high}")))
+                .ok_or_else(|| {
+                    InputError::invalid(
+                        origin.name(key),
+                        format!("{value} is out of range: give 1 to {high}"),
+                    )
+                })
         };
         Ok(Some(AnimationSpec {
             kind,
-            frames: count("--frames", self.frames, DEFAULT_FRAMES, MAX_FRAMES)?,
-            fps: count("--fps", self.fps, DEFAULT_FPS, 60)?,
+            frames: count("frames", self.frames, DEFAULT_FRAMES, MAX_FRAMES)?,
+            fps: count("fps", self.fps, DEFAULT_FPS, 60)?,
         }))
     }
 }
@@ -465,6 +476,19 @@ mod tests {
         assert!(
             err(|o| o.hide = Some("nope".into())).starts_with("--hide: unknown element 'nope'")
         );
+        // The bad name is part of a --show entry, but it is --hide's.
+        assert!(
+            err(|o| {
+                o.show = Some("sphere,frame".into());
+                o.hide = Some("fram".into());
+            })
+            .starts_with("--hide: unknown element 'fram'")
+        );
+        assert!(
+            err(|o| o.view = Some("25,1e308".into())).starts_with("--view: 1e308 is out of range"),
+            "{}",
+            err(|o| o.view = Some("25,1e308".into()))
+        );
         assert!(err(|o| o.background = Some("pink".into())).starts_with("--background:"));
         assert!(err(|o| o.construction = Some("xyz".into())).starts_with("--construction:"));
         assert!(err(|o| o.msaa = Some(3)).starts_with("--msaa:"));
@@ -505,9 +529,12 @@ mod tests {
     fn the_format_follows_the_flag_then_the_extension() {
         use std::path::Path;
         let spec = FigureOptions::default().resolve().unwrap();
-        assert_eq!(spec.format_for(Path::new("f.svg")), Ok(OutputFormat::Svg));
+        assert_eq!(
+            spec.format_for(Path::new("f.svg"), Origin::CommandLine),
+            Ok(OutputFormat::Svg)
+        );
         assert!(
-            spec.format_for(Path::new("f.jpg"))
+            spec.format_for(Path::new("f.jpg"), Origin::CommandLine)
                 .unwrap_err()
                 .to_string()
                 .starts_with("-o: unknown extension '.jpg'")
@@ -515,13 +542,19 @@ mod tests {
         let spec = options(|o| o.format = Some("tikz".into()))
             .resolve()
             .unwrap();
-        assert_eq!(spec.format_for(Path::new("f.png")), Ok(OutputFormat::Tikz));
+        assert_eq!(
+            spec.format_for(Path::new("f.png"), Origin::CommandLine),
+            Ok(OutputFormat::Tikz)
+        );
         let spec = options(|o| o.animate = Some("euler-turn".into()))
             .resolve()
             .unwrap();
-        assert_eq!(spec.format_for(Path::new("f.gif")), Ok(OutputFormat::Gif));
+        assert_eq!(
+            spec.format_for(Path::new("f.gif"), Origin::CommandLine),
+            Ok(OutputFormat::Gif)
+        );
         assert!(
-            spec.format_for(Path::new("f.pdf"))
+            spec.format_for(Path::new("f.pdf"), Origin::CommandLine)
                 .unwrap_err()
                 .to_string()
                 .starts_with("--animate: an animation is written as PNG (APNG) or GIF, not pdf")
@@ -529,12 +562,31 @@ mod tests {
         let spec = options(|o| o.tikz_standalone = Some(true))
             .resolve()
             .unwrap();
-        assert!(spec.format_for(Path::new("f.tex")).is_ok());
         assert!(
-            spec.format_for(Path::new("f.svg"))
+            spec.format_for(Path::new("f.tex"), Origin::CommandLine)
+                .is_ok()
+        );
+        assert!(
+            spec.format_for(Path::new("f.svg"), Origin::CommandLine)
                 .unwrap_err()
                 .to_string()
                 .starts_with("--tikz-standalone:")
+        );
+    }
+
+    #[test]
+    fn scene_files_name_keys_without_dashes() {
+        let o = options(|o| {
+            o.scale = Some(9.0);
+        });
+        assert_eq!(
+            o.resolve_in(Origin::SceneFile).unwrap_err().to_string(),
+            "scale: 9 is out of range: give 0.25 to 8"
+        );
+        let o = options(|o| o.frames = Some(3));
+        assert_eq!(
+            o.resolve_in(Origin::SceneFile).unwrap_err().to_string(),
+            "frames: goes with animate KIND"
         );
     }
 

@@ -1,0 +1,73 @@
+//! How numbers and typed text are shown to people: short numbers in error messages, typed
+//! text quoted and cut short, degrees in labels. A leaf: it uses nothing of the crate.
+
+/// A number as an error message shows it: as typed where short, in e-notation where huge or
+/// tiny (never 309 digits).
+pub fn shown_number(value: f64) -> String {
+    let magnitude = value.abs();
+    if value != 0.0 && !(1e-4..1e9).contains(&magnitude) {
+        format!("{value:e}")
+    } else {
+        format!("{value}")
+    }
+}
+
+/// A piece of typed text as an error message quotes it: cut short where long.
+pub fn shown_text(text: &str) -> String {
+    cut_to(text, 40)
+}
+
+/// `text`, cut after `most` characters (saying how long it was).
+pub fn cut_to(text: &str, most: usize) -> String {
+    match text.char_indices().nth(most) {
+        None => text.to_string(),
+        Some((cut, _)) => format!("{}… ({} characters)", &text[..cut], text.chars().count()),
+    }
+}
+
+/// Degrees for a label, with no needless decimals: 30°, 98.4°.
+pub fn degrees_label(radians: f64) -> String {
+    let deg = radians.to_degrees();
+    let rounded = (deg * 10.0).round() / 10.0;
+    if (rounded - rounded.round()).abs() < 1e-9 {
+        format!("{}°", rounded.round() as i64)
+    } else {
+        format!("{rounded:.1}°")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_in_messages_are_short() {
+        assert_eq!(shown_number(95.0), "95");
+        assert_eq!(shown_number(-0.5), "-0.5");
+        assert_eq!(shown_number(0.0), "0");
+        assert_eq!(shown_number(1e308), "1e308");
+        assert_eq!(shown_number(-2.5e-300), "-2.5e-300");
+        assert!(shown_number(f64::MAX).len() < 30);
+    }
+
+    #[test]
+    fn long_text_in_messages_is_cut() {
+        assert_eq!(shown_text("abc"), "abc");
+        let shown = shown_text(&"9".repeat(400));
+        assert!(
+            shown.ends_with("… (400 characters)") && shown.chars().count() < 60,
+            "{shown}"
+        );
+        assert_eq!(
+            shown_text(&"θ".repeat(41)).chars().count(),
+            40 + "… (41 characters)".chars().count()
+        );
+    }
+
+    #[test]
+    fn degree_labels_read_well() {
+        assert_eq!(degrees_label(30f64.to_radians()), "30°");
+        assert_eq!(degrees_label(98.421f64.to_radians()), "98.4°");
+        assert_eq!(degrees_label(0.0), "0°");
+    }
+}
