@@ -128,20 +128,37 @@ fn warn(message: &str) {
     eprintln!("eulerlab: warning: {message}");
 }
 
-fn convert(args: &ConvertArgs) -> Result<(), Failure> {
+/// What `convert` prints: its report (text or JSON) for stdout, the warnings for stderr.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConvertOutput {
+    pub report: ConvertReport,
+    pub stdout: String,
+    pub warnings: Vec<String>,
+}
+
+/// `convert` without its printing: the rotation resolved, reported and formatted.
+pub fn convert_output(args: &ConvertArgs) -> Result<ConvertOutput, crate::input::InputError> {
     let unit = AngleUnit::from_radians_flag(args.radians);
-    let resolved = args
-        .rotation
-        .resolve_required(unit)
-        .map_err(Failure::input)?;
-    resolved.warnings.iter().for_each(|w| warn(w));
+    let resolved = args.rotation.resolve_required(unit)?;
     let report = ConvertReport::new(&resolved.matrix, unit, &args.sequences);
-    report.notes().iter().for_each(|n| warn(n));
-    if args.json {
-        println!("{}", report.to_json());
+    let mut warnings = resolved.warnings;
+    warnings.extend(report.notes());
+    let stdout = if args.json {
+        report.to_json() + "\n"
     } else {
-        print!("{}", report.to_text());
-    }
+        report.to_text()
+    };
+    Ok(ConvertOutput {
+        report,
+        stdout,
+        warnings,
+    })
+}
+
+fn convert(args: &ConvertArgs) -> Result<(), Failure> {
+    let output = convert_output(args).map_err(Failure::input)?;
+    output.warnings.iter().for_each(|w| warn(w));
+    print!("{}", output.stdout);
     Ok(())
 }
 

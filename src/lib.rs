@@ -8,6 +8,7 @@ pub mod export;
 pub mod figure_format;
 pub mod input;
 pub mod math;
+pub mod probe;
 pub mod projected;
 pub mod render;
 pub mod scene;
