@@ -140,7 +140,11 @@ pub struct ConvertOutput {
 pub fn convert_output(args: &ConvertArgs) -> Result<ConvertOutput, crate::input::InputError> {
     let unit = AngleUnit::from_radians_flag(args.radians);
     let resolved = args.rotation.resolve_required(unit)?;
-    let report = ConvertReport::new(&resolved.matrix, unit, &args.sequences);
+    let report = ConvertReport::new(
+        &crate::math::Readout::of(&resolved.matrix),
+        unit,
+        &args.sequences,
+    );
     let mut warnings = resolved.warnings;
     warnings.extend(report.notes());
     let stdout = if args.json {

@@ -1,21 +1,20 @@
 //! `eulerlab convert`: one rotation in every representation the lecture uses, as a readable
 //! summary or as one JSON object.
 
-use crate::input::rotation::AngleUnit;
 use crate::math::euler::{Combination, EulerAngles};
-use crate::math::lecture::NORTH_POLE;
-use crate::math::quaternion::quaternion_from_matrix;
-use crate::math::{AxisAngle, Sequence, rows_of};
-use glam::DMat3;
+use crate::math::{Readout, Sequence, rows_of};
+use crate::shown::AngleUnit;
 use serde::Serialize;
 use std::fmt::Write as _;
 
 /// The fixed combination at gimbal lock, for the JSON and the summary.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct LockReport {
-    /// "a + c" or "a − c" in the convention's own names ("phi + psi" for ZYZ and ZYX).
+    /// "a + c" or "a - c" in the convention's own names ("phi + psi" for ZYZ and ZYX).
     pub fixed: String,
     pub value: f64,
+    #[serde(skip)]
+    pub combination: Combination,
 }
 
 /// φ, θ, ψ of the lecture's two conventions.
@@ -60,16 +59,7 @@ pub struct QuaternionReport {
 
 /// A number for the readable summary: six decimals, and no "-0.000000".
 fn fixed(value: f64) -> String {
-    let text = format!("{value:.6}");
-    if text
-        .trim_start_matches('-')
-        .bytes()
-        .all(|b| b == b'0' || b == b'.')
-    {
-        text.trim_start_matches('-').to_string()
-    } else {
-        text
-    }
+    crate::shown::fixed(value, 6)
 }
 
 /// Everything `convert` prints, in the user's angle unit.
@@ -104,11 +94,9 @@ impl Serialize for EulerTable {
 
 fn lock_report(e: &EulerAngles, first: &str, last: &str, unit: AngleUnit) -> Option<LockReport> {
     e.gimbal_lock.map(|lock| LockReport {
-        fixed: match lock.combination {
-            Combination::Sum => format!("{first} + {last}"),
-            Combination::Difference => format!("{first} - {last}"),
-        },
+        fixed: format!("{first} {} {last}", lock.combination.ascii_sign()),
         value: unit.from_radians(lock.value),
+        combination: lock.combination,
     })
 }
 
@@ -135,23 +123,22 @@ fn sequence_angles(e: &EulerAngles, unit: AngleUnit) -> SequenceAngles {
 }
 
 impl ConvertReport {
-    pub fn new(r: &DMat3, unit: AngleUnit, sequences: &[Sequence]) -> ConvertReport {
-        let zyz = Sequence::ZYZ.decompose(r);
-        let axis_angle = AxisAngle::from_matrix(r);
-        let q = quaternion_from_matrix(r);
+    pub fn new(readout: &Readout, unit: AngleUnit, sequences: &[Sequence]) -> ConvertReport {
+        let axis_angle = &readout.axis_angle;
+        let q = readout.quaternion;
         let euler = (!sequences.is_empty()).then(|| {
             EulerTable(
                 sequences
                     .iter()
-                    .map(|s| (s.name(), sequence_angles(&s.decompose(r), unit)))
+                    .map(|s| (s.name(), sequence_angles(&readout.angles_in(*s), unit)))
                     .collect(),
             )
         });
         ConvertReport {
             units: unit.name(),
-            matrix: rows_of(r),
-            zyz: lecture_angles(&zyz, unit),
-            zyx: lecture_angles(&Sequence::ZYX.decompose(r), unit),
+            matrix: rows_of(&readout.rotation),
+            zyz: lecture_angles(&readout.zyz, unit),
+            zyx: lecture_angles(&readout.zyx, unit),
             axis_angle: AxisAngleReport {
                 axis: axis_angle.axis.to_array(),
                 angle: unit.from_radians(axis_angle.angle),
@@ -164,7 +151,7 @@ impl ConvertReport {
                 y: q.y,
                 z: q.z,
             },
-            north_pole_image: (*r * NORTH_POLE).to_array(),
+            north_pole_image: readout.north_pole_image.to_array(),
             euler,
         }
     }
@@ -205,10 +192,10 @@ impl ConvertReport {
                 fixed(a.psi)
             );
             if let Some(f) = &a.family {
-                let combination = f.fixed.replace("phi", "φ").replace("psi", "ψ");
                 let _ = writeln!(
                     out,
-                    "  gimbal lock: only {combination} = {}{u} is fixed; ψ = 0 was chosen",
+                    "  gimbal lock: only {} = {}{u} is fixed; ψ = 0 was chosen",
+                    f.combination.between("φ", "ψ"),
                     fixed(f.value)
                 );
             }
@@ -258,7 +245,7 @@ impl ConvertReport {
                 let _ = writeln!(
                     out,
                     "  gimbal lock: only {} = {}{u} is fixed; c = 0 was chosen",
-                    f.fixed,
+                    f.combination.between("a", "c"),
                     fixed(f.value)
                 );
             }

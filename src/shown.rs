@@ -1,5 +1,6 @@
 //! How numbers and typed text are shown to people: short numbers in error messages, typed
-//! text quoted and cut short, degrees in labels. A leaf: it uses nothing of the crate.
+//! text quoted and cut short, angles in the user's unit at a chosen precision, degrees in
+//! labels. A leaf: it uses nothing of the crate.
 
 /// A number as an error message shows it: as typed where short, in e-notation where huge or
 /// tiny (never 309 digits).
@@ -22,6 +23,75 @@ pub fn cut_to(text: &str, most: usize) -> String {
     match text.char_indices().nth(most) {
         None => text.to_string(),
         Some((cut, _)) => format!("{}… ({} characters)", &text[..cut], text.chars().count()),
+    }
+}
+
+/// Degrees at the edges (the default), or radians.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum AngleUnit {
+    #[default]
+    Degrees,
+    Radians,
+}
+
+impl AngleUnit {
+    pub fn from_radians_flag(radians: bool) -> AngleUnit {
+        if radians {
+            AngleUnit::Radians
+        } else {
+            AngleUnit::Degrees
+        }
+    }
+
+    /// An angle in this unit, to radians.
+    pub fn to_radians(self, value: f64) -> f64 {
+        match self {
+            AngleUnit::Degrees => value.to_radians(),
+            AngleUnit::Radians => value,
+        }
+    }
+
+    /// An angle in radians, to this unit.
+    pub fn from_radians(self, radians: f64) -> f64 {
+        match self {
+            AngleUnit::Degrees => radians.to_degrees(),
+            AngleUnit::Radians => radians,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            AngleUnit::Degrees => "degrees",
+            AngleUnit::Radians => "radians",
+        }
+    }
+
+    pub fn symbol(self) -> &'static str {
+        match self {
+            AngleUnit::Degrees => "°",
+            AngleUnit::Radians => " rad",
+        }
+    }
+
+    /// An angle given in radians, shown in this unit with `decimals` decimals: "30.00°",
+    /// "0.5236 rad".
+    pub fn show(self, radians: f64, decimals: usize) -> String {
+        fixed(self.from_radians(radians), decimals) + self.symbol()
+    }
+}
+
+/// A number with `decimals` decimals, and no "-0.00".
+pub fn fixed(value: f64, decimals: usize) -> String {
+    let text = format!("{value:.decimals$}");
+    if text
+        .trim_start_matches('-')
+        .bytes()
+        .all(|b| b == b'0' || b == b'.')
+    {
+        text.trim_start_matches('-').to_string()
+    } else {
+        text
     }
 }
 
@@ -48,6 +118,17 @@ mod tests {
         assert_eq!(shown_number(1e308), "1e308");
         assert_eq!(shown_number(-2.5e-300), "-2.5e-300");
         assert!(shown_number(f64::MAX).len() < 30);
+    }
+
+    #[test]
+    fn fixed_numbers_have_no_negative_zero() {
+        assert_eq!(fixed(-0.0000001, 6), "0.000000");
+        assert_eq!(fixed(-0.5, 2), "-0.50");
+        assert_eq!(
+            AngleUnit::Degrees.show(std::f64::consts::FRAC_PI_6, 2),
+            "30.00°"
+        );
+        assert_eq!(AngleUnit::Radians.show(0.5, 4), "0.5000 rad");
     }
 
     #[test]

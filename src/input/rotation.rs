@@ -6,57 +6,9 @@ use super::{InputError, Origin, shown_text};
 use crate::math::rotation::validate_rotation;
 use crate::math::{AxisAngle, Sequence, from_rows};
 use crate::scene::Construction;
+pub use crate::shown::AngleUnit;
 use glam::{DMat3, DQuat, DVec3, DVec4};
 use serde::{Deserialize, Serialize};
-
-/// Degrees at the edges (the default), or radians.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum AngleUnit {
-    #[default]
-    Degrees,
-    Radians,
-}
-
-impl AngleUnit {
-    pub fn from_radians_flag(radians: bool) -> AngleUnit {
-        if radians {
-            AngleUnit::Radians
-        } else {
-            AngleUnit::Degrees
-        }
-    }
-
-    /// An angle in this unit, to radians.
-    pub fn to_radians(self, value: f64) -> f64 {
-        match self {
-            AngleUnit::Degrees => value.to_radians(),
-            AngleUnit::Radians => value,
-        }
-    }
-
-    /// An angle in radians, to this unit.
-    pub fn from_radians(self, radians: f64) -> f64 {
-        match self {
-            AngleUnit::Degrees => radians.to_degrees(),
-            AngleUnit::Radians => radians,
-        }
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            AngleUnit::Degrees => "degrees",
-            AngleUnit::Radians => "radians",
-        }
-    }
-
-    pub fn symbol(self) -> &'static str {
-        match self {
-            AngleUnit::Degrees => "°",
-            AngleUnit::Radians => " rad",
-        }
-    }
-}
 
 /// Splits on commas and white space, ignoring empty pieces (so "1, 2  3" is three numbers).
 fn tokens(text: &str) -> impl Iterator<Item = &str> {

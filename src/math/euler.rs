@@ -253,6 +253,30 @@ pub enum Combination {
     Difference,
 }
 
+impl Combination {
+    /// The sign between the two outer angles' names, as set in text: `+` or `−` (a true
+    /// minus sign).
+    pub fn sign(self) -> char {
+        match self {
+            Combination::Sum => '+',
+            Combination::Difference => '−',
+        }
+    }
+
+    /// The same sign in ASCII, for JSON that scripts read.
+    pub fn ascii_sign(self) -> char {
+        match self {
+            Combination::Sum => '+',
+            Combination::Difference => '-',
+        }
+    }
+
+    /// "first ± last", as set in text.
+    pub fn between(self, first: &str, last: &str) -> String {
+        format!("{first} {} {last}", self.sign())
+    }
+}
+
 /// Gimbal lock: the first and last rotation axes coincide, so only `a ± c` is fixed and
 /// every triple of the family `family(t)` gives the same matrix.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]

@@ -7,10 +7,12 @@ pub mod axis_angle;
 pub mod euler;
 pub mod lecture;
 pub mod quaternion;
+pub mod readout;
 pub mod rotation;
 
 pub use axis_angle::AxisAngle;
 pub use euler::{EulerAngles, Frame, GimbalLock, Sequence};
+pub use readout::{Caveat, Readout};
 pub use rotation::{Axis, MatrixError, ValidatedRotation};
 
 /// How close (radians) a decomposition may come to a singularity before it is treated as

@@ -18,6 +18,7 @@ use super::{Cone, Label, Marker, NamedPoint, Polyline, Rgba, Scene};
 use crate::math::AxisAngle;
 use crate::math::lecture::{NORTH_POLE, meridian_point};
 use crate::math::rotation::{ry, rz};
+use crate::math::{Caveat, Readout};
 use crate::shown::degrees_label;
 use glam::DVec3;
 
@@ -212,7 +213,8 @@ pub fn build_scene(params: &Params, aspect: f64) -> Scene {
     let [phi, theta, psi] = animated.as_ref().map_or(params.angles, |a| a.angles);
     let construction = params.construction;
     let q = r * NORTH_POLE;
-    let axis_angle = AxisAngle::from_matrix(&params.rotation);
+    let readout = Readout::of(&params.rotation);
+    let axis_angle = readout.axis_angle;
 
     b.name_point("origin", DVec3::ZERO);
     b.name_point("N", NORTH_POLE);
@@ -293,7 +295,7 @@ pub fn build_scene(params: &Params, aspect: f64) -> Scene {
         b.label(Element::Q, q * 1.08, "Q", b.theme.ink, 18.0);
         b.scene.labels.last_mut().expect("just added").beside_radius = true;
     }
-    notes(&mut b, params, &axis_angle);
+    notes(&mut b, &readout, params.construction.sequence());
     if !show.contains(Element::Labels) {
         b.scene.labels.clear();
         b.scene.notes.clear();
@@ -554,30 +556,26 @@ fn euler_axis(b: &mut Builder, axis_angle: &AxisAngle) {
 }
 
 /// What the formulas cannot say at the singular places, as captions.
-fn notes(b: &mut Builder, params: &Params, axis_angle: &AxisAngle) {
-    let sequence = params.construction.sequence();
-    let angles = sequence.decompose(&params.rotation);
-    if let Some(lock) = angles.gimbal_lock {
-        let sign = match lock.combination {
-            crate::math::euler::Combination::Sum => "+",
-            crate::math::euler::Combination::Difference => "−",
-        };
-        let last = sequence.axes[2].letter();
-        b.scene.notes.push(format!(
-            "Gimbal lock (θ = {}): Rz(φ) and R{last}(ψ) turn about one axis; only φ {sign} ψ = {} is fixed",
-            degrees_label(angles.angles[1]),
-            degrees_label(lock.value)
-        ));
-    }
-    if !axis_angle.axis_defined {
-        b.scene
-            .notes
-            .push("Euler's theorem at θ = 0: R = I, every axis k works".into());
-    } else if axis_angle.sign_arbitrary {
-        b.scene.notes.push(
-            "Euler's theorem at θ = 180°: sin θ = 0, k from (R + I)/2 = k k^T; k and −k both right"
-                .into(),
-        );
+fn notes(b: &mut Builder, readout: &Readout, sequence: crate::math::Sequence) {
+    for caveat in readout.caveats(sequence) {
+        b.scene.notes.push(match caveat {
+            Caveat::GimbalLock {
+                sequence,
+                middle,
+                lock,
+            } => format!(
+                "Gimbal lock (θ = {}): Rz(φ) and R{}(ψ) turn about one axis; only {} = {} is fixed",
+                degrees_label(middle),
+                sequence.axes[2].letter(),
+                lock.combination.between("φ", "ψ"),
+                degrees_label(lock.value)
+            ),
+            Caveat::NoAxis => "Euler's theorem at θ = 0: R = I, every axis k works".into(),
+            Caveat::HalfTurn => {
+                "Euler's theorem at θ = 180°: sin θ = 0, k from (R + I)/2 = k k^T; k and −k both right"
+                    .into()
+            }
+        });
     }
 }
 

@@ -90,12 +90,13 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
             ui.heading("Rotation");
             state.editor.ui(ui, &mut state.params);
             ui.separator();
-            readouts::readouts(ui, &state.params, state.editor.unit);
+            let readout = crate::math::Readout::of(&state.params.rotation);
+            readouts::readouts(ui, &readout, state.editor.unit);
             ui.separator();
             egui::CollapsingHeader::new("The lecture's steps, with numbers")
                 .default_open(true)
                 .show(ui, |ui| {
-                    readouts::lecture_steps(ui, &state.params, state.editor.unit)
+                    readouts::lecture_steps(ui, &readout, state.editor.unit)
                 });
             ui.separator();
             egui::CollapsingHeader::new("Animation")

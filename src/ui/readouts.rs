@@ -2,13 +2,11 @@
 //! representations) and the lecture's steps with their numbers, saying where a formula
 //! breaks (θ = 0, θ = 180°, gimbal lock) and what holds instead.
 
-use crate::input::rotation::AngleUnit;
-use crate::math::euler::{Combination, EulerAngles};
-use crate::math::lecture::{NORTH_POLE, RecoveryCase, isotropy_check, recovery};
-use crate::math::quaternion::quaternion_from_matrix;
-use crate::math::{AxisAngle, Sequence, rows_of};
-use crate::scene::Params;
+use crate::math::euler::EulerAngles;
+use crate::math::lecture::RecoveryCase;
+use crate::math::{Readout, rows_of};
 use crate::scene::palette;
+use crate::shown::{AngleUnit, fixed};
 use egui::{Color32, RichText};
 
 fn color(hex: u32) -> Color32 {
@@ -17,14 +15,16 @@ fn color(hex: u32) -> Color32 {
 }
 
 fn angle(unit: AngleUnit, radians: f64) -> String {
-    match unit {
-        AngleUnit::Degrees => format!("{:.2}°", radians.to_degrees() + 0.0),
-        AngleUnit::Radians => format!("{:.4}", radians + 0.0),
-    }
+    let decimals = match unit {
+        AngleUnit::Degrees => 2,
+        AngleUnit::Radians => 4,
+    };
+    unit.show(radians, decimals)
 }
 
 fn vector(v: glam::DVec3) -> String {
-    format!("({:.4}, {:.4}, {:.4})", v.x + 0.0, v.y + 0.0, v.z + 0.0)
+    let [x, y, z] = v.to_array().map(|c| fixed(c, 4));
+    format!("({x}, {y}, {z})")
 }
 
 fn mono(text: impl Into<String>) -> RichText {
@@ -37,7 +37,7 @@ pub fn matrix_grid(ui: &mut egui::Ui, id: &str, m: &glam::DMat3, coloured: bool)
     egui::Grid::new(id).spacing([10.0, 2.0]).show(ui, |ui| {
         for row in rows_of(m) {
             for (value, c) in row.iter().zip(columns) {
-                let text = mono(format!("{:>8.4}", value + 0.0));
+                let text = mono(format!("{:>8}", fixed(*value, 4)));
                 ui.label(if coloured { text.color(c) } else { text });
             }
             ui.end_row();
@@ -50,18 +50,13 @@ fn lock_notice(ui: &mut egui::Ui, e: &EulerAngles, unit: AngleUnit, names: [&str
     let Some(lock) = e.gimbal_lock else {
         return;
     };
-    let sign = match lock.combination {
-        Combination::Sum => "+",
-        Combination::Difference => "−",
-    };
     ui.colored_label(
         ui.visuals().warn_fg_color,
         format!(
-            "Gimbal lock at {} = {}: only {} {sign} {} = {} is fixed; {} = 0 is chosen. The same matrix:",
+            "Gimbal lock at {} = {}: only {} = {} is fixed; {} = 0 is chosen. The same matrix:",
             names[1],
             angle(unit, e.angles[1]),
-            names[0],
-            names[2],
+            lock.combination.between(names[0], names[2]),
             angle(unit, lock.value),
             names[2],
         ),
@@ -78,8 +73,8 @@ fn lock_notice(ui: &mut egui::Ui, e: &EulerAngles, unit: AngleUnit, names: [&str
 }
 
 /// R, Q and the other representations.
-pub fn readouts(ui: &mut egui::Ui, params: &Params, unit: AngleUnit) {
-    let r = params.rotation;
+pub fn readouts(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
+    let r = readout.rotation;
     ui.horizontal(|ui| {
         ui.label("R = [");
         for (name, hex) in [("n", palette::X), ("o", palette::Y), ("a", palette::Z)] {
@@ -88,14 +83,16 @@ pub fn readouts(ui: &mut egui::Ui, params: &Params, unit: AngleUnit) {
         ui.label("]");
     });
     matrix_grid(ui, "rotation", &r, true);
-    ui.label(mono(format!("Q = R N = {}", vector(r * NORTH_POLE))));
-    for (title, sequence) in [("ZYZ", Sequence::ZYZ), ("ZYX", Sequence::ZYX)] {
-        let e = sequence.decompose(&r);
+    ui.label(mono(format!(
+        "Q = R N = {}",
+        vector(readout.north_pole_image)
+    )));
+    for (title, e) in [("ZYZ", &readout.zyz), ("ZYX", &readout.zyx)] {
         let [a, b, c] = e.angles.map(|x| angle(unit, x));
         ui.label(mono(format!("{title}: φ = {a}, θ = {b}, ψ = {c}")));
-        lock_notice(ui, &e, unit, ["φ", "θ", "ψ"]);
+        lock_notice(ui, e, unit, ["φ", "θ", "ψ"]);
     }
-    let aa = AxisAngle::from_matrix(&r);
+    let aa = &readout.axis_angle;
     if aa.axis_defined {
         ui.label(mono(format!(
             "k = {}, θ = {}",
@@ -105,20 +102,13 @@ pub fn readouts(ui: &mut egui::Ui, params: &Params, unit: AngleUnit) {
     } else {
         ui.label(mono("θ = 0: R = I, no axis"));
     }
-    let q = quaternion_from_matrix(&r);
-    ui.label(mono(format!(
-        "q = (w {:.4}, x {:.4}, y {:.4}, z {:.4})",
-        q.w,
-        q.x + 0.0,
-        q.y + 0.0,
-        q.z + 0.0
-    )));
+    let [x, y, z, w] = readout.quaternion.to_array().map(|c| fixed(c, 4));
+    ui.label(mono(format!("q = (w {w}, x {x}, y {y}, z {z})")));
 }
 
 /// The lecture's recovery of θ and k, the isotropy step, and X = C Rz(θ) C^T, with numbers.
-pub fn lecture_steps(ui: &mut egui::Ui, params: &Params, unit: AngleUnit) {
-    let x = params.rotation;
-    let rec = recovery(&x);
+pub fn lecture_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
+    let rec = readout.recovery;
     ui.label(RichText::new("Euler's theorem: θ and k from X").strong());
     ui.label(mono(format!("tr X = X11 + X22 + X33 = {:.6}", rec.trace)));
     ui.label(mono(format!("cos θ = (tr X − 1)/2 = {:.6}", rec.cos_theta)));
@@ -165,7 +155,7 @@ pub fn lecture_steps(ui: &mut egui::Ui, params: &Params, unit: AngleUnit) {
 
     ui.add_space(6.0);
     ui.label(RichText::new("The isotropy step (ZYZ)").strong());
-    let iso = isotropy_check(&x);
+    let iso = readout.isotropy;
     ui.label(mono(format!(
         "T = Ry(θ)^T Rz(φ)^T X with φ = {}, θ = {}:",
         angle(unit, iso.phi),
@@ -177,8 +167,7 @@ pub fn lecture_steps(ui: &mut egui::Ui, params: &Params, unit: AngleUnit) {
         angle(unit, iso.psi),
         iso.residual
     )));
-    let zyz = Sequence::ZYZ.decompose(&x);
-    if zyz.gimbal_lock.is_some() {
+    if readout.zyz.gimbal_lock.is_some() {
         ui.colored_label(
             ui.visuals().warn_fg_color,
             "Here Q = ±N: Rz(φ) and Rz(ψ) turn about the same axis, so φ is not determined by Q; the T step takes φ as chosen above.",
