@@ -181,7 +181,7 @@ fn render_one(args: &RenderArgs) -> Result<(), Failure> {
     if let Some(path) = &args.annotations {
         check_writable(path).map_err(Failure::input)?;
     }
-    let mut renderer = LazyRenderer::new(|| Ok(FigureRenderer::headless(Workload::OneFigure)?));
+    let mut renderer = LazyRenderer::new(|| FigureRenderer::headless(Workload::OneFigure));
     if !format.is_vector() {
         let gpu = &renderer.get().map_err(Failure::failed)?.gpu;
         gpu.check_size(spec.width, spec.height)
@@ -232,13 +232,12 @@ fn render_scene_file(args: &RenderArgs, path: &std::path::Path) -> Result<(), Fa
     let report = render_batch(
         &file,
         &out_dir,
-        || FigureRenderer::headless(Workload::Batch).map_err(anyhow::Error::from),
+        || FigureRenderer::headless(Workload::Batch),
         |name| {
             bar.set_message(name.to_string());
             bar.inc(1);
         },
-    )
-    .map_err(Failure::failed)?;
+    );
     bar.finish_and_clear();
     report.warnings.iter().for_each(|w| warn(w));
     for failure in &report.failures {

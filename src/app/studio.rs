@@ -4,9 +4,8 @@
 
 use super::view_input::{orbit, shortcuts, zoom};
 use super::view_pane::ViewPane;
-use crate::export::atomic::write_atomically;
-use crate::export::figure::provenance;
-use crate::export::png::{PARAMS_KEY, encode_png};
+use crate::export::figure::{Destination, render_figure};
+use crate::figure_format::OutputFormat;
 use crate::input::figure_options::{FigureOptions, FigureSpec, parse_size};
 use crate::render::{DEFAULT_SAMPLE_COUNT, FigureRenderer, GpuContext};
 use crate::ui::{PanelState, help_window, panel};
@@ -33,6 +32,15 @@ pub fn frame_texture(
         usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
         view_formats: &[],
     })
+}
+
+/// Why the screenshot button wrote nothing.
+#[derive(Debug, thiserror::Error)]
+pub enum ScreenshotError {
+    #[error(transparent)]
+    Size(#[from] crate::input::InputError),
+    #[error(transparent)]
+    Figure(#[from] crate::export::ExportError),
 }
 
 /// The egui pass of one frame, ready to paint.
@@ -192,13 +200,12 @@ impl Studio {
             .submit(extra.into_iter().chain([encoder.finish()]));
     }
 
-    /// Writes the current view as a PNG through the headless path, at the panel's size,
-    /// with the provenance `render` writes; returns the file written.
-    pub fn screenshot(&mut self) -> anyhow::Result<PathBuf> {
+    /// Writes the current view as a PNG through the headless path (`render`'s own, with its
+    /// provenance), at the panel's size; returns the file written.
+    pub fn screenshot(&mut self) -> Result<PathBuf, ScreenshotError> {
         let (width, height) = parse_size("screenshot size", &self.state.screenshot_size)?;
-        let params = self.state.shown();
         let spec = FigureSpec {
-            params,
+            params: self.state.shown(),
             width,
             height,
             scale: 1.0,
@@ -208,17 +215,6 @@ impl Studio {
             animation: None,
             warnings: Vec::new(),
         };
-        let figure =
-            self.figures
-                .render_sampled(&params, width, height, 1.0, DEFAULT_SAMPLE_COUNT)?;
-        let text = [
-            ("Software", crate::export::figure::software()),
-            (
-                PARAMS_KEY,
-                provenance(&FigureOptions::default(), &spec, Some(DEFAULT_SAMPLE_COUNT)),
-            ),
-        ];
-        let bytes = encode_png(&figure.image, &text)?;
         let path = (1..)
             .map(|n| {
                 self.screenshot_dir
@@ -226,7 +222,19 @@ impl Studio {
             })
             .find(|p| !p.exists())
             .expect("a free name");
-        write_atomically(&path, &bytes)?;
+        let to = Destination {
+            path: &path,
+            format: OutputFormat::Png,
+            annotations: None,
+        };
+        render_figure(
+            &mut self.figures,
+            &FigureOptions::default(),
+            &spec,
+            &to,
+            &mut || {},
+        )?
+        .write()?;
         Ok(path)
     }
 }

@@ -3,8 +3,8 @@
 //! outdated surface; without a display it says so and points to `eulerlab render`.
 
 use super::studio::{Studio, UiFrame};
-use crate::export::atomic::write_atomically;
-use crate::export::png::encode_png;
+use crate::export::figure::{Content, FinishedFigure, Provenance, software};
+use crate::figure_format::OutputFormat;
 use crate::render::GpuContext;
 use crate::render::offscreen::read_texture;
 use crate::ui::PanelState;
@@ -33,13 +33,24 @@ pub enum WindowError {
     #[error(
         "no display to open a window on ({0}); to make figures without a screen, use 'eulerlab render -o OUT.png'"
     )]
-    NoDisplay(String),
-    #[error("{0}")]
-    Failed(String),
+    NoDisplay(Box<dyn std::error::Error + Send + Sync>),
+    #[error("the window's event loop failed: {0}")]
+    EventLoop(#[from] winit::error::EventLoopError),
+    #[error("the window has no surface to draw on: {0}")]
+    Surface(#[from] wgpu::CreateSurfaceError),
+    #[error("the surface offers no sRGB format (it offers {0:?})")]
+    NoSrgbFormat(Vec<wgpu::TextureFormat>),
+    #[error("the window's surface failed: {0}")]
+    SurfaceLost(String),
+    #[error(transparent)]
+    Render(#[from] crate::render::RenderError),
+    #[error(transparent)]
+    Screenshot(#[from] crate::export::ExportError),
 }
 
-fn failed(e: impl std::fmt::Display) -> WindowError {
-    WindowError::Failed(e.to_string())
+/// Without a display (or one that cannot be opened).
+fn display_error(e: impl std::error::Error + Send + Sync + 'static) -> WindowError {
+    WindowError::NoDisplay(Box::new(e))
 }
 
 struct Running {
@@ -66,14 +77,14 @@ pub fn run(options: ViewOptions) -> Result<(), WindowError> {
             "neither DISPLAY nor WAYLAND_DISPLAY is set".into(),
         ));
     }
-    let event_loop = EventLoop::new().map_err(|e| WindowError::NoDisplay(e.to_string()))?;
+    let event_loop = EventLoop::new().map_err(display_error)?;
     let mut app = WindowApp {
         options,
         running: None,
         error: None,
         frames: 0,
     };
-    event_loop.run_app(&mut app).map_err(failed)?;
+    event_loop.run_app(&mut app)?;
     match app.error {
         Some(e) => Err(e),
         None => Ok(()),
@@ -89,23 +100,24 @@ impl Running {
         let window = Arc::new(
             event_loop
                 .create_window(attributes)
-                .map_err(|e| WindowError::NoDisplay(e.to_string()))?,
+                .map_err(display_error)?,
         );
         let mut descriptor = wgpu::InstanceDescriptor::new_with_display_handle(Box::new(
             event_loop.owned_display_handle(),
         ));
         descriptor.backends =
             wgpu::Backends::from_env().unwrap_or(wgpu::Backends::PRIMARY | wgpu::Backends::GL);
+        let backends = descriptor.backends;
         let instance = wgpu::Instance::new(descriptor);
-        let surface = instance.create_surface(window.clone()).map_err(failed)?;
+        let surface = instance.create_surface(window.clone())?;
         let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
             power_preference: wgpu::PowerPreference::HighPerformance,
             force_fallback_adapter: false,
             compatible_surface: Some(&surface),
             apply_limit_buckets: false,
         }))
-        .map_err(|e| failed(crate::render::RenderError::NoAdapter(e.to_string())))?;
-        let gpu = GpuContext::with_adapter(instance, adapter).map_err(failed)?;
+        .map_err(|e| crate::render::RenderError::NoAdapter(vec![(backends, e)]))?;
+        let gpu = GpuContext::with_adapter(instance, adapter)?;
         let caps = surface.get_capabilities(&gpu.adapter);
         // The 3D view is drawn straight into the frame and blends in linear light: an sRGB
         // surface (egui draws on either).
@@ -114,12 +126,7 @@ impl Running {
             .iter()
             .copied()
             .find(|f| f.is_srgb())
-            .ok_or_else(|| {
-                failed(format!(
-                    "the surface offers no sRGB format (it offers {:?})",
-                    caps.formats
-                ))
-            })?;
+            .ok_or_else(|| WindowError::NoSrgbFormat(caps.formats.clone()))?;
         let size = window.inner_size();
         let config = wgpu::SurfaceConfiguration {
             // Everything is drawn into the frame, nothing copied: GL surfaces allow no copies.
@@ -188,7 +195,7 @@ impl Running {
             wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => {
                 return Ok(None);
             }
-            other => return Err(failed(format!("the window's surface failed: {other:?}"))),
+            other => return Err(WindowError::SurfaceLost(format!("{other:?}"))),
         };
         self.studio.paint(&frame, &texture.texture);
         self.window.pre_present_notify();
@@ -207,29 +214,38 @@ impl Running {
         let texture = super::studio::frame_texture(device, self.config.format, [width, height]);
         self.studio.paint(frame, &texture);
         let gpu = &self.studio.figures.gpu;
-        let mut pixels = read_texture(&gpu.device, &gpu.queue, &texture, width, height, &mut None)
-            .map_err(failed)?;
+        let mut pixels = read_texture(&gpu.device, &gpu.queue, &texture, width, height, &mut None)?;
         if matches!(
             self.config.format,
             wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
         ) {
             pixels.chunks_exact_mut(4).for_each(|p| p.swap(0, 2));
         }
-        let image = image::RgbaImage::from_raw(width, height, pixels)
-            .ok_or_else(|| failed("short screenshot"))?;
+        let image = image::RgbaImage::from_raw(width, height, pixels).ok_or(
+            crate::render::RenderError::ShortImage {
+                got: 0,
+                width,
+                height,
+            },
+        )?;
         let params = serde_json::json!({
             "version": env!("CARGO_PKG_VERSION"),
             "window": [width, height],
             "adapter": gpu.describe(),
             "rotation": crate::math::rows_of(&self.studio.state.params.rotation),
-        })
-        .to_string();
-        let text = [
-            ("Software", crate::export::figure::software()),
-            (crate::export::png::PARAMS_KEY, params),
-        ];
-        let bytes = encode_png(&image, &text).map_err(failed)?;
-        write_atomically(path, &bytes).map_err(failed)
+        });
+        FinishedFigure {
+            content: Content::Still(image, Vec::new()),
+            format: OutputFormat::Png,
+            provenance: Provenance {
+                software: software(),
+                params: params.to_string(),
+            },
+            path: path.to_path_buf(),
+            annotations: None,
+        }
+        .write()
+        .map_err(WindowError::from)
     }
 }
 

@@ -253,7 +253,7 @@ pub fn encode_animation(
     size: [u32; 2],
     fps: u32,
     out: &mut Vec<u8>,
-) -> anyhow::Result<()> {
+) -> Result<(), super::ExportError> {
     match format {
         FrameFormat::Apng { text } => {
             encode_frames(frames, count, size, Some(apng_delay(fps)), &text, out)?

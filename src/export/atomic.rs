@@ -6,30 +6,29 @@ use std::path::{Path, PathBuf};
 
 /// Why a file could not be written.
 #[derive(Debug, thiserror::Error)]
-#[error("cannot write '{path}': {reason}")]
-pub struct WriteError {
-    pub path: PathBuf,
-    pub reason: String,
-}
-
-fn write_error(path: &Path, reason: impl ToString) -> WriteError {
-    WriteError {
-        path: path.to_path_buf(),
-        reason: reason.to_string(),
-    }
+pub enum WriteError {
+    #[error("cannot write '{}': not a file name", .0.display())]
+    NotAFileName(PathBuf),
+    #[error("cannot write '{}': the directory '{}' does not exist", .path.display(), .directory.display())]
+    NoDirectory { path: PathBuf, directory: PathBuf },
+    #[error("cannot write '{}': {source}", .path.display())]
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
 }
 
 /// Checks, before any work is done, that `path` names a file in an existing directory.
 pub fn check_writable(path: &Path) -> Result<(), WriteError> {
     if path.file_name().is_none() || path.is_dir() {
-        return Err(write_error(path, "not a file name"));
+        return Err(WriteError::NotAFileName(path.to_path_buf()));
     }
     let parent = parent_dir(path);
     if !parent.is_dir() {
-        return Err(write_error(
-            path,
-            format!("the directory '{}' does not exist", parent.display()),
-        ));
+        return Err(WriteError::NoDirectory {
+            path: path.to_path_buf(),
+            directory: parent.to_path_buf(),
+        });
     }
     Ok(())
 }
@@ -57,7 +56,10 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), WriteError> {
     })();
     result.map_err(|e| {
         let _ = std::fs::remove_file(&temporary);
-        write_error(path, e)
+        WriteError::Io {
+            path: path.to_path_buf(),
+            source: e,
+        }
     })
 }
 

@@ -5,7 +5,7 @@
 use super::figure::{Destination, FinishedFigure, LazyRenderer, render_figure};
 use crate::figure_format::OutputFormat;
 use crate::input::{FigureOptions, FigureSpec, InputError, Origin, SceneFile};
-use crate::render::FigureRenderer;
+use crate::render::{FigureRenderer, RenderError};
 use std::path::{Path, PathBuf};
 
 /// The outcome of a batch.
@@ -35,9 +35,9 @@ pub fn resolve_all(file: &SceneFile) -> Vec<Result<(FigureOptions, FigureSpec), 
 pub fn render_batch(
     file: &SceneFile,
     out_dir: &Path,
-    make_renderer: impl FnOnce() -> anyhow::Result<FigureRenderer>,
+    make_renderer: impl FnOnce() -> Result<FigureRenderer, RenderError>,
     mut progress: impl FnMut(&str),
-) -> anyhow::Result<BatchReport> {
+) -> BatchReport {
     let mut report = BatchReport::default();
     let resolved = resolve_all(file);
     let mut outcomes: Vec<Result<Vec<PathBuf>, String>> = Vec::with_capacity(resolved.len());
@@ -106,7 +106,7 @@ pub fn render_batch(
             )),
         }
     }
-    Ok(report)
+    report
 }
 
 #[cfg(test)]

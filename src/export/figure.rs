@@ -2,6 +2,7 @@
 //! for SVG, PDF and TikZ), encode it with its provenance, write it (and its annotations)
 //! atomically. Shared by `render` and scene-file batches.
 
+use super::ExportError;
 use super::animation::{FrameFormat, encode_animation, encode_gif};
 use super::annotations::Annotations;
 use super::atomic::write_atomically;
@@ -13,6 +14,7 @@ use crate::projected::project;
 use crate::render::{FigureRenderer, RenderError};
 use crate::scene::build_scene;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// The program and version, as written into every figure.
 pub fn software() -> String {
@@ -49,13 +51,31 @@ pub struct Provenance {
 
 /// The GPU renderer, made when a figure first needs it: vector figures need none, so they
 /// are written on a machine with no adapter at all.
-pub struct LazyRenderer<F: FnOnce() -> anyhow::Result<FigureRenderer>> {
+pub struct LazyRenderer<F: FnOnce() -> Result<FigureRenderer, RenderError>> {
     make: Option<F>,
     renderer: Option<FigureRenderer>,
-    failure: Option<String>,
+    failure: Option<Arc<RenderError>>,
 }
 
-impl<F: FnOnce() -> anyhow::Result<FigureRenderer>> LazyRenderer<F> {
+/// Whatever gives a figure its GPU renderer: one made on first use (`LazyRenderer`), or one
+/// already at hand (the window's).
+pub trait RendererSource {
+    fn get(&mut self) -> Result<&mut FigureRenderer, ExportError>;
+}
+
+impl RendererSource for FigureRenderer {
+    fn get(&mut self) -> Result<&mut FigureRenderer, ExportError> {
+        Ok(self)
+    }
+}
+
+impl<F: FnOnce() -> Result<FigureRenderer, RenderError>> RendererSource for LazyRenderer<F> {
+    fn get(&mut self) -> Result<&mut FigureRenderer, ExportError> {
+        LazyRenderer::get(self)
+    }
+}
+
+impl<F: FnOnce() -> Result<FigureRenderer, RenderError>> LazyRenderer<F> {
     pub fn new(make: F) -> Self {
         LazyRenderer {
             make: Some(make),
@@ -64,19 +84,17 @@ impl<F: FnOnce() -> anyhow::Result<FigureRenderer>> LazyRenderer<F> {
         }
     }
 
-    pub fn get(&mut self) -> anyhow::Result<&mut FigureRenderer> {
+    pub fn get(&mut self) -> Result<&mut FigureRenderer, ExportError> {
         if let Some(make) = self.make.take() {
             match make() {
                 Ok(renderer) => self.renderer = Some(renderer),
-                Err(e) => self.failure = Some(format!("{e:#}")),
+                Err(e) => self.failure = Some(Arc::new(e)),
             }
         }
         match (&mut self.renderer, &self.failure) {
             (Some(renderer), _) => Ok(renderer),
-            (None, failure) => Err(anyhow::anyhow!(
-                "{}",
-                failure.clone().unwrap_or_else(|| "no renderer".into())
-            )),
+            (None, Some(failure)) => Err(ExportError::NoRenderer(failure.clone())),
+            (None, None) => unreachable!("made on the first call"),
         }
     }
 }
@@ -109,13 +127,13 @@ pub struct Destination<'a> {
 
 /// Renders `spec` (the GPU or projection part of a figure); `frame_done` is told after each
 /// frame an animation renders.
-pub fn render_figure<F: FnOnce() -> anyhow::Result<FigureRenderer>>(
-    renderer: &mut LazyRenderer<F>,
+pub fn render_figure(
+    renderer: &mut impl RendererSource,
     options: &FigureOptions,
     spec: &FigureSpec,
     to: &Destination,
     frame_done: &mut dyn FnMut(),
-) -> anyhow::Result<FinishedFigure> {
+) -> Result<FinishedFigure, ExportError> {
     let (width, height) = (spec.width, spec.height);
     let camera = spec.params.camera;
     let annotate = |scene: &crate::scene::Scene| {
@@ -215,7 +233,7 @@ fn encode_while_rendering(
     size: [u32; 2],
     fps: u32,
     render: impl FnOnce(&mut dyn FnMut(image::RgbaImage) -> bool) -> Result<(), RenderError>,
-) -> anyhow::Result<Vec<u8>> {
+) -> Result<Vec<u8>, ExportError> {
     let mut bytes = Vec::new();
     let out = &mut bytes;
     std::thread::scope(|scope| {
@@ -224,9 +242,7 @@ fn encode_while_rendering(
             scope.spawn(move || encode_animation(format, received, count, size, fps, out));
         let rendered = render(&mut |frame| to_encoder.send(frame).is_ok());
         drop(to_encoder);
-        let encoded = encoder
-            .join()
-            .unwrap_or_else(|_| Err(anyhow::anyhow!("the encoder stopped")));
+        let encoded = encoder.join().unwrap_or(Err(ExportError::EncoderStopped));
         rendered?;
         encoded
     })?;
@@ -271,7 +287,7 @@ fn key_colors(scene: &crate::scene::Scene) -> Vec<[u8; 3]> {
 
 impl FinishedFigure {
     /// Encodes the figure and writes it (and the annotations) atomically.
-    pub fn write(&self) -> anyhow::Result<()> {
+    pub fn write(&self) -> Result<(), ExportError> {
         let encoded;
         let bytes = match (&self.content, self.format) {
             (Content::Bytes(bytes), _) => bytes,

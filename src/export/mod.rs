@@ -13,6 +13,29 @@ pub mod png;
 pub mod svg;
 pub mod tikz;
 
+use crate::render::RenderError;
+use std::sync::Arc;
+
+/// Why a figure could not be made or written.
+#[derive(Debug, thiserror::Error)]
+pub enum ExportError {
+    #[error(transparent)]
+    Render(#[from] RenderError),
+    /// The renderer could not be made for an earlier figure, and is not tried again.
+    #[error(transparent)]
+    NoRenderer(Arc<RenderError>),
+    #[error(transparent)]
+    Write(#[from] atomic::WriteError),
+    #[error(transparent)]
+    Png(#[from] png::EncodeError),
+    #[error(transparent)]
+    Gif(#[from] animation::GifError),
+    #[error(transparent)]
+    Pdf(#[from] pdf::PdfError),
+    #[error("the animation's encoder stopped")]
+    EncoderStopped,
+}
+
 /// A number with at most `places` decimals and no trailing zeros, for text formats.
 pub fn decimal(value: f64, places: usize) -> String {
     let text = format!("{value:.places$}");

@@ -6,10 +6,18 @@ use super::frame_diff::{changed_rect, crop};
 /// The tEXt chunk that holds the parameters.
 pub const PARAMS_KEY: &str = "eulerlab:params";
 
-/// Why an image could not be encoded.
+/// Why an image could not be encoded (or its chunks read back).
 #[derive(Debug, thiserror::Error)]
-#[error("PNG encoding failed: {0}")]
-pub struct EncodeError(String);
+pub enum EncodeError {
+    #[error("PNG encoding failed: {0}")]
+    Png(#[from] png::EncodingError),
+    #[error("reading the PNG failed: {0}")]
+    Read(#[from] png::DecodingError),
+    #[error("PNG encoding failed: frames of different sizes")]
+    FrameSize,
+    #[error("PNG encoding failed: {written} of {count} frames arrived")]
+    MissingFrames { written: u32, count: u32 },
+}
 
 /// tEXt holds Latin-1: anything else in the JSON is written as a \u escape, which JSON reads
 /// back as the same character.
@@ -58,59 +66,48 @@ pub fn encode_frames(
     text: &[(&str, String)],
     out: &mut Vec<u8>,
 ) -> Result<(), EncodeError> {
-    let error = |e: png::EncodingError| EncodeError(e.to_string());
     let mut encoder = png::Encoder::new(out, size[0], size[1]);
     encoder.set_color(png::ColorType::Rgba);
     encoder.set_depth(png::BitDepth::Eight);
     encoder.set_compression(png::Compression::Fast);
     encoder.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
     if let (true, Some((numerator, denominator))) = (count > 1, delay) {
-        encoder.set_animated(count, 0).map_err(error)?;
-        encoder
-            .set_frame_delay(numerator, denominator)
-            .map_err(error)?;
+        encoder.set_animated(count, 0)?;
+        encoder.set_frame_delay(numerator, denominator)?;
     }
     for (key, value) in text {
-        encoder
-            .add_text_chunk(key.to_string(), ascii_json(value))
-            .map_err(error)?;
+        encoder.add_text_chunk(key.to_string(), ascii_json(value))?;
     }
-    let mut writer = encoder.write_header().map_err(error)?;
+    let mut writer = encoder.write_header()?;
     let mut written = 0;
     let mut previous: Option<image::RgbaImage> = None;
     for frame in frames.into_iter().take(count as usize) {
         if frame.dimensions() != (size[0], size[1]) {
-            return Err(EncodeError("frames of different sizes".into()));
+            return Err(EncodeError::FrameSize);
         }
         match &previous {
-            None => writer.write_image_data(frame.as_raw()).map_err(error)?,
+            None => writer.write_image_data(frame.as_raw())?,
             Some(before) => {
                 let rect = changed_rect(before, &frame);
-                writer.reset_frame_position().map_err(error)?;
-                writer
-                    .set_frame_dimension(rect.width, rect.height)
-                    .map_err(error)?;
-                writer.set_frame_position(rect.x, rect.y).map_err(error)?;
-                writer
-                    .write_image_data(&crop(&frame, rect))
-                    .map_err(error)?;
+                writer.reset_frame_position()?;
+                writer.set_frame_dimension(rect.width, rect.height)?;
+                writer.set_frame_position(rect.x, rect.y)?;
+                writer.write_image_data(&crop(&frame, rect))?;
             }
         }
         previous = Some(frame);
         written += 1;
     }
     if written != count {
-        return Err(EncodeError(format!("{written} of {count} frames arrived")));
+        return Err(EncodeError::MissingFrames { written, count });
     }
-    writer.finish().map_err(error)
+    Ok(writer.finish()?)
 }
 
 /// The tEXt chunks of a PNG file, for tests and for reading provenance back.
 pub fn read_text_chunks(bytes: &[u8]) -> Result<Vec<(String, String)>, EncodeError> {
     let decoder = png::Decoder::new(std::io::Cursor::new(bytes));
-    let reader = decoder
-        .read_info()
-        .map_err(|e| EncodeError(e.to_string()))?;
+    let reader = decoder.read_info()?;
     Ok(reader
         .info()
         .uncompressed_latin1_text

@@ -80,8 +80,9 @@ impl FigureRenderer {
         if scene.background[3] < 1.0 {
             unpremultiply_srgb(&mut pixels);
         }
+        let got = pixels.len();
         let image = image::RgbaImage::from_raw(width, height, pixels)
-            .ok_or_else(|| RenderError::Readback("short image".into()))?;
+            .ok_or(RenderError::ShortImage { got, width, height })?;
         // The labels were drawn over the target: the next figure must render afresh.
         self.view.forget();
         Ok(RenderedFigure { image, scene })

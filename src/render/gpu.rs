@@ -5,17 +5,35 @@
 #[derive(Debug, thiserror::Error)]
 pub enum RenderError {
     #[error(
-        "no GPU adapter found ({0}); on a machine without a GPU install Mesa's software drivers: apt-get install mesa-vulkan-drivers libegl-mesa0 libgl1-mesa-dri"
+        "no GPU adapter found ({}); on a machine without a GPU install Mesa's software drivers: apt-get install mesa-vulkan-drivers libegl-mesa0 libgl1-mesa-dri",
+        tried_backends(.0)
     )]
-    NoAdapter(String),
+    NoAdapter(Vec<(wgpu::Backends, wgpu::RequestAdapterError)>),
     #[error("the GPU adapter refused a device: {0}")]
-    NoDevice(String),
+    NoDevice(#[from] wgpu::RequestDeviceError),
     #[error("image size {width}x{height} is over this GPU's limit of {limit} pixels per side")]
     TooLarge { width: u32, height: u32, limit: u32 },
     #[error("image size {width}x{height} has a zero side")]
     ZeroSize { width: u32, height: u32 },
     #[error("reading the image back from the GPU failed: {0}")]
-    Readback(String),
+    Poll(#[from] wgpu::PollError),
+    #[error("reading the image back from the GPU failed: {0}")]
+    Map(#[from] wgpu::BufferAsyncError),
+    #[error("reading the image back from the GPU failed: {0}")]
+    MapRange(#[from] wgpu::MapRangeError),
+    #[error("reading the image back from the GPU failed: the mapping was never answered")]
+    MapLost(#[from] std::sync::mpsc::RecvError),
+    #[error("reading the image back from the GPU failed: {got} bytes for a {width}x{height} image")]
+    ShortImage { got: usize, width: u32, height: u32 },
+}
+
+/// Each backend tried and why it gave no adapter, for the message.
+fn tried_backends(tried: &[(wgpu::Backends, wgpu::RequestAdapterError)]) -> String {
+    tried
+        .iter()
+        .map(|(backends, e)| format!("{backends:?}: {e}"))
+        .collect::<Vec<_>>()
+        .join("; ")
 }
 
 /// What the device is for, which decides the backend to try first.
@@ -70,10 +88,10 @@ impl GpuContext {
             };
             match pollster::block_on(instance.request_adapter(&options)) {
                 Ok(adapter) => return GpuContext::with_adapter(instance, adapter),
-                Err(e) => failures.push(format!("{backends:?}: {e}")),
+                Err(e) => failures.push((backends, e)),
             }
         }
-        Err(RenderError::NoAdapter(failures.join("; ")))
+        Err(RenderError::NoAdapter(failures))
     }
 
     /// A device on a chosen adapter (the window picks one that can present to its surface).
@@ -81,16 +99,16 @@ impl GpuContext {
         instance: wgpu::Instance,
         adapter: wgpu::Adapter,
     ) -> Result<GpuContext, RenderError> {
-        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
-            label: Some("eulerlab"),
-            required_features: wgpu::Features::empty(),
-            required_limits:
-                wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits()),
-            experimental_features: wgpu::ExperimentalFeatures::disabled(),
-            memory_hints: wgpu::MemoryHints::Performance,
-            trace: wgpu::Trace::Off,
-        }))
-        .map_err(|e| RenderError::NoDevice(e.to_string()))?;
+        let (device, queue) =
+            pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+                label: Some("eulerlab"),
+                required_features: wgpu::Features::empty(),
+                required_limits:
+                    wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits()),
+                experimental_features: wgpu::ExperimentalFeatures::disabled(),
+                memory_hints: wgpu::MemoryHints::Performance,
+                trace: wgpu::Trace::Off,
+            }))?;
         Ok(GpuContext {
             instance,
             adapter,

@@ -172,16 +172,9 @@ pub fn read_texture(
     slice.map_async(wgpu::MapMode::Read, move |result| {
         let _ = sender.send(result);
     });
-    device
-        .poll(wgpu::PollType::wait_indefinitely())
-        .map_err(|e| RenderError::Readback(e.to_string()))?;
-    receiver
-        .recv()
-        .map_err(|e| RenderError::Readback(e.to_string()))?
-        .map_err(|e| RenderError::Readback(e.to_string()))?;
-    let mapped = slice
-        .get_mapped_range()
-        .map_err(|e| RenderError::Readback(e.to_string()))?;
+    device.poll(wgpu::PollType::wait_indefinitely())?;
+    receiver.recv()??;
+    let mapped = slice.get_mapped_range()?;
     let mut pixels = Vec::with_capacity(unpadded * height as usize);
     for row in mapped.chunks(padded) {
         pixels.extend_from_slice(&row[..unpadded]);

@@ -2,8 +2,7 @@
 //! conventions, an axis and angle, or a typed matrix (validated as `convert` validates it,
 //! the message shown beside the field). Switching modes keeps the rotation.
 
-use crate::input::rotation::{AngleUnit, parse_matrix};
-use crate::math::rotation::validate_rotation;
+use crate::input::rotation::{AngleUnit, RotationText};
 use crate::math::{AxisAngle, Sequence, rows_of};
 use crate::scene::{Construction, Params};
 use glam::DVec3;
@@ -179,16 +178,12 @@ impl RotationEditor {
     }
 
     fn apply_matrix(&mut self, params: &mut Params) {
-        let parsed = parse_matrix("R", &self.matrix_text).and_then(|m| {
-            validate_rotation(&m).map_err(|reason| crate::input::InputError::Matrix {
-                label: "R".into(),
-                reason,
-            })
-        });
-        match parsed {
-            Ok(valid) => {
-                *params = params.with_matrix(valid.rotation);
-                self.message = valid.warning();
+        // Parsed and validated as every typed rotation is (the command line's, a scene
+        // file's), named R as the panel shows it.
+        match RotationText::Matrix(self.matrix_text.clone()).resolve(self.unit, Some("R")) {
+            Ok(resolved) => {
+                *params = params.with_matrix(resolved.matrix);
+                self.message = resolved.warnings.into_iter().next();
             }
             Err(e) => self.message = Some(e.to_string()),
         }
