@@ -212,7 +212,7 @@ fn progress_bar(length: u64, unit: &str) -> indicatif::ProgressBar {
 }
 
 fn render_scene_file(args: &RenderArgs, path: &std::path::Path) -> Result<(), Failure> {
-    let shown = path.display().to_string();
+    let shown = crate::shown::shown_path(path);
     let text = std::fs::read_to_string(path)
         .map_err(|e| Failure::input(anyhow::anyhow!("cannot read scene file '{shown}': {e}")))?;
     let mut file = SceneFile::parse(&shown, &text).map_err(Failure::input)?;
@@ -225,7 +225,7 @@ fn render_scene_file(args: &RenderArgs, path: &std::path::Path) -> Result<(), Fa
     std::fs::create_dir_all(&out_dir).map_err(|e| {
         Failure::input(anyhow::anyhow!(
             "cannot create --out-dir '{}': {e}",
-            out_dir.display()
+            crate::shown::shown_path(&out_dir)
         ))
     })?;
     let bar = progress_bar(file.figures.len() as u64, "figures");

@@ -68,12 +68,13 @@ impl OutputFormat {
                 .find(|f| f.extension() == ext)
                 .ok_or_else(|| {
                     format!(
-                        "unknown extension '.{ext}' (known: {KNOWN_EXTENSIONS}; or give --format {KNOWN_FORMATS})"
+                        "unknown extension '.{}' (known: {KNOWN_EXTENSIONS}; or give --format {KNOWN_FORMATS})",
+                        crate::shown::shown_text(ext)
                     )
                 }),
             None => Err(format!(
                 "'{}' has no extension (known: {KNOWN_EXTENSIONS}; or give --format {KNOWN_FORMATS})",
-                path.display()
+                crate::shown::shown_path(path)
             )),
         }
     }
@@ -86,7 +87,12 @@ impl std::str::FromStr for OutputFormat {
         OutputFormat::ALL
             .into_iter()
             .find(|f| f.name() == s.trim())
-            .ok_or_else(|| format!("unknown format '{s}' (known: {KNOWN_FORMATS})"))
+            .ok_or_else(|| {
+                format!(
+                    "unknown format '{}' (known: {KNOWN_FORMATS})",
+                    crate::shown::shown_text(s)
+                )
+            })
     }
 }
 
@@ -98,7 +104,8 @@ pub fn parse_animation_kind(name: &str) -> Result<AnimationKind, String> {
         "extrinsic" => Ok(AnimationKind::Extrinsic),
         "euler-turn" => Ok(AnimationKind::EulerTheorem),
         other => Err(format!(
-            "unknown animation '{other}' (known: construction, intrinsic, extrinsic, euler-turn)"
+            "unknown animation '{}' (known: construction, intrinsic, extrinsic, euler-turn)",
+            crate::shown::shown_text(other)
         )),
     }
 }

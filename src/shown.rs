@@ -13,9 +13,25 @@ pub fn shown_number(value: f64) -> String {
     }
 }
 
-/// A piece of typed text as an error message quotes it: cut short where long.
+/// A piece of typed text as an error message quotes it: control characters (a line break,
+/// say) escaped, so the message stays one line, and cut short where long.
 pub fn shown_text(text: &str) -> String {
-    cut_to(text, 40)
+    let escaped: String = text
+        .chars()
+        .flat_map(|c| {
+            let escape = c.is_control().then(|| c.escape_default());
+            escape
+                .into_iter()
+                .flatten()
+                .chain((!c.is_control()).then_some(c))
+        })
+        .collect();
+    cut_to(&escaped, 40)
+}
+
+/// A path as an error message quotes it (as `shown_text`).
+pub fn shown_path(path: &std::path::Path) -> String {
+    shown_text(&path.to_string_lossy())
 }
 
 /// `text`, cut after `most` characters (saying how long it was).
@@ -134,6 +150,7 @@ mod tests {
     #[test]
     fn long_text_in_messages_is_cut() {
         assert_eq!(shown_text("abc"), "abc");
+        assert_eq!(shown_text("a\nb\u{2}"), "a\\nb\\u{2}");
         let shown = shown_text(&"9".repeat(400));
         assert!(
             shown.ends_with("… (400 characters)") && shown.chars().count() < 60,

@@ -10,9 +10,9 @@
 //! drawing the view again.
 
 use crate::render::blit::{Blit, BlitSource};
+use crate::render::draw_data::ViewRect;
 use crate::render::labels::paint_labels;
 use crate::render::passes::clearing_pass;
-use crate::render::renderer::ViewRect;
 use crate::render::{DEFAULT_SAMPLE_COUNT, DEPTH_FORMAT, GpuContext, Renderer};
 use crate::scene::{Params, Scene, build_scene};
 

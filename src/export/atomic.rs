@@ -1,17 +1,18 @@
 //! Atomic file writes: the bytes go to a temporary file beside the target, then a rename puts
 //! them in place, so a reader never sees half a file and a failure leaves none.
 
+use crate::shown::shown_path;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// Why a file could not be written.
 #[derive(Debug, thiserror::Error)]
 pub enum WriteError {
-    #[error("cannot write '{}': not a file name", .0.display())]
+    #[error("cannot write '{}': not a file name", shown_path(.0))]
     NotAFileName(PathBuf),
-    #[error("cannot write '{}': the directory '{}' does not exist", .path.display(), .directory.display())]
+    #[error("cannot write '{}': the directory '{}' does not exist", shown_path(.path), shown_path(.directory))]
     NoDirectory { path: PathBuf, directory: PathBuf },
-    #[error("cannot write '{}': {source}", .path.display())]
+    #[error("cannot write '{}': {source}", shown_path(.path))]
     Io {
         path: PathBuf,
         source: std::io::Error,

@@ -185,7 +185,7 @@ pub fn parse_size(label: &str, text: &str) -> Result<(u32, u32), InputError> {
     if w == 0 || h == 0 {
         return Err(InputError::invalid(
             label,
-            format!("'{text}' has a zero side"),
+            format!("'{}' has a zero side", super::shown_text(text)),
         ));
     }
     Ok((w, h))

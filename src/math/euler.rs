@@ -220,7 +220,7 @@ impl std::str::FromStr for Sequence {
 
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         let letters: Vec<char> = s.chars().collect();
-        let malformed = || SequenceError::Malformed(s.to_string());
+        let malformed = || SequenceError::Malformed(crate::shown::shown_text(s));
         if letters.len() != 3 {
             return Err(malformed());
         }
@@ -236,7 +236,7 @@ impl std::str::FromStr for Sequence {
             *slot = Axis::from_letter(*letter).ok_or_else(malformed)?;
         }
         if !neighbours_differ(&axes) {
-            return Err(SequenceError::RepeatedAxis(s.to_string()));
+            return Err(SequenceError::RepeatedAxis(crate::shown::shown_text(s)));
         }
         Ok(Sequence { axes, frame })
     }

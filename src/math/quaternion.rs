@@ -46,11 +46,6 @@ pub fn scaled_quaternion_xyzw(r: &DMat3) -> [f64; 4] {
     q
 }
 
-/// The rotation matrix of a unit quaternion.
-pub fn matrix_from_quaternion(q: DQuat) -> DMat3 {
-    DMat3::from_quat(q)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -74,7 +69,7 @@ mod tests {
             let q = quaternion_from_matrix(&r);
             assert!(q.w >= 0.0);
             assert!((q.length() - 1.0).abs() < 1e-15);
-            assert!(max_abs_difference(&matrix_from_quaternion(q), &r) < 2e-15);
+            assert!(max_abs_difference(&DMat3::from_quat(q), &r) < 2e-15);
         }
     }
 

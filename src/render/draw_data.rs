@@ -45,8 +45,27 @@ fn f32x3(v: DVec3) -> [f32; 3] {
     v.as_vec3().to_array()
 }
 
+/// Where a view lies in its target, in pixels, and how many pixels a point is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ViewRect {
+    pub origin: [u32; 2],
+    pub size: [u32; 2],
+    pub pixels_per_point: f32,
+}
+
+impl ViewRect {
+    /// A view filling a target of `width × height`.
+    pub fn whole(width: u32, height: u32, pixels_per_point: f32) -> ViewRect {
+        ViewRect {
+            origin: [0, 0],
+            size: [width, height],
+            pixels_per_point,
+        }
+    }
+}
+
 /// The uniforms for a view at `view` in its framebuffer.
-pub fn globals(scene: &Scene, view: super::renderer::ViewRect) -> Globals {
+pub fn globals(scene: &Scene, view: ViewRect) -> Globals {
     let ([width, height], origin, pixels_per_point) =
         (view.size, view.origin, view.pixels_per_point);
     let m: DMat4 = scene.clip_from_world;

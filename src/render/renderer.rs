@@ -6,7 +6,7 @@
 //! behind the sphere is seen through it, dimmed.
 
 use super::DEPTH_FORMAT;
-use super::draw_data::{self, Globals, MeshVertex, SegmentInstance};
+use super::draw_data::{self, Globals, MeshVertex, SegmentInstance, ViewRect};
 use crate::scene::Scene;
 use wgpu::util::DeviceExt;
 
@@ -38,10 +38,10 @@ impl<T: bytemuck::Pod + PartialEq> DynamicBuffer<T> {
         })
     }
 
-    /// Uploads `data` unless it is what the buffer already holds. Returns whether it wrote.
-    fn update(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, data: Vec<T>) -> bool {
+    /// Uploads `data` unless it is what the buffer already holds.
+    fn update(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, data: Vec<T>) {
         if data == self.contents {
-            return false;
+            return;
         }
         if data.len() > self.capacity {
             self.capacity = data.len().next_power_of_two();
@@ -51,7 +51,6 @@ impl<T: bytemuck::Pod + PartialEq> DynamicBuffer<T> {
             queue.write_buffer(&self.buffer, 0, bytemuck::cast_slice(&data));
         }
         self.contents = data;
-        true
     }
 
     fn len(&self) -> u32 {
@@ -62,32 +61,6 @@ impl<T: bytemuck::Pod + PartialEq> DynamicBuffer<T> {
         self.buffer
             .slice(..(self.contents.len() * std::mem::size_of::<T>()).max(1) as u64)
     }
-}
-
-/// Where a view lies in its target, in pixels, and how many pixels a point is.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ViewRect {
-    pub origin: [u32; 2],
-    pub size: [u32; 2],
-    pub pixels_per_point: f32,
-}
-
-impl ViewRect {
-    /// A view filling a target of `width × height`.
-    pub fn whole(width: u32, height: u32, pixels_per_point: f32) -> ViewRect {
-        ViewRect {
-            origin: [0, 0],
-            size: [width, height],
-            pixels_per_point,
-        }
-    }
-}
-
-/// What `prepare` uploaded, for tests and the frame benchmark.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct Uploads {
-    pub segments: bool,
-    pub cones: bool,
 }
 
 pub struct Renderer {
@@ -329,21 +302,15 @@ impl Renderer {
         queue: &wgpu::Queue,
         scene: &Scene,
         view: ViewRect,
-    ) -> Uploads {
+    ) {
         let globals = draw_data::globals(scene, view);
         queue.write_buffer(&self.globals_buffer, 0, bytemuck::bytes_of(&globals));
         self.draw_sphere = scene.sphere.is_some();
         let pixels_per_point = view.pixels_per_point;
-        Uploads {
-            segments: self.segments.update(
-                device,
-                queue,
-                draw_data::segments(scene, pixels_per_point),
-            ),
-            cones: self
-                .cone_vertices
-                .update(device, queue, draw_data::cone_triangles(scene)),
-        }
+        self.segments
+            .update(device, queue, draw_data::segments(scene, pixels_per_point));
+        self.cone_vertices
+            .update(device, queue, draw_data::cone_triangles(scene));
     }
 
     /// Records the draw calls of the prepared scene.

@@ -2,8 +2,8 @@
 //! scene for the target's size and records the 3D pass; it re-records only when the scene,
 //! the size or the sampling changed, so an idle window costs nothing.
 
+use super::draw_data::ViewRect;
 use super::offscreen::OffscreenTarget;
-use super::renderer::ViewRect;
 use super::{GpuContext, RenderError, Renderer};
 use crate::scene::{Params, Scene, build_scene};
 
@@ -91,10 +91,6 @@ impl View3d {
     /// The scene last drawn.
     pub fn scene(&self) -> Option<&Scene> {
         self.last.as_ref().map(|(s, _)| s)
-    }
-
-    pub fn target(&self) -> Option<&OffscreenTarget> {
-        self.target.as_ref()
     }
 
     pub fn target_mut(&mut self) -> Option<&mut OffscreenTarget> {

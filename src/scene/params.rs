@@ -51,7 +51,10 @@ impl std::str::FromStr for Construction {
         match s {
             "zyz" => Ok(Construction::Zyz),
             "zyx" => Ok(Construction::Zyx),
-            other => Err(format!("unknown construction '{other}' (known: zyz, zyx)")),
+            other => Err(format!(
+                "unknown construction '{}' (known: zyz, zyx)",
+                crate::shown::shown_text(other)
+            )),
         }
     }
 }
@@ -75,7 +78,8 @@ impl std::str::FromStr for Background {
             "transparent" => Ok(Background::Transparent),
             "dark" => Ok(Background::Dark),
             other => Err(format!(
-                "unknown background '{other}' (known: white, transparent, dark)"
+                "unknown background '{}' (known: white, transparent, dark)",
+                crate::shown::shown_text(other)
             )),
         }
     }
@@ -143,5 +147,16 @@ impl Params {
             ..self
         }
         .with_matrix(self.rotation)
+    }
+}
+impl Params {
+    /// These parameters with the camera, the elements shown and the background of `other`.
+    pub fn keeping_view_of(self, other: &Params) -> Params {
+        Params {
+            show: other.show,
+            camera: other.camera,
+            background: other.background,
+            ..self
+        }
     }
 }

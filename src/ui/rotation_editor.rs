@@ -333,18 +333,6 @@ impl RotationEditor {
     }
 }
 
-impl Params {
-    /// These parameters with the camera, the elements shown and the background of `other`.
-    pub fn keeping_view_of(self, other: &Params) -> Params {
-        Params {
-            show: other.show,
-            camera: other.camera,
-            background: other.background,
-            ..self
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
