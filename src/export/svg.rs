@@ -223,7 +223,7 @@ mod tests {
     #[test]
     fn every_element_has_its_group_and_text_is_text() {
         let svg = lecture_svg();
-        for e in Element::ALL {
+        for &e in Element::ALL {
             assert!(
                 svg.contains(&format!("<g class=\"{0}\" id=\"{0}\"", e.name()))
                     || svg.contains(&format!("id=\"{}\"", e.name())),

@@ -11,6 +11,7 @@ use serde::{Deserialize, Deserializer, Serialize};
 
 /// Figure options; every one may be left out (the defaults give the lecture's example in
 /// the textbook view at 800×600).
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, Default, PartialEq, clap::Args, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub struct FigureOptions {
@@ -19,80 +20,57 @@ pub struct FigureOptions {
     pub rotation: RotationArgs,
     /// Angles of the rotation are in radians (default: degrees)
     #[arg(long, num_args = 0..=1, default_missing_value = "true", value_name = "BOOL")]
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub radians: Option<bool>,
     /// Image size in pixels, before --scale [default: 800x600]
     #[arg(long, value_name = "WxH")]
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub size: Option<String>,
     /// Multiplies the size, line widths and text (2 for print)
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub scale: Option<f64>,
     /// Camera azimuth and elevation in degrees; the eye is along (cos EL cos AZ, cos EL sin AZ, sin EL) [default: 25,20]
     #[arg(long, value_name = "AZ,EL", allow_hyphen_values = true)]
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub view: Option<String>,
     /// Distance of the eye from the origin [default: 7]
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub distance: Option<f64>,
     /// Vertical field of view in degrees; with --ortho, the height framed is what this field of view frames at the origin [default: 27]
     #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fov: Option<f64>,
     /// Orthographic projection instead of perspective (--fov and --distance still set how much it frames)
     #[arg(long, num_args = 0..=1, default_missing_value = "true", value_name = "BOOL")]
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ortho: Option<bool>,
     /// Show only these elements (comma-separated): sphere, grid, axes, frame, pole, q, path, spin, euler-axis, labels
     #[arg(long, value_name = "LIST")]
-    #[serde(
-        default,
-        deserialize_with = "list_or_string",
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(default, deserialize_with = "list_or_string")]
     pub show: Option<String>,
     /// Hide these elements (comma-separated)
     #[arg(long, value_name = "LIST")]
-    #[serde(
-        default,
-        deserialize_with = "list_or_string",
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(default, deserialize_with = "list_or_string")]
     pub hide: Option<String>,
     /// Multisampling: 4 (the default, smoothest outlines) or 1 (about twice as fast on a
     /// software rasteriser; lines stay anti-aliased)
     #[arg(long, value_name = "N")]
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub msaa: Option<u32>,
     /// The decomposition the path shows: zyz (the north pole to Q) or zyx (the tip of x to n) [default: zyx when --zyx gives the rotation, else zyz]
     #[arg(long, value_name = "SEQ")]
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub construction: Option<String>,
     /// white, transparent or dark [default: white]
     #[arg(long, value_name = "BG")]
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub background: Option<String>,
     /// The file format: png, svg, pdf, tikz or gif [default: from the output's extension: .png, .svg, .pdf, .tex, .gif]
     #[arg(long, value_name = "FORMAT")]
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub format: Option<String>,
     /// With TikZ: write a whole `standalone` LaTeX document, not just the tikzpicture
     #[arg(long, num_args = 0..=1, default_missing_value = "true", value_name = "BOOL")]
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tikz_standalone: Option<bool>,
     /// Write an animation (APNG for .png, or GIF): construction, intrinsic, extrinsic or euler-turn
     #[arg(long, value_name = "KIND")]
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub animate: Option<String>,
     /// Frames of the animation, 1 to 1000; the last is the still figure [default: 60]
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub frames: Option<i64>,
     /// Frames per second of the animation, 1 to 60 [default: 20]
     #[arg(long, value_name = "F", allow_negative_numbers = true)]
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fps: Option<i64>,
     /// Keys of a scene-file table that are none of the above (an error there).
     #[arg(skip)]

@@ -211,6 +211,7 @@ fn six_digits(value: f64) -> String {
 
 /// The rotation flags of the command line (also the rotation keys of a scene file). At most
 /// one may be given.
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, Default, PartialEq, clap::Args, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub struct RotationArgs {
@@ -220,27 +221,21 @@ pub struct RotationArgs {
         value_name = "\"r11 r12 r13; r21 r22 r23; r31 r32 r33\"",
         allow_hyphen_values = true
     )]
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub matrix: Option<String>,
     /// ZYZ Euler angles: R = Rz(PHI) Ry(THETA) Rz(PSI)
     #[arg(long, value_name = "PHI,THETA,PSI", allow_hyphen_values = true)]
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub zyz: Option<String>,
     /// ZYX Tait–Bryan angles: R = Rz(PHI) Ry(THETA) Rx(PSI)
     #[arg(long, value_name = "PHI,THETA,PSI", allow_hyphen_values = true)]
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub zyx: Option<String>,
     /// Any of the 24 conventions, named as SciPy does: upper case intrinsic (ZXZ), lower case extrinsic (zxz)
     #[arg(long, value_name = "SEQ:A,B,C", allow_hyphen_values = true)]
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub euler: Option<String>,
     /// A rotation by ANGLE about the axis (KX, KY, KZ), which need not be unit length
     #[arg(long, value_name = "KX,KY,KZ,ANGLE", allow_hyphen_values = true)]
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub axis_angle: Option<String>,
     /// A unit quaternion, scalar first
     #[arg(long, value_name = "W,X,Y,Z", allow_hyphen_values = true)]
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub quaternion: Option<String>,
 }
 

@@ -649,7 +649,7 @@ mod tests {
 
     #[test]
     fn elements_obey_show_and_hide() {
-        for e in Element::ALL {
+        for &e in Element::ALL {
             let mut params = Params::default();
             params.show.set(e, false);
             let scene = build_scene(&params, 1.0);

@@ -2,8 +2,21 @@
 
 use std::fmt;
 
-/// One named part of the figure.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+/// One named part of the figure; its name (on the command line, in scene files and SVG
+/// ids) is the variant's in kebab case.
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Hash,
+    PartialOrd,
+    Ord,
+    strum::VariantArray,
+    strum::IntoStaticStr,
+)]
+#[strum(serialize_all = "kebab-case")]
 pub enum Element {
     Sphere,
     Grid,
@@ -18,33 +31,12 @@ pub enum Element {
 }
 
 impl Element {
-    pub const ALL: [Element; 10] = [
-        Element::Sphere,
-        Element::Grid,
-        Element::Axes,
-        Element::Frame,
-        Element::Pole,
-        Element::Q,
-        Element::Path,
-        Element::Spin,
-        Element::EulerAxis,
-        Element::Labels,
-    ];
+    /// Every element, in the order the panel lists them.
+    pub const ALL: &'static [Element] = <Element as strum::VariantArray>::VARIANTS;
 
     /// The name used on the command line and in scene files.
     pub fn name(self) -> &'static str {
-        match self {
-            Element::Sphere => "sphere",
-            Element::Grid => "grid",
-            Element::Axes => "axes",
-            Element::Frame => "frame",
-            Element::Pole => "pole",
-            Element::Q => "q",
-            Element::Path => "path",
-            Element::Spin => "spin",
-            Element::EulerAxis => "euler-axis",
-            Element::Labels => "labels",
-        }
+        self.into()
     }
 
     /// What the element shows, for the panel and `--help`.
@@ -72,17 +64,25 @@ impl fmt::Display for Element {
 
 /// An element name that does not exist.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error(
-    "unknown element '{0}' (known: sphere, grid, axes, frame, pole, q, path, spin, euler-axis, labels)"
-)]
+#[error("unknown element '{}' (known: {})", .0, known_names())]
 pub struct UnknownElement(pub String);
+
+/// Every element's name, for messages.
+fn known_names() -> String {
+    Element::ALL
+        .iter()
+        .map(|e| e.name())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
 
 impl std::str::FromStr for Element {
     type Err = UnknownElement;
 
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         Element::ALL
-            .into_iter()
+            .iter()
+            .copied()
             .find(|e| e.name() == s.trim())
             .ok_or_else(|| UnknownElement(crate::shown::shown_text(s.trim())))
     }
@@ -136,7 +136,8 @@ impl ElementSet {
     /// The names shown, comma-separated, for provenance.
     pub fn names(self) -> String {
         Element::ALL
-            .into_iter()
+            .iter()
+            .copied()
             .filter(|e| self.contains(*e))
             .map(Element::name)
             .collect::<Vec<_>>()
@@ -150,7 +151,7 @@ mod tests {
 
     #[test]
     fn names_round_trip() {
-        for e in Element::ALL {
+        for &e in Element::ALL {
             assert_eq!(e.name().parse::<Element>().unwrap(), e);
         }
         assert!("spheres".parse::<Element>().is_err());

@@ -107,7 +107,7 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
             egui::CollapsingHeader::new("Show")
                 .default_open(false)
                 .show(ui, |ui| {
-                    for element in Element::ALL {
+                    for &element in Element::ALL {
                         let mut shown = state.params.show.contains(element);
                         if ui
                             .checkbox(&mut shown, element.name())

@@ -31,37 +31,9 @@ pub fn assert_bad_input(args: &[&str], needle: &str) {
     assert!(!err.contains("panicked"), "{args:?}: {err}");
 }
 
-/// Splits a command line as a POSIX shell would for the simple cases the README uses:
-/// words split by spaces, with single or double quotes around words that hold spaces.
+/// Splits a command line as a POSIX shell would (quotes included).
 pub fn shell_words(line: &str) -> Vec<String> {
-    let mut words = Vec::new();
-    let mut word = String::new();
-    let mut quote: Option<char> = None;
-    let mut in_word = false;
-    for c in line.chars() {
-        match (quote, c) {
-            (Some(q), c) if c == q => quote = None,
-            (Some(_), c) => word.push(c),
-            (None, '"' | '\'') => {
-                quote = Some(c);
-                in_word = true;
-            }
-            (None, c) if c.is_whitespace() => {
-                if in_word {
-                    words.push(std::mem::take(&mut word));
-                    in_word = false;
-                }
-            }
-            (None, c) => {
-                word.push(c);
-                in_word = true;
-            }
-        }
-    }
-    if in_word {
-        words.push(word);
-    }
-    words
+    shlex::split(line).unwrap_or_else(|| panic!("not a shell command line: {line}"))
 }
 
 /// The `$ eulerlab …` commands of the README's `console` blocks, with the output shown
