@@ -86,7 +86,9 @@ pub enum InputError {
     SceneSyntax { message: String },
     #[error("no figures: add [[figure]] tables, each with a name")]
     NoFigures,
-    #[error("each figure needs a name of letters, digits, '-', '_' or '.' (it names the file)")]
+    #[error(
+        "each figure needs a name of letters, digits, '-', '_' or '.', at most 100 of them (it names the file)"
+    )]
     FigureName,
     #[error("the name '{name}' is used twice")]
     NameTwice { name: String },

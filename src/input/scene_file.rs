@@ -91,8 +91,13 @@ fn options_from(table: toml::Table) -> Result<FigureOptions, (Option<String>, In
     }
 }
 
+/// The longest figure name: it names a file, with its extension (most file systems allow
+/// 255 bytes).
+pub const LONGEST_NAME: usize = 100;
+
 fn valid_name(name: &str) -> bool {
     !name.is_empty()
+        && name.len() <= LONGEST_NAME
         && name
             .chars()
             .all(|c| c.is_ascii_alphanumeric() || "-_.".contains(c))
@@ -265,5 +270,12 @@ size = "200x100"
         );
         assert_eq!(file.figures[3].name, "#4");
         assert!(file.figures[3].options.is_err());
+        let long = format!("[[figure]]\nname = \"{}\"\n", "a".repeat(LONGEST_NAME + 1));
+        let file = SceneFile::parse("s.toml", &long).unwrap();
+        assert_eq!(file.figures[0].name, "#1");
+        assert_eq!(
+            file.figures[0].options.as_ref().unwrap_err(),
+            &InputError::FigureName
+        );
     }
 }
