@@ -76,6 +76,12 @@ pub struct ViewArgs {
     /// The window's size in logical pixels [default: 1280x800]
     #[arg(long, value_name = "WxH")]
     pub window_size: Option<String>,
+    /// Play an animation on opening: construction, intrinsic, extrinsic, euler-turn, or all (in turn)
+    #[arg(long, value_name = "KIND")]
+    pub play: Option<String>,
+    /// With --play: start over when it ends, for ever (a display stand; the soak benchmark)
+    #[arg(long, requires = "play")]
+    pub repeat: bool,
 }
 
 #[derive(Debug, Args)]
@@ -275,8 +281,24 @@ fn view(args: &ViewArgs) -> Result<(), Failure> {
     if let Some(path) = &args.screenshot {
         check_writable(path).map_err(Failure::input)?;
     }
+    let mut state = crate::ui::PanelState::new(spec.params);
+    if let Some(name) = &args.play {
+        let stories = match name.trim() {
+            "all" => crate::scene::AnimationKind::ALL.to_vec(),
+            one => vec![crate::figure_format::parse_animation_kind(one).map_err(|_| {
+                Failure::input(crate::input::InputError::invalid(
+                    "--play",
+                    format!(
+                        "unknown animation '{}' (known: construction, intrinsic, extrinsic, euler-turn, all)",
+                        crate::shown::shown_text(one)
+                    ),
+                ))
+            })?],
+        };
+        state.animation.play(&stories, args.repeat);
+    }
     crate::app::run(crate::app::ViewOptions {
-        state: crate::ui::PanelState::new(spec.params),
+        state,
         screenshot: args.screenshot.clone(),
         exit_after_frames: args.exit_after_frames,
         size,

@@ -40,6 +40,11 @@ fn bad_view_flags_are_input_errors() {
             "does not exist",
         ),
         (&["view", "--screenshot", "w.png"], "--exit-after-frames"),
+        (
+            &["view", "--play", "spin"],
+            "--play: unknown animation 'spin'",
+        ),
+        (&["view", "--repeat"], "--play"),
     ] {
         let out = eulerlab().args(args).output().unwrap();
         let err = String::from_utf8_lossy(&out.stderr);

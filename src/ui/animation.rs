@@ -12,6 +12,10 @@ pub struct AnimationState {
     pub speed: f64,
     /// Whether the view shows the animation (once started) or the plain rotation.
     pub active: bool,
+    /// Stories to play after this one, in turn (`eulerlab view --play all`).
+    pub next: Vec<AnimationKind>,
+    /// Start over, for ever, when the last story ends (`--repeat`).
+    pub repeat: bool,
 }
 
 impl Default for AnimationState {
@@ -22,6 +26,8 @@ impl Default for AnimationState {
             t: 0.0,
             speed: 1.0,
             active: false,
+            next: Vec::new(),
+            repeat: false,
         }
     }
 }
@@ -46,13 +52,39 @@ impl AnimationState {
         self.active = true;
     }
 
-    /// Moves time on by `dt` seconds; stops at the end.
+    /// Plays `stories` in turn from now, once or (`repeat`) for ever.
+    pub fn play(&mut self, stories: &[AnimationKind], repeat: bool) {
+        let Some((&first, rest)) = stories.split_first() else {
+            return;
+        };
+        self.kind = first;
+        self.next = rest.to_vec();
+        self.repeat = repeat;
+        self.t = 0.0;
+        self.playing = true;
+        self.active = true;
+    }
+
+    /// Moves time on by `dt` seconds; at the end of a story, the next one starts (again
+    /// from the first if repeating), or it stops.
     pub fn advance(&mut self, dt: f64) {
         if !self.playing {
             return;
         }
         self.t = (self.t + dt * self.speed / RUN_SECONDS).min(1.0);
-        if self.t >= 1.0 {
+        if self.t < 1.0 {
+            return;
+        }
+        if !self.next.is_empty() {
+            let next = self.next.remove(0);
+            if self.repeat {
+                self.next.push(self.kind);
+            }
+            self.kind = next;
+            self.t = 0.0;
+        } else if self.repeat {
+            self.t = 0.0;
+        } else {
             self.playing = false;
         }
     }
@@ -113,5 +145,32 @@ mod tests {
         assert!(!a.playing);
         a.toggle();
         assert_eq!(a.t, 0.0, "playing again starts over");
+    }
+
+    #[test]
+    fn a_playlist_plays_in_turn_and_repeats() {
+        let mut a = AnimationState::default();
+        a.play(&AnimationKind::ALL, false);
+        for &kind in &AnimationKind::ALL {
+            assert_eq!(a.kind, kind);
+            assert!(a.playing && a.t == 0.0);
+            a.advance(RUN_SECONDS);
+        }
+        assert!(!a.playing, "once through, then still");
+        a.play(&AnimationKind::ALL[..2], true);
+        let seen: Vec<AnimationKind> = (0..5)
+            .map(|_| {
+                let kind = a.kind;
+                a.advance(RUN_SECONDS);
+                kind
+            })
+            .collect();
+        let [first, second] = [AnimationKind::ALL[0], AnimationKind::ALL[1]];
+        assert_eq!(seen, [first, second, first, second, first]);
+        assert!(a.playing);
+        let mut one = AnimationState::default();
+        one.play(&[second], true);
+        one.advance(RUN_SECONDS * 2.5);
+        assert!(one.playing && one.kind == second && one.t == 0.0);
     }
 }
