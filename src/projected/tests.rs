@@ -1,3 +1,6 @@
+//! Tests of the projection: painting order around the sphere, the split of lines at its front
+//! surface, named points, label placement and scale.
+
 use super::*;
 use crate::scene::{Params, build_scene};
 
