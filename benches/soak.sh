@@ -4,8 +4,8 @@
 #           resident memory sampled every 10 s;
 #   batch:  a scene file of FIGURES figures (default 10000, 320x240 each) rendered in one
 #           process, its resident memory sampled every 10 s, every figure written.
-# Goal: memory flat after warm-up (the last sample at most 5 % above the one at 60 s), no
-# error. Needs Xvfb (apt-get install xvfb).
+# Goal: memory flat after warm-up (the last minute's peak at most 5 % above the peak of
+# 60-110 s), no error. Needs Xvfb (apt-get install xvfb).
 # Usage: benches/soak.sh [window|batch|all] [SECONDS] [FIGURES]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -30,12 +30,18 @@ sample() {
   done
 }
 
-# The verdict on samples in file $1: growth of the last sample over the one at 60 s.
+# The verdict on samples in file $1: the peak of the last minute against the peak of the
+# minute after warm-up (60 to 110 s). Peaks, because memory steps up and down as frames
+# are encoded; a leak moves the peak.
 verdict() {
-  awk '$1 == 60 {warm = $2} {last = $2; n++} END {
-    if (warm == 0) { print "too short to judge (no sample at 60 s)"; exit }
+  awk '{t[NR] = $1; v[NR] = $2; n = NR} END {
+    for (i = 1; i <= n; i++) {
+      if (t[i] >= 60 && t[i] <= 110 && v[i] > warm) warm = v[i]
+      if (t[i] >= t[n] - 50 && v[i] > last) last = v[i]
+    }
+    if (warm == 0 || t[n] < 170) { print "too short to judge (under 170 s)"; exit }
     growth = 100 * (last - warm) / warm
-    printf "%d samples; at 60 s %.1f MiB, last %.1f MiB: %+.1f %% %s\n", n, warm / 1024, last / 1024, growth,
+    printf "%d samples; peak 60-110 s %.1f MiB, peak of the last minute %.1f MiB: %+.1f %% %s\n", n, warm / 1024, last / 1024, growth,
       (growth <= 5 ? "(flat: goal met)" : "(GROWS: goal missed)")
   }' "$1"
 }
