@@ -14,6 +14,7 @@ fn shows(harness: &Harness<'_, PanelState>, text: &str) -> bool {
 
 fn harness() -> Harness<'static, PanelState> {
     Harness::builder()
+        .with_context_setup(eulerlab::render::fonts::install)
         .with_size(egui::vec2(520.0, 1400.0))
         .build_ui_state(
             |ui, state: &mut PanelState| panel(state, ui),
@@ -125,6 +126,7 @@ fn switching_modes_in_the_panel_keeps_the_rotation() {
 #[test]
 fn keyboard_shortcuts_drive_the_state() {
     let mut harness = Harness::builder()
+        .with_context_setup(eulerlab::render::fonts::install)
         .with_size(egui::vec2(400.0, 300.0))
         .build_ui_state(
             |ui, state: &mut PanelState| {

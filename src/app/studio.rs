@@ -80,6 +80,7 @@ impl Studio {
         );
         let pane = ViewPane::new(&gpu.device, output_format);
         let ctx = egui::Context::default();
+        crate::render::fonts::install(&ctx);
         ctx.set_theme(egui::Theme::Light);
         ctx.style_mut_of(egui::Theme::Light, |style| {
             for font in style.text_styles.values_mut() {

@@ -1,8 +1,47 @@
 //! Where labels go: each beside its anchor, moved aside where it would cover a label already
 //! placed. One rule for the PNG's label pass and the vector back ends, so both agree.
 
+use super::font::FontMetrics;
 use crate::scene::Scene;
 use crate::scene::camera::pixel_of;
+
+/// The captions' text size, margin from the corner and line spacing, in points.
+pub const CAPTION_SIZE: f64 = 14.0;
+const CAPTION_MARGIN: [f64; 2] = [14.0, 12.0];
+const CAPTION_LINE: f64 = 20.0;
+
+/// The captions (the scene's notes) as lines in the top-left corner, each broken at spaces
+/// to fit a picture `width` points wide: every line with its top-left corner, in points.
+pub fn caption_lines(notes: &[String], width: f64) -> Vec<(String, [f64; 2])> {
+    let metrics = FontMetrics::get();
+    let room = (width - 2.0 * CAPTION_MARGIN[0]).max(CAPTION_SIZE * 8.0);
+    let fits = |line: &str| metrics.width(line, CAPTION_SIZE) <= room;
+    let mut lines: Vec<String> = Vec::new();
+    for note in notes {
+        let mut line = String::new();
+        for word in note.split(' ') {
+            let longer = if line.is_empty() {
+                word.to_string()
+            } else {
+                format!("{line} {word}")
+            };
+            if fits(&longer) || line.is_empty() {
+                line = longer;
+            } else {
+                lines.push(std::mem::replace(&mut line, word.to_string()));
+            }
+        }
+        lines.push(line);
+    }
+    lines
+        .into_iter()
+        .enumerate()
+        .map(|(i, line)| {
+            let top = CAPTION_MARGIN[1] + CAPTION_LINE * i as f64;
+            (line, [CAPTION_MARGIN[0], top])
+        })
+        .collect()
+}
 
 /// An axis-aligned box in image coordinates (x right, y down).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -123,5 +162,32 @@ mod tests {
         assert!(!second.expand(1.0).intersects(&first));
         let c = second.center();
         assert!((c[0] - 104.0).hypot(c[1] - 102.0) < 40.0);
+    }
+
+    #[test]
+    fn captions_break_at_spaces_to_fit_the_picture() {
+        let note =
+            "Gimbal lock (θ = 0°): Rz(φ) and Rz(ψ) turn about one axis; only φ + ψ = 90° is fixed";
+        let notes = [note.to_string(), "θ = 0".to_string()];
+        let wide = caption_lines(&notes, 2000.0);
+        assert_eq!(wide.len(), 2, "{wide:?}");
+        assert_eq!(wide[0].0, note);
+        let narrow = caption_lines(&notes, 400.0);
+        assert!(narrow.len() >= 3, "{narrow:?}");
+        let metrics = FontMetrics::get();
+        for (line, [x, _]) in &narrow {
+            assert!(
+                x + metrics.width(line, CAPTION_SIZE) <= 400.0 - 14.0 + 1e-9,
+                "{line}"
+            );
+        }
+        let words = |s: &str| s.split_whitespace().map(str::to_string).collect::<Vec<_>>();
+        let joined: Vec<String> = narrow.iter().flat_map(|(l, _)| words(l)).collect();
+        assert_eq!(joined, words(&notes.join(" ")), "no word lost");
+        let tops: Vec<f64> = narrow.iter().map(|(_, [_, y])| *y).collect();
+        assert!(
+            tops.windows(2).all(|w| w[1] > w[0]),
+            "one under another: {tops:?}"
+        );
     }
 }

@@ -18,7 +18,7 @@ use crate::scene::camera::pixel_of;
 use crate::scene::{Camera, Element, HIDDEN_LABEL_ALPHA, MARKER_LIFT, Rgba, Scene};
 use font::FontMetrics;
 use glam::DVec3;
-use layout::{Rect, beside_offset, free_spot};
+use layout::{Rect, beside_offset, caption_lines, free_spot};
 
 /// A point in the image, in pixels.
 pub type Point2 = [f64; 2];
@@ -319,15 +319,15 @@ fn texts(p: &Projector, ppp: f64) -> Vec<Text> {
     let halo = p.scene.halo_color();
     let mut placed: Vec<Rect> = Vec::new();
     let mut out = Vec::new();
-    for (i, note) in p.scene.notes.iter().enumerate() {
-        let size = 14.0 * ppp;
+    for (line, [x, y]) in caption_lines(&p.scene.notes, p.width / ppp) {
+        let size = layout::CAPTION_SIZE * ppp;
         let rect = Rect::from_min_size(
-            [14.0 * ppp, (12.0 + 20.0 * i as f64) * ppp],
-            [metrics.width(note, size), metrics.line_height(size)],
+            [x * ppp, y * ppp],
+            [metrics.width(&line, size), metrics.line_height(size)],
         );
         placed.push(rect);
         out.push(Text {
-            text: note.clone(),
+            text: line,
             element: Element::Labels,
             caption: true,
             rect,

@@ -2,7 +2,9 @@
 //! own painter, the headless path runs a private egui pass over the rendered image, and both
 //! call `paint_labels`, so the window and the PNG share one text path.
 
-use crate::projected::layout::{Rect as Rect2, beside_offset, free_spot};
+use crate::projected::layout::{
+    CAPTION_SIZE, Rect as Rect2, beside_offset, caption_lines, free_spot,
+};
 use crate::scene::{HIDDEN_LABEL_ALPHA, Rgba, Scene, camera::pixel_of};
 use egui::{Color32, FontId, Pos2, Rect};
 
@@ -62,11 +64,12 @@ pub fn paint_labels(painter: &egui::Painter, scene: &Scene, rect: Rect) {
     let ink = color32(scene.text_color);
     let halo = |alpha: f32| color32([background[0], background[1], background[2], 0.85 * alpha]);
     let mut placed: Vec<Rect2> = Vec::new();
-    for (i, note) in scene.notes.iter().enumerate() {
-        let galley = painter.layout_no_wrap(note.clone(), FontId::proportional(14.0), ink);
-        let at = rect.min + egui::vec2(14.0, 12.0 + 20.0 * i as f32);
+    let size = CAPTION_SIZE as f32;
+    for (line, [x, y]) in caption_lines(&scene.notes, f64::from(rect.width())) {
+        let galley = painter.layout_no_wrap(line, FontId::proportional(size), ink);
+        let at = rect.min + egui::vec2(x as f32, y as f32);
         placed.push(from_egui(Rect::from_min_size(at, galley.size())));
-        haloed_galley(painter, at, galley, 14.0, ink, halo(1.0));
+        haloed_galley(painter, at, galley, size, ink, halo(1.0));
     }
     for label in &scene.labels {
         let Some([x, y]) = pixel_of(
@@ -118,8 +121,10 @@ pub struct LabelOverlay {
 
 impl LabelOverlay {
     pub fn new(device: &wgpu::Device) -> LabelOverlay {
+        let context = egui::Context::default();
+        super::fonts::install(&context);
         LabelOverlay {
-            context: egui::Context::default(),
+            context,
             renderer: egui_wgpu::Renderer::new(
                 device,
                 super::COLOR_FORMAT,

@@ -4,6 +4,7 @@
 pub mod blit;
 pub mod draw_data;
 pub mod figure;
+pub mod fonts;
 pub mod gpu;
 pub mod labels;
 pub mod offscreen;

@@ -572,7 +572,7 @@ fn notes(b: &mut Builder, readout: &Readout, sequence: crate::math::Sequence) {
             ),
             Caveat::NoAxis => "Euler's theorem at θ = 0: R = I, every axis k works".into(),
             Caveat::HalfTurn => {
-                "Euler's theorem at θ = 180°: sin θ = 0, k from (R + I)/2 = k k^T; k and −k both right"
+                "Euler's theorem at θ = 180°: sin θ = 0, k from (R + I)/2 = k kᵀ; k and −k both right"
                     .into()
             }
         });

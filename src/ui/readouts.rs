@@ -106,7 +106,7 @@ pub fn readouts(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
     ui.label(mono(format!("q = (w {w}, x {x}, y {y}, z {z})")));
 }
 
-/// The lecture's recovery of θ and k, the isotropy step, and X = C Rz(θ) C^T, with numbers.
+/// The lecture's recovery of θ and k, the isotropy step, and X = C Rz(θ) Cᵀ, with numbers.
 pub fn lecture_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
     let rec = readout.recovery;
     ui.label(RichText::new("Euler's theorem: θ and k from X").strong());
@@ -138,7 +138,7 @@ pub fn lecture_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
         RecoveryCase::HalfTurn => {
             ui.colored_label(
                 ui.visuals().warn_fg_color,
-                "θ = 180°: sin θ = 0, the off-diagonal formulas read 0 = 0. The symmetric part gives k k^T = (X + I)/2, k up to sign (shown: first non-zero component positive).",
+                "θ = 180°: sin θ = 0, the off-diagonal formulas read 0 = 0. The symmetric part gives k kᵀ = (X + I)/2, k up to sign (shown: first non-zero component positive).",
             );
             if let Some(kkt) = rec.outer_product {
                 matrix_grid(ui, "kkt", &kkt, false);
@@ -146,10 +146,10 @@ pub fn lecture_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
             ui.label(mono(format!("k = {}", vector(rec.k.unwrap_or_default()))));
         }
     }
-    ui.label(mono("C has k as its third column; X = C Rz(θ) C^T:"));
+    ui.label(mono("C has k as its third column; X = C Rz(θ) Cᵀ:"));
     matrix_grid(ui, "frame-c", &rec.c, false);
     ui.label(mono(format!(
-        "max |C Rz(θ) C^T − X| = {:.1e}",
+        "max |C Rz(θ) Cᵀ − X| = {:.1e}",
         rec.c_residual
     )));
 
@@ -157,7 +157,7 @@ pub fn lecture_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
     ui.label(RichText::new("The isotropy step (ZYZ)").strong());
     let iso = readout.isotropy;
     ui.label(mono(format!(
-        "T = Ry(θ)^T Rz(φ)^T X with φ = {}, θ = {}:",
+        "T = Ry(θ)ᵀ Rz(φ)ᵀ X with φ = {}, θ = {}:",
         angle(unit, iso.phi),
         angle(unit, iso.theta)
     )));
