@@ -10,8 +10,9 @@ pub const CAPTION_SIZE: f64 = 14.0;
 const CAPTION_MARGIN: [f64; 2] = [14.0, 12.0];
 const CAPTION_LINE: f64 = 20.0;
 
-/// The captions (the scene's notes) as lines in the top-left corner, each broken at spaces
-/// to fit a picture `width` points wide: every line with its top-left corner, in points.
+/// The captions (the scene's notes) as lines in the top-left corner, each fitting a picture
+/// `width` points wide: broken after a clause (`:`, `;`, `,`) where one fits, so that
+/// formulas stay whole, else at spaces. Every line with its top-left corner, in points.
 pub fn caption_lines(notes: &[String], width: f64) -> Vec<(String, [f64; 2])> {
     let metrics = FontMetrics::get();
     let room = (width - 2.0 * CAPTION_MARGIN[0]).max(CAPTION_SIZE * 8.0);
@@ -19,16 +20,23 @@ pub fn caption_lines(notes: &[String], width: f64) -> Vec<(String, [f64; 2])> {
     let mut lines: Vec<String> = Vec::new();
     for note in notes {
         let mut line = String::new();
-        for word in note.split(' ') {
-            let longer = if line.is_empty() {
-                word.to_string()
-            } else {
-                format!("{line} {word}")
-            };
-            if fits(&longer) || line.is_empty() {
+        for clause in clauses(note) {
+            let longer = join(&line, clause);
+            if fits(&longer) {
                 line = longer;
-            } else {
-                lines.push(std::mem::replace(&mut line, word.to_string()));
+                continue;
+            }
+            if !line.is_empty() {
+                lines.push(std::mem::take(&mut line));
+            }
+            // A clause too long for a line of its own is broken at spaces.
+            for word in clause.split(' ') {
+                let longer = join(&line, word);
+                if fits(&longer) || line.is_empty() {
+                    line = longer;
+                } else {
+                    lines.push(std::mem::replace(&mut line, word.to_string()));
+                }
             }
         }
         lines.push(line);
@@ -41,6 +49,28 @@ pub fn caption_lines(notes: &[String], width: f64) -> Vec<(String, [f64; 2])> {
             (line, [CAPTION_MARGIN[0], top])
         })
         .collect()
+}
+
+/// `text` cut after each ": ", "; " and ", " (the mark kept, the space dropped).
+fn clauses(text: &str) -> Vec<&str> {
+    let mut out = Vec::new();
+    let mut start = 0;
+    for (i, _) in text.match_indices([':', ';', ',']) {
+        if text[i + 1..].starts_with(' ') {
+            out.push(&text[start..=i]);
+            start = i + 2;
+        }
+    }
+    out.push(&text[start..]);
+    out
+}
+
+fn join(line: &str, piece: &str) -> String {
+    if line.is_empty() {
+        piece.to_string()
+    } else {
+        format!("{line} {piece}")
+    }
 }
 
 /// An axis-aligned box in image coordinates (x right, y down).
@@ -165,7 +195,7 @@ mod tests {
     }
 
     #[test]
-    fn captions_break_at_spaces_to_fit_the_picture() {
+    fn captions_break_after_clauses_to_fit_the_picture() {
         let note =
             "Gimbal lock (θ = 0°): Rz(φ) and Rz(ψ) turn about one axis; only φ + ψ = 90° is fixed";
         let notes = [note.to_string(), "θ = 0".to_string()];
@@ -184,6 +214,16 @@ mod tests {
         let words = |s: &str| s.split_whitespace().map(str::to_string).collect::<Vec<_>>();
         let joined: Vec<String> = narrow.iter().flat_map(|(l, _)| words(l)).collect();
         assert_eq!(joined, words(&notes.join(" ")), "no word lost");
+        let first: Vec<&str> = narrow[..3].iter().map(|(l, _)| l.as_str()).collect();
+        assert_eq!(
+            first,
+            [
+                "Gimbal lock (θ = 0°):",
+                "Rz(φ) and Rz(ψ) turn about one axis;",
+                "only φ + ψ = 90° is fixed"
+            ],
+            "broken after clauses, the formulas whole"
+        );
         let tops: Vec<f64> = narrow.iter().map(|(_, [_, y])| *y).collect();
         assert!(
             tops.windows(2).all(|w| w[1] > w[0]),
