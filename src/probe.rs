@@ -5,7 +5,7 @@
 
 use crate::cli::{Cli, Command, convert_output};
 use crate::export::batch::resolve_all;
-use crate::input::{AngleUnit, InputError, RotationText, SceneFile};
+use crate::input::{AngleUnit, RotationText, SceneFile};
 use crate::math::rotation::orthogonality_defect;
 use crate::math::{Sequence, max_abs_difference, rows_of};
 use clap::Parser;
@@ -45,18 +45,25 @@ fn matrix_text(m: &DMat3) -> String {
         .join("; ")
 }
 
+/// The rotation form and angle unit a fuzz input's first byte picks (`form % 6`: matrix,
+/// ZYZ, ZYX, `--euler`, axis-angle, quaternion; bit 3: radians), with `text` in it.
+pub fn typed_rotation(form: u8, text: &str) -> (RotationText, AngleUnit) {
+    let text = text.to_string();
+    let typed = match form % 6 {
+        0 => RotationText::Matrix(text),
+        1 => RotationText::Zyz(text),
+        2 => RotationText::Zyx(text),
+        3 => RotationText::Euler(text),
+        4 => RotationText::AxisAngle(text),
+        _ => RotationText::Quaternion(text),
+    };
+    (typed, AngleUnit::from_radians_flag(form & 8 != 0))
+}
+
 /// One typed rotation in any form: accepted as a rotation that reads back unchanged from
 /// its own matrix, or refused in one line.
 pub fn check_rotation_text(form: u8, text: &str) {
-    let unit = AngleUnit::from_radians_flag(form & 8 != 0);
-    let typed = match form % 6 {
-        0 => RotationText::Matrix(text.into()),
-        1 => RotationText::Zyz(text.into()),
-        2 => RotationText::Zyx(text.into()),
-        3 => RotationText::Euler(text.into()),
-        4 => RotationText::AxisAngle(text.into()),
-        _ => RotationText::Quaternion(text.into()),
-    };
+    let (typed, unit) = typed_rotation(form, text);
     match typed.resolve(unit, None) {
         Ok(resolved) => {
             assert_rotation(&format!("{typed:?}"), &resolved.matrix);
@@ -132,10 +139,7 @@ pub fn check_convert_args(args: &[String]) {
                 .iter()
                 .for_each(|w| assert_one_line("a warning", w));
         }
-        Err(e) => {
-            let _: &InputError = &e;
-            assert_one_line("convert", &e.to_string());
-        }
+        Err(e) => assert_one_line("convert", &e.to_string()),
     }
 }
 

@@ -16,16 +16,14 @@ pub fn shown_number(value: f64) -> String {
 /// A piece of typed text as an error message quotes it: control characters (a line break,
 /// say) escaped, so the message stays one line, and cut short where long.
 pub fn shown_text(text: &str) -> String {
-    let escaped: String = text
-        .chars()
-        .flat_map(|c| {
-            let escape = c.is_control().then(|| c.escape_default());
-            escape
-                .into_iter()
-                .flatten()
-                .chain((!c.is_control()).then_some(c))
-        })
-        .collect();
+    let mut escaped = String::with_capacity(text.len());
+    for c in text.chars() {
+        if c.is_control() {
+            escaped.extend(c.escape_default());
+        } else {
+            escaped.push(c);
+        }
+    }
     cut_to(&escaped, 40)
 }
 

@@ -6,7 +6,7 @@
 
 use eulerlab::input::{AngleUnit, RotationText};
 use eulerlab::math::{Sequence, max_abs_difference};
-use eulerlab::probe::{check_convert_args, check_rotation_text, check_scene_file};
+use eulerlab::probe::{check_convert_args, check_rotation_text, check_scene_file, typed_rotation};
 use proptest::prelude::*;
 
 /// A number as people type it, and as they mistype it.
@@ -239,15 +239,7 @@ fn the_strategies_make_good_and_bad_input() {
     let (mut accepted, mut refused) = (0, 0);
     for _ in 0..1000 {
         let (form, text) = any_form().new_tree(&mut runner).unwrap().current();
-        let unit = AngleUnit::from_radians_flag(form & 8 != 0);
-        let typed = match form % 6 {
-            0 => RotationText::Matrix(text),
-            1 => RotationText::Zyz(text),
-            2 => RotationText::Zyx(text),
-            3 => RotationText::Euler(text),
-            4 => RotationText::AxisAngle(text),
-            _ => RotationText::Quaternion(text),
-        };
+        let (typed, unit) = typed_rotation(form, &text);
         match typed.resolve(unit, None) {
             Ok(_) => accepted += 1,
             Err(_) => refused += 1,

@@ -221,13 +221,9 @@ impl Running {
         ) {
             pixels.chunks_exact_mut(4).for_each(|p| p.swap(0, 2));
         }
-        let image = image::RgbaImage::from_raw(width, height, pixels).ok_or(
-            crate::render::RenderError::ShortImage {
-                got: 0,
-                width,
-                height,
-            },
-        )?;
+        let got = pixels.len();
+        let image = image::RgbaImage::from_raw(width, height, pixels)
+            .ok_or(crate::render::RenderError::ShortImage { got, width, height })?;
         let params = serde_json::json!({
             "version": env!("CARGO_PKG_VERSION"),
             "window": [width, height],
