@@ -58,6 +58,30 @@ pub enum Command {
     Render(Box<RenderArgs>),
     /// Open the interactive window (what `eulerlab` with no command does)
     View(Box<ViewArgs>),
+    /// Print the orientations from one rotation to another: slerp, or linear in ZYZ or ZYX angles
+    Interpolate(InterpolateArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct InterpolateArgs {
+    /// The first rotation: SEQ:A,B,C as --euler takes it (ZYZ:30,45,60; lower case extrinsic), matrix:…, axis-angle:… or quaternion:…
+    #[arg(long, value_name = "SPEC", allow_hyphen_values = true)]
+    pub from: String,
+    /// The last rotation, written as --from
+    #[arg(long, value_name = "SPEC", allow_hyphen_values = true)]
+    pub to: String,
+    /// How many orientations to print, both ends included (at least 2)
+    #[arg(long, value_name = "N", default_value_t = 11)]
+    pub steps: usize,
+    /// slerp (one turn about one axis), zyz or zyx (each angle moved at a constant rate)
+    #[arg(long, value_name = "METHOD", default_value = "slerp")]
+    pub method: crate::math::Method,
+    /// Print exactly one JSON object on stdout, numbers at full precision
+    #[arg(long)]
+    pub json: bool,
+    /// Angles are in radians, in and out (default: degrees)
+    #[arg(long)]
+    pub radians: bool,
 }
 
 #[derive(Debug, Default, Args)]
@@ -126,6 +150,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             None => render_one(&args),
         },
         Some(Command::View(args)) => view(&args),
+        Some(Command::Interpolate(args)) => interpolate(&args),
         None => view(&ViewArgs::default()),
     }
 }
@@ -169,6 +194,20 @@ fn convert(args: &ConvertArgs) -> Result<(), Failure> {
     let output = convert_output(args).map_err(Failure::input)?;
     output.warnings.iter().for_each(|w| warn(w));
     print!("{}", output.stdout);
+    Ok(())
+}
+
+fn interpolate(args: &InterpolateArgs) -> Result<(), Failure> {
+    let out = crate::interpolate::interpolate_output(
+        &args.from,
+        &args.to,
+        args.steps,
+        args.method,
+        AngleUnit::from_radians_flag(args.radians),
+        args.json,
+    )
+    .map_err(Failure::input)?;
+    print!("{out}");
     Ok(())
 }
 

@@ -7,6 +7,7 @@ pub mod convert;
 pub mod export;
 pub mod figure_format;
 pub mod input;
+pub mod interpolate;
 pub mod math;
 pub mod probe;
 pub mod projected;

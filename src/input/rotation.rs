@@ -115,6 +115,28 @@ impl RotationText {
         }
     }
 
+    /// One rotation written as a single word, as `interpolate --from/--to` take it: as
+    /// `--euler` writes it (`ZYZ:30,45,60`, lower case for extrinsic), or `matrix:…`,
+    /// `axis-angle:…`, `quaternion:…`. `label` names it in errors.
+    pub fn from_spec(label: &str, spec: &str) -> Result<RotationText, InputError> {
+        let (kind, rest) = spec.split_once(':').ok_or_else(|| {
+            InputError::invalid(
+                label,
+                format!(
+                    "'{}' is not a rotation: write SEQ:A,B,C (e.g. ZYZ:30,45,60), matrix:…, axis-angle:… or quaternion:…",
+                    shown_text(spec)
+                ),
+            )
+        })?;
+        let rest = rest.to_string();
+        Ok(match kind.trim() {
+            "matrix" => RotationText::Matrix(rest),
+            "axis-angle" => RotationText::AxisAngle(rest),
+            "quaternion" => RotationText::Quaternion(rest),
+            _ => RotationText::Euler(spec.to_string()),
+        })
+    }
+
     /// Parses and validates; `label` names the input in errors (defaults to the flag).
     pub fn resolve(
         &self,

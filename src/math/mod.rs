@@ -5,6 +5,7 @@
 
 pub mod axis_angle;
 pub mod euler;
+pub mod interpolation;
 pub mod lecture;
 pub mod quaternion;
 pub mod readout;
@@ -12,6 +13,7 @@ pub mod rotation;
 
 pub use axis_angle::AxisAngle;
 pub use euler::{EulerAngles, Frame, GimbalLock, Sequence};
+pub use interpolation::{Interpolation, Method};
 pub use readout::{Caveat, Readout};
 pub use rotation::{Axis, MatrixError, ValidatedRotation};
 
