@@ -100,7 +100,7 @@ pub struct ViewArgs {
     /// The window's size in logical pixels [default: 1280x800]
     #[arg(long, value_name = "WxH")]
     pub window_size: Option<String>,
-    /// Play an animation on opening: construction, intrinsic, extrinsic, euler-turn, or all (in turn)
+    /// Play an animation on opening: construction, intrinsic, extrinsic, euler-turn, gimbal-lock, interpolation, or all (in turn)
     #[arg(long, value_name = "KIND")]
     pub play: Option<String>,
     /// With --play: start over when it ends, for ever (a display stand; the soak benchmark)
@@ -324,15 +324,18 @@ fn view(args: &ViewArgs) -> Result<(), Failure> {
     if let Some(name) = &args.play {
         let stories = match name.trim() {
             "all" => crate::scene::AnimationKind::ALL.to_vec(),
-            one => vec![crate::figure_format::parse_animation_kind(one).map_err(|_| {
-                Failure::input(crate::input::InputError::invalid(
-                    "--play",
-                    format!(
-                        "unknown animation '{}' (known: construction, intrinsic, extrinsic, euler-turn, all)",
-                        crate::shown::shown_text(one)
-                    ),
-                ))
-            })?],
+            one => vec![
+                crate::figure_format::parse_animation_kind(one).map_err(|_| {
+                    Failure::input(crate::input::InputError::invalid(
+                        "--play",
+                        format!(
+                            "unknown animation '{}' (known: {}, all)",
+                            crate::shown::shown_text(one),
+                            crate::figure_format::KNOWN_ANIMATIONS
+                        ),
+                    ))
+                })?,
+            ],
         };
         state.animation.play(&stories, args.repeat);
     }

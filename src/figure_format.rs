@@ -96,6 +96,10 @@ impl std::str::FromStr for OutputFormat {
     }
 }
 
+/// The names `--animate` and `--play` take.
+pub const KNOWN_ANIMATIONS: &str =
+    "construction, intrinsic, extrinsic, euler-turn, gimbal-lock, interpolation";
+
 /// The animations `--animate` names.
 pub fn parse_animation_kind(name: &str) -> Result<AnimationKind, String> {
     match name.trim() {
@@ -103,8 +107,10 @@ pub fn parse_animation_kind(name: &str) -> Result<AnimationKind, String> {
         "intrinsic" => Ok(AnimationKind::Intrinsic),
         "extrinsic" => Ok(AnimationKind::Extrinsic),
         "euler-turn" => Ok(AnimationKind::EulerTheorem),
+        "gimbal-lock" => Ok(AnimationKind::GimbalLock),
+        "interpolation" => Ok(AnimationKind::Interpolation),
         other => Err(format!(
-            "unknown animation '{}' (known: construction, intrinsic, extrinsic, euler-turn)",
+            "unknown animation '{}' (known: {KNOWN_ANIMATIONS})",
             crate::shown::shown_text(other)
         )),
     }
@@ -117,6 +123,8 @@ pub fn animation_name(kind: AnimationKind) -> &'static str {
         AnimationKind::Intrinsic => "intrinsic",
         AnimationKind::Extrinsic => "extrinsic",
         AnimationKind::EulerTheorem => "euler-turn",
+        AnimationKind::GimbalLock => "gimbal-lock",
+        AnimationKind::Interpolation => "interpolation",
     }
 }
 

@@ -1,7 +1,8 @@
 //! `eulerlab interpolate`: the orientations from one rotation to another by one method, each
 //! as a matrix, ZYZ and ZYX angles and a quaternion, as text or as one JSON object.
 
-use crate::input::{AngleUnit, InputError, RotationText};
+use crate::input::rotation::resolve_spec;
+use crate::input::{AngleUnit, InputError};
 use crate::math::quaternion::quaternion_from_matrix;
 use crate::math::{Interpolation, Method, Sequence, rows_of};
 use crate::shown::fixed;
@@ -35,12 +36,6 @@ pub struct InterpolateReport {
     /// How far this method's path turns in all.
     pub total_angle: f64,
     pub steps: Vec<Step>,
-}
-
-/// The `--from`/`--to` rotation written as a SPEC, resolved.
-pub fn resolve_spec(label: &str, spec: &str, unit: AngleUnit) -> Result<DMat3, InputError> {
-    let text = RotationText::from_spec(label, spec)?;
-    Ok(text.resolve(unit, Some(label))?.matrix)
 }
 
 /// The number of steps, both ends included: at least 2.

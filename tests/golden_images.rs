@@ -57,6 +57,29 @@ fn figures() -> Vec<(&'static str, FigureOptions)> {
                 o.background = Some("dark".into());
             }),
         ),
+        (
+            "gimbal",
+            figure(|o| {
+                o.show = Some("sphere,axes,frame,gimbal,labels".into());
+                o.view = Some("65,22".into());
+            }),
+        ),
+        (
+            "gimbal-at-lock",
+            figure(|o| {
+                o.rotation.zyz = Some("30,0,60".into());
+                o.show = Some("sphere,axes,frame,gimbal,labels".into());
+                o.view = Some("65,22".into());
+            }),
+        ),
+        (
+            "interpolation",
+            figure(|o| {
+                o.from = Some("ZYZ:10,20,30".into());
+                o.to = Some("ZYZ:200,120,300".into());
+                o.show = Some("sphere,grid,axes,labels".into());
+            }),
+        ),
     ]
 }
 

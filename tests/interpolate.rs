@@ -218,3 +218,58 @@ fn bad_input_gets_one_line_and_status_2() {
     );
     assert_bad_input(&["interpolate", "--from", "ZYZ:0,0,0"], "--to");
 }
+
+#[test]
+fn render_draws_the_interpolation_and_the_gimbal_and_rejects_bad_ends() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("paths.svg");
+    let run = eulerlab(&[
+        "render",
+        "--from",
+        "ZYZ:10,20,30",
+        "--to",
+        "ZYZ:200,120,300",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert!(run.status.success(), "{}", stderr(&run));
+    let svg = std::fs::read_to_string(&out).unwrap();
+    assert!(
+        svg.contains("id=\"interpolation\""),
+        "--from/--to show the interpolation"
+    );
+    assert!(svg.contains("slerp (solid)"), "the legend");
+    for kind in ["gimbal-lock", "interpolation"] {
+        let gif = dir.path().join(format!("{kind}.gif"));
+        let run = eulerlab(&[
+            "render",
+            "--animate",
+            kind,
+            "--frames",
+            "4",
+            "--size",
+            "160x120",
+            "--show",
+            "sphere,frame,gimbal",
+            "-o",
+            gif.to_str().unwrap(),
+        ]);
+        assert!(run.status.success(), "{kind}: {}", stderr(&run));
+        assert!(std::fs::metadata(&gif).unwrap().len() > 1000, "{kind}");
+    }
+    let bad = dir.path().join("bad.png");
+    let bad = bad.to_str().unwrap();
+    assert_bad_input(
+        &["render", "--from", "ZYZ:1,2", "-o", bad],
+        "--from: expected 3 numbers",
+    );
+    assert_bad_input(
+        &["render", "--to", "north", "-o", bad],
+        "--to: 'north' is not a rotation",
+    );
+    assert_bad_input(
+        &["render", "--animate", "gimbal", "-o", bad],
+        "unknown animation 'gimbal'",
+    );
+    assert!(!std::path::Path::new(bad).exists());
+}

@@ -223,7 +223,11 @@ mod tests {
     #[test]
     fn every_element_has_its_group_and_text_is_text() {
         let svg = lecture_svg();
-        for &e in Element::ALL {
+        // The lecture's example shows every element but those drawn on request.
+        let shown = Element::ALL
+            .iter()
+            .filter(|e| !crate::scene::ElementSet::ON_REQUEST.contains(e));
+        for &e in shown {
             assert!(
                 svg.contains(&format!("<g class=\"{0}\" id=\"{0}\"", e.name()))
                     || svg.contains(&format!("id=\"{}\"", e.name())),

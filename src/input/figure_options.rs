@@ -39,7 +39,7 @@ pub struct FigureOptions {
     /// Orthographic projection instead of perspective (--fov and --distance still set how much it frames)
     #[arg(long, num_args = 0..=1, default_missing_value = "true", value_name = "BOOL")]
     pub ortho: Option<bool>,
-    /// Show only these elements (comma-separated): sphere, grid, axes, frame, pole, q, path, spin, euler-axis, labels
+    /// Show only these elements (comma-separated): sphere, grid, axes, frame, pole, q, path, spin, euler-axis, gimbal, interpolation, labels [default: all but gimbal and interpolation]
     #[arg(long, value_name = "LIST")]
     #[serde(default, deserialize_with = "list_or_string")]
     pub show: Option<String>,
@@ -63,7 +63,7 @@ pub struct FigureOptions {
     /// With TikZ: write a whole `standalone` LaTeX document, not just the tikzpicture
     #[arg(long, num_args = 0..=1, default_missing_value = "true", value_name = "BOOL")]
     pub tikz_standalone: Option<bool>,
-    /// Write an animation (APNG for .png, or GIF): construction, intrinsic, extrinsic or euler-turn
+    /// Write an animation (APNG for .png, or GIF): construction, intrinsic, extrinsic, euler-turn, gimbal-lock or interpolation
     #[arg(long, value_name = "KIND")]
     pub animate: Option<String>,
     /// Frames of the animation, 1 to 1000; the last is the still figure [default: 60]
@@ -72,6 +72,12 @@ pub struct FigureOptions {
     /// Frames per second of the animation, 1 to 60 [default: 20]
     #[arg(long, value_name = "F", allow_negative_numbers = true)]
     pub fps: Option<i64>,
+    /// Where the interpolation element's paths start, one rotation as SEQ:A,B,C (ZYZ:30,45,60), matrix:…, axis-angle:… or quaternion:…; shows the interpolation [default: the identity]
+    #[arg(long, value_name = "SPEC", allow_hyphen_values = true)]
+    pub from: Option<String>,
+    /// Where they end, written as --from; shows the interpolation, and is the figure's rotation when no other is given [default: the figure's rotation]
+    #[arg(long, value_name = "SPEC", allow_hyphen_values = true)]
+    pub to: Option<String>,
     /// Keys of a scene-file table that are none of the above (an error there).
     #[arg(skip)]
     #[serde(flatten, skip_serializing)]
@@ -214,6 +220,8 @@ impl FigureOptions {
             animate: given(&self.animate, &defaults.animate),
             frames: self.frames.or(defaults.frames),
             fps: self.fps.or(defaults.fps),
+            from: given(&self.from, &defaults.from),
+            to: given(&self.to, &defaults.to),
             unknown: Default::default(),
         }
     }
@@ -239,6 +247,19 @@ impl FigureOptions {
                 (params, resolved.warnings)
             }
         };
+        let spec = |key: &str, text: &Option<String>| {
+            text.as_deref()
+                .map(|t| super::rotation::resolve_spec(&name(key), t, unit))
+                .transpose()
+        };
+        let (from, to) = (spec("from", &self.from)?, spec("to", &self.to)?);
+        if let (Some(to), None) = (to, self.rotation.text(origin)?) {
+            params = Params::from_matrix(to);
+        }
+        if let Some(from) = from {
+            params.interpolation_from = from;
+        }
+        params.interpolation_to = to;
         if let Some(text) = &self.construction {
             let construction = text
                 .parse::<Construction>()
@@ -307,12 +328,16 @@ impl FigureOptions {
         };
         let shown = match &self.show {
             Some(text) => list("show", text)?,
-            None => ElementSet::all(),
+            None => ElementSet::standard(),
         };
         let hidden = match &self.hide {
             Some(text) => list("hide", text)?,
             None => ElementSet::none(),
         };
+        let mut shown = shown;
+        if from.is_some() || to.is_some() {
+            shown.set(crate::scene::Element::Interpolation, true);
+        }
         params.show = shown.without(hidden);
         params.background = match &self.background {
             Some(text) => text

@@ -221,6 +221,13 @@ impl RotationText {
     }
 }
 
+/// A rotation written as one SPEC (see [`RotationText::from_spec`]), resolved; `label`
+/// (`--from`, `to`, …) names it in errors.
+pub fn resolve_spec(label: &str, spec: &str, unit: AngleUnit) -> Result<DMat3, InputError> {
+    let text = RotationText::from_spec(label, spec)?;
+    Ok(text.resolve(unit, Some(label))?.matrix)
+}
+
 /// A length in a warning: six decimals, or six significant digits in e-notation where it is
 /// huge or tiny.
 fn six_digits(value: f64) -> String {

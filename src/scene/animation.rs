@@ -20,14 +20,21 @@ pub enum AnimationKind {
     Extrinsic,
     /// Euler's theorem: one turn by θ about k.
     EulerTheorem,
+    /// The gimbal driven into lock (θ to 0 or 180°; ±90° for ZYX), where turning φ and ψ
+    /// against each other leaves the frame still, and back out.
+    GimbalLock,
+    /// The three ways from A to B at once: slerp, linear ZYZ and linear ZYX angles.
+    Interpolation,
 }
 
 impl AnimationKind {
-    pub const ALL: [AnimationKind; 4] = [
+    pub const ALL: [AnimationKind; 6] = [
         AnimationKind::Construction,
         AnimationKind::Intrinsic,
         AnimationKind::Extrinsic,
         AnimationKind::EulerTheorem,
+        AnimationKind::GimbalLock,
+        AnimationKind::Interpolation,
     ];
 
     pub fn title(self) -> &'static str {
@@ -36,6 +43,8 @@ impl AnimationKind {
             AnimationKind::Intrinsic => "Intrinsic: z, new y, new z",
             AnimationKind::Extrinsic => "Extrinsic: fixed z, fixed y, fixed z",
             AnimationKind::EulerTheorem => "Euler's theorem: one turn about k",
+            AnimationKind::GimbalLock => "Gimbal lock: θ to the lock and back",
+            AnimationKind::Interpolation => "From A to B: slerp, linear ZYZ, linear ZYX",
         }
     }
 }
@@ -134,9 +143,15 @@ impl AnimationFrame {
                 } else {
                     format!("{}. about the fixed {axis} axis by {angle}", step + 1)
                 };
+                // The same frame as a product Rz(φ′) Ry(θ′) R(ψ′) of the angles turned so far.
+                let [fa, fb, fc] = if intrinsic {
+                    [s0, s1, s2]
+                } else {
+                    [s2, s1, s0]
+                };
                 Animated {
                     rotation,
-                    angles: params.angles,
+                    angles: [phi * fa, theta * fb, psi * fc],
                     steps_done,
                     caption,
                 }
@@ -151,7 +166,68 @@ impl AnimationFrame {
                     caption: format!("one turn about k by θ: {} of {}", deg(angle), deg(aa.angle)),
                 }
             }
+            AnimationKind::GimbalLock => gimbal_lock(params, [s0, s1, s2], step),
+            AnimationKind::Interpolation => {
+                let (from, to) = params.interpolation_ends();
+                let t = self.t.clamp(0.0, 1.0);
+                Animated {
+                    rotation: crate::math::Interpolation::new(from, to, crate::math::Method::Slerp)
+                        .at(t),
+                    angles: params.angles,
+                    steps_done: Vec::new(),
+                    caption: format!(
+                        "slerp, linear ZYZ and linear ZYX from A to B together: t = {}",
+                        crate::shown::fixed(t, 2)
+                    ),
+                }
+            }
         }
+    }
+}
+
+/// How far the outer angles turn against each other at the lock.
+const LOCKED_TURN_DEG: f64 = 60.0;
+
+/// The gimbal-lock story in three equal steps: θ to the nearest lock angle; there φ and ψ
+/// turned against each other (φ + δ with ψ ∓ δ, the sign that keeps the fixed combination,
+/// δ up to 60° and back), which moves two rings and not the frame; θ back again.
+fn gimbal_lock(params: &Params, [s0, s1, s2]: [f64; 3], step: usize) -> Animated {
+    let [phi, theta, psi] = params.angles;
+    let sequence = params.construction.sequence();
+    let lock = sequence
+        .lock_angles()
+        .into_iter()
+        .min_by(|a, b| (a - theta).abs().total_cmp(&(b - theta).abs()))
+        .unwrap_or(0.0);
+    let at_lock = |delta: f64, sign: f64| sequence.compose([phi + delta, lock, psi + sign * delta]);
+    let one_degree = 1f64.to_radians();
+    let sign = if crate::math::max_abs_difference(&at_lock(one_degree, -1.0), &at_lock(0.0, 1.0))
+        < 1e-12
+    {
+        -1.0
+    } else {
+        1.0
+    };
+    let delta = LOCKED_TURN_DEG.to_radians() * (std::f64::consts::PI * s1).sin();
+    let middle = theta + (lock - theta) * (s0 - s2);
+    let angles = [phi + delta, middle, psi + sign * delta];
+    let deg = crate::shown::degrees_label;
+    let fixed = if sign < 0.0 { "φ + ψ" } else { "φ − ψ" };
+    let caption = match step {
+        0 => format!(
+            "1. θ to {}: the inner ring's axis comes onto the outer ring's",
+            deg(lock)
+        ),
+        1 => format!(
+            "2. locked: φ and ψ turn against each other ({fixed} stays), two rings move, the frame does not: a degree of freedom is lost"
+        ),
+        _ => format!("3. θ back to {}: three independent turns again", deg(theta)),
+    };
+    Animated {
+        rotation: sequence.compose(angles),
+        angles,
+        steps_done: Vec::new(),
+        caption,
     }
 }
 
@@ -159,11 +235,15 @@ impl AnimationFrame {
 mod tests {
     use super::*;
     use crate::math::max_abs_difference;
+    use crate::scene::Construction;
 
     #[test]
     fn every_animation_ends_at_the_rotation_and_starts_at_identity() {
         let params = Params::default();
         for kind in AnimationKind::ALL {
+            if kind == AnimationKind::GimbalLock {
+                continue; // It starts at the rotation, not at the identity.
+            }
             let start = AnimationFrame { kind, t: 0.0 }.evaluate(&params);
             assert!(
                 max_abs_difference(&start.rotation, &DMat3::IDENTITY) < 1e-15,
@@ -221,5 +301,46 @@ mod tests {
         assert!(
             (two_thirds.angles[0] - params.angles[0]).abs() < 1e-12 && two_thirds.angles[2] == 0.0
         );
+    }
+
+    #[test]
+    fn gimbal_lock_reaches_the_lock_and_keeps_the_frame_still_there() {
+        for (construction, lock) in [(Construction::Zyz, 0.0), (Construction::Zyx, 90.0)] {
+            let params =
+                Params::from_angles(construction, [30f64, 60.0, 40.0].map(f64::to_radians));
+            let frame = |t: f64| {
+                AnimationFrame {
+                    kind: AnimationKind::GimbalLock,
+                    t,
+                }
+                .evaluate(&params)
+            };
+            let locked = frame(1.0 / 3.0);
+            assert!((locked.angles[1] - f64::to_radians(lock)).abs() < 1e-12);
+            let turning = frame(0.5);
+            assert!(
+                (turning.angles[0] - locked.angles[0]).abs() > 0.5,
+                "{construction:?}"
+            );
+            assert!(max_abs_difference(&turning.rotation, &locked.rotation) < 1e-12);
+            assert!(turning.caption.contains("a degree of freedom is lost"));
+            assert!(max_abs_difference(&frame(1.0).rotation, &params.rotation) < 1e-14);
+            assert!(max_abs_difference(&frame(0.0).rotation, &params.rotation) < 1e-14);
+        }
+    }
+
+    #[test]
+    fn intrinsic_angles_so_far_build_the_frame_of_the_moment() {
+        for kind in [AnimationKind::Intrinsic, AnimationKind::Extrinsic] {
+            for t in [0.2, 0.5, 0.8] {
+                let params = Params::default();
+                let now = AnimationFrame { kind, t }.evaluate(&params);
+                let rebuilt = params.construction.sequence().compose(now.angles);
+                assert!(
+                    max_abs_difference(&rebuilt, &now.rotation) < 1e-14,
+                    "{kind:?} {t}"
+                );
+            }
+        }
     }
 }

@@ -8,175 +8,21 @@
 //! 4. the spin ψ about the axis through Q;
 //! 5. Euler's axis k and the arc a point sweeps turning by θ about it.
 
+use super::Scene;
 use super::animation::AnimationKind;
-use super::camera::Camera;
+use super::builder::{
+    ABOVE_GRID, AXIS_LENGTH, Builder, DASH, EULER_AXIS_LENGTH, FRAME_LENGTH, ON_SPHERE, Turn,
+};
 use super::elements::{Element, ElementSet};
-use super::geometry::{any_perpendicular, end_tangent, swept_arc, swept_arc_about};
+use super::geometry::{any_perpendicular, swept_arc};
 use super::palette::{self, Theme};
 use super::params::{Background, Construction, Params};
-use super::{Cone, Label, Marker, NamedPoint, Polyline, Rgba, Scene};
 use crate::math::AxisAngle;
 use crate::math::lecture::{NORTH_POLE, meridian_point};
 use crate::math::rotation::{ry, rz};
 use crate::math::{Caveat, Readout};
 use crate::shown::degrees_label;
 use glam::DVec3;
-
-/// Curves on the sphere are lifted this much above it, so the tessellated sphere (which
-/// lies inside the true one) never covers them from the front.
-const ON_SPHERE: f64 = 1.004;
-/// The lecture's constructions lie on the sphere too, drawn a little above the grid that
-/// some of them run along (the meridian of the x–z plane).
-const ABOVE_GRID: f64 = 1.008;
-const AXIS_LENGTH: f64 = 1.45;
-const FRAME_LENGTH: f64 = 1.32;
-const EULER_AXIS_LENGTH: f64 = 1.55;
-const DASH: f32 = 0.045;
-
-/// A turn drawn as an arc: about `axis` through `center`, starting along the unit vector
-/// `from` at `radius`, by `angle`.
-#[derive(Clone, Copy)]
-struct Turn {
-    center: DVec3,
-    axis: DVec3,
-    from: DVec3,
-    radius: f64,
-    angle: f64,
-}
-
-struct Builder {
-    scene: Scene,
-    camera: Camera,
-    theme: Theme,
-    /// Whether the rotated frame is shown (its animation steps go with it).
-    frame_shown: bool,
-}
-
-impl Builder {
-    fn line(
-        &mut self,
-        element: Element,
-        points: Vec<DVec3>,
-        color: Rgba,
-        width: f32,
-        dash: Option<f32>,
-    ) {
-        self.scene.lines.push(Polyline {
-            points,
-            color,
-            width,
-            dash,
-            element,
-        });
-    }
-
-    fn cone(&mut self, element: Element, tip: DVec3, direction: DVec3, color: Rgba, size: f64) {
-        self.scene.cones.push(Cone {
-            base: tip - direction * size,
-            apex: tip,
-            radius: size * 0.38,
-            color,
-            element,
-        });
-    }
-
-    /// A shaft from `from` to `to` with an arrowhead at `to`.
-    fn arrow(
-        &mut self,
-        element: Element,
-        from: DVec3,
-        to: DVec3,
-        color: Rgba,
-        width: f32,
-        dash: Option<f32>,
-    ) {
-        let Some(direction) = (to - from).try_normalize() else {
-            return;
-        };
-        let head = 0.11;
-        self.line(
-            element,
-            vec![from, to - direction * head * 0.8],
-            color,
-            width,
-            dash,
-        );
-        self.cone(element, to, direction, color, head);
-    }
-
-    /// An arc with an arrowhead at its end showing the sense of the turn.
-    fn turning_arc(&mut self, element: Element, points: Vec<DVec3>, color: Rgba, width: f32) {
-        if let Some(tangent) = end_tangent(&points) {
-            let tip = *points.last().unwrap_or(&DVec3::ZERO);
-            if points.len() > 6 {
-                self.cone(element, tip, tangent, color, 0.075);
-            }
-        }
-        self.line(element, points, color, width, None);
-    }
-
-    /// A turn's arc with its arrowhead, labelled "name = angle" at its middle, `label_radius`
-    /// from its centre.
-    fn labelled_turn(
-        &mut self,
-        element: Element,
-        turn: Turn,
-        name: &str,
-        color: Rgba,
-        label_radius: f64,
-    ) {
-        let Turn {
-            center,
-            axis,
-            from,
-            radius,
-            angle,
-        } = turn;
-        let arc = swept_arc_about(center, center + from * radius, axis, angle);
-        let label_at =
-            center + crate::math::axis_angle::rodrigues(axis, angle / 2.0) * from * label_radius;
-        self.turning_arc(element, arc, color, 3.0);
-        self.label(
-            element,
-            label_at,
-            format!("{name} = {}", degrees_label(angle)),
-            color,
-            16.0,
-        );
-    }
-
-    fn marker(&mut self, element: Element, position: DVec3, color: Rgba, radius: f32) {
-        self.scene.markers.push(Marker {
-            position,
-            color,
-            radius,
-            element,
-        });
-    }
-
-    fn label(
-        &mut self,
-        element: Element,
-        anchor: DVec3,
-        text: impl Into<String>,
-        color: Rgba,
-        size: f32,
-    ) {
-        self.scene.labels.push(Label {
-            anchor,
-            text: text.into(),
-            color: self.theme.text_tone(color),
-            size,
-            visible: !self.camera.sphere_hides(anchor),
-            beside_radius: false,
-            element,
-        });
-    }
-
-    fn name_point(&mut self, name: &'static str, world: DVec3) {
-        self.scene.named_points.push(NamedPoint { name, world });
-    }
-}
 
 /// Builds the figure for a viewport of this aspect ratio (width / height).
 pub fn build_scene(params: &Params, aspect: f64) -> Scene {
@@ -286,6 +132,20 @@ pub fn build_scene(params: &Params, aspect: f64) -> Scene {
     if show.contains(Element::EulerAxis) {
         euler_axis(&mut b, &axis_angle);
     }
+    if show.contains(Element::Gimbal) {
+        super::gimbal::gimbal(&mut b, construction, [phi, theta, psi]);
+    }
+    if show.contains(Element::Interpolation) {
+        let (from, to) = params.interpolation_ends();
+        let moment = params
+            .animation
+            .filter(|a| a.kind == AnimationKind::Interpolation)
+            .map(|a| a.t.clamp(0.0, 1.0));
+        super::interpolation_paths::interpolation(&mut b, from, to, moment);
+    }
+    if let Some(target) = params.ghost {
+        ghost_frame(&mut b, &target);
+    }
     if show.contains(Element::Pole) {
         b.marker(Element::Pole, NORTH_POLE, b.theme.ink, 5.0);
         b.label(Element::Pole, NORTH_POLE * 1.09, "N", b.theme.ink, 18.0);
@@ -314,9 +174,23 @@ fn shown_while_animating(params: &Params) -> ElementSet {
                 &[Element::Path, Element::Spin, Element::EulerAxis]
             }
             AnimationKind::EulerTheorem => &[Element::Path, Element::Spin],
+            AnimationKind::GimbalLock => &[Element::Path, Element::Spin, Element::EulerAxis],
+            AnimationKind::Interpolation => &[
+                Element::Frame,
+                Element::Path,
+                Element::Spin,
+                Element::EulerAxis,
+                Element::Gimbal,
+            ],
         };
         for e in hidden {
             show.set(*e, false);
+        }
+        // The story's own element shows while it plays.
+        match frame.kind {
+            AnimationKind::GimbalLock => show.set(Element::Gimbal, true),
+            AnimationKind::Interpolation => show.set(Element::Interpolation, true),
+            _ => {}
         }
     }
     show
@@ -342,6 +216,33 @@ fn steps_done(b: &mut Builder, frames: &[glam::DMat3]) {
                 Some(DASH * 0.5),
             );
         }
+    }
+}
+
+/// A target orientation as a ghost frame: faint, thin and finely dashed, labelled with
+/// primes (n′, o′, a′) so it is not taken for the frame itself.
+fn ghost_frame(b: &mut Builder, target: &glam::DMat3) {
+    for (name, column, hex) in [
+        ("n′", target.x_axis, palette::X),
+        ("o′", target.y_axis, palette::Y),
+        ("a′", target.z_axis, palette::Z),
+    ] {
+        let faint = palette::with_alpha(b.theme.hue(hex), 0.5);
+        b.arrow(
+            Element::Frame,
+            DVec3::ZERO,
+            column * FRAME_LENGTH,
+            faint,
+            2.0,
+            Some(DASH * 0.4),
+        );
+        b.label(
+            Element::Frame,
+            column * (FRAME_LENGTH + 0.1),
+            name,
+            faint,
+            16.0,
+        );
     }
 }
 
@@ -583,6 +484,7 @@ fn notes(b: &mut Builder, readout: &Readout, sequence: crate::math::Sequence) {
 mod tests {
     use super::*;
     use crate::math::lecture::north_pole_image;
+    use crate::scene::Polyline;
     use std::f64::consts::PI;
 
     fn lines_of(scene: &Scene, element: Element) -> Vec<&Polyline> {

@@ -27,6 +27,8 @@ pub enum Element {
     Path,
     Spin,
     EulerAxis,
+    Gimbal,
+    Interpolation,
     Labels,
 }
 
@@ -51,6 +53,12 @@ impl Element {
             Element::Path => "N's path to Q: θ down the meridian, φ along the latitude",
             Element::Spin => "the spin ψ about Q",
             Element::EulerAxis => "Euler's axis k and the turn θ about it",
+            Element::Gimbal => {
+                "three nested rings, one per angle, the frame fixed to the inner one"
+            }
+            Element::Interpolation => {
+                "the frame's path from --from to --to by slerp and by linear ZYZ and ZYX angles"
+            }
             Element::Labels => "text labels",
         }
     }
@@ -94,11 +102,23 @@ pub struct ElementSet(u16);
 
 impl Default for ElementSet {
     fn default() -> Self {
-        ElementSet::all()
+        ElementSet::standard()
     }
 }
 
 impl ElementSet {
+    /// Elements drawn only when asked for: they tell stories of their own.
+    pub const ON_REQUEST: &'static [Element] = &[Element::Gimbal, Element::Interpolation];
+
+    /// What a figure shows unless told otherwise: every element but those on request.
+    pub fn standard() -> ElementSet {
+        let mut set = ElementSet::all();
+        for &e in ElementSet::ON_REQUEST {
+            set.set(e, false);
+        }
+        set
+    }
+
     pub fn all() -> ElementSet {
         ElementSet((1 << Element::ALL.len()) - 1)
     }
@@ -170,8 +190,10 @@ mod tests {
             ElementSet::parse_list("sphere,bogus")
                 .unwrap_err()
                 .to_string(),
-            "unknown element 'bogus' (known: sphere, grid, axes, frame, pole, q, path, spin, euler-axis, labels)"
+            "unknown element 'bogus' (known: sphere, grid, axes, frame, pole, q, path, spin, euler-axis, gimbal, interpolation, labels)"
         );
-        assert_eq!(ElementSet::all().names().split(',').count(), 10);
+        assert_eq!(ElementSet::all().names().split(',').count(), 12);
+        assert!(!ElementSet::default().contains(Element::Gimbal));
+        assert!(ElementSet::default().contains(Element::Labels));
     }
 }

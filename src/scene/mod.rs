@@ -3,9 +3,12 @@
 
 pub mod animation;
 pub mod build;
+mod builder;
 pub mod camera;
 pub mod elements;
 pub mod geometry;
+pub mod gimbal;
+pub mod interpolation_paths;
 pub mod palette;
 pub mod params;
 

@@ -103,6 +103,12 @@ pub struct Params {
     pub background: Background,
     /// A moment of an animation, when one is playing (the window only).
     pub animation: Option<super::animation::AnimationFrame>,
+    /// Where the interpolation element's paths start (`--from`; the identity by default).
+    pub interpolation_from: DMat3,
+    /// Where they end (`--to`); `None` for the rotation itself.
+    pub interpolation_to: Option<DMat3>,
+    /// A target orientation drawn as a faint ghost frame (an exercise's).
+    pub ghost: Option<DMat3>,
 }
 
 impl Default for Params {
@@ -118,10 +124,13 @@ impl Params {
             rotation: construction.sequence().compose(angles),
             construction,
             angles,
-            show: ElementSet::all(),
+            show: ElementSet::standard(),
             camera: Camera::default(),
             background: Background::White,
             animation: None,
+            interpolation_from: DMat3::IDENTITY,
+            interpolation_to: None,
+            ghost: None,
         }
     }
 
@@ -138,6 +147,14 @@ impl Params {
             angles: self.construction.sequence().decompose(&rotation).angles,
             ..self
         }
+    }
+
+    /// The two ends of the interpolation element's paths.
+    pub fn interpolation_ends(&self) -> (DMat3, DMat3) {
+        (
+            self.interpolation_from,
+            self.interpolation_to.unwrap_or(self.rotation),
+        )
     }
 
     /// Keeps the rotation, drawn with another construction.
