@@ -9,6 +9,7 @@ pub mod figure_format;
 pub mod input;
 pub mod interpolate;
 pub mod math;
+pub mod practice;
 pub mod probe;
 pub mod projected;
 pub mod render;

@@ -1,0 +1,202 @@
+//! Exercises with feedback for a student working alone: find the angles of a ghost frame,
+//! read θ and k off a matrix, predict Q. Generation from a seed (so a teacher can hand a
+//! class the same set), checking, hints, and a running score; pure, no egui, no wgpu.
+
+pub mod exercise;
+
+pub use exercise::{Answer, Degenerate, Exercise, Feedback, Kind, UnknownKind};
+
+use crate::math::axis_angle::rodrigues;
+use crate::scene::Construction;
+use glam::DVec3;
+use std::f64::consts::PI;
+
+/// Every fourth exercise is a degenerate case, on purpose.
+pub const DEGENERATE_EVERY: u64 = 4;
+
+/// SplitMix64: a tiny generator whose sequence is fixed by this code, not by a crate's
+/// version, so a seed gives the same exercises everywhere and for ever.
+#[derive(Clone, Debug)]
+struct SplitMix(u64);
+
+impl SplitMix {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// A whole number in `low..=high`.
+    fn between(&mut self, low: i64, high: i64) -> i64 {
+        low + (self.next() % (high - low + 1) as u64) as i64
+    }
+
+    /// A multiple of 5° in `low..=high` degrees, as radians.
+    fn angle(&mut self, low: i64, high: i64) -> f64 {
+        (self.between(low / 5, high / 5) as f64 * 5.0).to_radians()
+    }
+}
+
+/// The exercise at `index` of the set for `seed` and these kinds (taken in turn).
+pub fn exercise(kinds: &[Kind], seed: u64, index: u64) -> Exercise {
+    let kinds = if kinds.is_empty() { Kind::ALL } else { kinds };
+    let kind = kinds[(index % kinds.len() as u64) as usize];
+    let mut rng = SplitMix(seed ^ index.wrapping_mul(0xD1B5_4A32_D192_ED03));
+    // Which degenerate case, cycling through those the kind has.
+    let special =
+        (index % DEGENERATE_EVERY == DEGENERATE_EVERY - 1).then_some(index / DEGENERATE_EVERY);
+    match kind {
+        Kind::FindAngles => {
+            let construction = if rng.next() % 2 == 0 {
+                Construction::Zyz
+            } else {
+                Construction::Zyx
+            };
+            let (phi, psi) = (rng.angle(0, 355), rng.angle(0, 355));
+            let theta = match (special, construction) {
+                (Some(n), Construction::Zyz) => [0.0, PI][(n % 2) as usize],
+                (Some(_), Construction::Zyx) => 90f64.to_radians(),
+                (None, Construction::Zyz) => rng.angle(15, 165),
+                (None, Construction::Zyx) => rng.angle(-75, 75),
+            };
+            let angles = [phi, theta, psi];
+            Exercise::FindAngles {
+                construction,
+                angles,
+                target: construction.sequence().compose(angles),
+                degenerate: special.map(|_| Degenerate::GimbalLock),
+            }
+        }
+        Kind::ReadMatrix => {
+            let axis = random_axis(&mut rng);
+            let (angle, degenerate) = match special {
+                Some(n) if n % 2 == 0 => (180f64.to_radians(), Some(Degenerate::HalfTurn)),
+                Some(_) => (0.0, Some(Degenerate::NoTurn)),
+                None => (rng.angle(20, 170), None),
+            };
+            Exercise::ReadMatrix {
+                matrix: rodrigues(axis, angle),
+                degenerate,
+            }
+        }
+        Kind::PredictQ => {
+            let phi = rng.angle(0, 355);
+            let theta = match special {
+                Some(n) => [0.0, PI][(n % 2) as usize],
+                None => rng.angle(10, 170),
+            };
+            Exercise::PredictQ { phi, theta }
+        }
+    }
+}
+
+/// A unit axis with small whole-number components (so it can be recognised when read off).
+fn random_axis(rng: &mut SplitMix) -> DVec3 {
+    loop {
+        let v = DVec3::new(
+            rng.between(-2, 2) as f64,
+            rng.between(-2, 2) as f64,
+            rng.between(-2, 2) as f64,
+        );
+        if let Some(axis) = v.try_normalize() {
+            return axis;
+        }
+    }
+}
+
+/// The running score.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Score {
+    /// Exercises solved without Reveal.
+    pub solved: u32,
+    /// Exercises finished (solved, revealed, or skipped with Next).
+    pub done: u32,
+    /// Hints taken in all.
+    pub hints: u32,
+}
+
+impl Score {
+    pub fn text(&self) -> String {
+        format!(
+            "Score: {} of {} solved ({} hints)",
+            self.solved, self.done, self.hints
+        )
+    }
+}
+
+/// A practice session: the set, where the student is in it, and how it is going.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Session {
+    pub kinds: Vec<Kind>,
+    pub seed: u64,
+    pub index: u64,
+    pub current: Exercise,
+    /// How many of the current exercise's hints are shown.
+    pub hints_shown: usize,
+    pub revealed: bool,
+    pub solved: bool,
+    /// The last check's feedback.
+    pub feedback: Option<Feedback>,
+    pub score: Score,
+}
+
+impl Session {
+    /// `kinds` empty means all of them.
+    pub fn new(kinds: &[Kind], seed: u64) -> Session {
+        let kinds = if kinds.is_empty() {
+            Kind::ALL.to_vec()
+        } else {
+            kinds.to_vec()
+        };
+        Session {
+            current: exercise(&kinds, seed, 0),
+            kinds,
+            seed,
+            index: 0,
+            hints_shown: 0,
+            revealed: false,
+            solved: false,
+            feedback: None,
+            score: Score::default(),
+        }
+    }
+
+    /// Checks an answer; the first solve of an exercise counts in the score, unless it was
+    /// revealed first.
+    pub fn check(&mut self, answer: &Answer) -> &Feedback {
+        let feedback = self.current.check(answer);
+        if feedback.solved && !self.solved && !self.revealed {
+            self.solved = true;
+            self.score.solved += 1;
+        }
+        self.feedback.insert(feedback)
+    }
+
+    /// The hints shown so far, one more each call while there are more.
+    pub fn hint(&mut self) {
+        if self.hints_shown < self.current.hints().len() {
+            self.hints_shown += 1;
+            self.score.hints += 1;
+        }
+    }
+
+    pub fn reveal(&mut self) {
+        self.revealed = true;
+    }
+
+    /// On to the next exercise; this one counts as done.
+    pub fn next(&mut self) {
+        self.score.done += 1;
+        self.index += 1;
+        self.current = exercise(&self.kinds, self.seed, self.index);
+        self.hints_shown = 0;
+        self.revealed = false;
+        self.solved = false;
+        self.feedback = None;
+    }
+}
+
+#[cfg(test)]
+mod tests;
