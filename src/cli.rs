@@ -58,8 +58,36 @@ pub enum Command {
     Render(Box<RenderArgs>),
     /// Open the interactive window (what `eulerlab` with no command does)
     View(Box<ViewArgs>),
+    /// Practise alone: find the angles of a target frame, read θ and k off a matrix, predict Q (opens the window)
+    Practice(PracticeArgs),
     /// Print the orientations from one rotation to another: slerp, or linear in ZYZ or ZYX angles
     Interpolate(InterpolateArgs),
+}
+
+/// The window's own options, shared by `view` and `practice`.
+#[derive(Debug, Default, Args)]
+pub struct WindowArgs {
+    /// Write the whole window (panel and view) as PNG when --exit-after-frames is reached
+    #[arg(long, value_name = "FILE.png", requires = "exit_after_frames")]
+    pub screenshot: Option<PathBuf>,
+    /// Close the window after this many frames
+    #[arg(long, value_name = "N")]
+    pub exit_after_frames: Option<u64>,
+    /// The window's size in logical pixels [default: 1280x800]
+    #[arg(long, value_name = "WxH")]
+    pub window_size: Option<String>,
+}
+
+#[derive(Debug, Args)]
+pub struct PracticeArgs {
+    /// find-angles, read-matrix, predict-q, or all (in turn) [default: all]
+    #[arg(long, value_name = "KIND")]
+    pub kind: Option<String>,
+    /// The same seed gives the same exercises, in the same order, on every machine [default: a new one each time]
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    pub seed: Option<String>,
+    #[command(flatten)]
+    pub window: WindowArgs,
 }
 
 #[derive(Debug, Args)]
@@ -91,15 +119,8 @@ pub struct ViewArgs {
     /// Angles of the rotation are in radians (default: degrees)
     #[arg(long)]
     pub radians: bool,
-    /// Write the whole window (panel and view) as PNG when --exit-after-frames is reached
-    #[arg(long, value_name = "FILE.png", requires = "exit_after_frames")]
-    pub screenshot: Option<PathBuf>,
-    /// Close the window after this many frames
-    #[arg(long, value_name = "N")]
-    pub exit_after_frames: Option<u64>,
-    /// The window's size in logical pixels [default: 1280x800]
-    #[arg(long, value_name = "WxH")]
-    pub window_size: Option<String>,
+    #[command(flatten)]
+    pub window: WindowArgs,
     /// Play an animation on opening: construction, intrinsic, extrinsic, euler-turn, gimbal-lock, interpolation, or all (in turn)
     #[arg(long, value_name = "KIND")]
     pub play: Option<String>,
@@ -151,6 +172,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
         },
         Some(Command::View(args)) => view(&args),
         Some(Command::Interpolate(args)) => interpolate(&args),
+        Some(Command::Practice(args)) => practice(&args),
         None => view(&ViewArgs::default()),
     }
 }
@@ -313,13 +335,6 @@ fn view(args: &ViewArgs) -> Result<(), Failure> {
     };
     let spec = options.resolve().map_err(Failure::input)?;
     spec.warnings.iter().for_each(|w| warn(w));
-    let size = match &args.window_size {
-        Some(text) => crate::input::parse_size("--window-size", text).map_err(Failure::input)?,
-        None => (1280, 800),
-    };
-    if let Some(path) = &args.screenshot {
-        check_writable(path).map_err(Failure::input)?;
-    }
     let mut state = crate::ui::PanelState::new(spec.params);
     if let Some(name) = &args.play {
         let stories = match name.trim() {
@@ -339,6 +354,18 @@ fn view(args: &ViewArgs) -> Result<(), Failure> {
         };
         state.animation.play(&stories, args.repeat);
     }
+    open_window(state, &args.window)
+}
+
+/// Opens the window on `state`, with its screenshot and size options checked first.
+fn open_window(state: crate::ui::PanelState, args: &WindowArgs) -> Result<(), Failure> {
+    let size = match &args.window_size {
+        Some(text) => crate::input::parse_size("--window-size", text).map_err(Failure::input)?,
+        None => (1280, 800),
+    };
+    if let Some(path) = &args.screenshot {
+        check_writable(path).map_err(Failure::input)?;
+    }
     crate::app::run(crate::app::ViewOptions {
         state,
         screenshot: args.screenshot.clone(),
@@ -346,4 +373,40 @@ fn view(args: &ViewArgs) -> Result<(), Failure> {
         size,
     })
     .map_err(Failure::failed)
+}
+
+/// `--kind` and `--seed` of `practice`, checked; a new seed from the clock where none is given.
+pub fn practice_set(
+    args: &PracticeArgs,
+) -> Result<(Vec<crate::practice::Kind>, u64), crate::input::InputError> {
+    use crate::input::InputError;
+    let kinds = match args.kind.as_deref().map(str::trim) {
+        None | Some("all") => Vec::new(),
+        Some(name) => vec![
+            name.parse::<crate::practice::Kind>()
+                .map_err(|e| InputError::invalid("--kind", e.to_string()))?,
+        ],
+    };
+    let seed = match &args.seed {
+        Some(text) => text.trim().parse::<u64>().map_err(|_| {
+            InputError::invalid(
+                "--seed",
+                format!(
+                    "'{}' is not a whole number from 0 to {}",
+                    crate::shown::shown_text(text),
+                    u64::MAX
+                ),
+            )
+        })?,
+        None => std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_secs() % 100_000),
+    };
+    Ok((kinds, seed))
+}
+
+fn practice(args: &PracticeArgs) -> Result<(), Failure> {
+    let (kinds, seed) = practice_set(args).map_err(Failure::input)?;
+    let practice = crate::ui::practice::PracticeState::new(&kinds, seed);
+    open_window(crate::ui::PanelState::practising(practice), &args.window)
 }

@@ -256,3 +256,78 @@ fn the_screenshot_button_writes_the_view_with_provenance() {
     let chunks = eulerlab::export::png::read_text_chunks(&bytes).unwrap();
     assert!(chunks.iter().any(|(k, _)| k == "eulerlab:params"));
 }
+
+/// `eulerlab practice` opens the window in Practice mode: under a display, a screenshot of
+/// each kind, kept as `target/tmp/practice-KIND.png`; without one, the no-display message.
+#[test]
+fn practice_opens_each_kind_and_saves_what_it_draws() {
+    if std::env::var_os("DISPLAY").is_none() {
+        assert!(
+            !tools_required(),
+            "no DISPLAY, and EULERLAB_REQUIRE_TOOLS=1: run the tests under Xvfb"
+        );
+        println!("no DISPLAY: practice's window is not opened (run under xvfb-run -a)");
+        return;
+    }
+    for kind in ["find-angles", "read-matrix", "predict-q"] {
+        let png =
+            std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("practice-{kind}.png"));
+        let out = eulerlab()
+            .args([
+                "practice",
+                "--kind",
+                kind,
+                "--seed",
+                "3",
+                "--window-size",
+                "1024x640",
+            ])
+            .args(["--exit-after-frames", "5", "--screenshot"])
+            .arg(&png)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "practice --kind {kind}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let image = image::open(&png).unwrap().to_rgba8();
+        assert_panel_and_view(&image);
+    }
+}
+
+#[test]
+fn bad_practice_flags_are_input_errors() {
+    for (args, needle) in [
+        (
+            &["practice", "--kind", "angles"][..],
+            "--kind: unknown kind 'angles'",
+        ),
+        (
+            &["practice", "--seed", "abc"][..],
+            "--seed: 'abc' is not a whole number",
+        ),
+        (
+            &["practice", "--seed", "-1"][..],
+            "--seed: '-1' is not a whole number",
+        ),
+        (
+            &["practice", "--screenshot", "p.png"][..],
+            "--exit-after-frames",
+        ),
+        (
+            &["practice", "--window-size", "0x5", "--kind", "all"][..],
+            "--window-size",
+        ),
+    ] {
+        let out = eulerlab()
+            .env_remove("DISPLAY")
+            .args(args)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}

@@ -49,7 +49,7 @@ pub fn exercise(kinds: &[Kind], seed: u64, index: u64) -> Exercise {
         (index % DEGENERATE_EVERY == DEGENERATE_EVERY - 1).then_some(index / DEGENERATE_EVERY);
     match kind {
         Kind::FindAngles => {
-            let construction = if rng.next() % 2 == 0 {
+            let construction = if rng.next().is_multiple_of(2) {
                 Construction::Zyz
             } else {
                 Construction::Zyx
@@ -117,15 +117,6 @@ pub struct Score {
     pub hints: u32,
 }
 
-impl Score {
-    pub fn text(&self) -> String {
-        format!(
-            "Score: {} of {} solved ({} hints)",
-            self.solved, self.done, self.hints
-        )
-    }
-}
-
 /// A practice session: the set, where the student is in it, and how it is going.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Session {
@@ -180,6 +171,16 @@ impl Session {
             self.hints_shown += 1;
             self.score.hints += 1;
         }
+    }
+
+    /// The running score, the exercise in hand counted among those tried.
+    pub fn score_text(&self) -> String {
+        format!(
+            "Score: {} solved of {} ({} hints)",
+            self.score.solved,
+            self.index + 1,
+            self.score.hints
+        )
     }
 
     pub fn reveal(&mut self) {

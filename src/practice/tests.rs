@@ -259,7 +259,7 @@ fn the_session_keeps_score() {
             hints: 2
         }
     );
-    assert_eq!(s.score.text(), "Score: 1 of 2 solved (2 hints)");
+    assert_eq!(s.score_text(), "Score: 1 solved of 3 (2 hints)");
     assert_eq!(s.hints_shown, 0);
     assert!(s.feedback.is_none());
 }

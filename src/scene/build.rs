@@ -155,7 +155,12 @@ pub fn build_scene(params: &Params, aspect: f64) -> Scene {
         b.label(Element::Q, q * 1.08, "Q", b.theme.ink, 18.0);
         b.scene.labels.last_mut().expect("just added").beside_radius = true;
     }
-    notes(&mut b, &readout, params.construction.sequence());
+    notes(
+        &mut b,
+        &readout,
+        params.construction.sequence(),
+        show.contains(Element::EulerAxis),
+    );
     if !show.contains(Element::Labels) {
         b.scene.labels.clear();
         b.scene.notes.clear();
@@ -457,8 +462,12 @@ fn euler_axis(b: &mut Builder, axis_angle: &AxisAngle) {
 }
 
 /// What the formulas cannot say at the singular places, as captions.
-fn notes(b: &mut Builder, readout: &Readout, sequence: crate::math::Sequence) {
+/// Euler's theorem's captions go with its element.
+fn notes(b: &mut Builder, readout: &Readout, sequence: crate::math::Sequence, euler_axis: bool) {
     for caveat in readout.caveats(sequence) {
+        if !euler_axis && matches!(caveat, Caveat::NoAxis | Caveat::HalfTurn) {
+            continue;
+        }
         b.scene.notes.push(match caveat {
             Caveat::GimbalLock {
                 sequence,

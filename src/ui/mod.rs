@@ -2,6 +2,7 @@
 //! wgpu in it, so it is tested with egui_kittest without a GPU.
 
 pub mod animation;
+pub mod practice;
 pub mod readouts;
 pub mod rotation_editor;
 
@@ -33,6 +34,8 @@ pub struct PanelState {
     /// The last thing worth telling (a screenshot written, its error).
     pub status: Option<String>,
     pub show_help: bool,
+    /// Practice mode's session, when the window was opened for practice.
+    pub practice: Option<practice::PracticeState>,
 }
 
 impl Default for PanelState {
@@ -51,14 +54,29 @@ impl PanelState {
             screenshot_requested: false,
             status: None,
             show_help: false,
+            practice: None,
         }
+    }
+
+    /// The panel in Practice mode, its first exercise set up.
+    pub fn practising(practice: practice::PracticeState) -> PanelState {
+        let mut state = PanelState::default();
+        practice.start(&mut state.params, &mut state.editor);
+        state.practice = Some(practice);
+        state
     }
 
     /// Back to the lecture's example, keeping the window's size and the unit.
     pub fn reset(&mut self) {
         let unit = self.editor.unit;
+        let practice = self.practice.take();
         *self = PanelState::default();
         self.editor = RotationEditor::new(&self.params, unit);
+        if let Some(practice) = practice {
+            // In practice, back to the start of the same exercise.
+            practice.start(&mut self.params, &mut self.editor);
+            self.practice = Some(practice);
+        }
     }
 
     /// Looks from a preset direction.
@@ -74,9 +92,13 @@ impl PanelState {
 
     /// The parameters the view draws now (the animation's moment included).
     pub fn shown(&self) -> Params {
-        Params {
+        let params = Params {
             animation: self.animation.frame(),
             ..self.params
+        };
+        match &self.practice {
+            Some(practice) => practice.shown(&params),
+            None => params,
         }
     }
 }
@@ -87,17 +109,25 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
     egui::ScrollArea::vertical()
         .auto_shrink([false, false])
         .show(ui, |ui| {
-            ui.heading("Rotation");
-            state.editor.ui(ui, &mut state.params);
-            ui.separator();
-            let readout = crate::math::Readout::of(&state.params.rotation);
-            readouts::readouts(ui, &readout, state.editor.unit);
-            ui.separator();
-            egui::CollapsingHeader::new("The lecture's steps, with numbers")
-                .default_open(true)
-                .show(ui, |ui| {
-                    readouts::lecture_steps(ui, &readout, state.editor.unit)
-                });
+            match &mut state.practice {
+                // The readouts would give the answers away: the exercise takes their place.
+                Some(practice) => {
+                    practice::practice_ui(ui, practice, &mut state.params, &mut state.editor)
+                }
+                None => {
+                    ui.heading("Rotation");
+                    state.editor.ui(ui, &mut state.params);
+                    ui.separator();
+                    let readout = crate::math::Readout::of(&state.params.rotation);
+                    readouts::readouts(ui, &readout, state.editor.unit);
+                    ui.separator();
+                    egui::CollapsingHeader::new("The lecture's steps, with numbers")
+                        .default_open(true)
+                        .show(ui, |ui| {
+                            readouts::lecture_steps(ui, &readout, state.editor.unit)
+                        });
+                }
+            }
             ui.separator();
             egui::CollapsingHeader::new("Animation")
                 .default_open(true)

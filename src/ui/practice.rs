@@ -1,0 +1,214 @@
+//! The panel's Practice mode: the exercise, what the student types or moves, the live
+//! feedback, hints one at a time, Reveal, Next and the score; and the scene each exercise
+//! shows (the ghost target, Q hidden until it is found).
+
+use super::readouts::matrix_grid;
+use super::rotation_editor::{InputMode, RotationEditor};
+use crate::input::InputError;
+use crate::input::rotation::{AngleUnit, parse_numbers};
+use crate::practice::{Answer, Exercise, Kind, Session};
+use crate::scene::{Construction, Element, Params};
+use glam::{DMat3, DVec3};
+
+/// The session and the fields being typed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PracticeState {
+    pub session: Session,
+    /// Read the matrix: θ as typed (in the panel's unit).
+    pub angle_text: String,
+    /// Read the matrix: k as typed.
+    pub axis_text: String,
+    /// Predict Q: Q as typed.
+    pub point_text: String,
+    /// What is wrong with what was typed.
+    pub input_error: Option<String>,
+}
+
+impl PracticeState {
+    pub fn new(kinds: &[Kind], seed: u64) -> PracticeState {
+        PracticeState {
+            session: Session::new(kinds, seed),
+            angle_text: String::new(),
+            axis_text: String::new(),
+            point_text: String::new(),
+            input_error: None,
+        }
+    }
+
+    /// Sets the figure and the sliders up for the current exercise.
+    pub fn start(&self, params: &mut Params, editor: &mut RotationEditor) {
+        let keep = *params;
+        *params = match &self.session.current {
+            // The student starts from no turn, in the exercise's convention.
+            Exercise::FindAngles { construction, .. } => {
+                Params::from_angles(*construction, [0.0; 3])
+            }
+            e => Params::from_matrix(e.rotation()),
+        }
+        .keeping_view_of(&keep);
+        let mode = match params.construction {
+            Construction::Zyz => InputMode::Zyz,
+            Construction::Zyx => InputMode::Zyx,
+        };
+        editor.set_mode(mode, params);
+    }
+
+    /// The figure as the exercise shows it: the ghost target, and what would give the
+    /// answer away hidden until it is solved or revealed.
+    pub fn shown(&self, params: &Params) -> Params {
+        let mut shown = *params;
+        let done = self.session.solved || self.session.revealed;
+        // The frames (and the ghost) tell the story; the construction's arcs would crowd it.
+        shown.show.set(Element::Path, false);
+        shown.show.set(Element::Spin, false);
+        match &self.session.current {
+            Exercise::FindAngles { target, .. } => {
+                shown.ghost = Some(*target);
+                shown.show.set(Element::EulerAxis, false);
+            }
+            Exercise::ReadMatrix { .. } => shown.show.set(Element::EulerAxis, done),
+            Exercise::PredictQ { .. } => {
+                for e in [Element::Q, Element::Frame] {
+                    shown.show.set(e, done);
+                }
+                shown.show.set(Element::EulerAxis, false);
+                shown.show.set(Element::Pole, true);
+            }
+        }
+        shown
+    }
+
+    /// Checks what was typed (read the matrix, predict Q) in the panel's unit.
+    pub fn check_typed(&mut self, unit: AngleUnit) {
+        match self.typed_answer(unit) {
+            Ok(answer) => {
+                self.input_error = None;
+                self.session.check(&answer);
+            }
+            Err(e) => self.input_error = Some(e.to_string()),
+        }
+    }
+
+    fn typed_answer(&self, unit: AngleUnit) -> Result<Answer, InputError> {
+        match self.session.current {
+            Exercise::PredictQ { .. } => {
+                let q = parse_numbers::<3>("Q", &self.point_text, "X,Y,Z")?;
+                Ok(Answer::Point(DVec3::from_array(q)))
+            }
+            _ => {
+                let [angle] = parse_numbers::<1>("θ", &self.angle_text, "THETA")?;
+                // At θ = 0 any axis is right, so an empty k is allowed there and checked.
+                let axis = if self.axis_text.trim().is_empty() {
+                    DVec3::ZERO
+                } else {
+                    DVec3::from_array(parse_numbers::<3>("k", &self.axis_text, "KX,KY,KZ")?)
+                };
+                Ok(Answer::AxisAngle {
+                    angle: unit.to_radians(angle),
+                    axis,
+                })
+            }
+        }
+    }
+
+    /// On to the next exercise, its fields empty and its scene set up.
+    pub fn next(&mut self, params: &mut Params, editor: &mut RotationEditor) {
+        self.session.next();
+        self.angle_text.clear();
+        self.axis_text.clear();
+        self.point_text.clear();
+        self.input_error = None;
+        self.start(params, editor);
+    }
+}
+
+/// The Practice section of the panel.
+pub fn practice_ui(
+    ui: &mut egui::Ui,
+    practice: &mut PracticeState,
+    params: &mut Params,
+    editor: &mut RotationEditor,
+) {
+    let exercise = practice.session.current.clone();
+    ui.heading(format!(
+        "Practice: {} (set {}, no. {})",
+        exercise.kind().title(),
+        practice.session.seed,
+        practice.session.index + 1
+    ));
+    ui.label(exercise.prompt());
+    match &exercise {
+        Exercise::FindAngles { .. } => {
+            editor.ui(ui, params);
+            // Feedback follows the sliders, live.
+            practice.session.check(&Answer::Rotation(params.rotation));
+        }
+        Exercise::ReadMatrix { matrix, .. } => {
+            ui.label("R =");
+            matrix_grid(ui, "practice matrix", matrix, true);
+            typed_field(ui, "θ", &mut practice.angle_text, "e.g. 120");
+            typed_field(ui, "k", &mut practice.axis_text, "e.g. 1, 1, 0");
+            if ui.button("Check").clicked() {
+                practice.check_typed(editor.unit);
+            }
+        }
+        Exercise::PredictQ { .. } => {
+            typed_field(ui, "Q", &mut practice.point_text, "x, y, z");
+            if ui.button("Check").clicked() {
+                practice.check_typed(editor.unit);
+            }
+        }
+    }
+    if let Some(error) = &practice.input_error {
+        ui.colored_label(ui.visuals().error_fg_color, error);
+    }
+    if let Some(feedback) = &practice.session.feedback {
+        let color = if feedback.solved {
+            egui::Color32::from_rgb(0, 120, 80)
+        } else {
+            ui.visuals().warn_fg_color
+        };
+        ui.colored_label(color, &feedback.message);
+    }
+    let hints = exercise.hints();
+    for (i, hint) in hints.iter().take(practice.session.hints_shown).enumerate() {
+        ui.label(format!("Hint {}: {hint}", i + 1));
+    }
+    if practice.session.revealed {
+        ui.strong(format!("Answer: {}", exercise.solution()));
+    }
+    ui.horizontal(|ui| {
+        let more = practice.session.hints_shown < hints.len();
+        let label = format!("Hint ({} of {})", practice.session.hints_shown, hints.len());
+        if ui.add_enabled(more, egui::Button::new(label)).clicked() {
+            practice.session.hint();
+        }
+        if ui.button("Reveal").clicked() {
+            practice.session.reveal();
+        }
+        if ui.button("Next").clicked() {
+            practice.next(params, editor);
+        }
+    });
+    ui.label(practice.session.score_text());
+}
+
+fn typed_field(ui: &mut egui::Ui, name: &str, text: &mut String, hint: &str) {
+    ui.horizontal(|ui| {
+        let label = ui.label(name);
+        ui.add(
+            egui::TextEdit::singleline(text)
+                .hint_text(hint)
+                .desired_width(160.0),
+        )
+        .labelled_by(label.id);
+    });
+}
+
+/// The target of a find-the-angles exercise, for tests and the window.
+pub fn target_of(practice: &PracticeState) -> Option<DMat3> {
+    match practice.session.current {
+        Exercise::FindAngles { target, .. } => Some(target),
+        _ => None,
+    }
+}

@@ -1,0 +1,194 @@
+//! Practice mode driven as a student drives it, through egui_kittest: an exercise solved with
+//! the sliders, a wrong answer and its feedback, hints one at a time, a gimbal-lock target
+//! accepted along its family, bad typed input, Reveal, and the score.
+
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use eulerlab::practice::{Exercise, Kind};
+use eulerlab::ui::practice::PracticeState;
+use eulerlab::ui::{PanelState, panel};
+
+fn shows(harness: &Harness<'_, PanelState>, text: &str) -> bool {
+    harness.query_all_by_label_contains(text).next().is_some()
+}
+
+fn harness(kind: Kind, seed: u64) -> Harness<'static, PanelState> {
+    Harness::builder()
+        .with_context_setup(eulerlab::render::fonts::install)
+        .with_size(egui::vec2(520.0, 1400.0))
+        .build_ui_state(
+            |ui, state: &mut PanelState| panel(state, ui),
+            PanelState::practising(PracticeState::new(&[kind], seed)),
+        )
+}
+
+fn current(harness: &Harness<'_, PanelState>) -> Exercise {
+    harness
+        .state()
+        .practice
+        .as_ref()
+        .unwrap()
+        .session
+        .current
+        .clone()
+}
+
+/// Moves the practice on to its next exercise, as the Next button does.
+fn skip(harness: &mut Harness<'_, PanelState>) {
+    harness.get_by_label("Next").click();
+    harness.run();
+}
+
+fn set_sliders(harness: &mut Harness<'_, PanelState>, degrees: [f64; 3]) {
+    for (name, value) in ["φ", "θ", "ψ"].into_iter().zip(degrees) {
+        harness
+            .get_by_role_and_label(Role::Slider, name)
+            .set_value_accesskit(value);
+        harness.run();
+    }
+}
+
+fn type_into(harness: &mut Harness<'_, PanelState>, field: &str, text: &str) {
+    let node = harness.get_by_role_and_label(Role::TextInput, field);
+    node.focus();
+    node.type_text(text);
+    harness.run();
+}
+
+#[test]
+fn find_the_angles_is_solved_with_the_sliders_and_scored() {
+    let mut harness = harness(Kind::FindAngles, 11);
+    let Exercise::FindAngles { angles, .. } = current(&harness) else {
+        panic!()
+    };
+    assert!(shows(
+        &harness,
+        "until the frame n, o, a lies on the faint target frame"
+    ));
+    assert!(
+        harness.state().shown().ghost.is_some(),
+        "the target is drawn as a ghost"
+    );
+    harness.run();
+    assert!(
+        shows(&harness, "apart (the angle of R_target"),
+        "live feedback from the start"
+    );
+    let deg = angles.map(f64::to_degrees);
+    set_sliders(&mut harness, [deg[0] + 15.0, deg[1], deg[2]]);
+    assert!(!harness.state().practice.as_ref().unwrap().session.solved);
+    set_sliders(&mut harness, deg);
+    assert!(shows(&harness, "Solved: the frames agree"), "solved");
+    assert!(shows(&harness, "Score: 1 solved of 1 (0 hints)"));
+    skip(&mut harness);
+    assert!(shows(&harness, "no. 2"));
+    assert!(shows(&harness, "Score: 1 solved of 2 (0 hints)"));
+}
+
+#[test]
+fn a_gimbal_lock_target_is_accepted_along_its_family() {
+    let mut harness = harness(Kind::FindAngles, 11);
+    for _ in 0..3 {
+        skip(&mut harness);
+    }
+    let Exercise::FindAngles {
+        angles,
+        construction,
+        degenerate,
+        ..
+    } = current(&harness)
+    else {
+        panic!()
+    };
+    assert!(
+        degenerate.is_some(),
+        "the fourth exercise is degenerate on purpose"
+    );
+    let deg = angles.map(f64::to_degrees);
+    // Either φ + δ with ψ − δ or with ψ + δ keeps the frame; try both, as a student might.
+    let mut solved_along = false;
+    for sign in [-1.0, 1.0] {
+        let phi = (deg[0] + 40.0).rem_euclid(360.0);
+        let psi = (deg[2] + sign * 40.0).rem_euclid(360.0);
+        set_sliders(&mut harness, [phi, deg[1], psi]);
+        if harness.state().practice.as_ref().unwrap().session.solved {
+            solved_along = true;
+            break;
+        }
+    }
+    assert!(solved_along, "{construction:?} {deg:?}");
+    assert!(
+        shows(&harness, "The target is at gimbal lock"),
+        "the feedback says why"
+    );
+    assert!(shows(&harness, "is fixed, and every φ, ψ with that"));
+}
+
+#[test]
+fn a_wrong_matrix_reading_gets_feedback_and_hints_come_one_at_a_time() {
+    let mut harness = harness(Kind::ReadMatrix, 5);
+    let aa = eulerlab::math::AxisAngle::from_matrix(&current(&harness).rotation());
+    let theta = aa.angle.to_degrees();
+    type_into(&mut harness, "θ", &format!("{}", (theta + 20.0).round()));
+    type_into(&mut harness, "k", "1, 0, 0");
+    harness.get_by_label("Check").click();
+    harness.run();
+    assert!(shows(&harness, "is too large"), "wrong θ");
+    assert!(!shows(&harness, "Hint 1:"));
+    harness.get_by_label("Hint (0 of 2)").click();
+    harness.run();
+    assert!(shows(&harness, "Hint 1: The trace gives the angle"));
+    assert!(!shows(&harness, "Hint 2:"));
+    harness.get_by_label("Hint (1 of 2)").click();
+    harness.run();
+    assert!(shows(&harness, "Hint 2:"));
+    assert!(shows(&harness, "(2 hints)"));
+    // Now the right answer.
+    let state = harness.state_mut().practice.as_mut().unwrap();
+    state.angle_text = format!("{theta}");
+    state.axis_text = aa.axis.to_array().map(|v| v.to_string()).join(", ");
+    harness.run();
+    harness.get_by_label("Check").click();
+    harness.run();
+    assert!(shows(&harness, "Solved: θ and k are right."));
+}
+
+#[test]
+fn bad_typed_input_names_the_field_and_reveal_gives_the_answer() {
+    let mut harness = harness(Kind::PredictQ, 2);
+    type_into(&mut harness, "Q", "0.5, north, 1");
+    harness.get_by_label("Check").click();
+    harness.run();
+    assert!(shows(&harness, "Q: 'north' is not a number"));
+    assert!(
+        !harness
+            .state()
+            .shown()
+            .show
+            .contains(eulerlab::scene::Element::Q),
+        "Q hidden"
+    );
+    harness.get_by_label("Reveal").click();
+    harness.run();
+    assert!(shows(&harness, "Answer: Q = ("));
+    assert!(
+        harness
+            .state()
+            .shown()
+            .show
+            .contains(eulerlab::scene::Element::Q),
+        "Q shown"
+    );
+    let mut harness = harness_read_matrix_bad();
+    assert!(shows(&harness, "θ: expected 1 numbers"));
+    harness.run();
+}
+
+fn harness_read_matrix_bad() -> Harness<'static, PanelState> {
+    let mut harness = harness(Kind::ReadMatrix, 5);
+    type_into(&mut harness, "θ", "1, 2");
+    harness.get_by_label("Check").click();
+    harness.run();
+    harness
+}
