@@ -58,6 +58,8 @@ pub enum Command {
     Render(Box<RenderArgs>),
     /// Open the interactive window (what `eulerlab` with no command does)
     View(Box<ViewArgs>),
+    /// Walk the lecture one idea at a time, in the window: PageDown / PageUp (a clicker), Right / Left, Home / End
+    Lesson(Box<LessonArgs>),
     /// Practise alone: find the angles of a target frame, read θ and k off a matrix, predict Q (opens the window)
     Practice(PracticeArgs),
     /// Print the orientations from one rotation to another: slerp, or linear in ZYZ or ZYX angles
@@ -76,6 +78,21 @@ pub struct WindowArgs {
     /// The window's size in logical pixels [default: 1280x800]
     #[arg(long, value_name = "WxH")]
     pub window_size: Option<String>,
+}
+
+#[derive(Debug, Args)]
+pub struct LessonArgs {
+    /// The step to open at, from 1 [default: 1]
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
+    pub step: Option<String>,
+    /// The rotation the steps without one of their own show [default: the lecture's example]
+    #[command(flatten)]
+    pub rotation: RotationArgs,
+    /// Angles of the rotation are in radians (default: degrees)
+    #[arg(long)]
+    pub radians: bool,
+    #[command(flatten)]
+    pub window: WindowArgs,
 }
 
 #[derive(Debug, Args)]
@@ -173,6 +190,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
         Some(Command::View(args)) => view(&args),
         Some(Command::Interpolate(args)) => interpolate(&args),
         Some(Command::Practice(args)) => practice(&args),
+        Some(Command::Lesson(args)) => lesson(&args),
         None => view(&ViewArgs::default()),
     }
 }
@@ -403,6 +421,27 @@ pub fn practice_set(
             .map_or(0, |d| d.as_secs() % 100_000),
     };
     Ok((kinds, seed))
+}
+
+/// The lesson's state for `lesson`'s flags: the step, and the student's own rotation.
+pub fn lesson_state(args: &LessonArgs) -> Result<crate::ui::PanelState, crate::input::InputError> {
+    let lesson = crate::lesson::Lesson::built_in();
+    let index = match &args.step {
+        Some(text) => lesson.step_index(text)?,
+        None => 0,
+    };
+    let options = FigureOptions {
+        rotation: args.rotation.clone(),
+        radians: Some(args.radians),
+        ..Default::default()
+    };
+    let own = options.resolve()?.params;
+    Ok(crate::ui::PanelState::in_lesson(lesson, index, own))
+}
+
+fn lesson(args: &LessonArgs) -> Result<(), Failure> {
+    let state = lesson_state(args).map_err(Failure::input)?;
+    open_window(state, &args.window)
 }
 
 fn practice(args: &PracticeArgs) -> Result<(), Failure> {

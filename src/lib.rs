@@ -8,6 +8,7 @@ pub mod export;
 pub mod figure_format;
 pub mod input;
 pub mod interpolate;
+pub mod lesson;
 pub mod math;
 pub mod practice;
 pub mod probe;

@@ -166,3 +166,35 @@ fn keyboard_shortcuts_drive_the_state() {
     harness.run();
     assert_eq!(harness.state().status.as_deref(), Some("quit"));
 }
+
+#[test]
+fn the_interpolation_section_sets_a_and_plays_the_three_ways() {
+    let mut harness = harness();
+    harness
+        .get_by_label("From A to B: slerp and Euler angles")
+        .click();
+    harness.run();
+    assert!(shows(&harness, "A is the identity"));
+    assert!(shows(&harness, "slerp (solid): turns 98.4°"));
+    let rotation = harness.state().params.rotation;
+    harness.get_by_label("A = this rotation").click();
+    harness.run();
+    assert_eq!(harness.state().params.interpolation_from, rotation);
+    assert!(shows(&harness, "slerp (solid): turns 0°"), "A = B: no turn");
+    harness.get_by_label("A = identity").click();
+    harness.run();
+    harness.get_by_label("Play A → B").click();
+    harness.run();
+    let state = harness.state();
+    assert!(state.animation.playing);
+    assert_eq!(
+        state.animation.kind,
+        eulerlab::scene::AnimationKind::Interpolation
+    );
+    assert!(
+        state
+            .shown()
+            .show
+            .contains(eulerlab::scene::Element::Interpolation)
+    );
+}

@@ -331,3 +331,72 @@ fn bad_practice_flags_are_input_errors() {
         assert!(err.contains(needle), "{args:?}: {err}");
     }
 }
+
+/// `eulerlab lesson --step K` opens the window at step K: under a display, a screenshot of
+/// every step, kept as `target/tmp/lesson-K.png`.
+#[test]
+fn the_lesson_opens_at_every_step_and_saves_what_it_draws() {
+    if std::env::var_os("DISPLAY").is_none() {
+        assert!(
+            !tools_required(),
+            "no DISPLAY, and EULERLAB_REQUIRE_TOOLS=1: run the tests under Xvfb"
+        );
+        println!("no DISPLAY: the lesson's window is not opened (run under xvfb-run -a)");
+        return;
+    }
+    for step in 1..=eulerlab::lesson::Lesson::built_in().len() {
+        let png =
+            std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("lesson-{step}.png"));
+        let out = eulerlab()
+            .args([
+                "lesson",
+                "--step",
+                &step.to_string(),
+                "--window-size",
+                "1024x640",
+            ])
+            .args(["--exit-after-frames", "5", "--screenshot"])
+            .arg(&png)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "lesson --step {step}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert_panel_and_view(&image::open(&png).unwrap().to_rgba8());
+    }
+}
+
+#[test]
+fn bad_lesson_flags_are_input_errors() {
+    for (args, needle) in [
+        (
+            &["lesson", "--step", "0"][..],
+            "--step: '0' is not a step: give 1 to 7",
+        ),
+        (
+            &["lesson", "--step", "99"][..],
+            "--step: '99' is not a step: give 1 to 7",
+        ),
+        (
+            &["lesson", "--step", "two"][..],
+            "--step: 'two' is not a step",
+        ),
+        (
+            &["lesson", "--slide", "2"][..],
+            "unexpected argument '--slide'",
+        ),
+        (&["lesson", "--zyz", "1,2"][..], "--zyz: expected 3 numbers"),
+    ] {
+        let out = eulerlab()
+            .env_remove("DISPLAY")
+            .args(args)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}

@@ -60,6 +60,25 @@ pub fn shortcuts(state: &mut PanelState, ctx: &egui::Context) -> KeyActions {
             state.preset_view(i);
         }
     }
+    if let Some(step) = state.step_index() {
+        // A presentation clicker sends PageDown / PageUp.
+        let last = state.lesson.as_ref().map_or(0, |l| l.lesson.len() - 1);
+        let target = if pressed(Key::PageDown) || pressed(Key::ArrowRight) {
+            Some((step + 1).min(last))
+        } else if pressed(Key::PageUp) || pressed(Key::ArrowLeft) {
+            Some(step.saturating_sub(1))
+        } else if pressed(Key::Home) {
+            Some(0)
+        } else if pressed(Key::End) {
+            Some(last)
+        } else {
+            None
+        };
+        if let Some(target) = target.filter(|t| *t != step) {
+            state.go_to_step(target);
+        }
+        return actions;
+    }
     let one_degree = 1f64.to_radians();
     if pressed(Key::ArrowRight) {
         state.editor.nudge(one_degree, &mut state.params);

@@ -249,20 +249,20 @@ impl Exercise {
                         "a′, the target's third column, is (cos φ sin θ, sin φ sin θ, cos θ) = ({}, {}, {}).",
                         n(x(1, 3)), n(x(2, 3)), n(x(3, 3))
                     ),
-                    format!("So cos θ = X₃₃ = {}: set θ first.", n(x(3, 3))),
+                    format!("So cos θ = R₃₃ = {}: set θ first.", n(x(3, 3))),
                 ];
                 if self.degenerate() == Some(Degenerate::GimbalLock) {
                     hints.push(format!(
-                        "At θ = 0 or 180° a′ is ±z and φ, ψ turn about one axis: the upper-left block gives only φ ± ψ, tan(φ ± ψ) = X₂₁ / X₁₁ = {} / {}.",
+                        "At θ = 0 or 180° a′ is ±z and φ, ψ turn about one axis: the upper-left block gives only φ ± ψ, tan(φ ± ψ) = R₂₁ / R₁₁ = {} / {}.",
                         n(x(2, 1)), n(x(1, 1))
                     ));
                 } else {
                     hints.push(format!(
-                        "φ from the third column: φ = atan2(X₂₃, X₁₃) = atan2({}, {}).",
+                        "φ from the third column: φ = atan2(R₂₃, R₁₃) = atan2({}, {}).",
                         n(x(2, 3)), n(x(1, 3))
                     ));
                     hints.push(format!(
-                        "ψ from the third row: ψ = atan2(X₃₂, −X₃₁) = atan2({}, {}).",
+                        "ψ from the third row: ψ = atan2(R₃₂, −R₃₁) = atan2({}, {}).",
                         n(x(3, 2)), n(-x(3, 1))
                     ));
                 }
@@ -271,22 +271,22 @@ impl Exercise {
             Exercise::FindAngles { construction: Construction::Zyx, .. } => {
                 let mut hints = vec![
                     format!(
-                        "In R = Rz(φ) Ry(θ) Rx(ψ) the bottom-left entry is X₃₁ = −sin θ = {}: set θ first (it lies in [−90°, 90°]).",
+                        "In R = Rz(φ) Ry(θ) Rx(ψ) the bottom-left entry is R₃₁ = −sin θ = {}: set θ first (it lies in [−90°, 90°]).",
                         n(x(3, 1))
                     ),
                 ];
                 if self.degenerate() == Some(Degenerate::GimbalLock) {
                     hints.push(format!(
-                        "At θ = 90° the first and last turns are about one axis: only φ − ψ is fixed, φ − ψ = atan2(−X₁₂, X₂₂) = atan2({}, {}).",
+                        "At θ = 90° the first and last turns are about one axis: only φ − ψ is fixed, φ − ψ = atan2(−R₁₂, R₂₂) = atan2({}, {}).",
                         n(-x(1, 2)), n(x(2, 2))
                     ));
                 } else {
                     hints.push(format!(
-                        "φ from the first column: φ = atan2(X₂₁, X₁₁) = atan2({}, {}).",
+                        "φ from the first column: φ = atan2(R₂₁, R₁₁) = atan2({}, {}).",
                         n(x(2, 1)), n(x(1, 1))
                     ));
                     hints.push(format!(
-                        "ψ from the third row: ψ = atan2(X₃₂, X₃₃) = atan2({}, {}).",
+                        "ψ from the third row: ψ = atan2(R₃₂, R₃₃) = atan2({}, {}).",
                         n(x(3, 2)), n(x(3, 3))
                     ));
                 }
@@ -308,7 +308,7 @@ impl Exercise {
                         n((x(1, 1) + 1.0) / 2.0), n((x(2, 2) + 1.0) / 2.0), n((x(3, 3) + 1.0) / 2.0)
                     )),
                     _ => hints.push(format!(
-                        "The axis from the off-diagonals: 2 sin θ k = (X₃₂ − X₂₃, X₁₃ − X₃₁, X₂₁ − X₁₂) = ({}, {}, {}).",
+                        "The axis from the off-diagonals: 2 sin θ k = (R₃₂ − R₂₃, R₁₃ − R₃₁, R₂₁ − R₁₂) = ({}, {}, {}).",
                         n(x(3, 2) - x(2, 3)), n(x(1, 3) - x(3, 1)), n(x(2, 1) - x(1, 2))
                     )),
                 }

@@ -2,6 +2,8 @@
 //! wgpu in it, so it is tested with egui_kittest without a GPU.
 
 pub mod animation;
+pub mod interpolation;
+pub mod lesson;
 pub mod practice;
 pub mod readouts;
 pub mod rotation_editor;
@@ -36,6 +38,8 @@ pub struct PanelState {
     pub show_help: bool,
     /// Practice mode's session, when the window was opened for practice.
     pub practice: Option<practice::PracticeState>,
+    /// Lesson mode: the lesson and the step, when the window was opened for the lesson.
+    pub lesson: Option<lesson::LessonState>,
 }
 
 impl Default for PanelState {
@@ -55,7 +59,34 @@ impl PanelState {
             status: None,
             show_help: false,
             practice: None,
+            lesson: None,
         }
+    }
+
+    /// The panel in Lesson mode at step `index` (from 0), the student's own rotation `own`.
+    pub fn in_lesson(lesson: crate::lesson::Lesson, index: usize, own: Params) -> PanelState {
+        let mut state = PanelState::new(own);
+        let lesson = lesson::LessonState::new(lesson, index, own);
+        lesson.enter(&mut state.params, &mut state.editor, &mut state.animation);
+        state.lesson = Some(lesson);
+        state
+    }
+
+    /// Lesson mode: moves to step `index` (clamped), as the buttons and keys do.
+    pub fn go_to_step(&mut self, index: usize) {
+        if let Some(lesson) = &mut self.lesson {
+            lesson.go_to(
+                index,
+                &mut self.params,
+                &mut self.editor,
+                &mut self.animation,
+            );
+        }
+    }
+
+    /// Lesson mode: the step now (from 0).
+    pub fn step_index(&self) -> Option<usize> {
+        self.lesson.as_ref().map(|l| l.index)
     }
 
     /// The panel in Practice mode, its first exercise set up.
@@ -70,12 +101,19 @@ impl PanelState {
     pub fn reset(&mut self) {
         let unit = self.editor.unit;
         let practice = self.practice.take();
+        let lesson = self.lesson.take();
         *self = PanelState::default();
         self.editor = RotationEditor::new(&self.params, unit);
         if let Some(practice) = practice {
             // In practice, back to the start of the same exercise.
             practice.start(&mut self.params, &mut self.editor);
             self.practice = Some(practice);
+        }
+        if let Some(mut lesson) = lesson {
+            // In the lesson, back to the step's own start, the student's rotation the example.
+            lesson.own = self.params;
+            lesson.enter(&mut self.params, &mut self.editor, &mut self.animation);
+            self.lesson = Some(lesson);
         }
     }
 
@@ -109,12 +147,19 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
     egui::ScrollArea::vertical()
         .auto_shrink([false, false])
         .show(ui, |ui| {
-            match &mut state.practice {
+            match (&mut state.practice, &mut state.lesson) {
                 // The readouts would give the answers away: the exercise takes their place.
-                Some(practice) => {
+                (Some(practice), _) => {
                     practice::practice_ui(ui, practice, &mut state.params, &mut state.editor)
                 }
-                None => {
+                (None, Some(lesson)) => lesson::lesson_ui(
+                    ui,
+                    lesson,
+                    &mut state.params,
+                    &mut state.editor,
+                    &mut state.animation,
+                ),
+                (None, None) => {
                     ui.heading("Rotation");
                     state.editor.ui(ui, &mut state.params);
                     ui.separator();
@@ -133,6 +178,11 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                 .default_open(true)
                 .show(ui, |ui| {
                     state.animation.ui(ui);
+                });
+            egui::CollapsingHeader::new("From A to B: slerp and Euler angles")
+                .default_open(false)
+                .show(ui, |ui| {
+                    interpolation::interpolation_ui(ui, &mut state.params, &mut state.animation);
                 });
             egui::CollapsingHeader::new("Show")
                 .default_open(false)

@@ -1,0 +1,144 @@
+//! The panel's Lesson mode: where the student is in the lesson ("3 / 7"), the step's title,
+//! text, formula and live numbers, Previous and Next; and each step's scene set up on
+//! entering it (elements, camera, its rotation, its animation).
+
+use super::AnimationState;
+use super::rotation_editor::{InputMode, RotationEditor};
+use crate::lesson::numbers::live_numbers;
+use crate::lesson::{Lesson, Step};
+use crate::math::Readout;
+use crate::scene::{Construction, Params};
+use egui::RichText;
+
+/// The lesson and where the student is in it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LessonState {
+    pub lesson: Lesson,
+    pub index: usize,
+    /// The student's own rotation, kept while a step shows one of its own.
+    pub own: Params,
+}
+
+impl LessonState {
+    pub fn new(lesson: Lesson, index: usize, own: Params) -> LessonState {
+        LessonState {
+            index: index.min(lesson.len().saturating_sub(1)),
+            lesson,
+            own,
+        }
+    }
+
+    pub fn step(&self) -> &Step {
+        &self.lesson.steps[self.index]
+    }
+
+    /// "3 / 7".
+    pub fn position(&self) -> String {
+        format!("{} / {}", self.index + 1, self.lesson.len())
+    }
+
+    /// Goes to step `index` (clamped to the lesson), setting its scene up.
+    pub fn go_to(
+        &mut self,
+        index: usize,
+        params: &mut Params,
+        editor: &mut RotationEditor,
+        animation: &mut AnimationState,
+    ) {
+        if self.step().rotation.is_none() {
+            // The student's own rotation, as left in a step without one of its own.
+            self.own = *params;
+        }
+        self.index = index.min(self.lesson.len() - 1);
+        self.enter(params, editor, animation);
+    }
+
+    /// Sets the current step's scene up: its elements and camera, its rotation (or the
+    /// student's own), and its animation from the start.
+    pub fn enter(
+        &self,
+        params: &mut Params,
+        editor: &mut RotationEditor,
+        animation: &mut AnimationState,
+    ) {
+        let step = self.step();
+        let view = *params;
+        *params = match step.rotation {
+            Some(r) => {
+                let construction = if step.numbers == "zyx" {
+                    Construction::Zyx
+                } else {
+                    Construction::Zyz
+                };
+                Params::from_matrix(r).with_construction(construction)
+            }
+            None => self.own,
+        }
+        .keeping_view_of(&view);
+        params.show = step.show;
+        params.camera.azimuth_deg = step.view.0;
+        params.camera.elevation_deg = step.view.1;
+        let mode = match params.construction {
+            Construction::Zyz => InputMode::Zyz,
+            Construction::Zyx => InputMode::Zyx,
+        };
+        editor.set_mode(mode, params);
+        match step.animate {
+            Some(kind) => animation.play(&[kind], false),
+            None => *animation = AnimationState::default(),
+        }
+    }
+
+    pub fn next(
+        &mut self,
+        params: &mut Params,
+        editor: &mut RotationEditor,
+        animation: &mut AnimationState,
+    ) {
+        self.go_to(self.index + 1, params, editor, animation);
+    }
+
+    pub fn previous(
+        &mut self,
+        params: &mut Params,
+        editor: &mut RotationEditor,
+        animation: &mut AnimationState,
+    ) {
+        self.go_to(self.index.saturating_sub(1), params, editor, animation);
+    }
+}
+
+/// The Lesson section of the panel.
+pub fn lesson_ui(
+    ui: &mut egui::Ui,
+    lesson: &mut LessonState,
+    params: &mut Params,
+    editor: &mut RotationEditor,
+    animation: &mut AnimationState,
+) {
+    ui.horizontal(|ui| {
+        if ui
+            .add_enabled(lesson.index > 0, egui::Button::new("◀ Previous"))
+            .clicked()
+        {
+            lesson.previous(params, editor, animation);
+        }
+        ui.strong(lesson.position());
+        let more = lesson.index + 1 < lesson.lesson.len();
+        if ui.add_enabled(more, egui::Button::new("Next ▶")).clicked() {
+            lesson.next(params, editor, animation);
+        }
+    });
+    let step = lesson.step().clone();
+    ui.heading(&step.title);
+    ui.label(RichText::new(&step.text).size(15.0));
+    ui.add_space(4.0);
+    ui.label(RichText::new(&step.formula).size(19.0).strong());
+    ui.add_space(4.0);
+    for line in live_numbers(&step.numbers, &Readout::of(&params.rotation), editor.unit) {
+        ui.label(RichText::new(line).monospace());
+    }
+    ui.separator();
+    ui.label("Change the rotation here; the numbers follow.");
+    editor.ui(ui, params);
+}

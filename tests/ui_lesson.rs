@@ -1,0 +1,131 @@
+//! Lesson mode driven as a teacher and a student drive it, through egui_kittest: every step's
+//! content and scene, the navigation buttons and keys (a clicker's PageDown / PageUp, Right /
+//! Left, Home / End; past the last step it stays there), a rotation changed inside a step,
+//! and the student's own rotation coming back after a step with its own.
+
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use eulerlab::lesson::Lesson;
+use eulerlab::scene::{AnimationKind, Element, Params};
+use eulerlab::ui::PanelState;
+
+fn shows(harness: &Harness<'_, PanelState>, text: &str) -> bool {
+    harness.query_all_by_label_contains(text).next().is_some()
+}
+
+/// The panel and the window's key handling, as the window runs them.
+fn harness(index: usize) -> Harness<'static, PanelState> {
+    Harness::builder()
+        .with_context_setup(eulerlab::render::fonts::install)
+        .with_size(egui::vec2(520.0, 1600.0))
+        .build_ui_state(
+            |ui, state: &mut PanelState| {
+                let ctx = ui.ctx().clone();
+                eulerlab::app::view_input::shortcuts(state, &ctx);
+                eulerlab::ui::panel(state, ui);
+            },
+            PanelState::in_lesson(Lesson::built_in(), index, Params::default()),
+        )
+}
+
+#[test]
+fn every_step_shows_its_content_and_sets_its_scene() {
+    let lesson = Lesson::built_in();
+    for (i, step) in lesson.steps.iter().enumerate() {
+        let harness = harness(i);
+        assert!(shows(&harness, &format!("{} / 7", i + 1)), "step {}", i + 1);
+        assert!(shows(&harness, &step.title), "{}", step.title);
+        assert!(shows(&harness, &step.formula), "{}", step.formula);
+        let first_words: String = step.text.chars().take(30).collect();
+        assert!(shows(&harness, &first_words), "{first_words}");
+        let state = harness.state();
+        assert_eq!(state.params.show, step.show, "{}", step.title);
+        assert_eq!(state.params.camera.azimuth_deg, step.view.0);
+        assert_eq!(state.params.camera.elevation_deg, step.view.1);
+        match step.animate {
+            Some(kind) => {
+                assert!(
+                    state.animation.playing && state.animation.kind == kind,
+                    "{}",
+                    step.title
+                )
+            }
+            None => assert!(!state.animation.active, "{}", step.title),
+        }
+        if let Some(r) = step.rotation {
+            assert!(eulerlab::math::max_abs_difference(&state.params.rotation, &r) < 1e-12);
+        }
+    }
+    // The live numbers of the first step: Q for the lecture's example.
+    assert!(shows(
+        &harness(0),
+        "Q = Rz(φ) Ry(θ) N = (0.612, 0.354, 0.707)"
+    ));
+    // The Tait–Bryan step says the lecture's range cannot reach its rotation.
+    assert!(shows(&harness(3), "does not reach this rotation"));
+    assert_eq!(
+        harness(3).state().shown().construction,
+        eulerlab::scene::Construction::Zyx
+    );
+    assert!(harness(4).state().shown().show.contains(Element::Gimbal));
+    assert_eq!(harness(4).state().animation.kind, AnimationKind::GimbalLock);
+}
+
+#[test]
+fn clicker_keys_and_buttons_walk_the_steps_and_stop_at_the_ends() {
+    let mut harness = harness(0);
+    let step = |h: &Harness<'_, PanelState>| h.state().step_index().unwrap();
+    harness.key_press(egui::Key::PageDown);
+    harness.run();
+    assert_eq!(step(&harness), 1);
+    harness.key_press(egui::Key::ArrowRight);
+    harness.run();
+    assert_eq!(step(&harness), 2);
+    harness.key_press(egui::Key::PageUp);
+    harness.run();
+    assert_eq!(step(&harness), 1);
+    harness.key_press(egui::Key::ArrowLeft);
+    harness.run();
+    assert_eq!(step(&harness), 0);
+    harness.key_press(egui::Key::PageUp);
+    harness.run();
+    assert_eq!(step(&harness), 0, "before the first step it stays");
+    harness.key_press(egui::Key::End);
+    harness.run();
+    assert_eq!(step(&harness), 6);
+    harness.key_press(egui::Key::PageDown);
+    harness.run();
+    assert_eq!(step(&harness), 6, "past the last step it stays");
+    assert!(shows(&harness, "7 / 7"));
+    harness.key_press(egui::Key::Home);
+    harness.run();
+    assert_eq!(step(&harness), 0);
+    harness.get_by_label("Next ▶").click();
+    harness.run();
+    assert_eq!(step(&harness), 1);
+    harness.get_by_label("◀ Previous").click();
+    harness.run();
+    assert_eq!(step(&harness), 0);
+}
+
+#[test]
+fn the_rotation_changes_inside_a_step_and_comes_back_after_a_special_one() {
+    let mut harness = harness(2);
+    harness
+        .get_by_role_and_label(Role::Slider, "θ")
+        .set_value_accesskit(70.0);
+    harness.run();
+    assert!(shows(&harness, "θ = 70.00°"), "the live numbers follow");
+    let own = harness.state().params.rotation;
+    // Step 4 has its own rotation (Ry(−30°)); step 6 has none, so the student's comes back.
+    harness.key_press(egui::Key::PageDown);
+    harness.run();
+    assert!(eulerlab::math::max_abs_difference(&harness.state().params.rotation, &own) > 0.1);
+    harness.key_press(egui::Key::PageDown);
+    harness.run();
+    harness.key_press(egui::Key::PageDown);
+    harness.run();
+    assert_eq!(harness.state().step_index(), Some(5));
+    assert!(eulerlab::math::max_abs_difference(&harness.state().params.rotation, &own) < 1e-12);
+}
