@@ -131,11 +131,9 @@ pub struct InterpolateArgs {
 
 #[derive(Debug, Default, Args)]
 pub struct ViewArgs {
+    /// The figure flags of `render` (the rotation, --view, --show, --size for the screenshot button, …), so a view found in class opens again exactly
     #[command(flatten)]
-    pub rotation: RotationArgs,
-    /// Angles of the rotation are in radians (default: degrees)
-    #[arg(long)]
-    pub radians: bool,
+    pub figure: FigureOptions,
     #[command(flatten)]
     pub window: WindowArgs,
     /// Play an animation on opening: construction, intrinsic, extrinsic, euler-turn, gimbal-lock, interpolation, or all (in turn)
@@ -345,15 +343,38 @@ fn render_scene_file(args: &RenderArgs, path: &std::path::Path) -> Result<(), Fa
     Ok(())
 }
 
-fn view(args: &ViewArgs) -> Result<(), Failure> {
-    let options = FigureOptions {
-        rotation: args.rotation.clone(),
-        radians: Some(args.radians),
-        ..Default::default()
-    };
-    let spec = options.resolve().map_err(Failure::input)?;
-    spec.warnings.iter().for_each(|w| warn(w));
+/// The panel's state for `view`'s figure flags: the figure as `render` would draw it, the
+/// screenshot button at its size.
+pub fn view_state(
+    figure: &FigureOptions,
+) -> Result<crate::ui::PanelState, crate::input::InputError> {
+    use crate::input::InputError;
+    for (key, given) in [
+        ("format", figure.format.is_some()),
+        ("tikz-standalone", figure.tikz_standalone.is_some()),
+        ("animate", figure.animate.is_some()),
+        ("frames", figure.frames.is_some()),
+        ("fps", figure.fps.is_some()),
+    ] {
+        if given {
+            return Err(InputError::invalid(
+                format!("--{key}"),
+                "goes with render, not the window (the window plays animations with --play)",
+            ));
+        }
+    }
+    let spec = figure.resolve()?;
     let mut state = crate::ui::PanelState::new(spec.params);
+    if let Some(size) = &figure.size {
+        state.screenshot_size = size.clone();
+    }
+    state.warnings = spec.warnings;
+    Ok(state)
+}
+
+fn view(args: &ViewArgs) -> Result<(), Failure> {
+    let mut state = view_state(&args.figure).map_err(Failure::input)?;
+    state.warnings.iter().for_each(|w| warn(w));
     if let Some(name) = &args.play {
         let stories = match name.trim() {
             "all" => crate::scene::AnimationKind::ALL.to_vec(),

@@ -198,3 +198,29 @@ fn the_interpolation_section_sets_a_and_plays_the_three_ways() {
             .contains(eulerlab::scene::Element::Interpolation)
     );
 }
+
+#[test]
+fn the_render_command_is_shown_and_copied() {
+    let mut harness = harness();
+    harness
+        .get_by_label("For the notes: the render command")
+        .click();
+    harness.run();
+    let expected = eulerlab::ui::reproduce::render_command(&harness.state().params, "1600x1200");
+    assert!(
+        expected.starts_with("eulerlab render --zyz 30,45,60 --view 25,20"),
+        "{expected}"
+    );
+    assert!(shows(&harness, &expected));
+    harness.get_by_label("Copy").click();
+    harness.step();
+    let copied = harness
+        .output()
+        .platform_output
+        .commands
+        .iter()
+        .any(|c| matches!(c, egui::OutputCommand::CopyText(t) if *t == expected));
+    assert!(copied, "the command is on the clipboard");
+    harness.run();
+    assert!(shows(&harness, "render command copied"));
+}

@@ -6,6 +6,7 @@ pub mod interpolation;
 pub mod lesson;
 pub mod practice;
 pub mod readouts;
+pub mod reproduce;
 pub mod rotation_editor;
 
 pub use animation::AnimationState;
@@ -36,6 +37,8 @@ pub struct PanelState {
     /// The last thing worth telling (a screenshot written, its error).
     pub status: Option<String>,
     pub show_help: bool,
+    /// Warnings about the flags the window was opened with (printed by the command line).
+    pub warnings: Vec<String>,
     /// Practice mode's session, when the window was opened for practice.
     pub practice: Option<practice::PracticeState>,
     /// Lesson mode: the lesson and the step, when the window was opened for the lesson.
@@ -58,6 +61,7 @@ impl PanelState {
             screenshot_requested: false,
             status: None,
             show_help: false,
+            warnings: Vec::new(),
             practice: None,
             lesson: None,
         }
@@ -218,6 +222,16 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                             .text("elevation °"),
                     );
                     ui.add(egui::Slider::new(&mut camera.distance, 3.0..=20.0).text("distance"));
+                });
+            egui::CollapsingHeader::new("For the notes: the render command")
+                .default_open(false)
+                .show(ui, |ui| {
+                    let command = reproduce::render_command(&state.params, &state.screenshot_size);
+                    ui.label(egui::RichText::new(&command).monospace());
+                    if ui.button("Copy").clicked() {
+                        ui.ctx().copy_text(command);
+                        state.status = Some("render command copied".into());
+                    }
                 });
             ui.separator();
             ui.horizontal(|ui| {
