@@ -78,6 +78,9 @@ pub struct WindowArgs {
     /// The window's size in logical pixels [default: 1280x800]
     #[arg(long, value_name = "WxH")]
     pub window_size: Option<String>,
+    /// Presenter mode for a projector: full screen, the interface scaled up, dark (P toggles it)
+    #[arg(long)]
+    pub presenter: bool,
 }
 
 #[derive(Debug, Args)]
@@ -397,7 +400,10 @@ fn view(args: &ViewArgs) -> Result<(), Failure> {
 }
 
 /// Opens the window on `state`, with its screenshot and size options checked first.
-fn open_window(state: crate::ui::PanelState, args: &WindowArgs) -> Result<(), Failure> {
+fn open_window(mut state: crate::ui::PanelState, args: &WindowArgs) -> Result<(), Failure> {
+    if args.presenter {
+        state.presenter.toggle(&mut state.params);
+    }
     let size = match &args.window_size {
         Some(text) => crate::input::parse_size("--window-size", text).map_err(Failure::input)?,
         None => (1280, 800),

@@ -129,3 +129,64 @@ fn the_rotation_changes_inside_a_step_and_comes_back_after_a_special_one() {
     assert_eq!(harness.state().step_index(), Some(5));
     assert!(eulerlab::math::max_abs_difference(&harness.state().params.rotation, &own) < 1e-12);
 }
+
+#[test]
+fn presenter_mode_scales_up_goes_dark_and_tab_hides_the_panel() {
+    use eulerlab::ui::lesson::LESSON_TEXT_SIZE;
+    let mut harness = harness(0);
+    harness.key_press(egui::Key::P);
+    harness.run();
+    let presenter = harness.state().presenter.clone();
+    assert!(presenter.on && presenter.fullscreen);
+    assert!(
+        LESSON_TEXT_SIZE * presenter.ui_scale >= 24.0,
+        "lesson text at least 24 px at the presenter's scale"
+    );
+    assert_eq!(
+        harness.state().params.background,
+        eulerlab::scene::Background::Dark,
+        "the high-contrast choice"
+    );
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Equals);
+    harness.run();
+    assert!(
+        harness.state().presenter.ui_scale > presenter.ui_scale,
+        "Ctrl+= larger"
+    );
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Minus);
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Minus);
+    harness.run();
+    assert!(
+        harness.state().presenter.ui_scale < presenter.ui_scale,
+        "Ctrl+− smaller"
+    );
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Num0);
+    harness.run();
+    assert_eq!(
+        harness.state().presenter.ui_scale,
+        presenter.ui_scale,
+        "Ctrl+0 back"
+    );
+    // The scale stays as the steps change (kept for the session).
+    harness.key_press(egui::Key::PageDown);
+    harness.run();
+    assert_eq!(harness.state().presenter.ui_scale, presenter.ui_scale);
+    harness.key_press(egui::Key::Tab);
+    harness.run();
+    assert!(
+        harness.state().presenter.panel_hidden,
+        "Tab hides the panel"
+    );
+    harness.key_press(egui::Key::F11);
+    harness.run();
+    assert!(
+        !harness.state().presenter.fullscreen,
+        "F11 leaves full screen"
+    );
+    harness.key_press(egui::Key::P);
+    harness.run();
+    let state = harness.state();
+    assert!(!state.presenter.on && !state.presenter.panel_hidden);
+    assert_eq!(state.presenter.ui_scale, 1.0);
+    assert_eq!(state.params.background, eulerlab::scene::Background::White);
+}

@@ -365,6 +365,36 @@ fn the_lesson_opens_at_every_step_and_saves_what_it_draws() {
             String::from_utf8_lossy(&out.stderr)
         );
         assert_panel_and_view(&image::open(&png).unwrap().to_rgba8());
+        // And as a projected slide: presenter mode, full screen on the display.
+        let slide = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+            .join(format!("lesson-{step}-presenter.png"));
+        let out = eulerlab()
+            .args(["lesson", "--step", &step.to_string(), "--presenter"])
+            .args(["--window-size", "1280x800", "--exit-after-frames", "8"])
+            .arg("--screenshot")
+            .arg(&slide)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "lesson --step {step} --presenter: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let image = image::open(&slide).unwrap().to_rgba8();
+        assert!(
+            image.width() >= 1280 && image.height() >= 800,
+            "{:?}",
+            image.dimensions()
+        );
+        // Dark, with light text in the panel (the high-contrast choice).
+        let light_text = (0..image.width() / 3)
+            .flat_map(|x| (0..image.height()).map(move |y| (x, y)))
+            .filter(|&(x, y)| image.get_pixel(x, y).0[0] > 200)
+            .count();
+        assert!(
+            light_text > 2000,
+            "step {step}: {light_text} light pixels in the panel"
+        );
     }
 }
 

@@ -2,7 +2,7 @@
 //! shortcuts) and its painting onto any texture view. The window paints it onto its surface;
 //! the frame benchmark and the window screenshot onto offscreen textures.
 
-use super::view_input::{orbit, shortcuts, zoom};
+use super::view_input::{orbit, pinch_zoom, shortcuts, zoom};
 use super::view_pane::ViewPane;
 use crate::export::figure::{Destination, render_figure};
 use crate::figure_format::OutputFormat;
@@ -51,6 +51,8 @@ pub struct UiFrame {
     /// How soon egui wants the next frame.
     pub repaint_delay: std::time::Duration,
     pub quit: bool,
+    /// Whether the window should be full screen (F11, presenter mode).
+    pub fullscreen: bool,
 }
 
 pub struct Studio {
@@ -82,11 +84,15 @@ impl Studio {
         let ctx = egui::Context::default();
         crate::render::fonts::install(&ctx);
         ctx.set_theme(egui::Theme::Light);
-        ctx.style_mut_of(egui::Theme::Light, |style| {
-            for font in style.text_styles.values_mut() {
-                font.size *= 1.1;
-            }
-        });
+        // The interface scale is the presenter's (Ctrl+= and so on, in view_input).
+        ctx.options_mut(|o| o.zoom_with_keyboard = false);
+        for theme in [egui::Theme::Light, egui::Theme::Dark] {
+            ctx.style_mut_of(theme, |style| {
+                for font in style.text_styles.values_mut() {
+                    font.size *= 1.1;
+                }
+            });
+        }
         Studio {
             state,
             ctx,
@@ -106,13 +112,35 @@ impl Studio {
                 .advance((now - before).clamp(0.0, 0.25));
         }
         self.last_time = raw_input.time;
+        if self.ctx.zoom_factor() != self.state.presenter.ui_scale {
+            self.ctx.set_zoom_factor(self.state.presenter.ui_scale);
+        }
+        // In presenter mode the panel goes dark with the view, for contrast on a projector.
+        let theme = if self.state.presenter.on {
+            egui::Theme::Dark
+        } else {
+            egui::Theme::Light
+        };
+        if self.ctx.theme() != theme {
+            self.ctx.set_theme(theme);
+        }
         let (state, pane) = (&mut self.state, &mut self.pane);
         let mut quit = false;
         let output = self.ctx.run_ui(raw_input, |ui| {
-            egui::Panel::left("panel")
-                .resizable(true)
-                .default_size(400.0)
-                .show(ui, |ui| panel(state, ui));
+            if !state.presenter.panel_hidden {
+                // Presenter mode's panel has its own width, in its larger points: about two
+                // fifths of a 1280-pixel screen at the presenter's scale.
+                let (id, width) = if state.presenter.on {
+                    ("panel (presenter)", 290.0)
+                } else {
+                    ("panel", 400.0)
+                };
+                egui::Panel::left(id)
+                    .resizable(true)
+                    .default_size(width)
+                    .size_range(200.0..=width.max(600.0))
+                    .show(ui, |ui| panel(state, ui));
+            }
             egui::CentralPanel::no_frame().show(ui, |ui| {
                 let rect = ui.max_rect();
                 let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
@@ -123,6 +151,12 @@ impl Studio {
                     let scroll = ui.input(|i| i.smooth_scroll_delta.y);
                     if scroll != 0.0 {
                         zoom(state, scroll);
+                    }
+                    // Two fingers pinching on a touch screen (a whiteboard); one finger orbits
+                    // as the mouse does.
+                    let pinch = ui.input(|i| i.multi_touch()).map_or(1.0, |t| t.zoom_delta);
+                    if pinch != 1.0 {
+                        pinch_zoom(state, pinch);
                     }
                 }
                 pane.show(ui, rect, &state.shown());
@@ -169,6 +203,7 @@ impl Studio {
                 repaint_delay
             },
             quit,
+            fullscreen: self.state.presenter.fullscreen,
         }
     }
 

@@ -23,20 +23,62 @@ pub fn zoom(state: &mut PanelState, scroll: f32) {
     camera.distance = (camera.distance * (-(scroll as f64) * 0.002).exp()).clamp(3.0, 20.0);
 }
 
+/// Zooms by a pinch: `factor` above 1 when the fingers spread (closer).
+pub fn pinch_zoom(state: &mut PanelState, factor: f32) {
+    let camera = &mut state.params.camera;
+    camera.distance = (camera.distance / factor as f64).clamp(3.0, 20.0);
+}
+
 /// What a frame's keys asked of the window itself.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct KeyActions {
     pub quit: bool,
 }
 
-/// Applies the keyboard shortcuts (none while a text field has the keyboard).
+/// Ctrl+= / Ctrl+− / Ctrl+0 change the interface scale, as in a browser (egui's own keyboard
+/// zoom is off, so the scale is the presenter's, kept for the session).
+fn scale_keys(state: &mut PanelState, ctx: &egui::Context) {
+    use egui::{Key, Modifiers};
+    let consume = |key| ctx.input_mut(|i| i.consume_key(Modifiers::COMMAND, key));
+    if consume(Key::Equals) || consume(Key::Plus) {
+        state.presenter.zoom_in();
+    }
+    if consume(Key::Minus) {
+        state.presenter.zoom_out();
+    }
+    if consume(Key::Num0) {
+        state.presenter.zoom_reset();
+    }
+}
+
+/// Applies the keyboard shortcuts (none but F11 and the scale keys while a text field has
+/// the keyboard).
 pub fn shortcuts(state: &mut PanelState, ctx: &egui::Context) -> KeyActions {
     use egui::Key;
-    if ctx.egui_wants_keyboard_input() {
+    scale_keys(state, ctx);
+    let pressed = |key| ctx.input(|i| i.key_pressed(key));
+    if pressed(Key::F11) {
+        state.presenter.fullscreen = !state.presenter.fullscreen;
+    }
+    // Only a text field keeps the keys to itself; a focused button (Tab's focus moves, a
+    // click) does not turn the shortcuts off.
+    if ctx.text_edit_focused() {
         return KeyActions::default();
     }
-    let pressed = |key| ctx.input(|i| i.key_pressed(key));
     let mut actions = KeyActions::default();
+    if pressed(Key::P) {
+        state.presenter.toggle(&mut state.params);
+    }
+    if pressed(Key::Tab) {
+        state.presenter.panel_hidden = !state.presenter.panel_hidden;
+        // Tab is the panel's key here, not egui's focus move: no widget keeps the focus it
+        // would have given, so the shortcuts keep working.
+        ctx.memory_mut(|m| {
+            if let Some(id) = m.focused() {
+                m.surrender_focus(id);
+            }
+        });
+    }
     if pressed(Key::Escape) {
         actions.quit = true;
     }

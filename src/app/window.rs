@@ -285,6 +285,13 @@ impl ApplicationHandler for WindowApp {
                     {
                         self.error = Some(e);
                     }
+                    if frame.fullscreen != running.window.fullscreen().is_some() {
+                        running.window.set_fullscreen(
+                            frame
+                                .fullscreen
+                                .then_some(winit::window::Fullscreen::Borderless(None)),
+                        );
+                    }
                     if frame.quit || done {
                         event_loop.exit();
                     } else if frame.repaint_delay.is_zero()

@@ -22,6 +22,9 @@ pub const DEFAULT_FOV_DEG: f64 = 27.0;
 /// The point the camera looks at: a little above the origin, since the figure reaches higher
 /// (z, k and their labels) than it reaches down.
 pub const TARGET: DVec3 = DVec3::new(0.0, 0.0, 0.18);
+/// Viewports narrower than this (width / height) widen the field of view to keep the
+/// figure's whole width: a 4:3 picture frames the figure as the field of view says.
+pub const NARROWEST_FRAMED_ASPECT: f64 = 4.0 / 3.0;
 
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct Camera {
@@ -75,14 +78,23 @@ impl Camera {
     }
 
     /// Clip space as wgpu takes it (depth in [0, 1]) for a viewport of this aspect ratio.
+    /// The tangent of half the vertical field of view for this aspect ratio: the field of
+    /// view as set where the viewport is at least 4:3, and wider where it is narrower, so
+    /// that the figure's width (the y axis and its label) is never cut off.
+    fn half_height_tangent(fov_deg: f64, aspect: f64) -> f64 {
+        let tangent = (fov_deg.to_radians() / 2.0).tan();
+        tangent * (NARROWEST_FRAMED_ASPECT / aspect).max(1.0)
+    }
+
     pub fn clip_from_view(&self, aspect: f64) -> DMat4 {
         let (near, far) = (0.05, self.distance + 10.0);
         match self.projection {
             Projection::Perspective { fov_deg } => {
-                DMat4::perspective_rh(fov_deg.to_radians(), aspect, near, far)
+                let fov = 2.0 * Camera::half_height_tangent(fov_deg, aspect).atan();
+                DMat4::perspective_rh(fov, aspect, near, far)
             }
             Projection::Orthographic { fov_deg } => {
-                let half_height = self.distance * (fov_deg.to_radians() / 2.0).tan();
+                let half_height = self.distance * Camera::half_height_tangent(fov_deg, aspect);
                 let half_width = half_height * aspect;
                 DMat4::orthographic_rh(
                     -half_width,

@@ -10,6 +10,9 @@ use crate::math::Readout;
 use crate::scene::{Construction, Params};
 use egui::RichText;
 
+/// The size of the lesson's text, in points (presenter mode scales it up).
+pub const LESSON_TEXT_SIZE: f32 = 15.0;
+
 /// The lesson and where the student is in it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LessonState {
@@ -131,12 +134,13 @@ pub fn lesson_ui(
     });
     let step = lesson.step().clone();
     ui.heading(&step.title);
-    ui.label(RichText::new(&step.text).size(15.0));
+    // Every line wraps to the panel, so a narrow panel (presenter mode) stays narrow.
+    ui.add(egui::Label::new(RichText::new(&step.text).size(LESSON_TEXT_SIZE)).wrap());
     ui.add_space(4.0);
-    ui.label(RichText::new(&step.formula).size(19.0).strong());
+    ui.add(egui::Label::new(RichText::new(&step.formula).size(19.0).strong()).wrap());
     ui.add_space(4.0);
     for line in live_numbers(&step.numbers, &Readout::of(&params.rotation), editor.unit) {
-        ui.label(RichText::new(line).monospace());
+        ui.add(egui::Label::new(RichText::new(line).monospace()).wrap());
     }
     ui.separator();
     ui.label("Change the rotation here; the numbers follow.");

@@ -5,6 +5,7 @@ pub mod animation;
 pub mod interpolation;
 pub mod lesson;
 pub mod practice;
+pub mod presenter;
 pub mod readouts;
 pub mod reproduce;
 pub mod rotation_editor;
@@ -43,6 +44,8 @@ pub struct PanelState {
     pub practice: Option<practice::PracticeState>,
     /// Lesson mode: the lesson and the step, when the window was opened for the lesson.
     pub lesson: Option<lesson::LessonState>,
+    /// Presenter mode, the interface scale, the panel hidden, full screen.
+    pub presenter: presenter::Presenter,
 }
 
 impl Default for PanelState {
@@ -64,6 +67,7 @@ impl PanelState {
             warnings: Vec::new(),
             practice: None,
             lesson: None,
+            presenter: presenter::Presenter::default(),
         }
     }
 
@@ -106,7 +110,11 @@ impl PanelState {
         let unit = self.editor.unit;
         let practice = self.practice.take();
         let lesson = self.lesson.take();
+        let presenter = self.presenter.clone();
+        let background = self.params.background;
         *self = PanelState::default();
+        self.presenter = presenter;
+        self.params.background = background;
         self.editor = RotationEditor::new(&self.params, unit);
         if let Some(practice) = practice {
             // In practice, back to the start of the same exercise.
@@ -147,7 +155,9 @@ impl PanelState {
 
 /// The whole panel.
 pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
-    ui.spacing_mut().slider_width = (ui.available_width() - 120.0).clamp(120.0, 260.0);
+    // The slider's row also holds its number box and its name (about 135 points): a slider
+    // any wider would widen the panel a little more every frame.
+    ui.spacing_mut().slider_width = (ui.available_width() - 150.0).clamp(100.0, 260.0);
     egui::ScrollArea::vertical()
         .auto_shrink([false, false])
         .show(ui, |ui| {
@@ -257,8 +267,20 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
 }
 
 /// The keyboard shortcuts, for the help overlay.
-pub const SHORTCUTS: [(&str, &str); 8] = [
+pub const SHORTCUTS: [(&str, &str); 14] = [
     ("Space", "play / pause the animation"),
+    ("P", "presenter mode: full screen, larger, dark"),
+    ("F11", "full screen"),
+    ("Tab", "hide or show the panel"),
+    (
+        "Ctrl+= / Ctrl+− / Ctrl+0",
+        "larger / smaller / the mode's size",
+    ),
+    (
+        "PageDown, PageUp",
+        "the lesson's next / previous step (a clicker)",
+    ),
+    ("Home, End", "the lesson's first / last step"),
     ("R", "reset to the lecture's example"),
     ("1 – 4", "textbook, top, front, side view"),
     ("Left, Right", "nudge the selected angle by 1°"),
