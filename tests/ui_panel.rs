@@ -41,6 +41,10 @@ fn moving_a_slider_changes_the_rotation_and_the_readouts() {
         shows(&harness, "cos θ = (tr X − 1)/2"),
         "cos θ = (tr X − 1)/2"
     );
+    assert!(
+        shows(&harness, "Left / Right nudge θ by 1°"),
+        "which angle the arrow keys nudge"
+    );
 }
 
 #[test]
@@ -154,6 +158,15 @@ fn keyboard_shortcuts_drive_the_state() {
     assert!(
         (harness.state().params.angles[1] - theta - 1f64.to_radians()).abs() < 1e-12,
         "→ nudges θ by 1°"
+    );
+    // Two presses in one frame (12 ms apart) are two degrees, not one.
+    harness.key_press(egui::Key::ArrowRight);
+    harness.key_press(egui::Key::ArrowRight);
+    harness.step();
+    assert!(
+        (harness.state().params.angles[1] - theta - 3f64.to_radians()).abs() < 1e-12,
+        "no press is lost: {}",
+        harness.state().params.angles[1].to_degrees()
     );
     harness.key_press(egui::Key::R);
     harness.run();

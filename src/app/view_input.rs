@@ -121,12 +121,13 @@ pub fn shortcuts(state: &mut PanelState, ctx: &egui::Context) -> KeyActions {
         }
         return actions;
     }
-    let one_degree = 1f64.to_radians();
-    if pressed(Key::ArrowRight) {
-        state.editor.nudge(one_degree, &mut state.params);
-    }
-    if pressed(Key::ArrowLeft) {
-        state.editor.nudge(-one_degree, &mut state.params);
+    // Every press counts, however close together (two in one frame are two degrees).
+    let presses = |key| ctx.input(|i| i.num_presses(key)) as f64;
+    let nudge = presses(Key::ArrowRight) - presses(Key::ArrowLeft);
+    if nudge != 0.0 {
+        state
+            .editor
+            .nudge(nudge * 1f64.to_radians(), &mut state.params);
     }
     if pressed(Key::ArrowUp) {
         state.editor.selected = (state.editor.selected + 2) % 3;

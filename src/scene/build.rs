@@ -123,10 +123,21 @@ pub fn build_scene(params: &Params, aspect: f64) -> Scene {
         steps_done(&mut b, &animated.steps_done);
         b.scene.notes.push(animated.caption.clone());
     }
+    // While the construction is at its first step, the turns still to come are not drawn
+    // (no "φ = 0°" before φ starts).
+    let constructing = params
+        .animation
+        .is_some_and(|a| a.kind == AnimationKind::Construction);
     if show.contains(Element::Path) {
-        path(&mut b, construction, phi, theta);
+        path(
+            &mut b,
+            construction,
+            phi,
+            theta,
+            !(constructing && phi == 0.0),
+        );
     }
-    if show.contains(Element::Spin) {
+    if show.contains(Element::Spin) && !(constructing && psi == 0.0) {
         spin(&mut b, construction, phi, theta, psi);
     }
     if show.contains(Element::EulerAxis) {
@@ -287,7 +298,7 @@ fn grid(b: &mut Builder) {
 /// 3. The tip s of the last turn's axis (N for ZYZ, the tip of x for ZYX) carried by θ about
 ///    y to P = Ry(θ) s (for ZYZ down the meridian to (sin θ, 0, cos θ)), then by φ about z
 ///    along the latitude (to Q for ZYZ), with θ and φ marked at the origin.
-fn path(b: &mut Builder, construction: Construction, phi: f64, theta: f64) {
+fn path(b: &mut Builder, construction: Construction, phi: f64, theta: f64, with_phi: bool) {
     let (theta_color, phi_color) = (b.theme.hue(palette::THETA), b.theme.hue(palette::PHI));
     let start = construction.carried_axis().unit();
     let p = ry(theta) * start;
@@ -298,12 +309,14 @@ fn path(b: &mut Builder, construction: Construction, phi: f64, theta: f64) {
         theta_color,
         3.5,
     );
-    b.turning_arc(
-        Element::Path,
-        swept_arc(p * ABOVE_GRID, DVec3::Z, phi),
-        phi_color,
-        3.5,
-    );
+    if with_phi {
+        b.turning_arc(
+            Element::Path,
+            swept_arc(p * ABOVE_GRID, DVec3::Z, phi),
+            phi_color,
+            3.5,
+        );
+    }
     b.marker(Element::Path, p, theta_color, 4.0);
     if construction != Construction::Zyz {
         // N and Q mark the ends of the ZYZ path; mark this one's own.
@@ -337,6 +350,9 @@ fn path(b: &mut Builder, construction: Construction, phi: f64, theta: f64) {
         16.0,
     );
 
+    if !with_phi {
+        return;
+    }
     let foot = DVec3::new(end.x, end.y, 0.0);
     let meridian_dir = DVec3::new(phi.cos(), phi.sin(), 0.0);
     b.line(
@@ -659,5 +675,43 @@ mod tests {
                 .count(),
             3
         );
+    }
+
+    #[test]
+    fn the_construction_draws_no_turn_before_it_starts() {
+        use crate::scene::{AnimationFrame, AnimationKind};
+        let at = |t: f64| {
+            build_scene(
+                &Params {
+                    animation: Some(AnimationFrame {
+                        kind: AnimationKind::Construction,
+                        t,
+                    }),
+                    ..Params::default()
+                },
+                1.0,
+            )
+        };
+        let texts = |scene: &Scene| {
+            scene
+                .labels
+                .iter()
+                .map(|l| l.text.clone())
+                .collect::<Vec<_>>()
+        };
+        let first = texts(&at(0.1));
+        assert!(first.iter().any(|t| t.starts_with("θ = ")), "{first:?}");
+        assert!(
+            !first
+                .iter()
+                .any(|t| t.starts_with("φ = ") || t.starts_with("ψ = ")),
+            "{first:?}"
+        );
+        let second = texts(&at(0.5));
+        assert!(
+            second.iter().any(|t| t.starts_with("φ = "))
+                && !second.iter().any(|t| t.starts_with("ψ = "))
+        );
+        assert!(texts(&at(0.9)).iter().any(|t| t.starts_with("ψ = ")));
     }
 }

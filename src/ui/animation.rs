@@ -85,7 +85,9 @@ impl AnimationState {
         } else if self.repeat {
             self.t = 0.0;
         } else {
+            // Finished: back to the normal view (its caption and hidden elements go).
             self.playing = false;
+            self.active = false;
         }
     }
 
@@ -143,6 +145,7 @@ mod tests {
         a.advance(RUN_SECONDS);
         assert_eq!(a.t, 1.0);
         assert!(!a.playing);
+        assert!(a.frame().is_none(), "finished: the normal view again");
         a.toggle();
         assert_eq!(a.t, 0.0, "playing again starts over");
     }

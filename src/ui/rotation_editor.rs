@@ -273,6 +273,9 @@ impl RotationEditor {
             }
             InputMode::Zyx => {
                 ui.label("R = Rz(φ) Ry(θ) Rx(ψ), θ in [−90°, 90°]");
+                ui.label(
+                    "The lecture gives θ in [0°, 180°]; that misses every rotation with R₃₁ > 0, such as Ry(−30°) (ERRATA 3).",
+                );
                 ["φ", "θ", "ψ"]
             }
             _ => {
@@ -284,6 +287,10 @@ impl RotationEditor {
         for (index, name) in names.iter().enumerate() {
             changed |= self.angle_slider(ui, index, name);
         }
+        ui.weak(format!(
+            "Left / Right nudge {} by 1°; Up / Down choose the angle",
+            names[self.selected]
+        ));
         if changed {
             self.apply_angles(params);
         }
