@@ -93,6 +93,11 @@ impl Studio {
                 }
             });
         }
+        // The dark theme is presenter mode's: near-white text, not egui's grey, for contrast
+        // on a projector.
+        ctx.style_mut_of(egui::Theme::Dark, |style| {
+            style.visuals.override_text_color = Some(egui::Color32::from_gray(236));
+        });
         Studio {
             state,
             ctx,
