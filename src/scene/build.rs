@@ -142,6 +142,9 @@ pub fn build_scene(params: &Params, aspect: f64) -> Scene {
     }
     if show.contains(Element::EulerAxis) {
         euler_axis(&mut b, &axis_angle);
+        if params.euler_frame && axis_angle.axis_defined {
+            euler_frame(&mut b, axis_angle.axis);
+        }
     }
     if show.contains(Element::Gimbal) {
         super::gimbal::gimbal(&mut b, construction, [phi, theta, psi]);
@@ -477,6 +480,30 @@ fn euler_axis(b: &mut Builder, axis_angle: &AxisAngle) {
     );
 }
 
+/// Euler's theorem's frame C, dashed: its first two axes, its third on k (already drawn), so
+/// that X = C Rz(θ) Cᵀ is seen as the turn Rz(θ) about C's own z.
+fn euler_frame(b: &mut Builder, k: DVec3) {
+    let c = crate::math::axis_angle::frame_with_third_column(k);
+    let color = palette::with_alpha(b.theme.k, 0.7);
+    for (name, column) in [("C x", c.x_axis), ("C y", c.y_axis)] {
+        b.arrow(
+            Element::EulerAxis,
+            DVec3::ZERO,
+            column * FRAME_LENGTH,
+            color,
+            2.0,
+            Some(DASH * 0.7),
+        );
+        b.label(
+            Element::EulerAxis,
+            column * (FRAME_LENGTH + 0.12),
+            name,
+            color,
+            15.0,
+        );
+    }
+}
+
 /// What the formulas cannot say at the singular places, as captions.
 /// Euler's theorem's captions go with its element.
 fn notes(b: &mut Builder, readout: &Readout, sequence: crate::math::Sequence, euler_axis: bool) {
@@ -713,5 +740,18 @@ mod tests {
                 && !second.iter().any(|t| t.starts_with("ψ = "))
         );
         assert!(texts(&at(0.9)).iter().any(|t| t.starts_with("ψ = ")));
+    }
+
+    #[test]
+    fn euler_frame_c_has_its_third_axis_on_k() {
+        let mut params = Params::default();
+        let plain = build_scene(&params, 1.0).lines.len();
+        params.euler_frame = true;
+        let scene = build_scene(&params, 1.0);
+        assert_eq!(scene.lines.len(), plain + 2, "C's first two axes");
+        let k = AxisAngle::from_matrix(&params.rotation).axis;
+        let c = crate::math::axis_angle::frame_with_third_column(k);
+        assert!((c.z_axis - k).length() < 1e-15);
+        assert!(scene.labels.iter().any(|l| l.text == "C x"));
     }
 }
