@@ -237,3 +237,27 @@ fn the_render_command_is_shown_and_copied() {
     harness.run();
     assert!(shows(&harness, "render command copied"));
 }
+
+#[test]
+fn acos_against_atan2_shows_the_digits_that_make_the_point() {
+    let tiny = eulerlab::scene::Params::from_angles(
+        eulerlab::scene::Construction::Zyz,
+        [0.0, 1e-6f64.to_radians(), 0.0],
+    );
+    let harness = Harness::builder()
+        .with_context_setup(eulerlab::render::fonts::install)
+        .with_size(egui::vec2(520.0, 1400.0))
+        .build_ui_state(
+            |ui, state: &mut PanelState| panel(state, ui),
+            PanelState::new(tiny),
+        );
+    assert!(
+        shows(&harness, "θ = 0.0000010000° by atan2"),
+        "atan2 keeps θ = 1e-6°"
+    );
+    assert!(shows(&harness, "by acos: acos is off by"));
+    assert!(
+        !shows(&harness, "acos is off by 0.0e0"),
+        "acos loses digits here, and the panel shows how many"
+    );
+}

@@ -68,6 +68,19 @@ pub struct Animated {
     pub steps_done: Vec<DMat3>,
     /// Which step (0, 1, 2) is moving, and a caption for it.
     pub caption: String,
+    /// The turn in progress of a reading of the product (intrinsic, extrinsic): drawn as its
+    /// axis and the arc turned so far.
+    pub turning: Option<Turning>,
+}
+
+/// A turn in progress: about the unit `axis` (in the base frame), from the unit `from`
+/// (across the axis) by `angle` so far; `angle_index` says which of φ, θ, ψ it is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Turning {
+    pub axis: glam::DVec3,
+    pub from: glam::DVec3,
+    pub angle: f64,
+    pub angle_index: usize,
 }
 
 /// How far along each of three equal steps `t` is.
@@ -114,6 +127,7 @@ impl AnimationFrame {
                     angles,
                     steps_done: Vec::new(),
                     caption,
+                    turning: None,
                 }
             }
             AnimationKind::Intrinsic | AnimationKind::Extrinsic => {
@@ -130,16 +144,41 @@ impl AnimationFrame {
                     .iter()
                     .enumerate()
                     .fold(DMat3::IDENTITY, |done, (k, f)| then(done, turn(k, *f)));
-                let steps_done = (0..step)
+                let steps_done: Vec<DMat3> = (0..step)
                     .scan(DMat3::IDENTITY, |done, k| {
                         *done = then(*done, turn(k, 1.0));
                         Some(*done)
                     })
                     .collect();
-                let (axis, angle) = (axes[order[step]].letter(), deg(params.angles[order[step]]));
+                let base_axis = axes[order[step]];
+                let (axis, angle) = (base_axis.letter(), deg(params.angles[order[step]]));
+                // The frame before the turn in progress, and that turn's axis in the base frame:
+                // the moving axis as the frame carries it, or the fixed one.
+                let before = steps_done_last(&steps_done);
+                let turning_axis = if intrinsic {
+                    before * base_axis.unit()
+                } else {
+                    base_axis.unit()
+                };
+                let across = before * crate::math::Axis::ALL[(base_axis.index() + 1) % 3].unit();
+                let from = (across - turning_axis * across.dot(turning_axis))
+                    .try_normalize()
+                    .unwrap_or_else(|| super::geometry::any_perpendicular(turning_axis));
+                let fractions = [s0, s1, s2];
+                let turning = Some(Turning {
+                    axis: turning_axis,
+                    from,
+                    angle: params.angles[order[step]] * fractions[step],
+                    angle_index: order[step],
+                });
+                // The frame's arrows are named n, o, a for x, y, z: the moving axis is named both ways.
+                let frame_name = ['n', 'o', 'a'][base_axis.index()];
                 let caption = if intrinsic {
                     let which = ["the axis", "the new axis", "the newest axis"][step];
-                    format!("{}. about {which} {axis} by {angle}", step + 1)
+                    format!(
+                        "{}. about {which} {axis} (the frame's {frame_name}) by {angle}",
+                        step + 1
+                    )
                 } else {
                     format!("{}. about the fixed {axis} axis by {angle}", step + 1)
                 };
@@ -154,6 +193,7 @@ impl AnimationFrame {
                     angles: [phi * fa, theta * fb, psi * fc],
                     steps_done,
                     caption,
+                    turning,
                 }
             }
             AnimationKind::EulerTheorem => {
@@ -164,6 +204,7 @@ impl AnimationFrame {
                     angles: params.angles,
                     steps_done: Vec::new(),
                     caption: format!("one turn about k by θ: {} of {}", deg(angle), deg(aa.angle)),
+                    turning: None,
                 }
             }
             AnimationKind::GimbalLock => gimbal_lock(params, [s0, s1, s2], step),
@@ -179,10 +220,16 @@ impl AnimationFrame {
                         "slerp, linear ZYZ and linear ZYX from A to B together: t = {}",
                         crate::shown::fixed(t, 2)
                     ),
+                    turning: None,
                 }
             }
         }
     }
+}
+
+/// The frame after the last finished step (the identity before the first).
+fn steps_done_last(steps_done: &[DMat3]) -> DMat3 {
+    steps_done.last().copied().unwrap_or(DMat3::IDENTITY)
 }
 
 /// How far the outer angles turn against each other at the lock.
@@ -228,6 +275,7 @@ fn gimbal_lock(params: &Params, [s0, s1, s2]: [f64; 3], step: usize) -> Animated
         angles,
         steps_done: Vec::new(),
         caption,
+        turning: None,
     }
 }
 
@@ -273,7 +321,9 @@ mod tests {
         assert!(max_abs_difference(&intrinsic.rotation, &extrinsic.rotation) > 0.1);
         assert_eq!(intrinsic.steps_done.len(), 1);
         assert!(
-            intrinsic.caption.starts_with("2. about the new axis y"),
+            intrinsic
+                .caption
+                .starts_with("2. about the new axis y (the frame's o)"),
             "{}",
             intrinsic.caption
         );

@@ -121,6 +121,9 @@ pub fn build_scene(params: &Params, aspect: f64) -> Scene {
     }
     if let Some(animated) = &animated {
         steps_done(&mut b, &animated.steps_done);
+        if let Some(turning) = &animated.turning {
+            turn_in_progress(&mut b, turning);
+        }
         b.scene.notes.push(animated.caption.clone());
     }
     // While the construction is at its first step, the turns still to come are not drawn
@@ -263,6 +266,29 @@ fn ghost_frame(b: &mut Builder, target: &glam::DMat3) {
             16.0,
         );
     }
+}
+
+/// The turn a reading of the product is making: its axis marked, bold and pale, in the
+/// colour of its angle, and the arc turned so far with the angle's name and value.
+fn turn_in_progress(b: &mut Builder, turning: &super::animation::Turning) {
+    let hex = [palette::PHI, palette::THETA, palette::PSI][turning.angle_index];
+    let name = ["φ", "θ", "ψ"][turning.angle_index];
+    let color = b.theme.hue(hex);
+    b.line(
+        Element::Frame,
+        vec![-turning.axis * 1.5, turning.axis * 1.5],
+        palette::with_alpha(color, 0.45),
+        6.0,
+        None,
+    );
+    let turn = Turn {
+        center: DVec3::ZERO,
+        axis: turning.axis,
+        from: turning.from,
+        radius: 0.62,
+        angle: turning.angle,
+    };
+    b.labelled_turn(Element::Frame, turn, name, color, 0.75);
 }
 
 /// 1. Meridians every 30° and circles of latitude every 30°, the equator stronger.
@@ -753,5 +779,44 @@ mod tests {
         let c = crate::math::axis_angle::frame_with_third_column(k);
         assert!((c.z_axis - k).length() < 1e-15);
         assert!(scene.labels.iter().any(|l| l.text == "C x"));
+    }
+
+    #[test]
+    fn a_reading_of_the_product_marks_its_axis_and_the_angle_so_far() {
+        use crate::scene::{AnimationFrame, AnimationKind};
+        for (kind, t) in [
+            (AnimationKind::Intrinsic, 0.5),
+            (AnimationKind::Extrinsic, 0.2),
+        ] {
+            let params = Params {
+                animation: Some(AnimationFrame { kind, t }),
+                ..Params::default()
+            };
+            let scene = build_scene(&params, 1.0);
+            let now = params.animation.unwrap().evaluate(&params);
+            let turning = now.turning.expect("a turn in progress");
+            let marked = scene
+                .lines
+                .iter()
+                .find(|l| l.width == 6.0)
+                .expect("the axis marked");
+            let direction = (marked.points[1] - marked.points[0]).normalize();
+            assert!((direction - turning.axis).length() < 1e-12, "{kind:?}");
+            assert!(
+                scene
+                    .labels
+                    .iter()
+                    .any(|l| l.text.starts_with(["φ", "θ", "ψ"][turning.angle_index]))
+            );
+        }
+        // Intrinsic, the second step: about the frame's o after the first turn.
+        let params = Params::default();
+        let mid = AnimationFrame {
+            kind: AnimationKind::Intrinsic,
+            t: 0.5,
+        }
+        .evaluate(&params);
+        let o_after_phi = rz(params.angles[0]) * DVec3::Y;
+        assert!((mid.turning.unwrap().axis - o_after_phi).length() < 1e-12);
     }
 }

@@ -112,10 +112,15 @@ pub fn lecture_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
     ui.label(RichText::new("Euler's theorem: θ and k from X").strong());
     ui.label(mono(format!("tr X = X11 + X22 + X33 = {:.6}", rec.trace)));
     ui.label(mono(format!("cos θ = (tr X − 1)/2 = {:.6}", rec.cos_theta)));
+    // Two decimals would hide the point near 0° and 180°: the two are shown to ten
+    // significant digits, with how far acos is off.
+    let precise = |radians: f64| format!("{:.10}{}", unit.from_radians(radians), unit.symbol());
     ui.label(mono(format!(
-        "θ = {} (acos gives {}; atan2 keeps every digit)",
-        angle(unit, rec.theta),
-        angle(unit, rec.theta_acos)
+        "θ = {} by atan2, {} by acos: acos is off by {:.1e}{}",
+        precise(rec.theta),
+        precise(rec.theta_acos),
+        unit.from_radians((rec.theta_acos - rec.theta).abs()),
+        unit.symbol()
     )));
     ui.label(mono(format!(
         "k sin θ = ((X32 − X23)/2, (X13 − X31)/2, (X21 − X12)/2) = {}",
