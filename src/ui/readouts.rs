@@ -106,11 +106,44 @@ pub fn readouts(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
     ui.label(mono(format!("q = (w {w}, x {x}, y {y}, z {z})")));
 }
 
-/// The lecture's recovery of θ and k, the isotropy step, and X = C Rz(θ) Cᵀ, with numbers.
+/// The lecture's steps with numbers, in the lecture's order: the isotropy step, then
+/// Euler's theorem (θ and k from X, and X = C Rz(θ) Cᵀ).
 pub fn lecture_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
+    isotropy_step(ui, readout, unit);
+    ui.add_space(6.0);
+    euler_theorem_steps(ui, readout, unit);
+}
+
+/// The isotropy step (ZYZ) with numbers: what is left of X after its first two turns keeps N.
+fn isotropy_step(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
+    ui.label(RichText::new("The isotropy step (ZYZ)").strong());
+    let iso = readout.isotropy;
+    ui.label(mono(format!(
+        "T = Ry(θ)ᵀ Rz(φ)ᵀ X with φ = {}, θ = {}:",
+        angle(unit, iso.phi),
+        angle(unit, iso.theta)
+    )));
+    matrix_grid(ui, "isotropy", &iso.t, false);
+    ui.label(mono(format!(
+        "T N = N, so T = Rz(ψ): ψ = {}, max |T − Rz(ψ)| = {:.1e}",
+        angle(unit, iso.psi),
+        iso.residual
+    )));
+    if readout.zyz.gimbal_lock.is_some() {
+        ui.colored_label(
+            ui.visuals().warn_fg_color,
+            "Here Q = ±N: Rz(φ) and Rz(ψ) turn about the same axis, so φ is not determined by Q; the T step takes φ as chosen above.",
+        );
+    }
+}
+
+/// Euler's theorem with numbers: θ and k recovered from X as the lecture does, with the
+/// entries named by X's columns n, o, a as the lecture names them (it writes them with bars,
+/// which egui cannot set over n), and X = C Rz(θ) Cᵀ.
+fn euler_theorem_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
     let rec = readout.recovery;
     ui.label(RichText::new("Euler's theorem: θ and k from X").strong());
-    ui.label(mono(format!("tr X = X11 + X22 + X33 = {:.6}", rec.trace)));
+    ui.label(mono(format!("tr X = nx + oy + az = {:.6}", rec.trace)));
     ui.label(mono(format!("cos θ = (tr X − 1)/2 = {:.6}", rec.cos_theta)));
     // Two decimals would hide the point near 0° and 180°: the two are shown to ten
     // significant digits, with how far acos is off.
@@ -123,7 +156,7 @@ pub fn lecture_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
         unit.symbol()
     )));
     ui.label(mono(format!(
-        "k sin θ = ((X32 − X23)/2, (X13 − X31)/2, (X21 − X12)/2) = {}",
+        "k sin θ = ((oz − ay)/2, (ax − nz)/2, (ny − ox)/2) = {}",
         vector(rec.k_sin_theta)
     )));
     match rec.case {
@@ -157,25 +190,4 @@ pub fn lecture_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
         "max |C Rz(θ) Cᵀ − X| = {:.1e}",
         rec.c_residual
     )));
-
-    ui.add_space(6.0);
-    ui.label(RichText::new("The isotropy step (ZYZ)").strong());
-    let iso = readout.isotropy;
-    ui.label(mono(format!(
-        "T = Ry(θ)ᵀ Rz(φ)ᵀ X with φ = {}, θ = {}:",
-        angle(unit, iso.phi),
-        angle(unit, iso.theta)
-    )));
-    matrix_grid(ui, "isotropy", &iso.t, false);
-    ui.label(mono(format!(
-        "T N = N, so T = Rz(ψ): ψ = {}, max |T − Rz(ψ)| = {:.1e}",
-        angle(unit, iso.psi),
-        iso.residual
-    )));
-    if readout.zyz.gimbal_lock.is_some() {
-        ui.colored_label(
-            ui.visuals().warn_fg_color,
-            "Here Q = ±N: Rz(φ) and Rz(ψ) turn about the same axis, so φ is not determined by Q; the T step takes φ as chosen above.",
-        );
-    }
 }
