@@ -26,7 +26,7 @@ fn without_a_display_it_says_so_and_points_to_render() {
 
 #[test]
 fn bad_view_flags_are_input_errors() {
-    for (args, needle) in [
+    assert_input_errors(&[
         (&["view", "--zyz", "1,2"][..], "--zyz"),
         (&["view", "--window-size", "0x10"], "--window-size"),
         (
@@ -45,15 +45,37 @@ fn bad_view_flags_are_input_errors() {
             "--play: unknown animation 'spin'",
         ),
         (&["view", "--repeat"], "--play"),
-    ] {
-        let out = eulerlab().args(args).output().unwrap();
+    ]);
+}
+
+/// Each command fails as bad input must: status 2 and one line on stderr naming what is
+/// wrong (checked before any window opens, so without a display too).
+fn assert_input_errors(cases: &[(&[&str], &str)]) {
+    for (args, needle) in cases {
+        let out = eulerlab()
+            .env_remove("DISPLAY")
+            .args(*args)
+            .output()
+            .unwrap();
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-        assert!(
-            err.contains(needle) && err.lines().count() == 1,
-            "{args:?}: {err}"
-        );
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
     }
+}
+
+/// Whether there is a display to open `what` on; without one it says why (and fails under
+/// `EULERLAB_REQUIRE_TOOLS=1`, where CI runs the tests under Xvfb).
+fn display_for(what: &str) -> bool {
+    if std::env::var_os("DISPLAY").is_some() {
+        return true;
+    }
+    assert!(
+        !tools_required(),
+        "no DISPLAY, and EULERLAB_REQUIRE_TOOLS=1: run the tests under Xvfb"
+    );
+    println!("no DISPLAY: {what} is not opened (run under xvfb-run -a)");
+    false
 }
 
 /// Whether a missing outside program (here: a display, a Vulkan driver) fails the test.
@@ -261,12 +283,7 @@ fn the_screenshot_button_writes_the_view_with_provenance() {
 /// each kind, kept as `target/tmp/practice-KIND.png`; without one, the no-display message.
 #[test]
 fn practice_opens_each_kind_and_saves_what_it_draws() {
-    if std::env::var_os("DISPLAY").is_none() {
-        assert!(
-            !tools_required(),
-            "no DISPLAY, and EULERLAB_REQUIRE_TOOLS=1: run the tests under Xvfb"
-        );
-        println!("no DISPLAY: practice's window is not opened (run under xvfb-run -a)");
+    if !display_for("practice's window") {
         return;
     }
     for kind in ["find-angles", "read-matrix", "predict-q"] {
@@ -298,7 +315,7 @@ fn practice_opens_each_kind_and_saves_what_it_draws() {
 
 #[test]
 fn bad_practice_flags_are_input_errors() {
-    for (args, needle) in [
+    assert_input_errors(&[
         (
             &["practice", "--kind", "angles"][..],
             "--kind: unknown kind 'angles'",
@@ -319,29 +336,14 @@ fn bad_practice_flags_are_input_errors() {
             &["practice", "--window-size", "0x5", "--kind", "all"][..],
             "--window-size",
         ),
-    ] {
-        let out = eulerlab()
-            .env_remove("DISPLAY")
-            .args(args)
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
-        assert!(err.contains(needle), "{args:?}: {err}");
-    }
+    ]);
 }
 
 /// `eulerlab lesson --step K` opens the window at step K: under a display, a screenshot of
 /// every step, kept as `target/tmp/lesson-K.png`.
 #[test]
 fn the_lesson_opens_at_every_step_and_saves_what_it_draws() {
-    if std::env::var_os("DISPLAY").is_none() {
-        assert!(
-            !tools_required(),
-            "no DISPLAY, and EULERLAB_REQUIRE_TOOLS=1: run the tests under Xvfb"
-        );
-        println!("no DISPLAY: the lesson's window is not opened (run under xvfb-run -a)");
+    if !display_for("the lesson's window") {
         return;
     }
     for step in 1..=eulerlab::lesson::Lesson::built_in().len() {
@@ -400,7 +402,7 @@ fn the_lesson_opens_at_every_step_and_saves_what_it_draws() {
 
 #[test]
 fn bad_lesson_flags_are_input_errors() {
-    for (args, needle) in [
+    assert_input_errors(&[
         (
             &["lesson", "--step", "0"][..],
             "--step: '0' is not a step: give 1 to 7",
@@ -418,15 +420,5 @@ fn bad_lesson_flags_are_input_errors() {
             "unexpected argument '--slide'",
         ),
         (&["lesson", "--zyz", "1,2"][..], "--zyz: expected 3 numbers"),
-    ] {
-        let out = eulerlab()
-            .env_remove("DISPLAY")
-            .args(args)
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
-        assert!(err.contains(needle), "{args:?}: {err}");
-    }
+    ]);
 }

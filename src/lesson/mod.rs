@@ -105,7 +105,7 @@ impl Lesson {
         let n: usize = text.trim().parse().map_err(|_| out_of_range())?;
         (1..=self.len())
             .contains(&n)
-            .then_some(n - 1)
+            .then(|| n - 1)
             .ok_or_else(out_of_range)
     }
 }

@@ -8,7 +8,7 @@ use crate::input::InputError;
 use crate::input::rotation::{AngleUnit, parse_numbers};
 use crate::practice::{Answer, Exercise, Kind, Session};
 use crate::scene::{Construction, Element, Params};
-use glam::{DMat3, DVec3};
+use glam::DVec3;
 
 /// The session and the fields being typed.
 #[derive(Clone, Debug, PartialEq)]
@@ -203,12 +203,4 @@ fn typed_field(ui: &mut egui::Ui, name: &str, text: &mut String, hint: &str) {
         )
         .labelled_by(label.id);
     });
-}
-
-/// The target of a find-the-angles exercise, for tests and the window.
-pub fn target_of(practice: &PracticeState) -> Option<DMat3> {
-    match practice.session.current {
-        Exercise::FindAngles { target, .. } => Some(target),
-        _ => None,
-    }
 }
