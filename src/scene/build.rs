@@ -121,8 +121,9 @@ pub fn build_scene(params: &Params, aspect: f64) -> Scene {
     }
     if let Some(animated) = &animated {
         steps_done(&mut b, &animated.steps_done);
-        if let Some(turning) = &animated.turning {
-            turn_in_progress(&mut b, turning);
+        // Once the turn has begun: the first frame is still the unrotated one.
+        if let Some(turning) = animated.turning.filter(|t| t.angle != 0.0) {
+            turn_in_progress(&mut b, &turning);
         }
         b.scene.notes.push(animated.caption.clone());
     }
