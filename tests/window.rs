@@ -64,6 +64,30 @@ fn assert_input_errors(cases: &[(&[&str], &str)]) {
     }
 }
 
+/// Opens the real window with `args` at `size`, lets it draw `frames` frames, and returns the
+/// screenshot it saves, kept as `target/tmp/NAME`.
+fn window_screenshot(args: &[&str], size: &str, frames: u32, name: &str) -> image::RgbaImage {
+    let png = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let out = eulerlab()
+        .args(args)
+        .args([
+            "--window-size",
+            size,
+            "--exit-after-frames",
+            &frames.to_string(),
+        ])
+        .arg("--screenshot")
+        .arg(&png)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    image::open(&png).unwrap().to_rgba8()
+}
+
 /// Whether there is a display to open `what` on; without one it says why (and fails under
 /// `EULERLAB_REQUIRE_TOOLS=1`, where CI runs the tests under Xvfb).
 fn display_for(what: &str) -> bool {
@@ -287,28 +311,8 @@ fn practice_opens_each_kind_and_saves_what_it_draws() {
         return;
     }
     for kind in ["find-angles", "read-matrix", "predict-q"] {
-        let png =
-            std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("practice-{kind}.png"));
-        let out = eulerlab()
-            .args([
-                "practice",
-                "--kind",
-                kind,
-                "--seed",
-                "3",
-                "--window-size",
-                "1024x640",
-            ])
-            .args(["--exit-after-frames", "5", "--screenshot"])
-            .arg(&png)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "practice --kind {kind}: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let image = image::open(&png).unwrap().to_rgba8();
+        let args = ["practice", "--kind", kind, "--seed", "3"];
+        let image = window_screenshot(&args, "1024x640", 5, &format!("practice-{kind}.png"));
         assert_panel_and_view(&image);
     }
 }
@@ -347,42 +351,14 @@ fn the_lesson_opens_at_every_step_and_saves_what_it_draws() {
         return;
     }
     for step in 1..=eulerlab::lesson::Lesson::built_in().len() {
-        let png =
-            std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("lesson-{step}.png"));
-        let out = eulerlab()
-            .args([
-                "lesson",
-                "--step",
-                &step.to_string(),
-                "--window-size",
-                "1024x640",
-            ])
-            .args(["--exit-after-frames", "5", "--screenshot"])
-            .arg(&png)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "lesson --step {step}: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        assert_panel_and_view(&image::open(&png).unwrap().to_rgba8());
+        let step_text = step.to_string();
+        let plain = ["lesson", "--step", step_text.as_str()];
+        let png = format!("lesson-{step}.png");
+        assert_panel_and_view(&window_screenshot(&plain, "1024x640", 5, &png));
         // And as a projected slide: presenter mode, full screen on the display.
-        let slide = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
-            .join(format!("lesson-{step}-presenter.png"));
-        let out = eulerlab()
-            .args(["lesson", "--step", &step.to_string(), "--presenter"])
-            .args(["--window-size", "1280x800", "--exit-after-frames", "8"])
-            .arg("--screenshot")
-            .arg(&slide)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "lesson --step {step} --presenter: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let image = image::open(&slide).unwrap().to_rgba8();
+        let slide = ["lesson", "--step", step_text.as_str(), "--presenter"];
+        let png = format!("lesson-{step}-presenter.png");
+        let image = window_screenshot(&slide, "1280x800", 8, &png);
         assert!(
             image.width() >= 1280 && image.height() >= 800,
             "{:?}",
