@@ -45,9 +45,12 @@ fn fs_main(in: VertexOutput) -> @location(0) vec4<f32> {
         let rim = pow(1.0 - facing, 2.5);
         let highlight = pow(max(dot(reflect(-key, n), to_eye), 0.0), 24.0) * 0.35;
         let color = in.color.rgb * (0.75 + 0.35 * diffuse) + vec3<f32>(highlight);
-        // Anti-aliased outline without multisampling: fade out over the last pixel before
-        // the silhouette, where `facing` falls to zero.
-        let outline = clamp(facing / max(fwidth(facing), 1e-4), 0.0, 1.0);
+        // Anti-aliased outline without multisampling: a pixel's coverage is 1/2 plus how
+        // far (in pixels) its centre lies inside the silhouette, where `facing` falls to
+        // zero. Near the silhouette facing grows as the square root of that distance, so
+        // facing / fwidth(facing) is twice the distance.
+        let inside = 0.5 * facing / max(fwidth(facing), 1e-4);
+        let outline = clamp(0.5 + inside, 0.0, 1.0);
         return vec4<f32>(color, clamp(in.color.a * (0.55 + 1.6 * rim), 0.0, 0.9) * outline);
     }
     return vec4<f32>(in.color.rgb * shade, in.color.a);

@@ -144,3 +144,111 @@ fn q_lands_on_its_annotated_pixel_and_hiding_it_changes_only_its_neighbourhood()
         );
     }
 }
+
+/// The share of pixels of `image` that differ from `reference` by more than 32 levels in some
+/// channel.
+fn share_off(image: &image::RgbaImage, reference: &image::RgbaImage) -> f64 {
+    let off = image
+        .pixels()
+        .zip(reference.pixels())
+        .filter(|(a, b)| a.0.iter().zip(b.0).any(|(p, q)| p.abs_diff(q) > 32))
+        .count();
+    off as f64 / (image.width() * image.height()) as f64
+}
+
+/// `big` shrunk `factor`× by averaging each block in linear light (sRGB decoded and
+/// encoded again, as the eye adds light).
+fn averaged(big: &image::RgbaImage, factor: u32) -> image::RgbaImage {
+    let linear = |c: u8| {
+        let c = f64::from(c) / 255.0;
+        if c <= 0.04045 {
+            c / 12.92
+        } else {
+            ((c + 0.055) / 1.055).powf(2.4)
+        }
+    };
+    let srgb = |l: f64| {
+        let c = if l <= 0.0031308 {
+            l * 12.92
+        } else {
+            1.055 * l.powf(1.0 / 2.4) - 0.055
+        };
+        (c * 255.0).round().clamp(0.0, 255.0) as u8
+    };
+    image::RgbaImage::from_fn(big.width() / factor, big.height() / factor, |x, y| {
+        let mut sum = [0.0; 4];
+        for dy in 0..factor {
+            for dx in 0..factor {
+                let p = big.get_pixel(x * factor + dx, y * factor + dy).0;
+                for c in 0..3 {
+                    sum[c] += linear(p[c]);
+                }
+                sum[3] += f64::from(p[3]);
+            }
+        }
+        let n = f64::from(factor * factor);
+        image::Rgba([
+            srgb(sum[0] / n),
+            srgb(sum[1] / n),
+            srgb(sum[2] / n),
+            (sum[3] / n).round() as u8,
+        ])
+    })
+}
+
+/// The anti-aliasing that one sample gets by coverage, against 4× MSAA: against a
+/// 16×-supersampled reference (the figure at 4× the size and scale, 4× MSAA, averaged 4×4 in
+/// linear light; labels hidden, as text is egui's own), the share of pixels off by more than
+/// 32 levels. Issue 8 asks for one sample to be no worse than 4×; today it is within a few
+/// hundredths of a per cent on every figure (the numbers are printed), and this keeps it
+/// there: no more than 1.2 times 4×'s share.
+#[test]
+fn one_sample_stays_near_4x_msaa_against_a_16x_reference() {
+    let mut report = Vec::new();
+    let mut failed = false;
+    for (backend, mut renderer) in renderers() {
+        assert_eq!(
+            renderer.gpu.default_sample_count(),
+            1,
+            "{backend}: a software rasteriser draws one sample by default"
+        );
+        for (name, figure) in figures() {
+            let spec = figure.resolve().unwrap();
+            let mut params = spec.params;
+            params.show.set(Element::Labels, false);
+            let (w, h) = (spec.width, spec.height);
+            let big = renderer
+                .render_sampled(&params, w * 4, h * 4, 4.0, 4)
+                .unwrap();
+            let reference = averaged(&big.image, 4);
+            let one = renderer.render(&params, w, h, 1.0).unwrap();
+            let four = renderer.render_sampled(&params, w, h, 1.0, 4).unwrap();
+            // Kept for a look: where each is off.
+            let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"));
+            for (what, image) in [
+                ("reference", &reference),
+                ("1x", &one.image),
+                ("4x", &four.image),
+            ] {
+                image
+                    .save(dir.join(format!("aa-{backend}-{name}-{what}.png")))
+                    .unwrap();
+            }
+            let (e1, e4) = (
+                share_off(&one.image, &reference),
+                share_off(&four.image, &reference),
+            );
+            report.push(format!(
+                "{backend}/{name}: 1 sample {:.3} %, 4× MSAA {:.3} % of pixels off by > 32",
+                e1 * 100.0,
+                e4 * 100.0
+            ));
+            failed |= e1 > 1.2 * e4;
+        }
+    }
+    println!("{}", report.join("\n"));
+    assert!(
+        !failed,
+        "one sample is off on 1.2× 4× MSAA's share or more: {report:#?}"
+    );
+}

@@ -22,9 +22,19 @@ fn harness() -> Harness<'static, PanelState> {
         )
 }
 
+/// Opens (or closes) the panel's Euler's theorem section, as a click on its header does.
+fn toggle_euler_theorem(harness: &mut Harness<'_, PanelState>) {
+    harness
+        .get_by_label(eulerlab::ui::EULER_THEOREM_SECTION)
+        .click();
+    // Two frames: the click, then the section drawn open (or closed).
+    harness.run();
+}
+
 #[test]
 fn moving_a_slider_changes_the_rotation_and_the_readouts() {
     let mut harness = harness();
+    toggle_euler_theorem(&mut harness);
     let before = harness.state().params.rotation;
     harness
         .get_by_role_and_label(egui::accesskit::Role::Slider, "θ")
@@ -244,13 +254,14 @@ fn acos_against_atan2_shows_the_digits_that_make_the_point() {
         eulerlab::scene::Construction::Zyz,
         [0.0, 1e-6f64.to_radians(), 0.0],
     );
-    let harness = Harness::builder()
+    let mut harness = Harness::builder()
         .with_context_setup(eulerlab::render::fonts::install)
         .with_size(egui::vec2(520.0, 1400.0))
         .build_ui_state(
             |ui, state: &mut PanelState| panel(state, ui),
             PanelState::new(tiny),
         );
+    toggle_euler_theorem(&mut harness);
     assert!(
         shows(&harness, "θ = 0.0000010000° by atan2"),
         "atan2 keeps θ = 1e-6°"
@@ -259,5 +270,35 @@ fn acos_against_atan2_shows_the_digits_that_make_the_point() {
     assert!(
         !shows(&harness, "acos is off by 0.0e0"),
         "acos loses digits here, and the panel shows how many"
+    );
+}
+
+#[test]
+fn euler_theorem_s_section_draws_frame_c_while_it_is_open() {
+    use eulerlab::scene::Element;
+    let mut harness = harness();
+    assert!(!harness.state().shown().show.contains(Element::FrameC));
+    assert!(
+        !shows(&harness, "C has k as its third column"),
+        "closed at first"
+    );
+    toggle_euler_theorem(&mut harness);
+    assert!(shows(&harness, "C has k as its third column"));
+    let state = harness.state();
+    assert!(state.shown().show.contains(Element::FrameC), "C is drawn");
+    let scene = eulerlab::scene::build_scene(&state.shown(), 1.0);
+    assert!(
+        scene.labels.iter().any(|l| l.text == "C x"),
+        "C's axes are in the scene"
+    );
+    let command = eulerlab::ui::reproduce::render_command(&state.params, "800x600");
+    assert!(
+        command.contains("frame-c"),
+        "the render command draws C too: {command}"
+    );
+    toggle_euler_theorem(&mut harness);
+    assert!(
+        !harness.state().shown().show.contains(Element::FrameC),
+        "closed: C goes"
     );
 }

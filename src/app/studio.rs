@@ -2,12 +2,12 @@
 //! shortcuts) and its painting onto any texture view. The window paints it onto its surface;
 //! the frame benchmark and the window screenshot onto offscreen textures.
 
-use super::view_input::{orbit, pinch_zoom, shortcuts, zoom};
+use super::view_input::{shortcuts, view_area_input};
 use super::view_pane::ViewPane;
 use crate::export::figure::{Destination, render_figure};
 use crate::figure_format::OutputFormat;
 use crate::input::figure_options::{FigureOptions, FigureSpec, parse_size};
-use crate::render::{DEFAULT_SAMPLE_COUNT, FigureRenderer, GpuContext};
+use crate::render::{FigureRenderer, GpuContext};
 use crate::ui::{PanelState, help_window, panel};
 use std::path::PathBuf;
 
@@ -80,7 +80,7 @@ impl Studio {
                 predictable_texture_filtering: false,
             },
         );
-        let pane = ViewPane::new(&gpu.device, output_format);
+        let pane = ViewPane::new(&gpu.device, output_format, gpu.default_sample_count());
         let ctx = egui::Context::default();
         crate::render::fonts::install(&ctx);
         ctx.set_theme(egui::Theme::Light);
@@ -148,22 +148,7 @@ impl Studio {
             }
             egui::CentralPanel::no_frame().show(ui, |ui| {
                 let rect = ui.max_rect();
-                let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
-                if response.dragged_by(egui::PointerButton::Primary) {
-                    orbit(state, response.drag_delta());
-                }
-                if response.hovered() {
-                    let scroll = ui.input(|i| i.smooth_scroll_delta.y);
-                    if scroll != 0.0 {
-                        zoom(state, scroll);
-                    }
-                    // Two fingers pinching on a touch screen (a whiteboard); one finger orbits
-                    // as the mouse does.
-                    let pinch = ui.input(|i| i.multi_touch()).map_or(1.0, |t| t.zoom_delta);
-                    if pinch != 1.0 {
-                        pinch_zoom(state, pinch);
-                    }
-                }
+                view_area_input(state, ui, rect);
                 pane.show(ui, rect, &state.shown());
             });
             let ctx = ui.ctx().clone();
@@ -250,7 +235,7 @@ impl Studio {
             width,
             height,
             scale: 1.0,
-            msaa: Some(DEFAULT_SAMPLE_COUNT),
+            msaa: None,
             format: None,
             tikz_standalone: false,
             animation: None,

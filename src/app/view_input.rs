@@ -1,5 +1,6 @@
 //! Input on the 3D view and the keyboard shortcuts, as changes to the panel's state: orbit
-//! with the left button, zoom with the wheel, and the keys of the help overlay.
+//! with the left button or one finger, zoom with the wheel or a two-finger pinch, and the
+//! keys of the help overlay.
 
 use crate::ui::PanelState;
 
@@ -27,6 +28,29 @@ pub fn zoom(state: &mut PanelState, scroll: f32) {
 pub fn pinch_zoom(state: &mut PanelState, factor: f32) {
     let camera = &mut state.params.camera;
     camera.distance = (camera.distance / factor as f64).clamp(3.0, 20.0);
+}
+
+/// The 3D view's area `rect`: a drag with the left button or one finger orbits (egui-winit
+/// turns the first finger on a touch screen into the pointer), the wheel zooms, and two
+/// fingers pinch to zoom (a whiteboard) without orbiting as the first of them moves.
+pub fn view_area_input(state: &mut PanelState, ui: &mut egui::Ui, rect: egui::Rect) {
+    let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
+    let pinch = ui
+        .input(|i| i.multi_touch())
+        .filter(|t| rect.contains(t.center_pos))
+        .map(|t| t.zoom_delta);
+    if response.dragged_by(egui::PointerButton::Primary) && pinch.is_none() {
+        orbit(state, response.drag_delta());
+    }
+    if response.hovered() {
+        let scroll = ui.input(|i| i.smooth_scroll_delta.y);
+        if scroll != 0.0 {
+            zoom(state, scroll);
+        }
+    }
+    if let Some(factor) = pinch.filter(|&f| f != 1.0) {
+        pinch_zoom(state, factor);
+    }
 }
 
 /// What a frame's keys asked of the window itself.

@@ -5,7 +5,8 @@
 //! While the picture changes from frame to frame (a slider dragged, an animation playing,
 //! the camera orbiting) it is drawn with one sample per pixel (its lines and the sphere's
 //! outline are anti-aliased by their own coverage); once it holds still it is drawn once
-//! more with 4× MSAA into a cache, which later frames (the panel redrawn for a hover, say)
+//! more with the adapter's samples per pixel (4× on a GPU, 1 on a software rasteriser, as
+//! `render` draws) into a cache, which later frames (the panel redrawn for a hover, say)
 //! draw into place (a blit pass, not a copy: many surfaces cannot be copied into) instead of
 //! drawing the view again.
 
@@ -13,7 +14,7 @@ use crate::render::blit::{Blit, BlitSource};
 use crate::render::draw_data::ViewRect;
 use crate::render::labels::paint_labels;
 use crate::render::passes::clearing_pass;
-use crate::render::{DEFAULT_SAMPLE_COUNT, DEPTH_FORMAT, GpuContext, Renderer};
+use crate::render::{DEPTH_FORMAT, GpuContext, Renderer};
 use crate::scene::{Params, Scene, build_scene};
 
 /// What the frame's 3D pass draws: recorded by the UI pass, drawn by `encode`.
@@ -32,12 +33,13 @@ struct Attachments {
     depth: wgpu::TextureView,
 }
 
-/// The still picture at 4× MSAA, the size of the view, and what it shows.
+/// The still picture, the size of the view, and what it shows.
 struct Cache {
     view: wgpu::TextureView,
     source: BlitSource,
-    msaa_color: wgpu::TextureView,
-    msaa_depth: wgpu::TextureView,
+    /// The multisampled colour resolved into `view`; none at one sample.
+    msaa_color: Option<wgpu::TextureView>,
+    depth: wgpu::TextureView,
     size: [u32; 2],
     /// The request it was drawn for; `None` until drawn.
     holds: Option<ViewRequest>,
@@ -88,12 +90,13 @@ fn attachment(
 }
 
 impl ViewPane {
-    /// A pane drawing into frames of `format` (an sRGB format).
-    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> ViewPane {
+    /// A pane drawing into frames of `format` (an sRGB format), its still picture at
+    /// `still_samples` per pixel.
+    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, still_samples: u32) -> ViewPane {
         ViewPane {
             format,
             moving: Renderer::new(device, 1, format),
-            still: Renderer::new(device, DEFAULT_SAMPLE_COUNT, format),
+            still: Renderer::new(device, still_samples, format),
             blit: Blit::new(device, format),
             attachments: None,
             cache: None,
@@ -187,6 +190,7 @@ impl ViewPane {
             self.moving.draw(&mut pass);
             return;
         }
+        let samples = self.still.sample_count;
         if self.cache.as_ref().is_none_or(|c| c.size != [w, h]) {
             let cache_texture = texture(
                 device,
@@ -199,8 +203,8 @@ impl ViewPane {
             self.cache = Some(Cache {
                 source: self.blit.source(device, &view),
                 view,
-                msaa_color: attachment(device, [w, h], DEFAULT_SAMPLE_COUNT, self.format),
-                msaa_depth: attachment(device, [w, h], DEFAULT_SAMPLE_COUNT, DEPTH_FORMAT),
+                msaa_color: (samples > 1).then(|| attachment(device, [w, h], samples, self.format)),
+                depth: attachment(device, [w, h], samples, DEPTH_FORMAT),
                 size: [w, h],
                 holds: None,
             });
@@ -213,13 +217,11 @@ impl ViewPane {
                 &request.scene,
                 ViewRect::whole(w, h, request.pixels_per_point),
             );
-            let mut pass = clearing_pass(
-                encoder,
-                &cache.msaa_color,
-                Some(&cache.view),
-                Some(&cache.msaa_depth),
-                background,
-            );
+            let (color, resolve) = match &cache.msaa_color {
+                Some(msaa) => (msaa, Some(&cache.view)),
+                None => (&cache.view, None),
+            };
+            let mut pass = clearing_pass(encoder, color, resolve, Some(&cache.depth), background);
             self.still.draw(&mut pass);
             drop(pass);
             cache.holds = Some(request.clone());

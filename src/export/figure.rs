@@ -171,9 +171,7 @@ pub fn render_figure(
     }
     let renderer = renderer.get()?;
     renderer.gpu.check_size(width, height)?;
-    let samples = spec
-        .msaa
-        .unwrap_or(renderer.gpu.default_sample_count(spec.animation.is_some()));
+    let samples = spec.msaa.unwrap_or(renderer.gpu.default_sample_count());
     let provenance = Provenance {
         software: software(),
         params: provenance(options, spec, Some(samples)),

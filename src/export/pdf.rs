@@ -3,7 +3,7 @@
 //! embedded subset of the bundled font so it can be searched and copied.
 
 use super::figure::Provenance;
-use crate::projected::font::FONT_BYTES;
+use crate::projected::font::{FONT_BYTES, FontMetrics, ITALIC_FONT_BYTES};
 use crate::projected::{Projected, Shape, ShapeKind, Text};
 use crate::scene::Rgba;
 use crate::scene::palette::srgb8;
@@ -159,9 +159,29 @@ fn draw_shape(surface: &mut Surface, shape: &Shape) {
     }
 }
 
-fn draw_text(surface: &mut Surface, font: &Font, text: &Text) {
+/// The regular face and the italic one that sets the symbols.
+struct Faces {
+    upright: Font,
+    italic: Font,
+}
+
+/// A label run by run, its symbols in the italic face (which has the same advance widths,
+/// so the runs sit where the layout measured them).
+fn draw_text(surface: &mut Surface, faces: &Faces, text: &Text) {
     let [x, y] = text.start();
-    let start = Point::from_xy(x as f32, y as f32);
+    let mut x = x;
+    for (run, italic) in crate::projected::symbols::italic_runs(&text.text, text.caption) {
+        let font = if italic {
+            &faces.italic
+        } else {
+            &faces.upright
+        };
+        draw_run(surface, font, text, run, Point::from_xy(x as f32, y as f32));
+        x += FontMetrics::get().width(run, text.size);
+    }
+}
+
+fn draw_run(surface: &mut Surface, font: &Font, text: &Text, run: &str, start: Point) {
     let size = text.size as f32;
     // The halo as outlines under the glyphs, so the text itself is embedded once.
     surface.set_fill(None);
@@ -174,24 +194,10 @@ fn draw_text(surface: &mut Surface, font: &Font, text: &Text) {
         opacity: opacity(text.halo[3]),
         dash: None,
     }));
-    surface.draw_text(
-        start,
-        font.clone(),
-        size,
-        &text.text,
-        true,
-        TextDirection::Auto,
-    );
+    surface.draw_text(start, font.clone(), size, run, true, TextDirection::Auto);
     surface.set_stroke(None);
     surface.set_fill(Some(fill(text.color)));
-    surface.draw_text(
-        start,
-        font.clone(),
-        size,
-        &text.text,
-        false,
-        TextDirection::Auto,
-    );
+    surface.draw_text(start, font.clone(), size, run, false, TextDirection::Auto);
 }
 
 /// The figure as PDF bytes, the program as its creator and the parameters (JSON) as its
@@ -201,7 +207,10 @@ pub fn pdf_document(figure: &Projected, provenance: &Provenance) -> Result<Vec<u
     let (w, h) = (figure.width * k, figure.height * k);
     let settings = PageSettings::from_wh(w as f32, h as f32)
         .ok_or(PdfError::PageSize(figure.width, figure.height))?;
-    let font = Font::new(FONT_BYTES.into(), 0).ok_or(PdfError::Font)?;
+    let faces = Faces {
+        upright: Font::new(FONT_BYTES.into(), 0).ok_or(PdfError::Font)?,
+        italic: Font::new(ITALIC_FONT_BYTES.into(), 0).ok_or(PdfError::Font)?,
+    };
     let mut document = Document::new();
     document.set_metadata(
         krilla::metadata::Metadata::new()
@@ -227,7 +236,7 @@ pub fn pdf_document(figure: &Projected, provenance: &Provenance) -> Result<Vec<u
             draw_shape(&mut surface, shape);
         }
         for text in &figure.texts {
-            draw_text(&mut surface, &font, text);
+            draw_text(&mut surface, &faces, text);
         }
         surface.pop();
         surface.finish();

@@ -66,6 +66,7 @@ pub fn latex(text: &str, math: bool) -> String {
     let symbol = |c: char| -> Option<&'static str> {
         Some(match c {
             'θ' => "\\theta",
+            'ₖ' => "_k",
             'φ' | 'ϕ' => "\\phi",
             'ψ' => "\\psi",
             '°' => "^\\circ",

@@ -28,8 +28,6 @@ pub struct Step {
     pub animate: Option<AnimationKind>,
     /// The rotation the step is about, where it has its own.
     pub rotation: Option<DMat3>,
-    /// Draw Euler's theorem's frame C with k.
-    pub frame_c: bool,
 }
 
 #[derive(Deserialize)]
@@ -43,8 +41,6 @@ struct StepText {
     view: [f64; 2],
     animate: Option<String>,
     rotation: Option<String>,
-    #[serde(default, rename = "frame-c")]
-    frame_c: bool,
 }
 
 #[derive(Deserialize)]
@@ -144,7 +140,6 @@ impl Step {
             view: (s.view[0], s.view[1]),
             animate,
             rotation,
-            frame_c: s.frame_c,
         })
     }
 }
@@ -190,7 +185,10 @@ mod tests {
         assert!(r.x_axis.z > 0.4, "R₃₁ = sin 30°");
         assert!(lesson.steps[4].show.contains(Element::Gimbal));
         assert_eq!(lesson.steps[4].animate, Some(AnimationKind::GimbalLock));
-        assert!(lesson.steps[5].frame_c, "Euler's theorem draws C");
+        assert!(
+            lesson.steps[5].show.contains(Element::FrameC),
+            "Euler's theorem draws C"
+        );
     }
 
     #[test]

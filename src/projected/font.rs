@@ -7,6 +7,10 @@ use std::sync::OnceLock;
 /// DejaVu Sans: Latin, Greek and the mathematical signs the labels use (θ, φ, ψ, °, −, ᵀ).
 pub static FONT_BYTES: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 
+/// DejaVu Sans Oblique, the same glyphs slanted and with the same advance widths: the
+/// italic of the symbols.
+pub static ITALIC_FONT_BYTES: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans-Oblique.ttf");
+
 /// The family name the SVG asks for (with fallbacks).
 pub const FONT_FAMILY: &str = "DejaVu Sans, Verdana, sans-serif";
 

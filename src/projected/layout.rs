@@ -51,6 +51,23 @@ pub fn caption_lines(notes: &[String], width: f64) -> Vec<(String, [f64; 2])> {
         .collect()
 }
 
+/// The legend's text size and line spacing, in points.
+pub const LEGEND_SIZE: f64 = 12.0;
+const LEGEND_LINE: f64 = 16.0;
+
+/// The legend's `count` lines in the lower-left corner of a picture `height` points high,
+/// the last line at the bottom margin: each line's top-left corner, in points.
+pub fn legend_lines(count: usize, height: f64) -> Vec<[f64; 2]> {
+    (0..count)
+        .map(|i| {
+            let from_bottom = (count - i) as f64;
+            let top = height - CAPTION_MARGIN[1] - LEGEND_LINE * from_bottom
+                + (LEGEND_LINE - LEGEND_SIZE * 1.2);
+            [CAPTION_MARGIN[0], top]
+        })
+        .collect()
+}
+
 /// `text` cut after each ": ", "; " and ", " (the mark kept, the space dropped).
 fn clauses(text: &str) -> Vec<&str> {
     let mut out = Vec::new();

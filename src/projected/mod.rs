@@ -13,12 +13,13 @@
 pub mod font;
 pub mod layout;
 mod split;
+pub mod symbols;
 
 use crate::scene::camera::pixel_of;
 use crate::scene::{Camera, Element, HIDDEN_LABEL_ALPHA, MARKER_LIFT, Rgba, Scene};
 use font::FontMetrics;
 use glam::DVec3;
-use layout::{Rect, beside_offset, caption_lines, free_spot};
+use layout::{Rect, beside_offset, caption_lines, free_spot, legend_lines};
 
 /// A point in the image, in pixels.
 pub type Point2 = [f64; 2];
@@ -312,8 +313,8 @@ fn strokes(p: &Projector, line: &crate::scene::Polyline, ppp: f64, out: &mut Vec
     }
 }
 
-/// The captions in the top-left corner, then the labels, each placed where it covers no
-/// other (as the PNG's label pass places them).
+/// The captions in the top-left corner, the legend in the lower-left one, then the labels,
+/// each placed where it covers no other (as the PNG's label pass places them).
 fn texts(p: &Projector, ppp: f64) -> Vec<Text> {
     let metrics = FontMetrics::get();
     let halo = p.scene.halo_color();
@@ -334,6 +335,25 @@ fn texts(p: &Projector, ppp: f64) -> Vec<Text> {
             baseline: rect.center()[1] + metrics.baseline_below_middle(size),
             size,
             color: p.scene.text_color,
+            halo: [halo[0], halo[1], halo[2], 0.85],
+        });
+    }
+    let corners = legend_lines(p.scene.legend.len(), p.height / ppp);
+    for (entry, [x, y]) in p.scene.legend.iter().zip(corners) {
+        let size = layout::LEGEND_SIZE * ppp;
+        let rect = Rect::from_min_size(
+            [x * ppp, y * ppp],
+            [metrics.width(&entry.text, size), metrics.line_height(size)],
+        );
+        placed.push(rect);
+        out.push(Text {
+            text: entry.text.clone(),
+            element: Element::Legend,
+            caption: true,
+            rect,
+            baseline: rect.center()[1] + metrics.baseline_below_middle(size),
+            size,
+            color: entry.color,
             halo: [halo[0], halo[1], halo[2], 0.85],
         });
     }

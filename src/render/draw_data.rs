@@ -1,7 +1,7 @@
 //! The scene as the GPU takes it: segment instances for lines and markers, triangles for the
 //! arrowheads, the static unit-sphere mesh, and the uniforms. Pure, so tested without a GPU.
 
-use crate::scene::{MARKER_LIFT, Scene};
+use crate::scene::{Cone, MARKER_LIFT, Scene};
 use bytemuck::{Pod, Zeroable};
 use glam::{DMat4, DVec3};
 
@@ -78,8 +78,8 @@ pub fn globals(scene: &Scene, view: ViewRect) -> Globals {
     }
 }
 
-/// Segments for every polyline, then every marker (an outline in the background colour
-/// under each, so points read on top of lines).
+/// Segments for every polyline, then the arrowheads' outlines, then every marker (an outline
+/// in the background colour under each, so points read on top of lines).
 pub fn segments(scene: &Scene, pixels_per_point: f32) -> Vec<SegmentInstance> {
     let mut out = Vec::new();
     for line in &scene.lines {
@@ -101,6 +101,7 @@ pub fn segments(scene: &Scene, pixels_per_point: f32) -> Vec<SegmentInstance> {
             along += length;
         }
     }
+    out.extend(cone_outlines(scene));
     let outline = scene.halo_color();
     for marker in &scene.markers {
         let toward_eye = (scene.eye - marker.position).normalize_or_zero();
@@ -121,27 +122,36 @@ pub fn segments(scene: &Scene, pixels_per_point: f32) -> Vec<SegmentInstance> {
     out
 }
 
+/// The sides of an arrowhead's mesh.
+const CONE_SIDES: usize = 24;
+
+/// An arrowhead's axis (base to apex), height, and the directions from its base's centre to
+/// its rim's points, shared by its mesh and its outline; none for a cone of no height.
+fn cone_rim(cone: &Cone) -> Option<(DVec3, f64, [DVec3; CONE_SIDES])> {
+    let axis = (cone.apex - cone.base).try_normalize()?;
+    let u = crate::scene::geometry::any_perpendicular(axis);
+    let v = axis.cross(u);
+    let rim = std::array::from_fn(|i| {
+        let a = std::f64::consts::TAU * i as f64 / CONE_SIDES as f64;
+        u * a.cos() + v * a.sin()
+    });
+    Some((axis, (cone.apex - cone.base).length(), rim))
+}
+
 /// Triangles of every arrowhead: the side, smooth-shaded, and the base disc.
 pub fn cone_triangles(scene: &Scene) -> Vec<MeshVertex> {
-    const SIDES: usize = 24;
-    let mut out = Vec::with_capacity(scene.cones.len() * SIDES * 6);
+    let mut out = Vec::with_capacity(scene.cones.len() * CONE_SIDES * 6);
     for cone in &scene.cones {
-        let Some(axis) = (cone.apex - cone.base).try_normalize() else {
+        let Some((axis, height, rims)) = cone_rim(cone) else {
             continue;
         };
-        let height = (cone.apex - cone.base).length();
-        let u = crate::scene::geometry::any_perpendicular(axis);
-        let v = axis.cross(u);
-        let rim = |i: usize| {
-            let a = std::f64::consts::TAU * i as f64 / SIDES as f64;
-            u * a.cos() + v * a.sin()
-        };
+        let rim = |i: usize| rims[i % CONE_SIDES];
         let vertex = |p: DVec3, n: DVec3| MeshVertex {
             position: f32x3(p),
             normal: f32x3(n),
             color: cone.color,
         };
-        for i in 0..SIDES {
+        for i in 0..CONE_SIDES {
             let (r0, r1) = (rim(i), rim(i + 1));
             let side_normal = |r: DVec3| (r * height + axis * cone.radius).normalize();
             let apex_normal = side_normal((r0 + r1).normalize());
@@ -154,6 +164,93 @@ pub fn cone_triangles(scene: &Scene) -> Vec<MeshVertex> {
         }
     }
     out
+}
+
+/// A line along each arrowhead's silhouette, so that its edge is anti-aliased by its own
+/// coverage without multisampling (half a pixel either side of the edge: the outer half
+/// blends the cone into what is behind it). A cone is convex, so its outline on screen is the
+/// convex hull of its apex and its rim's points as projected; each hull corner is one of
+/// those points, so the hull is drawn between them in the world, lifted toward the eye so
+/// that the cone's own surface does not hide it.
+fn cone_outlines(scene: &Scene) -> Vec<SegmentInstance> {
+    let mut out = Vec::new();
+    for cone in &scene.cones {
+        let Some((_, _, rim)) = cone_rim(cone) else {
+            continue;
+        };
+        let mut points: Vec<DVec3> = rim.iter().map(|r| cone.base + *r * cone.radius).collect();
+        points.push(cone.apex);
+        let projected: Option<Vec<glam::DVec2>> = points
+            .iter()
+            .map(|p| {
+                let clip = scene.clip_from_world * p.extend(1.0);
+                (clip.w > 1e-9).then(|| clip.truncate().truncate() / clip.w)
+            })
+            .collect();
+        let Some(projected) = projected else {
+            continue;
+        };
+        let hull = convex_hull(&projected);
+        let color = [
+            cone.color[0] * 0.8,
+            cone.color[1] * 0.8,
+            cone.color[2] * 0.8,
+            cone.color[3],
+        ];
+        let lifted = |i: usize| {
+            let p = points[i];
+            f32x3(p + (scene.eye - p).normalize_or_zero() * OUTLINE_LIFT)
+        };
+        for (k, &i) in hull.iter().enumerate() {
+            let j = hull[(k + 1) % hull.len()];
+            out.push(SegmentInstance {
+                p0: lifted(i),
+                p1: lifted(j),
+                color,
+                style: [0.5, 0.0, 0.0, 0.0],
+                caps: [1.0, 1.0],
+            });
+        }
+    }
+    out
+}
+
+/// How far an arrowhead's outline is lifted toward the eye (world units; the arrowheads are
+/// about 0.05 across).
+const OUTLINE_LIFT: f64 = 0.01;
+
+/// The indices of the convex hull of `points`, counter-clockwise (Andrew's monotone chain);
+/// points on an edge are left out.
+fn convex_hull(points: &[glam::DVec2]) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..points.len()).collect();
+    order.sort_by(|&a, &b| {
+        let (p, q) = (points[a], points[b]);
+        p.x.total_cmp(&q.x).then(p.y.total_cmp(&q.y))
+    });
+    if order.len() < 3 {
+        return order;
+    }
+    let turn =
+        |o: usize, a: usize, b: usize| (points[a] - points[o]).perp_dot(points[b] - points[o]);
+    let mut hull: Vec<usize> = Vec::with_capacity(order.len() + 1);
+    for pass in [false, true] {
+        let start = hull.len();
+        let sequence: Vec<usize> = if pass {
+            order.iter().rev().copied().collect()
+        } else {
+            order.clone()
+        };
+        for i in sequence {
+            while hull.len() >= start + 2
+                && turn(hull[hull.len() - 2], hull[hull.len() - 1], i) <= 0.0
+            {
+                hull.pop();
+            }
+            hull.push(i);
+        }
+        hull.pop();
+    }
+    hull
 }
 
 /// The unit sphere as latitude–longitude triangles (vertices, indices), built once. It lies
@@ -198,13 +295,14 @@ mod tests {
         let scene = build_scene(&Params::default(), 1.0);
         let segs = segments(&scene, 2.0);
         let total: usize = scene.lines.iter().map(|l| l.points.len() - 1).sum();
-        assert_eq!(segs.len(), total + 2 * scene.markers.len());
+        let outlines = cone_outlines(&scene).len();
+        assert_eq!(segs.len(), total + outlines + 2 * scene.markers.len());
         let first = &scene.lines[0];
         assert_eq!(segs[0].style[0], first.width);
         assert_eq!(segs[0].style[2], 0.0);
         assert!((segs[1].style[2] - segs[0].style[3]).abs() < 1e-6);
         assert_eq!(segs[0].caps, [1.0, 0.0]);
-        let markers = &segs[total..];
+        let markers = &segs[total + outlines..];
         assert!(markers.iter().all(|m| m.caps == [1.0, 1.0]));
         assert!(markers.iter().all(|m| m.p0 == m.p1));
     }
@@ -220,6 +318,42 @@ mod tests {
                 .take(144)
                 .any(|v| glam::Vec3::from(v.position) == apex)
         );
+    }
+
+    #[test]
+    fn an_arrowhead_s_outline_is_its_silhouette() {
+        use glam::DVec2;
+        let square = [
+            DVec2::new(0.0, 0.0),
+            DVec2::new(1.0, 0.0),
+            DVec2::new(0.5, 0.5),
+            DVec2::new(1.0, 1.0),
+            DVec2::new(0.0, 1.0),
+            DVec2::new(0.5, 0.0),
+        ];
+        let hull = convex_hull(&square);
+        assert_eq!(hull, vec![0, 1, 3, 4], "inside and edge points left out");
+        // Seen from the side, a cone's outline runs through its apex and along its rim; seen
+        // down its axis (apex toward the eye), the rim alone is the outline.
+        let mut scene = build_scene(&Params::default(), 1.0);
+        scene.cones.truncate(1);
+        let cone = scene.cones[0].clone();
+        let side = cone_outlines(&scene);
+        let apex = cone.apex.as_vec3();
+        let touches_apex = |segs: &[SegmentInstance]| {
+            segs.iter()
+                .any(|s| (glam::Vec3::from(s.p0) - apex).length() < 0.02)
+        };
+        assert!(side.len() >= 3 && side.len() <= CONE_SIDES + 1);
+        assert!(touches_apex(&side), "the apex is a corner of the outline");
+        let axis = (cone.apex - cone.base).normalize();
+        scene.eye = cone.apex + axis * 5.0;
+        let up = crate::scene::geometry::any_perpendicular(axis);
+        scene.clip_from_world = DMat4::perspective_rh(0.5, 1.0, 0.1, 20.0)
+            * DMat4::look_at_rh(scene.eye, cone.base, up);
+        let end_on = cone_outlines(&scene);
+        assert_eq!(end_on.len(), CONE_SIDES, "end on: the whole rim");
+        assert!(!touches_apex(&end_on));
     }
 
     #[test]

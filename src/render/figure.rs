@@ -22,8 +22,8 @@ pub struct FigureRenderer {
 
 impl FigureRenderer {
     pub fn new(gpu: GpuContext) -> FigureRenderer {
-        let view = View3d::new(&gpu.device, super::DEFAULT_SAMPLE_COUNT);
-        let labels = LabelOverlay::new(&gpu.device);
+        let view = View3d::new(&gpu.device, gpu.default_sample_count());
+        let labels = LabelOverlay::new(&gpu.device, super::offscreen::LABEL_FORMAT);
         FigureRenderer { gpu, view, labels }
     }
 
@@ -33,7 +33,7 @@ impl FigureRenderer {
     }
 
     /// Renders `params` at `width × height` pixels, `scale` pixels per point (line widths
-    /// and text grow with it), with 4× MSAA.
+    /// and text grow with it), with the adapter's default samples per pixel.
     pub fn render(
         &mut self,
         params: &Params,
@@ -41,7 +41,8 @@ impl FigureRenderer {
         height: u32,
         scale: f32,
     ) -> Result<RenderedFigure, RenderError> {
-        self.render_sampled(params, width, height, scale, super::DEFAULT_SAMPLE_COUNT)
+        let samples = self.gpu.default_sample_count();
+        self.render_sampled(params, width, height, scale, samples)
     }
 
     /// `render` with another multisample count (1 or 4).
@@ -66,11 +67,12 @@ impl FigureRenderer {
         let GpuContext { device, queue, .. } = &self.gpu;
         let scene = self.view.scene().expect("just drawn").clone();
         let target = self.view.target_mut().expect("just drawn");
+        target.copy_for_labels(&mut encoder);
         let extra = self.labels.draw(
             device,
             queue,
             &mut encoder,
-            &target.resolved_view,
+            &target.labelled_view,
             &scene,
             [width, height],
             scale,
@@ -83,8 +85,6 @@ impl FigureRenderer {
         let got = pixels.len();
         let image = image::RgbaImage::from_raw(width, height, pixels)
             .ok_or(RenderError::ShortImage { got, width, height })?;
-        // The labels were drawn over the target: the next figure must render afresh.
-        self.view.forget();
         Ok(RenderedFigure { image, scene })
     }
 }

@@ -3,9 +3,15 @@
 //! the glyphs the lecture's notation needs (‖, ᵀ, −, °, φ, θ, ψ), which egui's own fonts
 //! lack; they stay behind it as fallbacks.
 
-use crate::projected::font::FONT_BYTES;
+use crate::projected::font::{FONT_BYTES, ITALIC_FONT_BYTES};
 
 const NAME: &str = "DejaVu Sans";
+const ITALIC_NAME: &str = "DejaVu Sans Oblique";
+
+/// The family the labels set their symbols in (θ, φ, ψ, x, y, z).
+pub fn italic() -> egui::FontFamily {
+    egui::FontFamily::Name(ITALIC_NAME.into())
+}
 
 /// Makes DejaVu Sans the first proportional font of `ctx`, and a fallback of the monospace
 /// one (for the signs its own font lacks).
@@ -25,6 +31,13 @@ pub fn install(ctx: &egui::Context) {
         .entry(egui::FontFamily::Monospace)
         .or_default()
         .push(NAME.into());
+    fonts.font_data.insert(
+        ITALIC_NAME.into(),
+        std::sync::Arc::new(egui::FontData::from_static(ITALIC_FONT_BYTES)),
+    );
+    fonts
+        .families
+        .insert(italic(), vec![ITALIC_NAME.into(), NAME.into()]);
     ctx.set_fonts(fonts);
 }
 

@@ -139,11 +139,12 @@ impl GpuContext {
     }
 
     /// "llvmpipe (LLVM 15.0.6, 256 bits) on Gl", for logs and provenance.
-    /// Samples per pixel where none are asked for: 4; an animation's frames on a software
-    /// rasteriser (llvmpipe, lavapipe, WARP) take 1, where 4× would double its time (the
-    /// lines and the sphere's outline stay anti-aliased by their own coverage).
-    pub fn default_sample_count(&self, animated: bool) -> u32 {
-        if animated && self.adapter.get_info().device_type == wgpu::DeviceType::Cpu {
+    /// Samples per pixel where none are asked for, by adapter: 1 on a software rasteriser
+    /// (llvmpipe, lavapipe, WARP), where 4× would double a figure's time, and 4 on a real
+    /// GPU. Every edge is anti-aliased by its own coverage (the lines, the markers, the
+    /// sphere's outline, the arrowheads' outlines), so one sample looks as 4× does.
+    pub fn default_sample_count(&self) -> u32 {
+        if self.adapter.get_info().device_type == wgpu::DeviceType::Cpu {
             1
         } else {
             super::DEFAULT_SAMPLE_COUNT

@@ -3,10 +3,12 @@
 //! call `paint_labels`, so the window and the PNG share one text path.
 
 use crate::projected::layout::{
-    CAPTION_SIZE, Rect as Rect2, beside_offset, caption_lines, free_spot,
+    CAPTION_SIZE, LEGEND_SIZE, Rect as Rect2, beside_offset, caption_lines, free_spot, legend_lines,
 };
+use crate::projected::symbols::italic_runs;
 use crate::scene::{HIDDEN_LABEL_ALPHA, Rgba, Scene, camera::pixel_of};
 use egui::{Color32, FontId, Pos2, Rect};
+use std::sync::Arc;
 
 /// A linear RGBA colour as egui's sRGB colour.
 pub fn color32(c: Rgba) -> Color32 {
@@ -14,17 +16,37 @@ pub fn color32(c: Rgba) -> Color32 {
     Color32::from_rgba_unmultiplied(r, g, b, a)
 }
 
-/// Paints a laid-out text with its top-left corner at `at` and a halo in `halo`, so it
-/// reads over lines.
+/// `text` laid out on one line at `size` points, its symbols in italic (`prose`: a caption
+/// or the legend, where "a" is the article), in `Color32::PLACEHOLDER` for the painter to
+/// colour.
+fn set_text(painter: &egui::Painter, text: &str, size: f32, prose: bool) -> Arc<egui::Galley> {
+    let mut job = egui::text::LayoutJob::default();
+    for (run, italic) in italic_runs(text, prose) {
+        let family = if italic {
+            super::fonts::italic()
+        } else {
+            egui::FontFamily::Proportional
+        };
+        job.append(
+            run,
+            0.0,
+            egui::TextFormat::simple(FontId::new(size, family), Color32::PLACEHOLDER),
+        );
+    }
+    painter.layout_job(job)
+}
+
+/// Paints a text laid out in `Color32::PLACEHOLDER` with its top-left corner at `at`, in
+/// `color`, over a thin halo in `halo` (the background's colour) one point wide, so it reads
+/// over lines and the halo stays a crisp edge rather than a blur.
 fn haloed_galley(
     painter: &egui::Painter,
     at: Pos2,
-    galley: std::sync::Arc<egui::Galley>,
-    size: f32,
+    galley: Arc<egui::Galley>,
     color: Color32,
     halo: Color32,
 ) {
-    let reach = (size / 12.0).max(1.0);
+    let reach = HALO_REACH;
     for (dx, dy) in [
         (-1.0, 0.0),
         (1.0, 0.0),
@@ -41,8 +63,11 @@ fn haloed_galley(
             halo,
         );
     }
-    painter.galley(at, galley, color);
+    painter.galley_with_override_text_color(at, galley, color);
 }
+
+/// How far a label's halo reaches beyond its glyphs, in points.
+const HALO_REACH: f32 = 1.0;
 
 fn to_egui(rect: Rect2) -> Rect {
     Rect::from_min_max(
@@ -62,14 +87,23 @@ fn from_egui(rect: Rect) -> Rect2 {
 pub fn paint_labels(painter: &egui::Painter, scene: &Scene, rect: Rect) {
     let background = scene.halo_color();
     let ink = color32(scene.text_color);
-    let halo = |alpha: f32| color32([background[0], background[1], background[2], 0.85 * alpha]);
+    let halo = |alpha: f32| color32([background[0], background[1], background[2], 0.9 * alpha]);
     let mut placed: Vec<Rect2> = Vec::new();
     let size = CAPTION_SIZE as f32;
     for (line, [x, y]) in caption_lines(&scene.notes, f64::from(rect.width())) {
-        let galley = painter.layout_no_wrap(line, FontId::proportional(size), ink);
+        let galley = set_text(painter, &line, size, true);
         let at = rect.min + egui::vec2(x as f32, y as f32);
         placed.push(from_egui(Rect::from_min_size(at, galley.size())));
-        haloed_galley(painter, at, galley, size, ink, halo(1.0));
+        haloed_galley(painter, at, galley, ink, halo(1.0));
+    }
+    let legend_size = LEGEND_SIZE as f32;
+    let corners = legend_lines(scene.legend.len(), f64::from(rect.height()));
+    for (entry, [x, y]) in scene.legend.iter().zip(corners) {
+        let color = color32(entry.color);
+        let galley = set_text(painter, &entry.text, legend_size, true);
+        let at = rect.min + egui::vec2(x as f32, y as f32);
+        placed.push(from_egui(Rect::from_min_size(at, galley.size())));
+        haloed_galley(painter, at, galley, color, halo(1.0));
     }
     for label in &scene.labels {
         let Some([x, y]) = pixel_of(
@@ -91,8 +125,7 @@ pub fn paint_labels(painter: &egui::Painter, scene: &Scene, rect: Rect) {
             label.color[2],
             label.color[3] * alpha,
         ]);
-        let galley =
-            painter.layout_no_wrap(label.text.clone(), FontId::proportional(label.size), color);
+        let galley = set_text(painter, &label.text, label.size, false);
         let size = [f64::from(galley.size().x), f64::from(galley.size().y)];
         let mut center = [f64::from(rect.min.x) + x, f64::from(rect.min.y) + y];
         if label.beside_radius {
@@ -108,7 +141,7 @@ pub fn paint_labels(painter: &egui::Painter, scene: &Scene, rect: Rect) {
         let spot = free_spot(center, size, &placed);
         placed.push(spot);
         let spot = to_egui(spot);
-        haloed_galley(painter, spot.min, galley, label.size, color, halo(alpha));
+        haloed_galley(painter, spot.min, galley, color, halo(alpha));
     }
 }
 
@@ -120,14 +153,15 @@ pub struct LabelOverlay {
 }
 
 impl LabelOverlay {
-    pub fn new(device: &wgpu::Device) -> LabelOverlay {
+    /// A label pass drawing into views of `format`.
+    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> LabelOverlay {
         let context = egui::Context::default();
         super::fonts::install(&context);
         LabelOverlay {
             context,
             renderer: egui_wgpu::Renderer::new(
                 device,
-                super::COLOR_FORMAT,
+                format,
                 egui_wgpu::RendererOptions {
                     msaa_samples: 1,
                     depth_stencil_format: None,

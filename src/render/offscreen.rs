@@ -1,7 +1,11 @@
-//! An offscreen target (multisampled colour, its resolved copy, depth) and the readback of
-//! the resolved image, rows padded to 256 bytes as wgpu copies them.
+//! An offscreen target (multisampled colour, its resolved copy, depth, the copy the labels
+//! are drawn on) and the readback of the labelled image, rows padded to 256 bytes as wgpu
+//! copies them.
 
 use super::{COLOR_FORMAT, DEPTH_FORMAT, RenderError};
+
+/// The label pass's format: the 3D image's bytes, read without sRGB decoding.
+pub const LABEL_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 use crate::scene::Rgba;
 
 pub struct OffscreenTarget {
@@ -12,6 +16,9 @@ pub struct OffscreenTarget {
     msaa_view: Option<wgpu::TextureView>,
     pub resolved: wgpu::Texture,
     pub resolved_view: wgpu::TextureView,
+    labelled: wgpu::Texture,
+    /// Where the label pass draws, over a copy of the 3D image.
+    pub labelled_view: wgpu::TextureView,
     depth_view: wgpu::TextureView,
     /// The buffer the image is copied into for reading, made on the first readback.
     readback: Option<wgpu::Buffer>,
@@ -70,6 +77,20 @@ impl OffscreenTarget {
             COLOR_FORMAT,
             attachment | wgpu::TextureUsages::COPY_SRC | wgpu::TextureUsages::TEXTURE_BINDING,
         );
+        // The same bytes without sRGB decoding, for the label pass: egui blends its
+        // premultiplied sRGB colours in sRGB space, and through an sRGB target a glyph's edge
+        // in the background's colour comes out darker than the background (a grey smear
+        // round every haloed label). A copy, not a second view of `resolved`: GL cannot
+        // reinterpret a texture's format.
+        let labelled = texture(
+            device,
+            "labelled colour",
+            width,
+            height,
+            1,
+            LABEL_FORMAT,
+            attachment | wgpu::TextureUsages::COPY_SRC | wgpu::TextureUsages::COPY_DST,
+        );
         let depth = texture(
             device,
             "depth",
@@ -86,6 +107,8 @@ impl OffscreenTarget {
             msaa_view: msaa.map(|t: wgpu::Texture| t.create_view(&Default::default())),
             resolved_view: resolved.create_view(&Default::default()),
             resolved,
+            labelled_view: labelled.create_view(&Default::default()),
+            labelled,
             depth_view: depth.create_view(&Default::default()),
             readback: None,
         }
@@ -104,7 +127,20 @@ impl OffscreenTarget {
         super::passes::clearing_pass(encoder, color, resolve, Some(&self.depth_view), background)
     }
 
-    /// Copies the resolved image back: RGBA8, sRGB-encoded, rows top to bottom.
+    /// Records the copy of the 3D image into the label pass's texture.
+    pub fn copy_for_labels(&self, encoder: &mut wgpu::CommandEncoder) {
+        encoder.copy_texture_to_texture(
+            self.resolved.as_image_copy(),
+            self.labelled.as_image_copy(),
+            wgpu::Extent3d {
+                width: self.width,
+                height: self.height,
+                depth_or_array_layers: 1,
+            },
+        );
+    }
+
+    /// Copies the labelled image back: RGBA8, sRGB-encoded, rows top to bottom.
     pub fn read_back(
         &mut self,
         device: &wgpu::Device,
@@ -113,7 +149,7 @@ impl OffscreenTarget {
         read_texture(
             device,
             queue,
-            &self.resolved,
+            &self.labelled,
             self.width,
             self.height,
             &mut self.readback,

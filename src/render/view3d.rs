@@ -83,11 +83,6 @@ impl View3d {
         })
     }
 
-    /// Forgets what the target holds, so the next `draw` records the pass again.
-    pub fn forget(&mut self) {
-        self.last = None;
-    }
-
     /// The scene last drawn.
     pub fn scene(&self) -> Option<&Scene> {
         self.last.as_ref().map(|(s, _)| s)

@@ -203,7 +203,12 @@ impl AnimationFrame {
                     rotation: rodrigues(aa.axis, angle),
                     angles: params.angles,
                     steps_done: Vec::new(),
-                    caption: format!("one turn about k by θ: {} of {}", deg(angle), deg(aa.angle)),
+                    caption: format!(
+                        "one turn about k by {}: {} of {}",
+                        super::EULER_TURN,
+                        deg(angle),
+                        deg(aa.angle)
+                    ),
                     turning: None,
                 }
             }

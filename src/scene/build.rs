@@ -8,7 +8,6 @@
 //! 4. the spin ψ about the axis through Q;
 //! 5. Euler's axis k and the arc a point sweeps turning by θ about it.
 
-use super::Scene;
 use super::animation::AnimationKind;
 use super::builder::{
     ABOVE_GRID, AXIS_LENGTH, Builder, DASH, EULER_AXIS_LENGTH, FRAME_LENGTH, ON_SPHERE, Turn,
@@ -17,6 +16,7 @@ use super::elements::{Element, ElementSet};
 use super::geometry::{any_perpendicular, swept_arc};
 use super::palette::{self, Theme};
 use super::params::{Background, Construction, Params};
+use super::{EULER_TURN, Scene};
 use crate::math::AxisAngle;
 use crate::math::lecture::{NORTH_POLE, meridian_point};
 use crate::math::rotation::{ry, rz};
@@ -47,6 +47,7 @@ pub fn build_scene(params: &Params, aspect: f64) -> Scene {
             notes: Vec::new(),
             named_points: Vec::new(),
             text_color: theme.ink,
+            legend: Vec::new(),
         },
         camera: params.camera,
         theme,
@@ -146,9 +147,9 @@ pub fn build_scene(params: &Params, aspect: f64) -> Scene {
     }
     if show.contains(Element::EulerAxis) {
         euler_axis(&mut b, &axis_angle);
-        if params.euler_frame && axis_angle.axis_defined {
-            euler_frame(&mut b, axis_angle.axis);
-        }
+    }
+    if show.contains(Element::FrameC) && axis_angle.axis_defined {
+        euler_frame(&mut b, axis_angle.axis, !show.contains(Element::EulerAxis));
     }
     if show.contains(Element::Gimbal) {
         super::gimbal::gimbal(&mut b, construction, [phi, theta, psi]);
@@ -183,6 +184,7 @@ pub fn build_scene(params: &Params, aspect: f64) -> Scene {
         b.scene.labels.clear();
         b.scene.notes.clear();
     }
+    b.scene.legend = super::legend::legend(show, &b.theme);
     b.scene
 }
 
@@ -501,20 +503,25 @@ fn euler_axis(b: &mut Builder, axis_angle: &AxisAngle) {
     b.label(
         Element::EulerAxis,
         facing * 1.13,
-        format!("θ = {}", degrees_label(angle)),
+        format!("{EULER_TURN} = {}", degrees_label(angle)),
         color,
         16.0,
     );
 }
 
-/// Euler's theorem's frame C, dashed: its first two axes, its third on k (already drawn), so
-/// that X = C Rz(θ) Cᵀ is seen as the turn Rz(θ) about C's own z.
-fn euler_frame(b: &mut Builder, k: DVec3) {
+/// Euler's theorem's frame C, dashed: its first two axes, and its third on k unless the
+/// Euler axis is drawn already, so that X = C Rz(θ) Cᵀ is seen as the turn Rz(θ) about C's
+/// own z.
+fn euler_frame(b: &mut Builder, k: DVec3, with_third_axis: bool) {
     let c = crate::math::axis_angle::frame_with_third_column(k);
     let color = palette::with_alpha(b.theme.k, 0.7);
-    for (name, column) in [("C x", c.x_axis), ("C y", c.y_axis)] {
+    let mut axes = vec![("C x", c.x_axis), ("C y", c.y_axis)];
+    if with_third_axis {
+        axes.push(("C z = k", c.z_axis));
+    }
+    for (name, column) in axes {
         b.arrow(
-            Element::EulerAxis,
+            Element::FrameC,
             DVec3::ZERO,
             column * FRAME_LENGTH,
             color,
@@ -522,7 +529,7 @@ fn euler_frame(b: &mut Builder, k: DVec3) {
             Some(DASH * 0.7),
         );
         b.label(
-            Element::EulerAxis,
+            Element::FrameC,
             column * (FRAME_LENGTH + 0.12),
             name,
             color,
@@ -550,11 +557,12 @@ fn notes(b: &mut Builder, readout: &Readout, sequence: crate::math::Sequence, eu
                 lock.combination.between("φ", "ψ"),
                 degrees_label(lock.value)
             ),
-            Caveat::NoAxis => "Euler's theorem at θ = 0: R = I, every axis k works".into(),
-            Caveat::HalfTurn => {
-                "Euler's theorem at θ = 180°: sin θ = 0, k from (R + I)/2 = k kᵀ; k and −k both right"
-                    .into()
+            Caveat::NoAxis => {
+                format!("Euler's theorem at {EULER_TURN} = 0: R = I, every axis k works")
             }
+            Caveat::HalfTurn => format!(
+                "Euler's theorem at {EULER_TURN} = 180°: sin {EULER_TURN} = 0, k from (R + I)/2 = k kᵀ; k and −k both right"
+            ),
         });
     }
 }
@@ -773,9 +781,15 @@ mod tests {
     fn euler_frame_c_has_its_third_axis_on_k() {
         let mut params = Params::default();
         let plain = build_scene(&params, 1.0).lines.len();
-        params.euler_frame = true;
+        params.show.set(Element::FrameC, true);
         let scene = build_scene(&params, 1.0);
         assert_eq!(scene.lines.len(), plain + 2, "C's first two axes");
+        params.show.set(Element::EulerAxis, false);
+        let alone = build_scene(&params, 1.0);
+        assert!(
+            alone.labels.iter().any(|l| l.text == "C z = k"),
+            "k drawn as C's z"
+        );
         let k = AxisAngle::from_matrix(&params.rotation).axis;
         let c = crate::math::axis_angle::frame_with_third_column(k);
         assert!((c.z_axis - k).length() < 1e-15);

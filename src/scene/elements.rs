@@ -27,8 +27,10 @@ pub enum Element {
     Path,
     Spin,
     EulerAxis,
+    FrameC,
     Gimbal,
     Interpolation,
+    Legend,
     Labels,
 }
 
@@ -53,12 +55,16 @@ impl Element {
             Element::Path => "N's path to Q: θ down the meridian, φ along the latitude",
             Element::Spin => "the spin ψ about Q",
             Element::EulerAxis => "Euler's axis k and the turn θ about it",
+            Element::FrameC => {
+                "Euler's theorem's frame C, dashed: its third axis on k, X = C Rz(θ) Cᵀ"
+            }
             Element::Gimbal => {
                 "three nested rings, one per angle, the frame fixed to the inner one"
             }
             Element::Interpolation => {
                 "the frame's path from --from to --to by slerp and by linear ZYZ and ZYX angles"
             }
+            Element::Legend => "what each colour and line style means, in the lower corner",
             Element::Labels => "text labels",
         }
     }
@@ -108,7 +114,12 @@ impl Default for ElementSet {
 
 impl ElementSet {
     /// Elements drawn only when asked for: they tell stories of their own.
-    pub const ON_REQUEST: &'static [Element] = &[Element::Gimbal, Element::Interpolation];
+    pub const ON_REQUEST: &'static [Element] = &[
+        Element::FrameC,
+        Element::Gimbal,
+        Element::Interpolation,
+        Element::Legend,
+    ];
 
     /// What a figure shows unless told otherwise: every element but those on request.
     pub fn standard() -> ElementSet {
@@ -190,9 +201,9 @@ mod tests {
             ElementSet::parse_list("sphere,bogus")
                 .unwrap_err()
                 .to_string(),
-            "unknown element 'bogus' (known: sphere, grid, axes, frame, pole, q, path, spin, euler-axis, gimbal, interpolation, labels)"
+            "unknown element 'bogus' (known: sphere, grid, axes, frame, pole, q, path, spin, euler-axis, frame-c, gimbal, interpolation, legend, labels)"
         );
-        assert_eq!(ElementSet::all().names().split(',').count(), 12);
+        assert_eq!(ElementSet::all().names().split(',').count(), 14);
         assert!(!ElementSet::default().contains(Element::Gimbal));
         assert!(ElementSet::default().contains(Element::Labels));
     }

@@ -9,6 +9,7 @@ pub mod elements;
 pub mod geometry;
 pub mod gimbal;
 pub mod interpolation_paths;
+mod legend;
 pub mod palette;
 pub mod params;
 
@@ -81,6 +82,10 @@ pub struct NamedPoint {
 
 /// Markers sit this far towards the eye, so that lines ending on them do not cut them.
 pub const MARKER_LIFT: f64 = 0.03;
+
+/// The symbol of Euler's turn angle about k in a figure, θ with a subscript k: the ZYZ and
+/// ZYX middle angle is θ too, and both can be in one picture (the lecture writes both θ).
+pub const EULER_TURN: &str = "θₖ";
 /// Opacity of a label whose point the sphere hides.
 pub const HIDDEN_LABEL_ALPHA: f32 = 0.4;
 
@@ -102,6 +107,15 @@ pub struct Scene {
     pub named_points: Vec<NamedPoint>,
     /// The colour of the captions.
     pub text_color: Rgba,
+    /// The legend's lines, for the lower corner (the `legend` element).
+    pub legend: Vec<LegendEntry>,
+}
+
+/// One line of the legend, in the colour it explains.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LegendEntry {
+    pub text: String,
+    pub color: Rgba,
 }
 
 impl Scene {

@@ -109,8 +109,6 @@ pub struct Params {
     pub interpolation_to: Option<DMat3>,
     /// A target orientation drawn as a faint ghost frame (an exercise's).
     pub ghost: Option<DMat3>,
-    /// Draw Euler's theorem's frame C (its third axis on k) with the Euler axis.
-    pub euler_frame: bool,
 }
 
 impl Default for Params {
@@ -133,7 +131,6 @@ impl Params {
             interpolation_from: DMat3::IDENTITY,
             interpolation_to: None,
             ghost: None,
-            euler_frame: false,
         }
     }
 

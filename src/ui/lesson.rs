@@ -79,7 +79,6 @@ impl LessonState {
         }
         .keeping_view_of(&view);
         params.show = step.show;
-        params.euler_frame = step.frame_c;
         params.camera.azimuth_deg = step.view.0;
         params.camera.elevation_deg = step.view.1;
         let mode = match params.construction {

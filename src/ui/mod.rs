@@ -25,6 +25,9 @@ pub const PRESET_VIEWS: [(&str, f64, f64); 4] = [
     ("Side", 90.0, 0.0),
 ];
 
+/// The panel's section with Euler's theorem's numbers; while it is open the view draws C.
+pub const EULER_THEOREM_SECTION: &str = "Euler's theorem, with numbers (draws C)";
+
 /// Everything the panel controls.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PanelState {
@@ -46,6 +49,8 @@ pub struct PanelState {
     pub lesson: Option<lesson::LessonState>,
     /// Presenter mode, the interface scale, the panel hidden, full screen.
     pub presenter: presenter::Presenter,
+    /// Whether the Euler's theorem section was open (the view draws C while it is).
+    pub euler_theorem_open: bool,
 }
 
 impl Default for PanelState {
@@ -68,6 +73,7 @@ impl PanelState {
             practice: None,
             lesson: None,
             presenter: presenter::Presenter::default(),
+            euler_theorem_open: false,
         }
     }
 
@@ -180,11 +186,22 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                     let readout = crate::math::Readout::of(&state.params.rotation);
                     readouts::readouts(ui, &readout, state.editor.unit);
                     ui.separator();
-                    egui::CollapsingHeader::new("The lecture's steps, with numbers")
+                    egui::CollapsingHeader::new("The isotropy step, with numbers")
                         .default_open(true)
                         .show(ui, |ui| {
-                            readouts::lecture_steps(ui, &readout, state.editor.unit)
+                            readouts::isotropy_step(ui, &readout, state.editor.unit)
                         });
+                    // Euler's theorem's numbers come with its frame C drawn in the view.
+                    let theorem = egui::CollapsingHeader::new(EULER_THEOREM_SECTION)
+                        .default_open(false)
+                        .show(ui, |ui| {
+                            readouts::euler_theorem_steps(ui, &readout, state.editor.unit)
+                        });
+                    let open = theorem.openness > 0.0;
+                    if open != state.euler_theorem_open {
+                        state.euler_theorem_open = open;
+                        state.params.show.set(Element::FrameC, open);
+                    }
                 }
             }
             ui.separator();

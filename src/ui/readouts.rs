@@ -106,16 +106,8 @@ pub fn readouts(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
     ui.label(mono(format!("q = (w {w}, x {x}, y {y}, z {z})")));
 }
 
-/// The lecture's steps with numbers, in the lecture's order: the isotropy step, then
-/// Euler's theorem (θ and k from X, and X = C Rz(θ) Cᵀ).
-pub fn lecture_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
-    isotropy_step(ui, readout, unit);
-    ui.add_space(6.0);
-    euler_theorem_steps(ui, readout, unit);
-}
-
 /// The isotropy step (ZYZ) with numbers: what is left of X after its first two turns keeps N.
-fn isotropy_step(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
+pub fn isotropy_step(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
     ui.label(RichText::new("The isotropy step (ZYZ)").strong());
     let iso = readout.isotropy;
     ui.label(mono(format!(
@@ -140,7 +132,7 @@ fn isotropy_step(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
 /// Euler's theorem with numbers: θ and k recovered from X as the lecture does, with the
 /// entries named by X's columns n, o, a as the lecture names them (it writes them with bars,
 /// which egui cannot set over n), and X = C Rz(θ) Cᵀ.
-fn euler_theorem_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
+pub fn euler_theorem_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
     let rec = readout.recovery;
     ui.label(RichText::new("Euler's theorem: θ and k from X").strong());
     ui.label(mono(format!("tr X = nx + oy + az = {:.6}", rec.trace)));

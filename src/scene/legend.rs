@@ -1,0 +1,87 @@
+//! The `legend` element: what each colour and line style of the figure means, one coloured
+//! line per element shown, for the corner of the picture (PNG, vector figures, the window).
+
+use super::elements::{Element, ElementSet};
+use super::palette::{self, Theme};
+use super::{EULER_TURN, LegendEntry};
+
+/// The legend's lines for the elements in `show` (none without `legend` or `labels`).
+pub fn legend(show: ElementSet, theme: &Theme) -> Vec<LegendEntry> {
+    if !show.contains(Element::Legend) || !show.contains(Element::Labels) {
+        return Vec::new();
+    }
+    let entry = |text: String, color| LegendEntry { text, color };
+    let mut out = Vec::new();
+    if show.contains(Element::Axes) {
+        out.push(entry("x, y, z: the fixed base frame".into(), theme.ink));
+    }
+    if show.contains(Element::Frame) {
+        out.push(entry(
+            "n, o, a: the rotated frame, R's columns, coloured as x, y, z".into(),
+            theme.ink,
+        ));
+    }
+    if show.contains(Element::Path) {
+        out.push(entry(
+            "θ: N down the meridian, about y".into(),
+            theme.hue(palette::THETA),
+        ));
+        out.push(entry(
+            "φ: along the latitude to Q, about z".into(),
+            theme.hue(palette::PHI),
+        ));
+    }
+    if show.contains(Element::Spin) {
+        out.push(entry(
+            "ψ: the spin about Q (dashed)".into(),
+            theme.hue(palette::PSI),
+        ));
+    }
+    if show.contains(Element::EulerAxis) {
+        out.push(entry(
+            format!("k, {EULER_TURN}: Euler's axis and the one turn about it (not θ)"),
+            theme.k,
+        ));
+    }
+    if show.contains(Element::FrameC) {
+        out.push(entry(
+            format!("C (dashed): k its z axis, R = C Rz({EULER_TURN}) Cᵀ"),
+            palette::with_alpha(theme.k, 0.7),
+        ));
+    }
+    if show.contains(Element::Gimbal) {
+        out.push(entry("rings: φ outer, θ middle, ψ inner".into(), theme.ink));
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::scene::{Element, Params, build_scene};
+
+    #[test]
+    fn the_legend_lists_what_is_shown_and_tells_the_two_thetas_apart() {
+        let mut params = Params::default();
+        assert!(build_scene(&params, 1.0).legend.is_empty(), "on request");
+        params.show.set(Element::Legend, true);
+        let scene = build_scene(&params, 1.0);
+        let texts: Vec<&str> = scene.legend.iter().map(|e| e.text.as_str()).collect();
+        assert!(
+            texts.iter().any(|t| t.starts_with("θ: N down")),
+            "{texts:?}"
+        );
+        assert!(texts.iter().any(|t| t.contains("θₖ")), "{texts:?}");
+        assert!(
+            !texts.iter().any(|t| t.starts_with("rings")),
+            "no gimbal shown"
+        );
+        params.show.set(Element::EulerAxis, false);
+        let scene = build_scene(&params, 1.0);
+        assert!(!scene.legend.iter().any(|e| e.text.contains("θₖ")));
+        params.show.set(Element::Labels, false);
+        assert!(
+            build_scene(&params, 1.0).legend.is_empty(),
+            "no text at all"
+        );
+    }
+}
