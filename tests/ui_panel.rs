@@ -48,8 +48,8 @@ fn moving_a_slider_changes_the_rotation_and_the_readouts() {
         "ZYZ: φ = 30.00°, θ = 10.00°, ψ = 60.00°"
     );
     assert!(
-        shows(&harness, "cos θ = (tr X − 1)/2"),
-        "cos θ = (tr X − 1)/2"
+        shows(&harness, "cos θₖ = (tr X − 1)/2"),
+        "cos θₖ = (tr X − 1)/2"
     );
     assert!(
         shows(&harness, "Left / Right nudge θ by 1°"),
@@ -263,7 +263,7 @@ fn acos_against_atan2_shows_the_digits_that_make_the_point() {
         );
     toggle_euler_theorem(&mut harness);
     assert!(
-        shows(&harness, "θ = 0.0000010000° by atan2"),
+        shows(&harness, "θₖ = 0.0000010000° by atan2"),
         "atan2 keeps θ = 1e-6°"
     );
     assert!(shows(&harness, "by acos: acos is off by"));

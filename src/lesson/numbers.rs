@@ -99,14 +99,14 @@ pub fn live_numbers(key: &str, readout: &Readout, unit: AngleUnit) -> Vec<String
         "euler-theorem" => {
             let aa = readout.axis_angle;
             if !aa.axis_defined {
-                return vec!["θ = 0: R = I, and every axis k works".into()];
+                return vec!["θₖ = 0: R = I, and every axis k works".into()];
             }
             let c = frame_with_third_column(aa.axis);
             vec![
-                format!("θ = {} about k = {}", a(aa.angle), vector(aa.axis)),
+                format!("θₖ = {} about k = {}", a(aa.angle), vector(aa.axis)),
                 format!("C = [{}]", matrix(&c)),
                 format!(
-                    "C Rz(θ) Cᵀ = R to {:.1e}",
+                    "C Rz(θₖ) Cᵀ = R to {:.1e}",
                     crate::math::max_abs_difference(
                         &(c * crate::math::rotation::rz(aa.angle) * c.transpose()),
                         &readout.rotation
@@ -120,17 +120,17 @@ pub fn live_numbers(key: &str, readout: &Readout, unit: AngleUnit) -> Vec<String
             let deg = |r: f64| format!("{:.10}°", r.to_degrees());
             vec![
                 format!(
-                    "tr X = {}, cos θ = {}",
+                    "tr X = {}, cos θₖ = {}",
                     fixed(rec.trace, 6),
                     fixed(rec.cos_theta, 6)
                 ),
-                format!("acos: θ = {}", deg(rec.theta_acos)),
+                format!("acos: θₖ = {}", deg(rec.theta_acos)),
                 format!(
-                    "atan2: θ = {} (they differ by {:.1e}°)",
+                    "atan2: θₖ = {} (they differ by {:.1e}°)",
                     deg(rec.theta),
                     (rec.theta_acos - rec.theta).to_degrees().abs()
                 ),
-                format!("2 sin θ k = {}", vector(rec.k_sin_theta * 2.0)),
+                format!("2 sin θₖ k = {}", vector(rec.k_sin_theta * 2.0)),
             ]
         }
         _ => Vec::new(),

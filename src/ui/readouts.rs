@@ -95,12 +95,12 @@ pub fn readouts(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
     let aa = &readout.axis_angle;
     if aa.axis_defined {
         ui.label(mono(format!(
-            "k = {}, θ = {}",
+            "k = {}, θₖ = {}",
             vector(aa.axis),
             angle(unit, aa.angle)
         )));
     } else {
-        ui.label(mono("θ = 0: R = I, no axis"));
+        ui.label(mono("θₖ = 0: R = I, no axis"));
     }
     let [x, y, z, w] = readout.quaternion.to_array().map(|c| fixed(c, 4));
     ui.label(mono(format!("q = (w {w}, x {x}, y {y}, z {z})")));
@@ -129,38 +129,41 @@ pub fn isotropy_step(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
     }
 }
 
-/// Euler's theorem with numbers: θ and k recovered from X as the lecture does, with the
+/// Euler's theorem with numbers: θₖ and k recovered from X as the lecture does, with the
 /// entries named by X's columns n, o, a as the lecture names them (it writes them with bars,
-/// which egui cannot set over n), and X = C Rz(θ) Cᵀ.
+/// which egui cannot set over n), and X = C Rz(θₖ) Cᵀ.
 pub fn euler_theorem_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
     let rec = readout.recovery;
-    ui.label(RichText::new("Euler's theorem: θ and k from X").strong());
+    ui.label(RichText::new("Euler's theorem: θₖ and k from X").strong());
     ui.label(mono(format!("tr X = nx + oy + az = {:.6}", rec.trace)));
-    ui.label(mono(format!("cos θ = (tr X − 1)/2 = {:.6}", rec.cos_theta)));
+    ui.label(mono(format!(
+        "cos θₖ = (tr X − 1)/2 = {:.6}",
+        rec.cos_theta
+    )));
     // Two decimals would hide the point near 0° and 180°: the two are shown to ten
     // significant digits, with how far acos is off.
     let precise = |radians: f64| format!("{:.10}{}", unit.from_radians(radians), unit.symbol());
     ui.label(mono(format!(
-        "θ = {} by atan2, {} by acos: acos is off by {:.1e}{}",
+        "θₖ = {} by atan2, {} by acos: acos is off by {:.1e}{}",
         precise(rec.theta),
         precise(rec.theta_acos),
         unit.from_radians((rec.theta_acos - rec.theta).abs()),
         unit.symbol()
     )));
     ui.label(mono(format!(
-        "k sin θ = ((oz − ay)/2, (ax − nz)/2, (ny − ox)/2) = {}",
+        "k sin θₖ = ((oz − ay)/2, (ax − nz)/2, (ny − ox)/2) = {}",
         vector(rec.k_sin_theta)
     )));
     match rec.case {
         RecoveryCase::Zero => {
             ui.colored_label(
                 ui.visuals().warn_fg_color,
-                "θ = 0: X = I and k sin θ = 0 — every axis works, k is undefined.",
+                "θₖ = 0: X = I and k sin θₖ = 0 — every axis works, k is undefined.",
             );
         }
         RecoveryCase::General => {
             ui.label(mono(format!(
-                "k = (k sin θ) / sin θ, sin θ = {:.6}",
+                "k = (k sin θₖ) / sin θₖ, sin θₖ = {:.6}",
                 rec.sin_theta
             )));
             ui.label(mono(format!("k = {}", vector(rec.k.unwrap_or_default()))));
@@ -168,7 +171,7 @@ pub fn euler_theorem_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit
         RecoveryCase::HalfTurn => {
             ui.colored_label(
                 ui.visuals().warn_fg_color,
-                "θ = 180°: sin θ = 0, the off-diagonal formulas read 0 = 0. The symmetric part gives k kᵀ = (X + I)/2, k up to sign (shown: first non-zero component positive).",
+                "θₖ = 180°: sin θₖ = 0, the off-diagonal formulas read 0 = 0. The symmetric part gives k kᵀ = (X + I)/2, k up to sign (shown: first non-zero component positive).",
             );
             if let Some(kkt) = rec.outer_product {
                 matrix_grid(ui, "kkt", &kkt, false);
@@ -176,10 +179,10 @@ pub fn euler_theorem_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit
             ui.label(mono(format!("k = {}", vector(rec.k.unwrap_or_default()))));
         }
     }
-    ui.label(mono("C has k as its third column; X = C Rz(θ) Cᵀ:"));
+    ui.label(mono("C has k as its third column; X = C Rz(θₖ) Cᵀ:"));
     matrix_grid(ui, "frame-c", &rec.c, false);
     ui.label(mono(format!(
-        "max |C Rz(θ) Cᵀ − X| = {:.1e}",
+        "max |C Rz(θₖ) Cᵀ − X| = {:.1e}",
         rec.c_residual
     )));
 }
