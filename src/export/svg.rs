@@ -128,9 +128,28 @@ fn gradient(shape: &Shape) -> Option<RadialGradient> {
     Some(gradient)
 }
 
+/// A label's text as SVG content: its symbols in `<tspan font-style="italic">`, written on
+/// one line (a line break between spans would show as a space).
+fn styled_content(text: &Text) -> String {
+    let mut out = String::new();
+    for (run, italic) in crate::projected::symbols::italic_runs(&text.text, text.caption) {
+        let escaped = run
+            .replace('&', "&amp;")
+            .replace('<', "&lt;")
+            .replace('>', "&gt;");
+        if italic {
+            out.push_str(&format!("<tspan font-style=\"italic\">{escaped}</tspan>"));
+        } else {
+            out.push_str(&escaped);
+        }
+    }
+    out
+}
+
 fn text_node(text: &Text) -> SvgText {
     let [x, y] = text.start();
-    let mut node = SvgText::new(text.text.clone())
+    let mut node = SvgText::new(String::new())
+        .add(svg::node::Blob::new(styled_content(text)))
         .set("x", number(x))
         .set("y", number(y))
         .set("font-size", number(text.size))
@@ -235,8 +254,8 @@ mod tests {
             );
         }
         assert!(svg.contains("id=\"axes-behind-sphere\""));
-        assert!(svg.contains(">\nQ\n</text>"));
-        assert!(svg.contains(">\nθ = 45°\n</text>"));
+        assert!(svg.contains("<tspan font-style=\"italic\">Q</tspan>\n</text>"));
+        assert!(svg.contains("<tspan font-style=\"italic\">θ</tspan> = 45°\n</text>"));
         assert!(svg.contains("<radialGradient"));
         assert!(svg.contains("stroke-dasharray"));
     }
