@@ -320,42 +320,43 @@ fn texts(p: &Projector, ppp: f64) -> Vec<Text> {
     let halo = p.scene.halo_color();
     let mut placed: Vec<Rect> = Vec::new();
     let mut out = Vec::new();
-    for (line, [x, y]) in caption_lines(&p.scene.notes, p.width / ppp) {
-        let size = layout::CAPTION_SIZE * ppp;
+    // A line of text in a corner (a caption, a legend line), its top-left at `corner` points.
+    let corner_text = |text: String, corner: [f64; 2], size: f64, color, element| {
         let rect = Rect::from_min_size(
-            [x * ppp, y * ppp],
-            [metrics.width(&line, size), metrics.line_height(size)],
+            [corner[0] * ppp, corner[1] * ppp],
+            [metrics.width(&text, size), metrics.line_height(size)],
         );
-        placed.push(rect);
-        out.push(Text {
-            text: line,
-            element: Element::Labels,
+        Text {
+            text,
+            element,
             caption: true,
             rect,
             baseline: rect.center()[1] + metrics.baseline_below_middle(size),
             size,
-            color: p.scene.text_color,
+            color,
             halo: [halo[0], halo[1], halo[2], 0.85],
+        }
+    };
+    let captions = caption_lines(&p.scene.notes, p.width / ppp)
+        .into_iter()
+        .map(|(line, corner)| {
+            let size = layout::CAPTION_SIZE * ppp;
+            corner_text(line, corner, size, p.scene.text_color, Element::Labels)
         });
-    }
     let corners = legend_lines(p.scene.legend.len(), p.height / ppp);
-    for (entry, [x, y]) in p.scene.legend.iter().zip(corners) {
+    let legend = p.scene.legend.iter().zip(corners).map(|(entry, corner)| {
         let size = layout::LEGEND_SIZE * ppp;
-        let rect = Rect::from_min_size(
-            [x * ppp, y * ppp],
-            [metrics.width(&entry.text, size), metrics.line_height(size)],
-        );
-        placed.push(rect);
-        out.push(Text {
-            text: entry.text.clone(),
-            element: Element::Legend,
-            caption: true,
-            rect,
-            baseline: rect.center()[1] + metrics.baseline_below_middle(size),
+        corner_text(
+            entry.text.clone(),
+            corner,
             size,
-            color: entry.color,
-            halo: [halo[0], halo[1], halo[2], 0.85],
-        });
+            entry.color,
+            Element::Legend,
+        )
+    });
+    for text in captions.chain(legend).collect::<Vec<_>>() {
+        placed.push(text.rect);
+        out.push(text);
     }
     for label in &p.scene.labels {
         let Some(anchor) = p.pixel(label.anchor) else {

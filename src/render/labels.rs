@@ -46,7 +46,6 @@ fn haloed_galley(
     color: Color32,
     halo: Color32,
 ) {
-    let reach = HALO_REACH;
     for (dx, dy) in [
         (-1.0, 0.0),
         (1.0, 0.0),
@@ -58,7 +57,7 @@ fn haloed_galley(
         (0.7, 0.7),
     ] {
         painter.galley_with_override_text_color(
-            at + egui::vec2(dx, dy) * reach,
+            at + egui::vec2(dx, dy) * HALO_REACH,
             galley.clone(),
             halo,
         );
