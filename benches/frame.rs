@@ -28,16 +28,9 @@ fn input(time: f64) -> egui::RawInput {
 fn main() {
     let gpu = GpuContext::headless(Workload::OneFigure).expect("an adapter");
     println!("adapter: {}", gpu.describe());
-    let target = eulerlab::app::studio::frame_texture(
-        &gpu.device,
-        wgpu::TextureFormat::Rgba8UnormSrgb,
-        SIZE,
-    );
-    let mut studio = Studio::new(
-        gpu,
-        wgpu::TextureFormat::Rgba8UnormSrgb,
-        PanelState::default(),
-    );
+    let target =
+        eulerlab::app::studio::frame_texture(&gpu.device, wgpu::TextureFormat::Rgba8Unorm, SIZE);
+    let mut studio = Studio::new(gpu, wgpu::TextureFormat::Rgba8Unorm, PanelState::default());
     let mut time = 0.0;
     let mut split = [0.0f64; 2];
     let mut frame =

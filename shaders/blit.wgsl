@@ -1,6 +1,8 @@
-// Puts a still picture (the window's cached 3D view) into the frame, pixel for pixel: a
-// triangle that covers the viewport, each fragment loading the texel under it. Used instead
-// of a texture copy, which many surfaces (wgpu's GL ones among them) do not allow.
+// Puts a picture (the window's 3D view, drawn in linear light into an sRGB texture) into the
+// frame, pixel for pixel: a triangle that covers the viewport, each fragment loading the texel
+// under it. Used instead of a texture copy, which many surfaces (wgpu's GL ones among them) do
+// not allow. `fs_main` is for sRGB frames, which encode as they store; `fs_encode_srgb` for
+// plain ones (egui's own choice), which store what they are given.
 
 @group(0) @binding(1) var picture: texture_2d<f32>;
 
@@ -19,9 +21,27 @@ fn vs_main(@builtin(vertex_index) index: u32) -> Varyings {
     return out;
 }
 
+// The texel under `uv`, in linear light.
+fn texel_at(uv: vec2<f32>) -> vec4<f32> {
+    let size = vec2<f32>(textureDimensions(picture));
+    let texel = vec2<i32>(min(floor(uv * size), size - 1.0));
+    return textureLoad(picture, texel, 0);
+}
+
 @fragment
 fn fs_main(in: Varyings) -> @location(0) vec4<f32> {
-    let size = vec2<f32>(textureDimensions(picture));
-    let texel = vec2<i32>(min(floor(in.uv * size), size - 1.0));
-    return textureLoad(picture, texel, 0);
+    return texel_at(in.uv);
+}
+
+// The sRGB transfer function, channel by channel.
+fn encode_srgb(linear: vec3<f32>) -> vec3<f32> {
+    let low = linear * 12.92;
+    let high = 1.055 * pow(linear, vec3<f32>(1.0 / 2.4)) - 0.055;
+    return select(high, low, linear <= vec3<f32>(0.0031308));
+}
+
+@fragment
+fn fs_encode_srgb(in: Varyings) -> @location(0) vec4<f32> {
+    let linear = texel_at(in.uv);
+    return vec4<f32>(encode_srgb(clamp(linear.rgb, vec3<f32>(0.0), vec3<f32>(1.0))), linear.a);
 }

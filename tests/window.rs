@@ -260,7 +260,7 @@ fn studio_frame(studio: &mut eulerlab::app::Studio) {
     let frame = studio.run_ui(input, size);
     let target = eulerlab::app::studio::frame_texture(
         &studio.figures.gpu.device,
-        wgpu::TextureFormat::Rgba8UnormSrgb,
+        wgpu::TextureFormat::Rgba8Unorm,
         size,
     );
     studio.paint(&frame, &target);
@@ -273,7 +273,7 @@ fn the_screenshot_button_writes_the_view_with_provenance() {
         GpuContext::headless(Workload::OneFigure).expect("an adapter (Mesa's software ones do)");
     let mut studio = eulerlab::app::Studio::new(
         gpu,
-        wgpu::TextureFormat::Rgba8UnormSrgb,
+        wgpu::TextureFormat::Rgba8Unorm,
         eulerlab::ui::PanelState::default(),
     );
     let dir = tempfile::tempdir().unwrap();

@@ -67,8 +67,8 @@ pub struct Studio {
 }
 
 impl Studio {
-    /// A studio on `gpu`, painting onto textures of `output_format`, an sRGB format (the 3D
-    /// view blends in linear light; egui adapts to it).
+    /// A studio on `gpu`, painting onto textures of `output_format`: best a plain one, in
+    /// which egui blends as it is designed to (the 3D view is encoded into either).
     pub fn new(gpu: GpuContext, output_format: wgpu::TextureFormat, state: PanelState) -> Studio {
         let egui_renderer = egui_wgpu::Renderer::new(
             &gpu.device,

@@ -1,20 +1,21 @@
-//! The 3D view in the window, drawn by the same `Renderer` as the headless figures straight
-//! into the window's frame (a viewport on the right of the panel), with the labels painted
-//! over it by egui's painter.
+//! The 3D view in the window, drawn by the same `Renderer` as the headless figures into a
+//! picture the size of the view (in linear light, an sRGB texture), which a blit pass puts
+//! into the window's frame (a draw, not a copy: many surfaces cannot be copied into), the
+//! labels painted over it by egui's painter. The frame itself is egui's plain (not sRGB)
+//! format, so that the panel and the labels blend as egui means them to, as the PNG's label
+//! pass does.
 //!
 //! While the picture changes from frame to frame (a slider dragged, an animation playing,
 //! the camera orbiting) it is drawn with one sample per pixel (its lines and the sphere's
 //! outline are anti-aliased by their own coverage); once it holds still it is drawn once
 //! more with the adapter's samples per pixel (4× on a GPU, 1 on a software rasteriser, as
-//! `render` draws) into a cache, which later frames (the panel redrawn for a hover, say)
-//! draw into place (a blit pass, not a copy: many surfaces cannot be copied into) instead of
-//! drawing the view again.
+//! `render` draws), and later frames (the panel redrawn for a hover, say) only blit it.
 
 use crate::render::blit::{Blit, BlitSource};
 use crate::render::draw_data::ViewRect;
 use crate::render::labels::paint_labels;
 use crate::render::passes::clearing_pass;
-use crate::render::{DEPTH_FORMAT, GpuContext, Renderer};
+use crate::render::{COLOR_FORMAT, DEPTH_FORMAT, GpuContext, Renderer};
 use crate::scene::{Params, Scene, build_scene};
 
 /// What the frame's 3D pass draws: recorded by the UI pass, drawn by `encode`.
@@ -27,31 +28,25 @@ struct ViewRequest {
     full: bool,
 }
 
-/// Window-sized attachments of the quick pass.
-struct Attachments {
-    size: [u32; 2],
-    depth: wgpu::TextureView,
-}
-
-/// The still picture, the size of the view, and what it shows.
-struct Cache {
+/// The picture, the size of the view, and what it shows.
+struct Picture {
     view: wgpu::TextureView,
     source: BlitSource,
-    /// The multisampled colour resolved into `view`; none at one sample.
-    msaa_color: Option<wgpu::TextureView>,
+    /// The one-sample depth of the quick frames (and of the still one at one sample).
     depth: wgpu::TextureView,
+    /// The still frame's multisampled colour (resolved into `view`) and depth; none at one
+    /// sample.
+    multisampled: Option<(wgpu::TextureView, wgpu::TextureView)>,
     size: [u32; 2],
-    /// The request it was drawn for; `None` until drawn.
+    /// The request its still frame was drawn for; `None` until drawn, or after a quick one.
     holds: Option<ViewRequest>,
 }
 
 pub struct ViewPane {
-    format: wgpu::TextureFormat,
     moving: Renderer,
     still: Renderer,
     blit: Blit,
-    attachments: Option<Attachments>,
-    cache: Option<Cache>,
+    picture: Option<Picture>,
     request: Option<ViewRequest>,
     last: Option<(Params, [u32; 4], f32)>,
 }
@@ -90,16 +85,14 @@ fn attachment(
 }
 
 impl ViewPane {
-    /// A pane drawing into frames of `format` (an sRGB format), its still picture at
+    /// A pane drawing into frames of `format` (sRGB or not), its still picture at
     /// `still_samples` per pixel.
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, still_samples: u32) -> ViewPane {
         ViewPane {
-            format,
-            moving: Renderer::new(device, 1, format),
-            still: Renderer::new(device, still_samples, format),
+            moving: Renderer::new(device, 1, COLOR_FORMAT),
+            still: Renderer::new(device, still_samples, COLOR_FORMAT),
             blit: Blit::new(device, format),
-            attachments: None,
-            cache: None,
+            picture: None,
             request: None,
             last: None,
         }
@@ -166,67 +159,56 @@ impl ViewPane {
             clearing_pass(encoder, &target_view, None, None, background);
             return;
         }
-        if !request.full {
-            if self.attachments.as_ref().is_none_or(|a| a.size != size) {
-                self.attachments = Some(Attachments {
-                    size,
-                    depth: attachment(device, size, 1, DEPTH_FORMAT),
-                });
-            }
-            let depth = &self.attachments.as_ref().expect("just made").depth;
-            self.moving.prepare(
-                device,
-                queue,
-                &request.scene,
-                ViewRect {
-                    origin: [x, y],
-                    size: [w, h],
-                    pixels_per_point: request.pixels_per_point,
-                },
-            );
-            let mut pass = clearing_pass(encoder, &target_view, None, Some(depth), background);
-            pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
-            pass.set_scissor_rect(x, y, w, h);
-            self.moving.draw(&mut pass);
-            return;
-        }
         let samples = self.still.sample_count;
-        if self.cache.as_ref().is_none_or(|c| c.size != [w, h]) {
-            let cache_texture = texture(
+        if self.picture.as_ref().is_none_or(|c| c.size != [w, h]) {
+            let picture = texture(
                 device,
                 [w, h],
                 1,
-                self.format,
+                COLOR_FORMAT,
                 wgpu::TextureUsages::TEXTURE_BINDING,
             );
-            let view = cache_texture.create_view(&Default::default());
-            self.cache = Some(Cache {
+            let view = picture.create_view(&Default::default());
+            self.picture = Some(Picture {
                 source: self.blit.source(device, &view),
                 view,
-                msaa_color: (samples > 1).then(|| attachment(device, [w, h], samples, self.format)),
-                depth: attachment(device, [w, h], samples, DEPTH_FORMAT),
+                depth: attachment(device, [w, h], 1, DEPTH_FORMAT),
+                multisampled: (samples > 1).then(|| {
+                    (
+                        attachment(device, [w, h], samples, COLOR_FORMAT),
+                        attachment(device, [w, h], samples, DEPTH_FORMAT),
+                    )
+                }),
                 size: [w, h],
                 holds: None,
             });
         }
-        let cache = self.cache.as_mut().expect("just made");
-        if cache.holds.as_ref() != Some(request) {
-            self.still.prepare(
-                device,
-                queue,
-                &request.scene,
-                ViewRect::whole(w, h, request.pixels_per_point),
+        let picture = self.picture.as_mut().expect("just made");
+        let whole = ViewRect::whole(w, h, request.pixels_per_point);
+        if !request.full {
+            self.moving.prepare(device, queue, &request.scene, whole);
+            let mut pass = clearing_pass(
+                encoder,
+                &picture.view,
+                None,
+                Some(&picture.depth),
+                background,
             );
-            let (color, resolve) = match &cache.msaa_color {
-                Some(msaa) => (msaa, Some(&cache.view)),
-                None => (&cache.view, None),
+            self.moving.draw(&mut pass);
+            drop(pass);
+            picture.holds = None;
+        } else if picture.holds.as_ref() != Some(request) {
+            self.still.prepare(device, queue, &request.scene, whole);
+            let (color, resolve, depth) = match &picture.multisampled {
+                Some((color, depth)) => (color, Some(&picture.view), depth),
+                None => (&picture.view, None, &picture.depth),
             };
-            let mut pass = clearing_pass(encoder, color, resolve, Some(&cache.depth), background);
+            let mut pass = clearing_pass(encoder, color, resolve, Some(depth), background);
             self.still.draw(&mut pass);
             drop(pass);
-            cache.holds = Some(request.clone());
+            picture.holds = Some(request.clone());
         }
         let mut pass = clearing_pass(encoder, &target_view, None, None, background);
-        self.blit.draw(&mut pass, &cache.source, [x, y], [w, h]);
+        self.blit.draw(&mut pass, &picture.source, [x, y], [w, h]);
     }
 }

@@ -38,8 +38,8 @@ pub enum WindowError {
     EventLoop(#[from] winit::error::EventLoopError),
     #[error("the window has no surface to draw on: {0}")]
     Surface(#[from] wgpu::CreateSurfaceError),
-    #[error("the surface offers no sRGB format (it offers {0:?})")]
-    NoSrgbFormat(Vec<wgpu::TextureFormat>),
+    #[error("the surface offers no format to draw in")]
+    NoFormat,
     #[error("the window's surface failed: {0}")]
     SurfaceLost(String),
     #[error(transparent)]
@@ -119,14 +119,16 @@ impl Running {
         .map_err(|e| crate::render::RenderError::NoAdapter(vec![(backends, e)]))?;
         let gpu = GpuContext::with_adapter(instance, adapter)?;
         let caps = surface.get_capabilities(&gpu.adapter);
-        // The 3D view is drawn straight into the frame and blends in linear light: an sRGB
-        // surface (egui draws on either).
+        // egui blends in sRGB space, as it is designed to (and as the PNG's label pass
+        // does): a plain surface where one is offered. The 3D view blends in linear light in
+        // its own picture, and the blit encodes it for whichever surface this is.
         let format = caps
             .formats
             .iter()
             .copied()
-            .find(|f| f.is_srgb())
-            .ok_or_else(|| WindowError::NoSrgbFormat(caps.formats.clone()))?;
+            .find(|f| !f.is_srgb())
+            .or(caps.formats.first().copied())
+            .ok_or(WindowError::NoFormat)?;
         let size = window.inner_size();
         let config = wgpu::SurfaceConfiguration {
             // Everything is drawn into the frame, nothing copied: GL surfaces allow no copies.

@@ -2,6 +2,7 @@
 //! placed. One rule for the PNG's label pass and the vector back ends, so both agree.
 
 use super::font::FontMetrics;
+pub use super::obstacles::Obstacles;
 use crate::scene::Scene;
 use crate::scene::camera::pixel_of;
 
@@ -126,7 +127,15 @@ impl Rect {
         }
     }
 
-    fn intersects(&self, other: &Rect) -> bool {
+    /// Whether `other` lies wholly inside.
+    pub fn contains(&self, other: &Rect) -> bool {
+        self.min[0] <= other.min[0]
+            && self.min[1] <= other.min[1]
+            && other.max[0] <= self.max[0]
+            && other.max[1] <= self.max[1]
+    }
+
+    pub fn intersects(&self, other: &Rect) -> bool {
         self.min[0] <= other.max[0]
             && other.min[0] <= self.max[0]
             && self.min[1] <= other.max[1]
@@ -134,9 +143,16 @@ impl Rect {
     }
 }
 
-/// Where a label of `size` goes: centred on `center` if that space is free, else the nearest
-/// free spot in rings around it (labels never cover each other).
-pub fn free_spot(center: [f64; 2], size: [f64; 2], placed: &[Rect]) -> Rect {
+/// How much a label pays for each unit of stroke it would cover, against each unit it moves
+/// from where it belongs: a line through a whole label moves it a ring or two aside.
+const STROKE_COST: f64 = 2.0;
+/// What covering an arrowhead or a marker, or leaving the picture, costs: more than any move.
+const FORBIDDEN: f64 = 1e6;
+
+/// Where a label of `size` goes: centred on `center`, or the spot in rings around it that
+/// covers no label placed before it, no arrowhead or marker and as little stroke as it can
+/// while staying near (and inside the picture).
+pub fn free_spot(center: [f64; 2], size: [f64; 2], placed: &[Rect], keep_off: &Obstacles) -> Rect {
     let step = size[1] * 0.8;
     let rings = [(0.0, 0.0)].into_iter().chain((1..=3).flat_map(|ring| {
         [
@@ -151,21 +167,32 @@ pub fn free_spot(center: [f64; 2], size: [f64; 2], placed: &[Rect]) -> Rect {
         ]
         .map(|(x, y)| (x * f64::from(ring), y * f64::from(ring)))
     }));
-    let mut first = None;
-    for (dx, dy) in rings {
-        let rect = Rect::from_center_size(
-            [
-                center[0] + dx * (size[0] * 0.5 + step * 0.5),
-                center[1] + dy * step,
-            ],
-            size,
-        );
-        first.get_or_insert(rect);
-        if !placed.iter().any(|p| p.expand(1.0).intersects(&rect)) {
-            return rect;
-        }
-    }
-    first.unwrap_or(Rect::from_center_size(center, size))
+    let candidates: Vec<Rect> = rings
+        .map(|(dx, dy)| {
+            Rect::from_center_size(
+                [
+                    center[0] + dx * (size[0] * 0.5 + step * 0.5),
+                    center[1] + dy * step,
+                ],
+                size,
+            )
+        })
+        .collect();
+    let cost = |rect: &Rect| {
+        let c = rect.center();
+        let moved = (c[0] - center[0]).hypot(c[1] - center[1]);
+        let outside = keep_off.area.is_some_and(|area| !area.contains(rect));
+        moved
+            + STROKE_COST * keep_off.stroke_length_in(rect)
+            + FORBIDDEN * (keep_off.boxes_covered(rect) + usize::from(outside)) as f64
+    };
+    candidates
+        .iter()
+        .filter(|rect| !placed.iter().any(|p| p.expand(1.0).intersects(rect)))
+        .min_by(|a, b| cost(a).total_cmp(&cost(b)))
+        .or(candidates.first())
+        .copied()
+        .unwrap_or(Rect::from_center_size(center, size))
 }
 
 /// An offset that moves a label of `size` off the radius through its anchor, to the side
@@ -203,9 +230,10 @@ mod tests {
     #[test]
     fn labels_move_aside_rather_than_overlap() {
         let size = [30.0, 16.0];
-        let first = free_spot([100.0, 100.0], size, &[]);
+        let none = Obstacles::default();
+        let first = free_spot([100.0, 100.0], size, &[], &none);
         assert_eq!(first.center(), [100.0, 100.0]);
-        let second = free_spot([104.0, 102.0], size, &[first]);
+        let second = free_spot([104.0, 102.0], size, &[first], &none);
         assert!(!second.expand(1.0).intersects(&first));
         let c = second.center();
         assert!((c[0] - 104.0).hypot(c[1] - 102.0) < 40.0);

@@ -12,6 +12,7 @@
 
 pub mod font;
 pub mod layout;
+pub mod obstacles;
 mod split;
 pub mod symbols;
 
@@ -320,6 +321,14 @@ fn texts(p: &Projector, ppp: f64) -> Vec<Text> {
     let halo = p.scene.halo_color();
     let mut placed: Vec<Rect> = Vec::new();
     let mut out = Vec::new();
+    let keep_off = obstacles::Obstacles::of(
+        p.scene,
+        obstacles::Frame2d {
+            origin: [0.0, 0.0],
+            size: [p.width, p.height],
+            units_per_point: ppp,
+        },
+    );
     // A line of text in a corner (a caption, a legend line), its top-left at `corner` points.
     let corner_text = |text: String, corner: [f64; 2], size: f64, color, element| {
         let rect = Rect::from_min_size(
@@ -381,7 +390,7 @@ fn texts(p: &Projector, ppp: f64) -> Vec<Text> {
             );
             center = [center[0] + dx * ppp, center[1] + dy * ppp];
         }
-        let rect = free_spot(center, extent, &placed);
+        let rect = free_spot(center, extent, &placed, &keep_off);
         placed.push(rect);
         out.push(Text {
             text: label.text.clone(),

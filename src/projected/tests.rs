@@ -149,3 +149,77 @@ fn scale_grows_widths_and_text_with_the_image() {
     assert_eq!(width(&two), 2.0 * width(&one));
     assert_eq!(two.texts[0].size, 2.0 * one.texts[0].size);
 }
+
+/// The lecture's figures as the scene file sets them, at `width × height`.
+fn lecture_figures(width: u32, height: u32) -> Vec<(String, Scene, Projected)> {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/scenes/lecture.toml");
+    let text = std::fs::read_to_string(path).expect("the lecture's scene file");
+    let file = crate::input::scene_file::SceneFile::parse(path, &text).expect("parses");
+    file.figures
+        .into_iter()
+        .map(|entry| {
+            let spec = entry.options.expect("valid").resolve().expect("resolves");
+            let scene = build_scene(&spec.params, f64::from(width) / f64::from(height));
+            let flat = project(&scene, &spec.params.camera, width, height, 1.0);
+            (entry.name, scene, flat)
+        })
+        .collect()
+}
+
+#[test]
+fn no_label_covers_another_label_an_arrowhead_or_a_marker() {
+    for (width, height) in [(800, 600), (400, 300)] {
+        for (name, scene, flat) in lecture_figures(width, height) {
+            let keep_off = obstacles::Obstacles::of(
+                &scene,
+                obstacles::Frame2d {
+                    origin: [0.0, 0.0],
+                    size: [f64::from(width), f64::from(height)],
+                    units_per_point: 1.0,
+                },
+            );
+            assert!(!keep_off.boxes.is_empty(), "{name}: arrowheads and markers");
+            let labels: Vec<&Text> = flat.texts.iter().filter(|t| !t.caption).collect();
+            assert!(!labels.is_empty(), "{name}");
+            for (i, a) in labels.iter().enumerate() {
+                for b in &labels[i + 1..] {
+                    assert!(
+                        !a.rect.intersects(&b.rect),
+                        "{name} {width}×{height}: '{}' covers '{}'",
+                        a.text,
+                        b.text
+                    );
+                }
+                assert_eq!(
+                    keep_off.boxes_covered(&a.rect),
+                    0,
+                    "{name} {width}×{height}: '{}' covers an arrowhead or a marker",
+                    a.text
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn a_label_steps_off_a_line_through_its_place() {
+    // A heavy line straight through where a label would sit moves it aside; a faint one
+    // (a dotted guide) does not, rather than send the label far from its point.
+    let size = [40.0, 16.0];
+    let line = |weight| obstacles::Obstacles {
+        segments: vec![obstacles::Segment {
+            ends: [[0.0, 100.0], [200.0, 100.0]],
+            weight,
+        }],
+        ..Default::default()
+    };
+    let moved = layout::free_spot([100.0, 100.0], size, &[], &line(1.0));
+    assert_eq!(line(1.0).stroke_length_in(&moved), 0.0, "{moved:?}");
+    let c = moved.center();
+    assert!(
+        (c[0] - 100.0).hypot(c[1] - 100.0) < 30.0,
+        "stays near: {c:?}"
+    );
+    let stayed = layout::free_spot([100.0, 100.0], size, &[], &line(0.1));
+    assert_eq!(stayed.center(), [100.0, 100.0]);
+}

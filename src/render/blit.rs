@@ -20,7 +20,8 @@ pub struct BlitSource {
 }
 
 impl Blit {
-    /// For targets of `format`; the pictures drawn must have the same format.
+    /// For targets of `format`, sRGB or not; the pictures drawn are sRGB textures (read as
+    /// linear light, and encoded again where the target does not do it itself).
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Blit {
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("blit.wgsl"),
@@ -58,7 +59,11 @@ impl Blit {
             multisample: wgpu::MultisampleState::default(),
             fragment: Some(wgpu::FragmentState {
                 module: &module,
-                entry_point: Some("fs_main"),
+                entry_point: Some(if format.is_srgb() {
+                    "fs_main"
+                } else {
+                    "fs_encode_srgb"
+                }),
                 compilation_options: Default::default(),
                 targets: &[Some(wgpu::ColorTargetState {
                     format,

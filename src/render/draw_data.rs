@@ -119,6 +119,16 @@ pub fn segments(scene: &Scene, pixels_per_point: f32) -> Vec<SegmentInstance> {
             });
         }
     }
+    // Farthest first: where two lines cross, the nearer one's anti-aliased fringe then
+    // blends over the farther one, rather than its depth cutting a notch into it. (The sort
+    // is stable: a marker stays over its own outline.)
+    let eye = f32x3(scene.eye);
+    let distance = |s: &SegmentInstance| {
+        (0..3)
+            .map(|i| ((s.p0[i] + s.p1[i]) / 2.0 - eye[i]).powi(2))
+            .sum::<f32>()
+    };
+    out.sort_by(|a, b| distance(b).total_cmp(&distance(a)));
     out
 }
 

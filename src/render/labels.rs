@@ -5,6 +5,7 @@
 use crate::projected::layout::{
     CAPTION_SIZE, LEGEND_SIZE, Rect as Rect2, beside_offset, caption_lines, free_spot, legend_lines,
 };
+use crate::projected::obstacles::{Frame2d, Obstacles};
 use crate::projected::symbols::italic_runs;
 use crate::scene::{HIDDEN_LABEL_ALPHA, Rgba, Scene, camera::pixel_of};
 use egui::{Color32, FontId, Pos2, Rect};
@@ -104,6 +105,14 @@ pub fn paint_labels(painter: &egui::Painter, scene: &Scene, rect: Rect) {
         placed.push(from_egui(Rect::from_min_size(at, galley.size())));
         haloed_galley(painter, at, galley, color, halo(1.0));
     }
+    let keep_off = Obstacles::of(
+        scene,
+        Frame2d {
+            origin: [f64::from(rect.min.x), f64::from(rect.min.y)],
+            size: [f64::from(rect.width()), f64::from(rect.height())],
+            units_per_point: 1.0,
+        },
+    );
     for label in &scene.labels {
         let Some([x, y]) = pixel_of(
             &scene.clip_from_world,
@@ -137,7 +146,7 @@ pub fn paint_labels(painter: &egui::Painter, scene: &Scene, rect: Rect) {
             );
             center = [center[0] + dx, center[1] + dy];
         }
-        let spot = free_spot(center, size, &placed);
+        let spot = free_spot(center, size, &placed, &keep_off);
         placed.push(spot);
         let spot = to_egui(spot);
         haloed_galley(painter, spot.min, galley, color, halo(alpha));

@@ -500,9 +500,11 @@ fn euler_axis(b: &mut Builder, axis_angle: &AxisAngle) {
     let start = crate::math::axis_angle::rodrigues(k, -angle / 2.0) * facing;
     let arc = swept_arc(start * ABOVE_GRID, k, angle);
     b.turning_arc(Element::EulerAxis, arc, color, 2.5);
+    // Past the arc's middle: the middle faces the eye and so lies on k's own image.
+    let beside_k = crate::math::axis_angle::rodrigues(k, angle * 0.3) * facing;
     b.label(
         Element::EulerAxis,
-        facing * 1.13,
+        beside_k * 1.13,
         format!("{EULER_TURN} = {}", degrees_label(angle)),
         color,
         16.0,
