@@ -107,7 +107,9 @@ fn figures_match_their_snapshots_on_every_backend() {
 #[test]
 fn q_lands_on_its_annotated_pixel_and_hiding_it_changes_only_its_neighbourhood() {
     for (backend, mut renderer) in renderers() {
-        let params = Params::default();
+        // Without labels: they keep off Q's marker, so hiding it may move one a little.
+        let mut params = Params::default();
+        params.show.set(Element::Labels, false);
         let (w, h) = (400, 300);
         let with_q = renderer.render(&params, w, h, 1.0).unwrap();
         let mut hidden = params;

@@ -105,11 +105,9 @@ fn bounding_box(points: &[[f64; 2]]) -> Option<Rect> {
         min: *first,
         max: *first,
     };
-    for p in points {
-        for axis in 0..2 {
-            rect.min[axis] = rect.min[axis].min(p[axis]);
-            rect.max[axis] = rect.max[axis].max(p[axis]);
-        }
+    for [x, y] in points {
+        rect.min = [rect.min[0].min(*x), rect.min[1].min(*y)];
+        rect.max = [rect.max[0].max(*x), rect.max[1].max(*y)];
     }
     Some(rect)
 }

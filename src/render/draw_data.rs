@@ -123,13 +123,15 @@ pub fn segments(scene: &Scene, pixels_per_point: f32) -> Vec<SegmentInstance> {
     // blends over the farther one, rather than its depth cutting a notch into it. (The sort
     // is stable: a marker stays over its own outline.)
     let eye = f32x3(scene.eye);
-    let distance = |s: &SegmentInstance| {
-        (0..3)
-            .map(|i| ((s.p0[i] + s.p1[i]) / 2.0 - eye[i]).powi(2))
-            .sum::<f32>()
-    };
-    out.sort_by(|a, b| distance(b).total_cmp(&distance(a)));
+    out.sort_by(|a, b| squared_distance(b, eye).total_cmp(&squared_distance(a, eye)));
     out
+}
+
+/// The squared distance from `eye` to the middle of `segment`.
+fn squared_distance(segment: &SegmentInstance, eye: [f32; 3]) -> f32 {
+    (0..3)
+        .map(|i| ((segment.p0[i] + segment.p1[i]) / 2.0 - eye[i]).powi(2))
+        .sum()
 }
 
 /// The sides of an arrowhead's mesh.
@@ -308,13 +310,29 @@ mod tests {
         let outlines = cone_outlines(&scene).len();
         assert_eq!(segs.len(), total + outlines + 2 * scene.markers.len());
         let first = &scene.lines[0];
-        assert_eq!(segs[0].style[0], first.width);
-        assert_eq!(segs[0].style[2], 0.0);
-        assert!((segs[1].style[2] - segs[0].style[3]).abs() < 1e-6);
-        assert_eq!(segs[0].caps, [1.0, 0.0]);
-        let markers = &segs[total + outlines..];
+        let find = |i: usize| {
+            let (p0, p1) = (f32x3(first.points[i]), f32x3(first.points[i + 1]));
+            segs.iter()
+                .find(|s| s.p0 == p0 && s.p1 == p1)
+                .expect("the line's segment")
+        };
+        let (s0, s1) = (find(0), find(1));
+        assert_eq!(s0.style[0], first.width);
+        assert_eq!(s0.style[2], 0.0);
+        assert!((s1.style[2] - s0.style[3]).abs() < 1e-6);
+        assert_eq!(s0.caps, [1.0, 0.0]);
+        let markers: Vec<_> = segs.iter().filter(|m| m.p0 == m.p1).collect();
+        assert_eq!(markers.len(), 2 * scene.markers.len());
         assert!(markers.iter().all(|m| m.caps == [1.0, 1.0]));
-        assert!(markers.iter().all(|m| m.p0 == m.p1));
+        // Each marker over its own outline (the sort is stable), all drawn farthest first.
+        for pair in markers.chunks(2) {
+            assert!(pair[0].style[0] > pair[1].style[0], "outline, then marker");
+        }
+        let eye = f32x3(scene.eye);
+        assert!(
+            segs.windows(2)
+                .all(|w| squared_distance(&w[0], eye) >= squared_distance(&w[1], eye))
+        );
     }
 
     #[test]
