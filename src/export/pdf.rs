@@ -187,7 +187,7 @@ fn draw_run(surface: &mut Surface, font: &Font, text: &Text, run: &str, start: P
     surface.set_fill(None);
     surface.set_stroke(Some(Stroke {
         paint: color(text.halo).into(),
-        width: (text.size / 6.0).max(1.5) as f32,
+        width: text.halo_width as f32,
         miter_limit: 4.0,
         line_cap: LineCap::Round,
         line_join: LineJoin::Round,

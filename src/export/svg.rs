@@ -155,7 +155,7 @@ fn text_node(text: &Text) -> SvgText {
         .set("font-size", number(text.size))
         .set("stroke", hex(text.halo))
         .set("stroke-opacity", number(f64::from(text.halo[3])))
-        .set("stroke-width", number((text.size / 6.0).max(1.5)))
+        .set("stroke-width", number(text.halo_width))
         .set("stroke-linejoin", "round")
         .set("paint-order", "stroke")
         .set("class", text.element.name());

@@ -6,6 +6,9 @@ pub use super::obstacles::Obstacles;
 use crate::scene::Scene;
 use crate::scene::camera::pixel_of;
 
+/// How far a label's halo reaches beyond its glyphs, in points, in every format.
+pub const HALO_REACH: f64 = 1.0;
+
 /// The captions' text size, margin from the corner and line spacing, in points.
 pub const CAPTION_SIZE: f64 = 14.0;
 const CAPTION_MARGIN: [f64; 2] = [14.0, 12.0];

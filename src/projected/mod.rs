@@ -89,6 +89,8 @@ pub struct Text {
     pub color: Rgba,
     /// The halo's colour (the background's), with its opacity.
     pub halo: Rgba,
+    /// The halo's stroke width in pixels (it reaches half of it beyond the glyphs).
+    pub halo_width: f64,
 }
 
 impl Text {
@@ -344,6 +346,7 @@ fn texts(p: &Projector, ppp: f64) -> Vec<Text> {
             size,
             color,
             halo: [halo[0], halo[1], halo[2], 0.85],
+            halo_width: 2.0 * layout::HALO_REACH * ppp,
         }
     };
     let captions = caption_lines(&p.scene.notes, p.width / ppp)
@@ -406,6 +409,7 @@ fn texts(p: &Projector, ppp: f64) -> Vec<Text> {
                 label.color[3] * alpha,
             ],
             halo: [halo[0], halo[1], halo[2], 0.85 * alpha],
+            halo_width: 2.0 * layout::HALO_REACH * ppp,
         });
     }
     out

@@ -66,8 +66,8 @@ fn haloed_galley(
     painter.galley_with_override_text_color(at, galley, color);
 }
 
-/// How far a label's halo reaches beyond its glyphs, in points.
-const HALO_REACH: f32 = 1.0;
+/// How far a label's halo reaches beyond its glyphs, in points (the vector formats' too).
+const HALO_REACH: f32 = crate::projected::layout::HALO_REACH as f32;
 
 fn to_egui(rect: Rect2) -> Rect {
     Rect::from_min_max(
