@@ -181,6 +181,13 @@ pub fn free_spot(center: [f64; 2], size: [f64; 2], placed: &[Rect], keep_off: &O
             )
         })
         .collect();
+    let Some(region) = candidates.iter().copied().reduce(|a, b| Rect {
+        min: [a.min[0].min(b.min[0]), a.min[1].min(b.min[1])],
+        max: [a.max[0].max(b.max[0]), a.max[1].max(b.max[1])],
+    }) else {
+        return Rect::from_center_size(center, size);
+    };
+    let keep_off = keep_off.within(&region);
     let cost = |rect: &Rect| {
         let c = rect.center();
         let moved = (c[0] - center[0]).hypot(c[1] - center[1]);
@@ -193,9 +200,8 @@ pub fn free_spot(center: [f64; 2], size: [f64; 2], placed: &[Rect], keep_off: &O
         .iter()
         .filter(|rect| !placed.iter().any(|p| p.expand(1.0).intersects(rect)))
         .min_by(|a, b| cost(a).total_cmp(&cost(b)))
-        .or(candidates.first())
-        .copied()
-        .unwrap_or(Rect::from_center_size(center, size))
+        .unwrap_or(&candidates[0])
+        .to_owned()
 }
 
 /// An offset that moves a label of `size` off the radius through its anchor, to the side

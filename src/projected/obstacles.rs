@@ -85,6 +85,32 @@ impl Obstacles {
         }
     }
 
+    /// Only what lies within `region` (for a label's search, most of the figure is far away).
+    pub fn within(&self, region: &Rect) -> Obstacles {
+        let segment_box = |s: &Segment| {
+            let [a, b] = s.ends;
+            Rect {
+                min: [a[0].min(b[0]), a[1].min(b[1])],
+                max: [a[0].max(b[0]), a[1].max(b[1])],
+            }
+        };
+        Obstacles {
+            boxes: self
+                .boxes
+                .iter()
+                .filter(|b| b.intersects(region))
+                .copied()
+                .collect(),
+            segments: self
+                .segments
+                .iter()
+                .filter(|s| segment_box(s).intersects(region))
+                .copied()
+                .collect(),
+            area: self.area,
+        }
+    }
+
     /// How many boxes `rect` covers.
     pub fn boxes_covered(&self, rect: &Rect) -> usize {
         self.boxes.iter().filter(|b| b.intersects(rect)).count()
