@@ -1,5 +1,5 @@
 //! Where labels go: each beside its anchor, moved aside where it would cover a label already
-//! placed. One rule for the PNG's label pass and the vector back ends, so both agree.
+//! placed, an arrowhead or a marker, or sit on a line. One rule for the PNG's label pass and the vector back ends, so both agree.
 
 use super::font::FontMetrics;
 pub use super::obstacles::Obstacles;
@@ -130,6 +130,22 @@ impl Rect {
         }
     }
 
+    /// The smallest box around `points`; none for no points.
+    pub fn around(points: impl IntoIterator<Item = [f64; 2]>) -> Option<Rect> {
+        points.into_iter().fold(None, |rect, [x, y]| {
+            Some(match rect {
+                None => Rect {
+                    min: [x, y],
+                    max: [x, y],
+                },
+                Some(Rect { min, max }) => Rect {
+                    min: [min[0].min(x), min[1].min(y)],
+                    max: [max[0].max(x), max[1].max(y)],
+                },
+            })
+        })
+    }
+
     /// Whether `other` lies wholly inside.
     pub fn contains(&self, other: &Rect) -> bool {
         self.min[0] <= other.min[0]
@@ -181,10 +197,7 @@ pub fn free_spot(center: [f64; 2], size: [f64; 2], placed: &[Rect], keep_off: &O
             )
         })
         .collect();
-    let Some(region) = candidates.iter().copied().reduce(|a, b| Rect {
-        min: [a.min[0].min(b.min[0]), a.min[1].min(b.min[1])],
-        max: [a.max[0].max(b.max[0]), a.max[1].max(b.max[1])],
-    }) else {
+    let Some(region) = Rect::around(candidates.iter().flat_map(|c| [c.min, c.max])) else {
         return Rect::from_center_size(center, size);
     };
     let keep_off = keep_off.within(&region);

@@ -49,11 +49,9 @@ impl Obstacles {
                 let angle = std::f64::consts::TAU * f64::from(i) / 8.0;
                 cone.base + (side.0 * angle.cos() + side.1 * angle.sin()) * cone.radius
             });
-            let corners: Vec<[f64; 2]> = std::iter::once(cone.apex)
-                .chain(rim)
-                .filter_map(pixel)
-                .collect();
-            if let Some(rect) = bounding_box(&corners) {
+            if let Some(rect) =
+                Rect::around(std::iter::once(cone.apex).chain(rim).filter_map(pixel))
+            {
                 boxes.push(rect);
             }
         }
@@ -87,13 +85,6 @@ impl Obstacles {
 
     /// Only what lies within `region` (for a label's search, most of the figure is far away).
     pub fn within(&self, region: &Rect) -> Obstacles {
-        let segment_box = |s: &Segment| {
-            let [a, b] = s.ends;
-            Rect {
-                min: [a[0].min(b[0]), a[1].min(b[1])],
-                max: [a[0].max(b[0]), a[1].max(b[1])],
-            }
-        };
         Obstacles {
             boxes: self
                 .boxes
@@ -104,7 +95,7 @@ impl Obstacles {
             segments: self
                 .segments
                 .iter()
-                .filter(|s| segment_box(s).intersects(region))
+                .filter(|s| Rect::around(s.ends).is_some_and(|b| b.intersects(region)))
                 .copied()
                 .collect(),
             area: self.area,
@@ -123,19 +114,6 @@ impl Obstacles {
             .map(|segment| segment.weight * clipped_length(&segment.ends, rect))
             .sum()
     }
-}
-
-fn bounding_box(points: &[[f64; 2]]) -> Option<Rect> {
-    let first = points.first()?;
-    let mut rect = Rect {
-        min: *first,
-        max: *first,
-    };
-    for [x, y] in points {
-        rect.min = [rect.min[0].min(*x), rect.min[1].min(*y)];
-        rect.max = [rect.max[0].max(*x), rect.max[1].max(*y)];
-    }
-    Some(rect)
 }
 
 /// The length of `segment` inside `rect` (Liang–Barsky clipping).
