@@ -43,15 +43,8 @@ impl Obstacles {
         };
         let mut boxes = Vec::new();
         for cone in &scene.cones {
-            let axis = (cone.apex - cone.base).normalize_or_zero();
-            let side = axis.any_orthonormal_pair();
-            let rim = (0..8).map(|i| {
-                let angle = std::f64::consts::TAU * f64::from(i) / 8.0;
-                cone.base + (side.0 * angle.cos() + side.1 * angle.sin()) * cone.radius
-            });
-            if let Some(rect) =
-                Rect::around(std::iter::once(cone.apex).chain(rim).filter_map(pixel))
-            {
+            let silhouette = super::split::cone_silhouette(cone, pixel).unwrap_or_default();
+            if let Some(rect) = Rect::around(silhouette) {
                 boxes.push(rect);
             }
         }
