@@ -13,7 +13,7 @@ use super::builder::{
     ABOVE_GRID, AXIS_LENGTH, Builder, DASH, EULER_AXIS_LENGTH, FRAME_LENGTH, ON_SPHERE, Turn,
 };
 use super::elements::{Element, ElementSet};
-use super::geometry::{any_perpendicular, swept_arc};
+use super::geometry::{any_perpendicular, swept_arc, swept_arc_in_steps};
 use super::palette::{self, Theme};
 use super::params::{Background, Construction, Params};
 use super::{EULER_TURN, Scene};
@@ -294,20 +294,23 @@ fn turn_in_progress(b: &mut Builder, turning: &super::animation::Turning) {
     b.labelled_turn(Element::Frame, turn, name, color, 0.75);
 }
 
+/// The grid's circles are drawn in steps of 3°, not the 1° of the figure's own arcs: a 3°
+/// chord strays from its circle by 0.034 % of the radius (R(1 − cos 1.5°), 0.15 px on a
+/// 1600×1200 figure's sphere), and at 1° the grid alone was 4000 of a figure's 4500
+/// segments, a fifth of a 1600×1200 frame's time. The thick arcs keep 1°: where their
+/// segments meet, their anti-aliased rims join more closely.
+const GRID_STEP_DEG: f64 = 3.0;
+
 /// 1. Meridians every 30° and circles of latitude every 30°, the equator stronger.
 fn grid(b: &mut Builder) {
+    let circle =
+        |start, axis| swept_arc_in_steps(start, axis, std::f64::consts::TAU, GRID_STEP_DEG);
     let (grid, equator) = (b.theme.grid, b.theme.equator);
     for i in 0..6 {
         let azimuth = (i as f64 * 30.0).to_radians();
         let start = DVec3::new(azimuth.cos(), azimuth.sin(), 0.0) * ON_SPHERE;
         let axis = DVec3::new(-azimuth.sin(), azimuth.cos(), 0.0);
-        b.line(
-            Element::Grid,
-            swept_arc(start, axis, std::f64::consts::TAU),
-            grid,
-            1.0,
-            None,
-        );
+        b.line(Element::Grid, circle(start, axis), grid, 1.0, None);
     }
     for polar_deg in [30.0f64, 60.0, 90.0, 120.0, 150.0] {
         let start = meridian_point(polar_deg.to_radians()) * ON_SPHERE;
@@ -317,13 +320,7 @@ fn grid(b: &mut Builder) {
         } else {
             (grid, 1.0)
         };
-        b.line(
-            Element::Grid,
-            swept_arc(start, DVec3::Z, std::f64::consts::TAU),
-            color,
-            width,
-            None,
-        );
+        b.line(Element::Grid, circle(start, DVec3::Z), color, width, None);
     }
 }
 

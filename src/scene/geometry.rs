@@ -7,7 +7,12 @@ use glam::DVec3;
 /// Points along the path of `start` turned about the unit `axis` (through the origin) by
 /// `angle`, with at most 1° between points (and at least 2 points).
 pub fn swept_arc(start: DVec3, axis: DVec3, angle: f64) -> Vec<DVec3> {
-    let steps = ((angle.abs().to_degrees()).ceil() as usize).max(1);
+    swept_arc_in_steps(start, axis, angle, 1.0)
+}
+
+/// `swept_arc` with at most `step_deg` degrees between points.
+pub fn swept_arc_in_steps(start: DVec3, axis: DVec3, angle: f64, step_deg: f64) -> Vec<DVec3> {
+    let steps = ((angle.abs().to_degrees() / step_deg).ceil() as usize).max(1);
     (0..=steps)
         .map(|i| rodrigues(axis, angle * i as f64 / steps as f64) * start)
         .collect()
@@ -53,6 +58,9 @@ mod tests {
 
     #[test]
     fn arcs_end_where_the_turn_takes_them() {
+        let coarse = swept_arc_in_steps(DVec3::Z, DVec3::Y, FRAC_PI_2, 3.0);
+        assert_eq!(coarse.len(), 31);
+        assert!((coarse[30] - DVec3::X).length() < 1e-15);
         let arc = swept_arc(DVec3::Z, DVec3::Y, FRAC_PI_2);
         assert_eq!(arc.len(), 91);
         assert!((arc[0] - DVec3::Z).length() < 1e-15);
