@@ -2,12 +2,14 @@
 # Whole processes side by side with the peer baseline (matplotlib, ../shared/bench):
 #   raster:    one 1600×1200 figure from a cold process; 100 figures at 1600×1200 from one
 #              scene file, against peer_matplotlib_batch.py;
+#   fixed:     the first figure on a fresh machine (Mesa's shader cache off), and a 64×48
+#              figure (the fixed cost of a process), each against matplotlib's same figure;
 #   vector:    one 640×480 figure as SVG and as PDF;
 #   animation: the construction as 60 frames at 800×600, APNG and GIF, against
 #              peer_matplotlib_anim.py's GIF.
 # Needs hyperfine (apt-get install hyperfine) and matplotlib in a venv:
 #   python3 -m venv /tmp/peer && /tmp/peer/bin/pip install matplotlib numpy pillow
-# Usage: benches/compare_peer.sh [PEER_PYTHON] [PEER_DIR] [all|raster|vector|animation]
+# Usage: benches/compare_peer.sh [PEER_PYTHON] [PEER_DIR] [all|raster|fixed|vector|animation]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 python=${1:-/tmp/peer/bin/python}
@@ -38,6 +40,17 @@ hyperfine --warmup 1 --runs 3 --export-json "$work/batch.json" \
   -n "matplotlib, 100 figures" "$python $peer/peer_matplotlib_batch.py $work/theirs 100 1600 1200" \
   -n "eulerlab --msaa 4, 100 figures" "$bin render --scene $work/batch.toml --out-dir $work/ours --msaa 4" \
   -n "eulerlab --msaa 1, 100 figures" "$bin render --scene $work/batch.toml --out-dir $work/ours --msaa 1"
+fi
+
+if [ "$rows" = all ] || [ "$rows" = fixed ]; then
+  runs+=("$work/fresh.json" "$work/tiny.json")
+  hyperfine --warmup 1 --runs 5 --export-json "$work/fresh.json" \
+    -n matplotlib "$python $peer/peer_matplotlib.py $work/b.png 1600 1200" \
+    -n "eulerlab, Mesa's shader cache off" \
+    "MESA_SHADER_CACHE_DISABLE=true $bin render -o $work/a.png --size 1600x1200"
+  hyperfine --warmup 2 --runs 10 --export-json "$work/tiny.json" \
+    -n "matplotlib 64x48" "$python $peer/peer_matplotlib.py $work/b.png 64 48" \
+    -n "eulerlab 64x48" "$bin render -o $work/a.png --size 64x48"
 fi
 
 if [ "$rows" = all ] || [ "$rows" = vector ]; then

@@ -14,7 +14,7 @@ fn ms(start: Instant) -> f64 {
 fn main() {
     let (w, h) = (1600, 1200);
     let t = Instant::now();
-    let gpu = GpuContext::headless(eulerlab::render::gpu::Workload::OneFigure).expect("an adapter");
+    let gpu = GpuContext::headless().expect("an adapter");
     let device_ms = ms(t);
     let adapter = gpu.describe();
     let t = Instant::now();

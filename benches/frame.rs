@@ -5,7 +5,7 @@
 //! Run with `cargo bench --bench frame`.
 
 use eulerlab::app::Studio;
-use eulerlab::render::gpu::{GpuContext, Workload};
+use eulerlab::render::gpu::GpuContext;
 use eulerlab::ui::PanelState;
 use std::time::Instant;
 
@@ -26,7 +26,7 @@ fn input(time: f64) -> egui::RawInput {
 }
 
 fn main() {
-    let gpu = GpuContext::headless(Workload::OneFigure).expect("an adapter");
+    let gpu = GpuContext::headless().expect("an adapter");
     println!("adapter: {}", gpu.describe());
     let target =
         eulerlab::app::studio::frame_texture(&gpu.device, wgpu::TextureFormat::Rgba8Unorm, SIZE);

@@ -9,7 +9,6 @@ use crate::input::rotation::{AngleUnit, RotationArgs};
 use crate::input::{Origin, SceneFile};
 use crate::math::Sequence;
 use crate::render::FigureRenderer;
-use crate::render::gpu::Workload;
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
 
@@ -267,7 +266,7 @@ fn render_one(args: &RenderArgs) -> Result<(), Failure> {
     if let Some(path) = &args.annotations {
         check_writable(path).map_err(Failure::input)?;
     }
-    let mut renderer = LazyRenderer::new(|| FigureRenderer::headless(Workload::OneFigure));
+    let mut renderer = LazyRenderer::new(|| FigureRenderer::headless());
     if !format.is_vector() {
         let gpu = &renderer.get().map_err(Failure::failed)?.gpu;
         gpu.check_size(spec.width, spec.height)
@@ -315,15 +314,10 @@ fn render_scene_file(args: &RenderArgs, path: &std::path::Path) -> Result<(), Fa
         ))
     })?;
     let bar = progress_bar(file.figures.len() as u64, "figures");
-    let report = render_batch(
-        &file,
-        &out_dir,
-        || FigureRenderer::headless(Workload::Batch),
-        |name| {
-            bar.set_message(name.to_string());
-            bar.inc(1);
-        },
-    );
+    let report = render_batch(&file, &out_dir, FigureRenderer::headless, |name| {
+        bar.set_message(name.to_string());
+        bar.inc(1);
+    });
     bar.finish_and_clear();
     report.warnings.iter().for_each(|w| warn(w));
     for failure in &report.failures {

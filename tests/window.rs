@@ -268,9 +268,8 @@ fn studio_frame(studio: &mut eulerlab::app::Studio) {
 
 #[test]
 fn the_screenshot_button_writes_the_view_with_provenance() {
-    use eulerlab::render::gpu::{GpuContext, Workload};
-    let gpu =
-        GpuContext::headless(Workload::OneFigure).expect("an adapter (Mesa's software ones do)");
+    use eulerlab::render::gpu::GpuContext;
+    let gpu = GpuContext::headless().expect("an adapter (Mesa's software ones do)");
     let mut studio = eulerlab::app::Studio::new(
         gpu,
         wgpu::TextureFormat::Rgba8Unorm,

@@ -28,8 +28,8 @@ impl FigureRenderer {
     }
 
     /// A renderer on the machine's default adapter.
-    pub fn headless(workload: super::gpu::Workload) -> Result<FigureRenderer, RenderError> {
-        Ok(FigureRenderer::new(GpuContext::headless(workload)?))
+    pub fn headless() -> Result<FigureRenderer, RenderError> {
+        Ok(FigureRenderer::new(GpuContext::headless()?))
     }
 
     /// Renders `params` at `width × height` pixels, `scale` pixels per point (line widths

@@ -36,26 +36,17 @@ fn tried_backends(tried: &[(wgpu::Backends, wgpu::RequestAdapterError)]) -> Stri
         .join("; ")
 }
 
-/// What the device is for, which decides the backend to try first.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Workload {
-    /// One figure from a cold process: GL first. On Mesa's software rasterisers llvmpipe's
-    /// GL driver compiles the pipelines in about a third of lavapipe's time.
-    OneFigure,
-    /// Many figures: Vulkan first, whose steady frames are faster.
-    Batch,
-}
-
-/// The backends to try, in order: `WGPU_BACKEND` when set, else by workload.
-fn headless_backend_order(workload: Workload) -> Vec<wgpu::Backends> {
+/// The backends to try, in order: `WGPU_BACKEND` when set, else the platform's own API
+/// (Vulkan, Metal, DX12), then GL. On Mesa's software rasterisers lavapipe (Vulkan) beats
+/// llvmpipe (GL) for one figure as for many: a cold 1600×1200 figure took 309 ms against
+/// 431 ms with Mesa's shader cache warm, and 996 ms against 1120 ms with it empty (hyperfine,
+/// `WGPU_BACKEND=vulkan|gl eulerlab render --size 1600x1200`), and GL's copy of the 3D
+/// image for the label pass alone costs 15 ms, Vulkan's 3.
+fn headless_backend_order() -> Vec<wgpu::Backends> {
     if let Some(backends) = wgpu::Backends::from_env() {
         return vec![backends];
     }
-    let (gl, primary) = (wgpu::Backends::GL, wgpu::Backends::PRIMARY);
-    match workload {
-        Workload::OneFigure => vec![gl, primary],
-        Workload::Batch => vec![primary, gl],
-    }
+    vec![wgpu::Backends::PRIMARY, wgpu::Backends::GL]
 }
 
 /// An adapter, its device and queue.
@@ -69,8 +60,8 @@ pub struct GpuContext {
 impl GpuContext {
     /// A device for offscreen rendering on whatever adapter the machine has; on a machine
     /// without a GPU that is Mesa's lavapipe (Vulkan) or llvmpipe (GL).
-    pub fn headless(workload: Workload) -> Result<GpuContext, RenderError> {
-        GpuContext::headless_on(&headless_backend_order(workload))
+    pub fn headless() -> Result<GpuContext, RenderError> {
+        GpuContext::headless_on(&headless_backend_order())
     }
 
     /// A device on the first of these backends that has an adapter.
