@@ -266,7 +266,7 @@ fn render_one(args: &RenderArgs) -> Result<(), Failure> {
     if let Some(path) = &args.annotations {
         check_writable(path).map_err(Failure::input)?;
     }
-    let mut renderer = LazyRenderer::new(|| FigureRenderer::headless());
+    let mut renderer = LazyRenderer::new(FigureRenderer::headless);
     if !format.is_vector() {
         let gpu = &renderer.get().map_err(Failure::failed)?.gpu;
         gpu.check_size(spec.width, spec.height)
