@@ -10,6 +10,7 @@ use super::png::{PARAMS_KEY, encode_png};
 use crate::figure_format::OutputFormat;
 use crate::input::figure_options::{FigureOptions, FigureSpec};
 use crate::math::rows_of;
+use crate::projected::layout::make_room_for_captions;
 use crate::projected::project;
 use crate::render::{FigureRenderer, RenderError};
 use crate::scene::build_scene;
@@ -156,7 +157,10 @@ pub fn render_figure(
             software: software(),
             params: provenance(options, spec, None),
         };
-        let scene = build_scene(&spec.params, f64::from(width) / f64::from(height));
+        let mut scene = build_scene(&spec.params, f64::from(width) / f64::from(height));
+        if spec.animation.is_none() {
+            make_room_for_captions(&mut scene, [width, height], spec.scale);
+        }
         let flat = project(&scene, &camera, width, height, f64::from(spec.scale));
         let bytes = match to.format {
             OutputFormat::Svg => super::svg::svg_document(&flat, &provenance).into_bytes(),
@@ -178,6 +182,8 @@ pub fn render_figure(
     };
     // The still figure: the whole figure, or an animation's last frame (rendered first, so
     // its annotations and a GIF's palette are known before the frames stream out).
+    // A still figure leaves its captions room; an animation keeps one framing throughout.
+    renderer.leave_room_for_captions(spec.animation.is_none());
     let still = renderer.render_sampled(&spec.params, width, height, spec.scale, samples)?;
     let annotations = annotate(&still.scene);
     let colors = key_colors(&still.scene);

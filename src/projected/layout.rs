@@ -55,6 +55,25 @@ pub fn caption_lines(notes: &[String], width: f64) -> Vec<(String, [f64; 2])> {
         .collect()
 }
 
+/// How much of a picture `size` points large the captions of `notes` take from its top, as
+/// a fraction of its height: their lines, their margin and a gap below, so that a still
+/// figure can leave them room (`Scene::leave_room_above`). 0 without captions.
+pub fn caption_room(notes: &[String], size: [f64; 2]) -> f64 {
+    let lines = caption_lines(notes, size[0]);
+    let Some((_, [_, last_top])) = lines.last() else {
+        return 0.0;
+    };
+    let gap = CAPTION_MARGIN[1];
+    (last_top + CAPTION_SIZE * 1.25 + gap) / size[1]
+}
+
+/// Shrinks a still figure of `pixels` at `scale` pixels per point so that its captions
+/// have the top band to themselves (the PNG and the vector formats call this alike).
+pub fn make_room_for_captions(scene: &mut Scene, pixels: [u32; 2], scale: f32) {
+    let size = pixels.map(|side| f64::from(side) / f64::from(scale));
+    scene.leave_room_above(caption_room(&scene.notes, size));
+}
+
 /// The legend's text size and line spacing, in points.
 pub const LEGEND_SIZE: f64 = 12.0;
 const LEGEND_LINE: f64 = 16.0;

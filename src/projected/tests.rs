@@ -159,25 +159,31 @@ fn lecture_figures(width: u32, height: u32) -> Vec<(String, Scene, Projected)> {
         .into_iter()
         .map(|entry| {
             let spec = entry.options.expect("valid").resolve().expect("resolves");
-            let scene = build_scene(&spec.params, f64::from(width) / f64::from(height));
+            let mut scene = build_scene(&spec.params, f64::from(width) / f64::from(height));
+            layout::make_room_for_captions(&mut scene, [width, height], 1.0);
             let flat = project(&scene, &spec.params.camera, width, height, 1.0);
             (entry.name, scene, flat)
         })
         .collect()
 }
 
+/// What a label must keep off, over the whole picture at one pixel per point.
+fn whole_picture_obstacles(scene: &Scene, width: u32, height: u32) -> obstacles::Obstacles {
+    obstacles::Obstacles::of(
+        scene,
+        obstacles::Frame2d {
+            origin: [0.0, 0.0],
+            size: [f64::from(width), f64::from(height)],
+            units_per_point: 1.0,
+        },
+    )
+}
+
 #[test]
 fn no_label_covers_another_label_an_arrowhead_or_a_marker() {
     for (width, height) in [(800, 600), (400, 300)] {
         for (name, scene, flat) in lecture_figures(width, height) {
-            let keep_off = obstacles::Obstacles::of(
-                &scene,
-                obstacles::Frame2d {
-                    origin: [0.0, 0.0],
-                    size: [f64::from(width), f64::from(height)],
-                    units_per_point: 1.0,
-                },
-            );
+            let keep_off = whole_picture_obstacles(&scene, width, height);
             assert!(!keep_off.boxes.is_empty(), "{name}: arrowheads and markers");
             let labels: Vec<&Text> = flat.texts.iter().filter(|t| !t.caption).collect();
             assert!(!labels.is_empty(), "{name}");
@@ -199,6 +205,60 @@ fn no_label_covers_another_label_an_arrowhead_or_a_marker() {
             }
         }
     }
+}
+
+#[test]
+fn captions_have_the_top_band_to_themselves() {
+    // At 400×300 the three-line gimbal-lock caption and the half-turn's two lines used to
+    // sit on the z axis and its arrowhead; a still figure now shrinks to leave them room.
+    let mut captioned = 0;
+    for (width, height) in [(800, 600), (400, 300)] {
+        for (name, scene, flat) in lecture_figures(width, height) {
+            let keep_off = whole_picture_obstacles(&scene, width, height);
+            for caption in flat.texts.iter().filter(|t| t.caption) {
+                captioned += 1;
+                let what = format!("{name} {width}×{height}: caption '{}'", caption.text);
+                assert_eq!(
+                    keep_off.boxes_covered(&caption.rect),
+                    0,
+                    "{what} on an arrowhead"
+                );
+                assert_eq!(
+                    keep_off.stroke_length_in(&caption.rect),
+                    0.0,
+                    "{what} on a line"
+                );
+            }
+        }
+    }
+    assert!(
+        captioned >= 6,
+        "the lecture's figures have captions: {captioned}"
+    );
+}
+
+#[test]
+fn room_for_captions_shrinks_the_picture_towards_its_bottom_middle() {
+    let mut scene = build_scene(&Params::default(), 4.0 / 3.0);
+    let before: Vec<_> = [DVec3::Z, DVec3::X, DVec3::new(0.3, -0.5, 0.8)]
+        .map(|p| pixel_of(&scene.clip_from_world, p, 800.0, 600.0).unwrap())
+        .to_vec();
+    scene.leave_room_above(0.25);
+    for (p, [x, y]) in [DVec3::Z, DVec3::X, DVec3::new(0.3, -0.5, 0.8)]
+        .into_iter()
+        .zip(before)
+    {
+        let [x2, y2] = pixel_of(&scene.clip_from_world, p, 800.0, 600.0).unwrap();
+        assert!(
+            (x2 - (400.0 + (x - 400.0) * 0.75)).abs() < 1e-9,
+            "{x} -> {x2}"
+        );
+        assert!((y2 - (150.0 + y * 0.75)).abs() < 1e-9, "{y} -> {y2}");
+    }
+    assert_eq!(layout::caption_room(&[], [800.0, 600.0]), 0.0);
+    let note = ["Gimbal lock (θ = 0°): Rz(φ) and Rz(ψ) turn about one axis".to_string()];
+    let wide = layout::caption_room(&note, [800.0, 600.0]);
+    assert!(wide > 0.0 && wide < layout::caption_room(&note, [300.0, 600.0]));
 }
 
 #[test]

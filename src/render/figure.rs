@@ -32,6 +32,12 @@ impl FigureRenderer {
         Ok(FigureRenderer::new(GpuContext::headless()?))
     }
 
+    /// Whether the figures rendered from now on leave their captions a band at the top
+    /// (still figures) or keep one framing whatever their captions (an animation's frames).
+    pub fn leave_room_for_captions(&mut self, on: bool) {
+        self.view.room_for_captions = on;
+    }
+
     /// Renders `params` at `width × height` pixels, `scale` pixels per point (line widths
     /// and text grow with it), with the adapter's default samples per pixel.
     pub fn render(

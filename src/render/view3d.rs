@@ -5,6 +5,7 @@
 use super::draw_data::ViewRect;
 use super::offscreen::OffscreenTarget;
 use super::{GpuContext, RenderError, Renderer};
+use crate::projected::layout::make_room_for_captions;
 use crate::scene::{Params, Scene, build_scene};
 
 /// What `View3d::draw` did.
@@ -20,6 +21,9 @@ pub struct View3d {
     renderer: Renderer,
     target: Option<OffscreenTarget>,
     last: Option<(Scene, f32)>,
+    /// Whether the picture shrinks to leave its captions a band of their own at the top
+    /// (a still figure), or keeps one framing whatever its captions (an animation's frames).
+    pub room_for_captions: bool,
 }
 
 impl View3d {
@@ -28,6 +32,7 @@ impl View3d {
             renderer: Renderer::new(device, sample_count, super::COLOR_FORMAT),
             target: None,
             last: None,
+            room_for_captions: false,
         }
     }
 
@@ -58,7 +63,10 @@ impl View3d {
             self.target = Some(OffscreenTarget::new(device, width, height, sample_count));
             self.last = None;
         }
-        let scene = build_scene(params, width as f64 / height as f64);
+        let mut scene = build_scene(params, width as f64 / height as f64);
+        if self.room_for_captions {
+            make_room_for_captions(&mut scene, [width, height], scale);
+        }
         if self
             .last
             .as_ref()

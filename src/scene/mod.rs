@@ -119,6 +119,26 @@ pub struct LegendEntry {
 }
 
 impl Scene {
+    /// Shrinks the picture about its bottom middle so that its top `fraction` of the height
+    /// (at most 0.4) is left free, for the captions. A transform after the projection, so
+    /// every format and every label (all placed through `clip_from_world`) moves with it.
+    pub fn leave_room_above(&mut self, fraction: f64) {
+        let b = fraction.clamp(0.0, 0.4);
+        if b == 0.0 {
+            return;
+        }
+        let s = 1.0 - b;
+        // Clip x and y shrink by s; y then moves down by b (in units of w), so the view's
+        // bottom edge stays and its top comes down to 1 - 2b.
+        let shrink = DMat4::from_cols(
+            glam::DVec4::new(s, 0.0, 0.0, 0.0),
+            glam::DVec4::new(0.0, s, 0.0, 0.0),
+            glam::DVec4::new(0.0, 0.0, 1.0, 0.0),
+            glam::DVec4::new(0.0, -b, 0.0, 1.0),
+        );
+        self.clip_from_world = shrink * self.clip_from_world;
+    }
+
     /// The colour of the ring under each marker and of the labels' halo: the background's,
     /// or white on a transparent one.
     pub fn halo_color(&self) -> Rgba {
