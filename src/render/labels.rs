@@ -38,8 +38,11 @@ fn set_text(painter: &egui::Painter, text: &str, size: f32, prose: bool) -> Arc<
 }
 
 /// Paints a text laid out in `Color32::PLACEHOLDER` with its top-left corner at `at`, in
-/// `color`, over a thin halo in `halo` (the background's colour) one point wide, so it reads
-/// over lines and the halo stays a crisp edge rather than a blur.
+/// `color`, over a thin halo in `halo` (the background's colour), so it reads over lines
+/// and the halo stays a crisp edge rather than a blur. The halo is the text shifted one point
+/// left, right, up and down: it reaches 1 pt along the axes and 0.7 pt along the diagonals.
+/// Four more copies on the diagonals looked the same, zoomed, at 1× and at `--scale 2`, and
+/// cost 12 ms of a 1600×1200 figure's 66 on lavapipe (egui draws every copy's glyphs).
 fn haloed_galley(
     painter: &egui::Painter,
     at: Pos2,
@@ -47,16 +50,7 @@ fn haloed_galley(
     color: Color32,
     halo: Color32,
 ) {
-    for (dx, dy) in [
-        (-1.0, 0.0),
-        (1.0, 0.0),
-        (0.0, -1.0),
-        (0.0, 1.0),
-        (-0.7, -0.7),
-        (0.7, -0.7),
-        (-0.7, 0.7),
-        (0.7, 0.7),
-    ] {
+    for (dx, dy) in [(-1.0, 0.0), (1.0, 0.0), (0.0, -1.0), (0.0, 1.0)] {
         painter.galley_with_override_text_color(
             at + egui::vec2(dx, dy) * HALO_REACH,
             galley.clone(),
