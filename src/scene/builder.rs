@@ -19,6 +19,10 @@ pub(super) const AXIS_LENGTH: f64 = 1.45;
 pub(super) const FRAME_LENGTH: f64 = 1.32;
 pub(super) const EULER_AXIS_LENGTH: f64 = 1.55;
 pub(super) const DASH: f32 = 0.045;
+/// An arrowhead whose axis lies closer than this to the line of sight (degrees) is turned
+/// about its tip, away from the line of sight, until it lies this far from it: its picture
+/// still points where its shaft points, and it reads as a pointed head, not a disc.
+pub(super) const STEEPEST_ARROWHEAD_DEG: f64 = 62.0;
 
 /// A turn drawn as an arc: about `axis` through `center`, starting along the unit vector
 /// `from` at `radius`, by `angle`.
@@ -65,6 +69,8 @@ impl Builder {
         color: Rgba,
         size: f64,
     ) {
+        let toward_eye = self.camera.toward_eye_from(tip);
+        let direction = turned_to_read(direction, toward_eye);
         self.scene.cones.push(Cone {
             base: tip - direction * size,
             apex: tip,
@@ -175,5 +181,62 @@ impl Builder {
 
     pub(super) fn name_point(&mut self, name: &'static str, world: DVec3) {
         self.scene.named_points.push(NamedPoint { name, world });
+    }
+}
+
+/// `direction` (a unit vector), turned in the plane that it and the line of sight span until
+/// it is at least `STEEPEST_ARROWHEAD_DEG` from the line of sight (either way along it). Its
+/// projection keeps its direction on screen; seen exactly end-on there is none, and it stays.
+fn turned_to_read(direction: DVec3, toward_eye: DVec3) -> DVec3 {
+    let along = direction.dot(toward_eye);
+    let across = direction - toward_eye * along;
+    let steepest = STEEPEST_ARROWHEAD_DEG.to_radians();
+    if across.length() >= steepest.sin() {
+        return direction;
+    }
+    let Some(sideways) = across.try_normalize() else {
+        return direction;
+    };
+    toward_eye * (steepest.cos() * along.signum()) + sideways * steepest.sin()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn degrees_between(a: DVec3, b: DVec3) -> f64 {
+        a.angle_between(b).to_degrees()
+    }
+
+    #[test]
+    fn an_arrowhead_near_end_on_is_turned_to_read_and_keeps_its_screen_direction() {
+        let eye = DVec3::Z;
+        for (tilt, sign) in [(5.0_f64, 1.0), (25.0, 1.0), (61.0, 1.0), (30.0, -1.0)] {
+            let t = tilt.to_radians();
+            let d = DVec3::new(t.sin() * 0.6, t.sin() * 0.8, sign * t.cos());
+            let turned = turned_to_read(d, eye);
+            assert!((turned.length() - 1.0).abs() < 1e-12);
+            let from_sight = degrees_between(turned, eye * sign);
+            assert!(
+                (from_sight - STEEPEST_ARROWHEAD_DEG).abs() < 1e-9,
+                "{tilt}: {from_sight}"
+            );
+            // Its picture (the part across the line of sight) points the same way.
+            let (a, b) = (d - eye * d.z, turned - eye * turned.z);
+            assert!(a.normalize().dot(b.normalize()) > 1.0 - 1e-12);
+            // Still towards the eye if it was, still away if it was.
+            assert_eq!(turned.z.signum(), sign);
+        }
+    }
+
+    #[test]
+    fn an_arrowhead_seen_from_the_side_or_exactly_end_on_stays() {
+        let eye = DVec3::new(0.0, 0.6, 0.8);
+        let side = DVec3::X;
+        assert_eq!(turned_to_read(side, eye), side);
+        let steep = (eye * 0.4 + side * 0.92).normalize();
+        assert_eq!(turned_to_read(steep, eye), steep);
+        assert_eq!(turned_to_read(eye, eye), eye);
+        assert_eq!(turned_to_read(-eye, eye), -eye);
     }
 }

@@ -62,6 +62,17 @@ impl Camera {
         TARGET + self.eye_direction() * self.distance
     }
 
+    /// The unit vector from `point` along the line of sight towards the eye: towards the
+    /// eye itself in perspective, along the eye direction in the orthographic view.
+    pub fn toward_eye_from(&self, point: DVec3) -> DVec3 {
+        match self.projection {
+            Projection::Perspective { .. } => (self.eye() - point)
+                .try_normalize()
+                .unwrap_or_else(|| self.eye_direction()),
+            Projection::Orthographic { .. } => self.eye_direction(),
+        }
+    }
+
     /// The screen's up direction: the derivative of the eye direction along the elevation,
     /// so it is z projected on the view plane everywhere but at the poles, where it is still
     /// well defined (and continuous in the azimuth).
