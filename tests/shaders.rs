@@ -10,6 +10,7 @@ fn the_renderers_sources_validate() {
         eulerlab::render::renderer::LINES_WGSL,
         eulerlab::render::renderer::MESH_WGSL,
         eulerlab::render::blit::BLIT_WGSL,
+        eulerlab::render::egui_painter::EGUI_WGSL,
     ] {
         let module = naga::front::wgsl::parse_str(source)
             .unwrap_or_else(|e| panic!("{}", e.emit_to_string(source)));
@@ -53,7 +54,7 @@ fn every_shader_validates() {
         );
         count += 1;
     }
-    assert!(count >= 3, "shaders found: {count}");
+    assert!(count >= 4, "shaders found: {count}");
 }
 
 #[test]

@@ -7,6 +7,7 @@ use super::view_pane::ViewPane;
 use crate::export::figure::{Destination, render_figure};
 use crate::figure_format::OutputFormat;
 use crate::input::figure_options::{FigureOptions, FigureSpec, parse_size};
+use crate::render::egui_painter::{EguiPainter, Screen};
 use crate::render::{FigureRenderer, GpuContext};
 use crate::ui::{PanelState, help_window, panel};
 use std::path::PathBuf;
@@ -46,7 +47,9 @@ pub enum ScreenshotError {
 /// The egui pass of one frame, ready to paint.
 pub struct UiFrame {
     jobs: Vec<egui::ClippedPrimitive>,
-    screen: egui_wgpu::ScreenDescriptor,
+    screen: Screen,
+    /// The textures egui frees once this frame is painted.
+    freed: Vec<egui::TextureId>,
     pub platform_output: egui::PlatformOutput,
     /// How soon egui wants the next frame.
     pub repaint_delay: std::time::Duration,
@@ -59,7 +62,7 @@ pub struct Studio {
     pub state: PanelState,
     pub ctx: egui::Context,
     pub figures: FigureRenderer,
-    egui_renderer: egui_wgpu::Renderer,
+    egui_painter: EguiPainter,
     pane: ViewPane,
     last_time: Option<f64>,
     /// Where the screenshot button writes (the current directory by default).
@@ -70,16 +73,7 @@ impl Studio {
     /// A studio on `gpu`, painting onto textures of `output_format`: best a plain one, in
     /// which egui blends as it is designed to (the 3D view is encoded into either).
     pub fn new(gpu: GpuContext, output_format: wgpu::TextureFormat, state: PanelState) -> Studio {
-        let egui_renderer = egui_wgpu::Renderer::new(
-            &gpu.device,
-            output_format,
-            egui_wgpu::RendererOptions {
-                msaa_samples: 1,
-                depth_stencil_format: None,
-                dithering: false,
-                predictable_texture_filtering: false,
-            },
-        );
+        let egui_painter = EguiPainter::new(&gpu.device, output_format);
         let pane = ViewPane::new(&gpu.device, output_format, gpu.default_sample_count());
         let ctx = egui::Context::default();
         crate::render::fonts::install(&ctx);
@@ -102,7 +96,7 @@ impl Studio {
             state,
             ctx,
             figures: FigureRenderer::new(gpu),
-            egui_renderer,
+            egui_painter,
             pane,
             last_time: None,
             screenshot_dir: PathBuf::from("."),
@@ -162,19 +156,11 @@ impl Studio {
             });
         }
         let mut textures = output.textures_delta;
-        for (id, deltas) in textures.set.drain() {
-            for delta in deltas {
-                self.egui_renderer.update_texture(
-                    &self.figures.gpu.device,
-                    &self.figures.gpu.queue,
-                    id,
-                    &delta,
-                );
-            }
-        }
-        for id in textures.free.drain() {
-            self.egui_renderer.free_texture(&id);
-        }
+        let freed = self.egui_painter.set_textures(
+            &self.figures.gpu.device,
+            &self.figures.gpu.queue,
+            &mut textures,
+        );
         let jobs = self.ctx.tessellate(output.shapes, output.pixels_per_point);
         let repaint_delay = output
             .viewport_output
@@ -182,10 +168,11 @@ impl Studio {
             .map_or(std::time::Duration::MAX, |v| v.repaint_delay);
         UiFrame {
             jobs,
-            screen: egui_wgpu::ScreenDescriptor {
+            screen: Screen {
                 size_in_pixels,
                 pixels_per_point: output.pixels_per_point,
             },
+            freed,
             platform_output: output.platform_output,
             repaint_delay: if self.state.animation.playing {
                 std::time::Duration::ZERO
@@ -210,20 +197,14 @@ impl Studio {
             frame.screen.size_in_pixels,
         );
         let target = &target_texture.create_view(&Default::default());
-        let extra = self.egui_renderer.update_buffers(
-            &gpu.device,
-            &gpu.queue,
-            &mut encoder,
-            &frame.jobs,
-            &frame.screen,
-        );
+        self.egui_painter
+            .prepare(&gpu.device, &gpu.queue, &frame.jobs, frame.screen);
         {
             let mut pass = crate::render::passes::overlay_pass(&mut encoder, target, "panel");
-            self.egui_renderer
-                .render(&mut pass, &frame.jobs, &frame.screen);
+            self.egui_painter.paint(&mut pass);
         }
-        gpu.queue
-            .submit(extra.into_iter().chain([encoder.finish()]));
+        gpu.queue.submit([encoder.finish()]);
+        self.egui_painter.free_textures(&frame.freed);
     }
 
     /// Writes the current view as a PNG through the headless path (`render`'s own, with its

@@ -74,7 +74,7 @@ impl FigureRenderer {
         let scene = self.view.scene().expect("just drawn").clone();
         let target = self.view.target_mut().expect("just drawn");
         target.copy_for_labels(&mut encoder);
-        let extra = self.labels.draw(
+        self.labels.draw(
             device,
             queue,
             &mut encoder,
@@ -83,7 +83,7 @@ impl FigureRenderer {
             [width, height],
             scale,
         );
-        queue.submit(extra.into_iter().chain([encoder.finish()]));
+        queue.submit([encoder.finish()]);
         let mut pixels = target.read_back(device, queue)?;
         if scene.background[3] < 1.0 {
             unpremultiply_srgb(&mut pixels);

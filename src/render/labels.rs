@@ -2,6 +2,7 @@
 //! own painter, the headless path runs a private egui pass over the rendered image, and both
 //! call `paint_labels`, so the window and the PNG share one text path.
 
+use super::egui_painter::{EguiPainter, Screen};
 use crate::projected::layout::{
     CAPTION_SIZE, LEGEND_SIZE, Rect as Rect2, beside_offset, caption_lines, free_spot, legend_lines,
 };
@@ -151,7 +152,7 @@ pub fn paint_labels(painter: &egui::Painter, scene: &Scene, rect: Rect) {
 /// an already rendered image.
 pub struct LabelOverlay {
     context: egui::Context,
-    renderer: egui_wgpu::Renderer,
+    painter: EguiPainter,
 }
 
 impl LabelOverlay {
@@ -161,21 +162,11 @@ impl LabelOverlay {
         super::fonts::install(&context);
         LabelOverlay {
             context,
-            renderer: egui_wgpu::Renderer::new(
-                device,
-                format,
-                egui_wgpu::RendererOptions {
-                    msaa_samples: 1,
-                    depth_stencil_format: None,
-                    dithering: false,
-                    predictable_texture_filtering: false,
-                },
-            ),
+            painter: EguiPainter::new(device, format),
         }
     }
 
-    /// Records the label pass onto `view` (already holding the 3D image). Returns command
-    /// buffers to submit before the encoder's.
+    /// Records the label pass onto `view` (already holding the 3D image).
     #[allow(clippy::too_many_arguments)]
     pub fn draw(
         &mut self,
@@ -186,7 +177,7 @@ impl LabelOverlay {
         scene: &Scene,
         size_in_pixels: [u32; 2],
         pixels_per_point: f32,
-    ) -> Vec<wgpu::CommandBuffer> {
+    ) {
         let rect = Rect::from_min_size(
             Pos2::ZERO,
             egui::vec2(size_in_pixels[0] as f32, size_in_pixels[1] as f32) / pixels_per_point,
@@ -206,29 +197,20 @@ impl LabelOverlay {
             paint_labels(&painter, scene, rect);
         });
         let mut textures = output.textures_delta;
-        for (id, deltas) in textures.set.drain() {
-            for delta in deltas {
-                self.renderer.update_texture(device, queue, id, &delta);
-            }
-        }
+        let freed = self.painter.set_textures(device, queue, &mut textures);
         let jobs = self
             .context
             .tessellate(output.shapes, output.pixels_per_point);
-        let screen = egui_wgpu::ScreenDescriptor {
+        let screen = Screen {
             size_in_pixels,
             pixels_per_point: output.pixels_per_point,
         };
-        let commands = self
-            .renderer
-            .update_buffers(device, queue, encoder, &jobs, &screen);
+        self.painter.prepare(device, queue, &jobs, screen);
         {
             let mut pass = super::passes::overlay_pass(encoder, view, "labels");
-            self.renderer.render(&mut pass, &jobs, &screen);
+            self.painter.paint(&mut pass);
         }
-        for id in textures.free.drain() {
-            self.renderer.free_texture(&id);
-        }
-        commands
+        self.painter.free_textures(&freed);
     }
 }
 

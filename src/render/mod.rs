@@ -3,6 +3,7 @@
 
 pub mod blit;
 pub mod draw_data;
+pub mod egui_painter;
 pub mod figure;
 pub mod fonts;
 pub mod gpu;
