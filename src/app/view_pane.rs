@@ -8,8 +8,9 @@
 //! While the picture changes from frame to frame (a slider dragged, an animation playing,
 //! the camera orbiting) it is drawn with one sample per pixel (its lines and the sphere's
 //! outline are anti-aliased by their own coverage); once it holds still it is drawn once
-//! more with the adapter's samples per pixel (4× on a GPU, 1 on a software rasteriser, as
-//! `render` draws), and later frames (the panel redrawn for a hover, say) only blit it.
+//! more with the adapter's samples per pixel (4× on a GPU, as `render` draws), and later
+//! frames (the panel redrawn for a hover, say) only blit it. On a software rasteriser the
+//! adapter's samples are 1 too, so the quick frame already is the still one and is kept.
 
 use crate::render::blit::{Blit, BlitSource};
 use crate::render::draw_data::ViewRect;
@@ -49,6 +50,8 @@ pub struct ViewPane {
     picture: Option<Picture>,
     request: Option<ViewRequest>,
     last: Option<(Params, [u32; 4], f32)>,
+    /// How many 3D passes it has drawn (quick and still ones).
+    passes_drawn: u64,
 }
 
 fn texture(
@@ -95,6 +98,7 @@ impl ViewPane {
             picture: None,
             request: None,
             last: None,
+            passes_drawn: 0,
         }
     }
 
@@ -196,7 +200,12 @@ impl ViewPane {
             );
             self.moving.draw(&mut pass);
             drop(pass);
-            picture.holds = None;
+            self.passes_drawn += 1;
+            // At one sample the quick frame is the still frame too: nothing to refine.
+            picture.holds = (samples == 1).then(|| ViewRequest {
+                full: true,
+                ..request.clone()
+            });
         } else if picture.holds.as_ref() != Some(request) {
             self.still.prepare(device, queue, &request.scene, whole);
             let (color, resolve, depth) = match &picture.multisampled {
@@ -206,9 +215,51 @@ impl ViewPane {
             let mut pass = clearing_pass(encoder, color, resolve, Some(depth), background);
             self.still.draw(&mut pass);
             drop(pass);
+            self.passes_drawn += 1;
             picture.holds = Some(request.clone());
         }
         let mut pass = clearing_pass(encoder, &target_view, None, None, background);
         self.blit.draw(&mut pass, &picture.source, [x, y], [w, h]);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The 3D passes drawn for a quick frame and then the same view held still.
+    fn passes_for_a_move_then_a_pause(still_samples: u32) -> u64 {
+        let gpu = GpuContext::headless().expect("an adapter (Mesa's software ones do)");
+        let format = wgpu::TextureFormat::Rgba8Unorm;
+        let mut pane = ViewPane::new(&gpu.device, format, still_samples);
+        let size = [64, 48];
+        let target = crate::app::studio::frame_texture(&gpu.device, format, size);
+        let scene = build_scene(&Params::default(), 64.0 / 48.0);
+        for full in [false, true, true] {
+            pane.request = Some(ViewRequest {
+                scene: scene.clone(),
+                rect: [0, 0, size[0], size[1]],
+                pixels_per_point: 1.0,
+                full,
+            });
+            let mut encoder = gpu.device.create_command_encoder(&Default::default());
+            pane.encode(&gpu, &mut encoder, &target, size);
+            gpu.queue.submit([encoder.finish()]);
+        }
+        pane.passes_drawn
+    }
+
+    #[test]
+    fn a_still_view_is_drawn_again_only_where_it_gains_samples() {
+        assert_eq!(
+            passes_for_a_move_then_a_pause(1),
+            1,
+            "one sample: the quick frame is kept"
+        );
+        assert_eq!(
+            passes_for_a_move_then_a_pause(4),
+            2,
+            "4×: refined once, then only blitted"
+        );
     }
 }
