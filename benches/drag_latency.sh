@@ -15,16 +15,12 @@ if [ -z "${BIN:-}" ]; then
   BIN=target/release/eulerlab
 fi
 
+# shellcheck source=benches/real_window.sh
+. benches/real_window.sh
+
 for backend in gl vulkan; do
-  display=":$((90 + RANDOM % 100))"
-  Xvfb "$display" -screen 0 1600x1000x24 >/dev/null 2>&1 &
-  xvfb=$!
-  sleep 1
-  DISPLAY=$display WGPU_BACKEND=$backend "$BIN" view --window-size 1280x800 2>/dev/null &
-  app=$!
-  sleep 5
+  open_window "$BIN" "$backend" 1280x800
   echo -n "$backend: "
   DISPLAY=$display "$python" benches/drag_latency.py "$moves" || true
-  kill "$app" "$xvfb"
-  wait "$app" "$xvfb" 2>/dev/null || true
+  close_window
 done

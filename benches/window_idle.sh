@@ -12,18 +12,14 @@ ticks=$(getconf CLK_TCK)
 
 cpu_ticks() { awk '{print $14 + $15}' "/proc/$1/stat"; }
 
+# shellcheck source=benches/real_window.sh
+. benches/real_window.sh
+
 for backend in gl vulkan; do
-  display=":$((90 + RANDOM % 100))"
-  Xvfb "$display" -screen 0 1600x1000x24 >/dev/null 2>&1 &
-  xvfb=$!
-  sleep 1
-  DISPLAY=$display WGPU_BACKEND=$backend "$bin" view --window-size 1280x720 2>/dev/null &
-  app=$!
-  sleep 4
+  open_window "$bin" "$backend" 1280x720
   before=$(cpu_ticks "$app")
   sleep "$seconds"
   after=$(cpu_ticks "$app")
-  kill "$app" "$xvfb"
-  wait "$app" "$xvfb" 2>/dev/null || true
+  close_window
   echo "$backend: idle window used $(awk -v t=$((after - before)) -v s="$seconds" -v k="$ticks" 'BEGIN { printf "%.1f", 100 * t / k / s }') % of one core over ${seconds} s"
 done
