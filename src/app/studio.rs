@@ -74,7 +74,7 @@ impl Studio {
     /// which egui blends as it is designed to (the 3D view is encoded into either).
     pub fn new(gpu: GpuContext, output_format: wgpu::TextureFormat, state: PanelState) -> Studio {
         let egui_painter = EguiPainter::new(&gpu.device, output_format);
-        let pane = ViewPane::new(&gpu.device, output_format, gpu.default_sample_count());
+        let pane = ViewPane::new(&gpu, output_format, gpu.default_sample_count());
         let ctx = egui::Context::default();
         crate::render::fonts::install(&ctx);
         ctx.set_theme(egui::Theme::Light);

@@ -17,6 +17,9 @@ use crate::render::draw_data::ViewRect;
 use crate::render::labels::paint_labels;
 use crate::render::passes::clearing_pass;
 use crate::render::{COLOR_FORMAT, DEPTH_FORMAT, GpuContext, Renderer};
+
+/// The picture's bytes without sRGB decoding.
+const PLAIN: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 use crate::scene::{Params, Scene, build_scene};
 
 /// What the frame's 3D pass draws: recorded by the UI pass, drawn by `encode`.
@@ -50,6 +53,8 @@ pub struct ViewPane {
     picture: Option<Picture>,
     request: Option<ViewRequest>,
     last: Option<(Params, [u32; 4], f32)>,
+    /// The format the blit reads the picture in, where it is not the picture's own.
+    plain_view: Option<wgpu::TextureFormat>,
     /// How many 3D passes it has drawn (quick and still ones).
     passes_drawn: u64,
 }
@@ -60,6 +65,7 @@ fn texture(
     samples: u32,
     format: wgpu::TextureFormat,
     usage: wgpu::TextureUsages,
+    view_formats: &[wgpu::TextureFormat],
 ) -> wgpu::Texture {
     device.create_texture(&wgpu::TextureDescriptor {
         label: Some("view attachment"),
@@ -73,7 +79,7 @@ fn texture(
         dimension: wgpu::TextureDimension::D2,
         format,
         usage: wgpu::TextureUsages::RENDER_ATTACHMENT | usage,
-        view_formats: &[],
+        view_formats,
     })
 }
 
@@ -83,18 +89,30 @@ fn attachment(
     samples: u32,
     format: wgpu::TextureFormat,
 ) -> wgpu::TextureView {
-    texture(device, size, samples, format, wgpu::TextureUsages::empty())
-        .create_view(&Default::default())
+    texture(
+        device,
+        size,
+        samples,
+        format,
+        wgpu::TextureUsages::empty(),
+        &[],
+    )
+    .create_view(&Default::default())
 }
 
 impl ViewPane {
     /// A pane drawing into frames of `format` (sRGB or not), its still picture at
     /// `still_samples` per pixel.
-    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, still_samples: u32) -> ViewPane {
+    pub fn new(gpu: &GpuContext, format: wgpu::TextureFormat, still_samples: u32) -> ViewPane {
+        let device = &gpu.device;
+        // Into a plain frame, the picture's sRGB bytes go as they are, through a plain view
+        // of it where the device has one (not GL, whose blit encodes them again).
+        let plain_view = (!format.is_srgb() && gpu.can_reinterpret_srgb()).then_some(PLAIN);
         ViewPane {
             moving: Renderer::new(device, 1, COLOR_FORMAT),
             still: Renderer::new(device, still_samples, COLOR_FORMAT),
-            blit: Blit::new(device, format),
+            blit: Blit::new(device, format, plain_view.is_some()),
+            plain_view,
             picture: None,
             request: None,
             last: None,
@@ -171,10 +189,15 @@ impl ViewPane {
                 1,
                 COLOR_FORMAT,
                 wgpu::TextureUsages::TEXTURE_BINDING,
+                self.plain_view.as_slice(),
             );
             let view = picture.create_view(&Default::default());
+            let read = picture.create_view(&wgpu::TextureViewDescriptor {
+                format: self.plain_view,
+                ..Default::default()
+            });
             self.picture = Some(Picture {
-                source: self.blit.source(device, &view),
+                source: self.blit.source(device, &read),
                 view,
                 depth: attachment(device, [w, h], 1, DEPTH_FORMAT),
                 multisampled: (samples > 1).then(|| {
@@ -231,7 +254,7 @@ mod tests {
     fn passes_for_a_move_then_a_pause(still_samples: u32) -> u64 {
         let gpu = GpuContext::headless().expect("an adapter (Mesa's software ones do)");
         let format = wgpu::TextureFormat::Rgba8Unorm;
-        let mut pane = ViewPane::new(&gpu.device, format, still_samples);
+        let mut pane = ViewPane::new(&gpu, format, still_samples);
         let size = [64, 48];
         let target = crate::app::studio::frame_texture(&gpu.device, format, size);
         let scene = build_scene(&Params::default(), 64.0 / 48.0);

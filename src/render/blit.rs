@@ -20,9 +20,12 @@ pub struct BlitSource {
 }
 
 impl Blit {
-    /// For targets of `format`, sRGB or not; the pictures drawn are sRGB textures (read as
-    /// linear light, and encoded again where the target does not do it itself).
-    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Blit {
+    /// For targets of `format`, sRGB or not. The pictures drawn are sRGB textures, read as
+    /// linear light and encoded again where the target does not do it itself; or, with
+    /// `reads_encoded`, plain views of them (their sRGB bytes as they are) for a plain
+    /// target, which then takes them unchanged.
+    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, reads_encoded: bool) -> Blit {
+        debug_assert!(!(reads_encoded && format.is_srgb()), "would encode twice");
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("blit.wgsl"),
             source: wgpu::ShaderSource::Wgsl(BLIT_WGSL.into()),
@@ -59,7 +62,7 @@ impl Blit {
             multisample: wgpu::MultisampleState::default(),
             fragment: Some(wgpu::FragmentState {
                 module: &module,
-                entry_point: Some(if format.is_srgb() {
+                entry_point: Some(if format.is_srgb() || reads_encoded {
                     "fs_main"
                 } else {
                     "fs_encode_srgb"

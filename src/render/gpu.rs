@@ -134,6 +134,15 @@ impl GpuContext {
     /// (llvmpipe, lavapipe, WARP), where 4× would double a figure's time, and 4 on a real
     /// GPU. Every edge is anti-aliased by its own coverage (the lines, the markers, the
     /// sphere's outline, the arrowheads' outlines), so one sample looks as 4× does.
+    /// Whether a texture can be viewed in a format that differs from its own in sRGB-ness
+    /// only (Vulkan, Metal, DX12 can; wgpu's GL cannot).
+    pub fn can_reinterpret_srgb(&self) -> bool {
+        self.adapter
+            .get_downlevel_capabilities()
+            .flags
+            .contains(wgpu::DownlevelFlags::VIEW_FORMATS)
+    }
+
     pub fn default_sample_count(&self) -> u32 {
         if self.adapter.get_info().device_type == wgpu::DeviceType::Cpu {
             1

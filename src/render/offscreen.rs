@@ -16,14 +16,18 @@ pub struct OffscreenTarget {
     msaa_view: Option<wgpu::TextureView>,
     pub resolved: wgpu::Texture,
     pub resolved_view: wgpu::TextureView,
-    labelled: wgpu::Texture,
-    /// Where the label pass draws, over a copy of the 3D image.
+    /// The label pass's own copy of the 3D image; `None` where the pass draws on a plain
+    /// view of `resolved` itself.
+    labelled: Option<wgpu::Texture>,
+    /// Where the label pass draws, over the 3D image.
     pub labelled_view: wgpu::TextureView,
     depth_view: wgpu::TextureView,
     /// The buffer the image is copied into for reading, made on the first readback.
     readback: Option<wgpu::Buffer>,
 }
 
+/// A 2D texture; `view_formats` are the other formats it may be viewed in.
+#[allow(clippy::too_many_arguments)]
 fn texture(
     device: &wgpu::Device,
     label: &str,
@@ -32,6 +36,7 @@ fn texture(
     samples: u32,
     format: wgpu::TextureFormat,
     usage: wgpu::TextureUsages,
+    view_formats: &[wgpu::TextureFormat],
 ) -> wgpu::Texture {
     device.create_texture(&wgpu::TextureDescriptor {
         label: Some(label),
@@ -45,16 +50,19 @@ fn texture(
         dimension: wgpu::TextureDimension::D2,
         format,
         usage,
-        view_formats: &[],
+        view_formats,
     })
 }
 
 impl OffscreenTarget {
+    /// A target of `width × height` at `sample_count`; `reinterpret`: whether the device can
+    /// view a texture without its sRGB-ness (`GpuContext::can_reinterpret_srgb`).
     pub fn new(
         device: &wgpu::Device,
         width: u32,
         height: u32,
         sample_count: u32,
+        reinterpret: bool,
     ) -> OffscreenTarget {
         let attachment = wgpu::TextureUsages::RENDER_ATTACHMENT;
         let msaa = (sample_count > 1).then(|| {
@@ -66,6 +74,7 @@ impl OffscreenTarget {
                 sample_count,
                 COLOR_FORMAT,
                 attachment,
+                &[],
             )
         });
         let resolved = texture(
@@ -76,21 +85,32 @@ impl OffscreenTarget {
             1,
             COLOR_FORMAT,
             attachment | wgpu::TextureUsages::COPY_SRC | wgpu::TextureUsages::TEXTURE_BINDING,
+            if reinterpret { &[LABEL_FORMAT] } else { &[] },
         );
         // The same bytes without sRGB decoding, for the label pass: egui blends its
         // premultiplied sRGB colours in sRGB space, and through an sRGB target a glyph's edge
         // in the background's colour comes out darker than the background (a grey smear
-        // round every haloed label). A copy, not a second view of `resolved`: GL cannot
-        // reinterpret a texture's format.
-        let labelled = texture(
-            device,
-            "labelled colour",
-            width,
-            height,
-            1,
-            LABEL_FORMAT,
-            attachment | wgpu::TextureUsages::COPY_SRC | wgpu::TextureUsages::COPY_DST,
-        );
+        // round every haloed label). A plain view of `resolved` where the device allows
+        // one; a copy where it cannot reinterpret a texture's format (GL).
+        let labelled = (!reinterpret).then(|| {
+            texture(
+                device,
+                "labelled colour",
+                width,
+                height,
+                1,
+                LABEL_FORMAT,
+                attachment | wgpu::TextureUsages::COPY_SRC | wgpu::TextureUsages::COPY_DST,
+                &[],
+            )
+        });
+        let labelled_view = match &labelled {
+            Some(copy) => copy.create_view(&Default::default()),
+            None => resolved.create_view(&wgpu::TextureViewDescriptor {
+                format: Some(LABEL_FORMAT),
+                ..Default::default()
+            }),
+        };
         let depth = texture(
             device,
             "depth",
@@ -99,6 +119,7 @@ impl OffscreenTarget {
             sample_count,
             DEPTH_FORMAT,
             attachment,
+            &[],
         );
         OffscreenTarget {
             width,
@@ -107,7 +128,7 @@ impl OffscreenTarget {
             msaa_view: msaa.map(|t: wgpu::Texture| t.create_view(&Default::default())),
             resolved_view: resolved.create_view(&Default::default()),
             resolved,
-            labelled_view: labelled.create_view(&Default::default()),
+            labelled_view,
             labelled,
             depth_view: depth.create_view(&Default::default()),
             readback: None,
@@ -127,11 +148,14 @@ impl OffscreenTarget {
         super::passes::clearing_pass(encoder, color, resolve, Some(&self.depth_view), background)
     }
 
-    /// Records the copy of the 3D image into the label pass's texture.
+    /// Records the copy of the 3D image into the label pass's texture, where it has one.
     pub fn copy_for_labels(&self, encoder: &mut wgpu::CommandEncoder) {
+        let Some(labelled) = &self.labelled else {
+            return;
+        };
         encoder.copy_texture_to_texture(
             self.resolved.as_image_copy(),
-            self.labelled.as_image_copy(),
+            labelled.as_image_copy(),
             wgpu::Extent3d {
                 width: self.width,
                 height: self.height,
@@ -149,7 +173,7 @@ impl OffscreenTarget {
         read_texture(
             device,
             queue,
-            &self.labelled,
+            self.labelled.as_ref().unwrap_or(&self.resolved),
             self.width,
             self.height,
             &mut self.readback,

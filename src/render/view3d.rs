@@ -60,7 +60,13 @@ impl View3d {
             .as_ref()
             .is_none_or(|t| (t.width, t.height, t.sample_count) != (width, height, sample_count));
         if new_target {
-            self.target = Some(OffscreenTarget::new(device, width, height, sample_count));
+            self.target = Some(OffscreenTarget::new(
+                device,
+                width,
+                height,
+                sample_count,
+                gpu.can_reinterpret_srgb(),
+            ));
             self.last = None;
         }
         let mut scene = build_scene(params, width as f64 / height as f64);
