@@ -3,7 +3,9 @@
 // each fragment's coverage is its distance to the segment. The ends of a polyline are round
 // caps; inside it, segments meet end to end without overlapping (an overlap would blend the
 // anti-aliased rim of one segment into the body of the next, and beads would show). A
-// marker is a segment of zero length, capped at both ends: a disc.
+// marker is a segment of zero length, capped at both ends: a disc. A segment lying on the
+// sphere (both ends at one radius just above it) takes the depth of that sphere along each
+// fragment's ray (`depth_on_sphere`), so the sphere never shows through its edges.
 
 // `Globals` and `globals` come from include/globals.wgsl.
 
@@ -25,7 +27,18 @@ struct VertexOutput {
     @location(2) @interpolate(flat) b: vec2<f32>,
     @location(3) @interpolate(flat) style: vec4<f32>,
     @location(4) @interpolate(flat) caps: vec2<f32>,
+    // The radius of the sphere the segment lies on (just above the unit sphere), or 0.
+    @location(5) @interpolate(flat) on_sphere: f32,
 };
+
+struct Fragment {
+    @location(0) color: vec4<f32>,
+    @builtin(frag_depth) depth: f32,
+};
+
+// Curves drawn on the sphere (both ends at one radius, just above it).
+const LOWEST_ON_SPHERE: f32 = 1.0;
+const HIGHEST_ON_SPHERE: f32 = 1.02;
 
 fn to_pixels(clip: vec4<f32>) -> vec2<f32> {
     let ndc = clip.xy / clip.w;
@@ -66,11 +79,46 @@ fn vs_main(@builtin(vertex_index) index: u32, segment: Segment) -> VertexOutput 
     out.b = b;
     out.style = segment.style;
     out.caps = segment.caps;
+    let r0 = length(segment.p0);
+    let r1 = length(segment.p1);
+    out.on_sphere = 0.0;
+    if abs(r0 - r1) < 1e-3 && r0 > LOWEST_ON_SPHERE && r0 < HIGHEST_ON_SPHERE && len > 1e-4 {
+        out.on_sphere = 0.5 * (r0 + r1);
+    }
     return out;
 }
 
+fn depth_of(world: vec3<f32>) -> f32 {
+    let clip = globals.clip_from_world * vec4<f32>(world, 1.0);
+    return clip.z / clip.w;
+}
+
+// A line on the sphere takes, at each fragment, the depth where the fragment's own ray meets
+// the sphere it lies on (the crossing nearer the centre line's depth), not the one flat depth
+// of its centre line: across a wide line the sphere's surface rises towards the eye, and would
+// otherwise show through the line's edge. Where the ray misses that sphere (beyond the outline)
+// the flat depth stays.
+fn depth_on_sphere(pixel: vec2<f32>, radius: f32, flat_depth: f32) -> f32 {
+    let ndc = vec2<f32>(pixel.x / globals.viewport.x * 2.0 - 1.0, 1.0 - pixel.y / globals.viewport.y * 2.0);
+    let near = globals.world_from_clip * vec4<f32>(ndc, 0.0, 1.0);
+    let far = globals.world_from_clip * vec4<f32>(ndc, 1.0, 1.0);
+    let origin = near.xyz / near.w;
+    let ray = far.xyz / far.w - origin;
+    let a = dot(ray, ray);
+    let b = 2.0 * dot(origin, ray);
+    let c = dot(origin, origin) - radius * radius;
+    let discriminant = b * b - 4.0 * a * c;
+    if discriminant < 0.0 {
+        return flat_depth;
+    }
+    let root = sqrt(discriminant);
+    let front = depth_of(origin + ray * ((-b - root) / (2.0 * a)));
+    let back = depth_of(origin + ray * ((-b + root) / (2.0 * a)));
+    return select(back, front, abs(front - flat_depth) <= abs(back - flat_depth));
+}
+
 @fragment
-fn fs_main(in: VertexOutput) -> @location(0) vec4<f32> {
+fn fs_main(in: VertexOutput) -> Fragment {
     let p = in.position.xy - globals.origin.xy;
     let ab = in.b - in.a;
     // Past a capped end the distance is to the end point (a round cap); past an open end it
@@ -95,5 +143,11 @@ fn fs_main(in: VertexOutput) -> @location(0) vec4<f32> {
     if coverage <= 0.0 {
         discard;
     }
-    return vec4<f32>(in.color.rgb, in.color.a * coverage);
+    var out: Fragment;
+    out.color = vec4<f32>(in.color.rgb, in.color.a * coverage);
+    out.depth = in.position.z;
+    if in.on_sphere > 0.0 {
+        out.depth = depth_on_sphere(p, in.on_sphere, in.position.z);
+    }
+    return out;
 }

@@ -202,9 +202,10 @@ fn averaged(big: &image::RgbaImage, factor: u32) -> image::RgbaImage {
 /// 16×-supersampled reference (the figure at 4× the size and scale, 4× MSAA, averaged 4×4 in
 /// linear light; labels hidden, as text is egui's own), the share of pixels off by more than
 /// 32 levels. Issue 8 asks for one sample to be no worse than 4×; it is not yet (the numbers
-/// are printed: a few hundredths of a per cent worse, most of it on the sphere's outline
-/// where a line runs along it), and this keeps it there: no more than 1.25 times 4×'s share
-/// (aliased arrowheads, before their outlines, made it twice).
+/// are printed: up to 6 % worse), and this keeps it there: no more than 1.1 times 4×'s share
+/// (aliased arrowheads, before their outlines, made it twice; the sphere showing through
+/// the edges of the lines drawn on it, before those took the sphere's depth pixel by pixel,
+/// 1.22 times).
 #[test]
 fn one_sample_stays_near_4x_msaa_against_a_16x_reference() {
     let mut report = Vec::new();
@@ -246,12 +247,12 @@ fn one_sample_stays_near_4x_msaa_against_a_16x_reference() {
                 e1 * 100.0,
                 e4 * 100.0
             ));
-            failed |= e1 > 1.25 * e4;
+            failed |= e1 > 1.1 * e4;
         }
     }
     println!("{}", report.join("\n"));
     assert!(
         !failed,
-        "one sample is off on 1.25× 4× MSAA's share or more: {report:#?}"
+        "one sample is off on 1.1× 4× MSAA's share or more: {report:#?}"
     );
 }

@@ -9,6 +9,8 @@ struct Globals {
     viewport: vec4<f32>,
     // x, y: where the view starts in the framebuffer (pixels).
     origin: vec4<f32>,
+    // The inverse of clip_from_world.
+    world_from_clip: mat4x4<f32>,
 };
 
 @group(0) @binding(0) var<uniform> globals: Globals;

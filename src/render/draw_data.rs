@@ -39,6 +39,8 @@ pub struct Globals {
     pub viewport: [f32; 4],
     /// Where the view starts in its framebuffer (pixels), unused, unused.
     pub origin: [f32; 4],
+    /// The inverse of `clip_from_world`: a pixel's ray, for lines that lie on the sphere.
+    pub world_from_clip: [[f32; 4]; 4],
 }
 
 fn f32x3(v: DVec3) -> [f32; 3] {
@@ -75,6 +77,7 @@ pub fn globals(scene: &Scene, view: ViewRect) -> Globals {
         sphere_color: scene.sphere.unwrap_or([0.0; 4]),
         viewport: [width as f32, height as f32, pixels_per_point, 0.0],
         origin: [origin[0] as f32, origin[1] as f32, 0.0, 0.0],
+        world_from_clip: m.inverse().as_mat4().to_cols_array_2d(),
     }
 }
 
