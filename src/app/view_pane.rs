@@ -15,11 +15,9 @@
 use crate::render::blit::{Blit, BlitSource};
 use crate::render::draw_data::ViewRect;
 use crate::render::labels::paint_labels;
+use crate::render::offscreen::texture;
 use crate::render::passes::clearing_pass;
-use crate::render::{COLOR_FORMAT, DEPTH_FORMAT, GpuContext, Renderer};
-
-/// The picture's bytes without sRGB decoding.
-const PLAIN: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+use crate::render::{COLOR_FORMAT, DEPTH_FORMAT, GpuContext, PLAIN_FORMAT, Renderer};
 use crate::scene::{Params, Scene, build_scene};
 
 /// What the frame's 3D pass draws: recorded by the UI pass, drawn by `encode`.
@@ -59,30 +57,6 @@ pub struct ViewPane {
     passes_drawn: u64,
 }
 
-fn texture(
-    device: &wgpu::Device,
-    size: [u32; 2],
-    samples: u32,
-    format: wgpu::TextureFormat,
-    usage: wgpu::TextureUsages,
-    view_formats: &[wgpu::TextureFormat],
-) -> wgpu::Texture {
-    device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("view attachment"),
-        size: wgpu::Extent3d {
-            width: size[0],
-            height: size[1],
-            depth_or_array_layers: 1,
-        },
-        mip_level_count: 1,
-        sample_count: samples,
-        dimension: wgpu::TextureDimension::D2,
-        format,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | usage,
-        view_formats,
-    })
-}
-
 fn attachment(
     device: &wgpu::Device,
     size: [u32; 2],
@@ -91,10 +65,11 @@ fn attachment(
 ) -> wgpu::TextureView {
     texture(
         device,
+        "view attachment",
         size,
         samples,
         format,
-        wgpu::TextureUsages::empty(),
+        wgpu::TextureUsages::RENDER_ATTACHMENT,
         &[],
     )
     .create_view(&Default::default())
@@ -107,7 +82,7 @@ impl ViewPane {
         let device = &gpu.device;
         // Into a plain frame, the picture's sRGB bytes go as they are, through a plain view
         // of it where the device has one (not GL, whose blit encodes them again).
-        let plain_view = (!format.is_srgb() && gpu.can_reinterpret_srgb()).then_some(PLAIN);
+        let plain_view = (!format.is_srgb() && gpu.can_reinterpret_srgb()).then_some(PLAIN_FORMAT);
         ViewPane {
             moving: Renderer::new(device, 1, COLOR_FORMAT),
             still: Renderer::new(device, still_samples, COLOR_FORMAT),
@@ -185,10 +160,11 @@ impl ViewPane {
         if self.picture.as_ref().is_none_or(|c| c.size != [w, h]) {
             let picture = texture(
                 device,
+                "view picture",
                 [w, h],
                 1,
                 COLOR_FORMAT,
-                wgpu::TextureUsages::TEXTURE_BINDING,
+                wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
                 self.plain_view.as_slice(),
             );
             let view = picture.create_view(&Default::default());

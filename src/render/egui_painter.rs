@@ -265,16 +265,15 @@ impl EguiPainter {
         let (texture, origin) = match existing {
             Some((image, [x, y])) => (image.texture, [x as u32, y as u32]),
             None => (
-                device.create_texture(&wgpu::TextureDescriptor {
-                    label: Some("egui image"),
-                    size,
-                    mip_level_count: 1,
-                    sample_count: 1,
-                    dimension: wgpu::TextureDimension::D2,
-                    format: wgpu::TextureFormat::Rgba8Unorm,
-                    usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-                    view_formats: &[],
-                }),
+                super::offscreen::texture(
+                    device,
+                    "egui image",
+                    [width, height],
+                    1,
+                    super::PLAIN_FORMAT,
+                    wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+                    &[],
+                ),
                 [0, 0],
             ),
         };

@@ -23,7 +23,7 @@ pub struct FigureRenderer {
 impl FigureRenderer {
     pub fn new(gpu: GpuContext) -> FigureRenderer {
         let view = View3d::new(&gpu.device, gpu.default_sample_count());
-        let labels = LabelOverlay::new(&gpu.device, super::offscreen::LABEL_FORMAT);
+        let labels = LabelOverlay::new(&gpu.device, super::PLAIN_FORMAT);
         FigureRenderer { gpu, view, labels }
     }
 

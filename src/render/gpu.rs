@@ -129,11 +129,6 @@ impl GpuContext {
         Ok(())
     }
 
-    /// "llvmpipe (LLVM 15.0.6, 256 bits) on Gl", for logs and provenance.
-    /// Samples per pixel where none are asked for, by adapter: 1 on a software rasteriser
-    /// (llvmpipe, lavapipe, WARP), where 4× would double a figure's time, and 4 on a real
-    /// GPU. Every edge is anti-aliased by its own coverage (the lines, the markers, the
-    /// sphere's outline, the arrowheads' outlines), so one sample looks as 4× does.
     /// Whether a texture can be viewed in a format that differs from its own in sRGB-ness
     /// only (Vulkan, Metal, DX12 can; wgpu's GL cannot).
     pub fn can_reinterpret_srgb(&self) -> bool {
@@ -143,6 +138,10 @@ impl GpuContext {
             .contains(wgpu::DownlevelFlags::VIEW_FORMATS)
     }
 
+    /// Samples per pixel where none are asked for, by adapter: 1 on a software rasteriser
+    /// (llvmpipe, lavapipe, WARP), where 4× would double a figure's time, and 4 on a real
+    /// GPU. Every edge is anti-aliased by its own coverage (the lines, the markers, the
+    /// sphere's outline, the arrowheads' outlines), so one sample looks as 4× does.
     pub fn default_sample_count(&self) -> u32 {
         if self.adapter.get_info().device_type == wgpu::DeviceType::Cpu {
             1
@@ -151,6 +150,7 @@ impl GpuContext {
         }
     }
 
+    /// "llvmpipe (LLVM 15.0.6, 256 bits) on Gl", for logs and provenance.
     pub fn describe(&self) -> String {
         let info = self.adapter.get_info();
         format!("{} on {:?}", info.name, info.backend)

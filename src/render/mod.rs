@@ -19,6 +19,9 @@ pub use renderer::Renderer;
 
 /// The colour format of every target: 8-bit sRGB, so blending happens in linear light.
 pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+/// The same bytes read as they are, without sRGB decoding: where egui draws over the 3D image
+/// (it blends its sRGB colours in sRGB space), and where the window takes the picture's bytes.
+pub const PLAIN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 /// Multisampling of the 3D pass, by default: 4× (lines are also anti-aliased by their own
 /// coverage; MSAA smooths the sphere's outline and the arrowheads).

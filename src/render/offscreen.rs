@@ -2,10 +2,7 @@
 //! are drawn on) and the readback of the labelled image, rows padded to 256 bytes as wgpu
 //! copies them.
 
-use super::{COLOR_FORMAT, DEPTH_FORMAT, RenderError};
-
-/// The label pass's format: the 3D image's bytes, read without sRGB decoding.
-pub const LABEL_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+use super::{COLOR_FORMAT, DEPTH_FORMAT, PLAIN_FORMAT, RenderError};
 use crate::scene::Rgba;
 
 pub struct OffscreenTarget {
@@ -26,13 +23,11 @@ pub struct OffscreenTarget {
     readback: Option<wgpu::Buffer>,
 }
 
-/// A 2D texture; `view_formats` are the other formats it may be viewed in.
-#[allow(clippy::too_many_arguments)]
-fn texture(
+/// A 2D texture of `size` pixels; `view_formats` are the other formats it may be viewed in.
+pub fn texture(
     device: &wgpu::Device,
     label: &str,
-    width: u32,
-    height: u32,
+    size: [u32; 2],
     samples: u32,
     format: wgpu::TextureFormat,
     usage: wgpu::TextureUsages,
@@ -41,8 +36,8 @@ fn texture(
     device.create_texture(&wgpu::TextureDescriptor {
         label: Some(label),
         size: wgpu::Extent3d {
-            width,
-            height,
+            width: size[0],
+            height: size[1],
             depth_or_array_layers: 1,
         },
         mip_level_count: 1,
@@ -69,8 +64,7 @@ impl OffscreenTarget {
             texture(
                 device,
                 "msaa colour",
-                width,
-                height,
+                [width, height],
                 sample_count,
                 COLOR_FORMAT,
                 attachment,
@@ -80,12 +74,11 @@ impl OffscreenTarget {
         let resolved = texture(
             device,
             "resolved colour",
-            width,
-            height,
+            [width, height],
             1,
             COLOR_FORMAT,
             attachment | wgpu::TextureUsages::COPY_SRC | wgpu::TextureUsages::TEXTURE_BINDING,
-            if reinterpret { &[LABEL_FORMAT] } else { &[] },
+            if reinterpret { &[PLAIN_FORMAT] } else { &[] },
         );
         // The same bytes without sRGB decoding, for the label pass: egui blends its
         // premultiplied sRGB colours in sRGB space, and through an sRGB target a glyph's edge
@@ -96,10 +89,9 @@ impl OffscreenTarget {
             texture(
                 device,
                 "labelled colour",
-                width,
-                height,
+                [width, height],
                 1,
-                LABEL_FORMAT,
+                PLAIN_FORMAT,
                 attachment | wgpu::TextureUsages::COPY_SRC | wgpu::TextureUsages::COPY_DST,
                 &[],
             )
@@ -107,15 +99,14 @@ impl OffscreenTarget {
         let labelled_view = match &labelled {
             Some(copy) => copy.create_view(&Default::default()),
             None => resolved.create_view(&wgpu::TextureViewDescriptor {
-                format: Some(LABEL_FORMAT),
+                format: Some(PLAIN_FORMAT),
                 ..Default::default()
             }),
         };
         let depth = texture(
             device,
             "depth",
-            width,
-            height,
+            [width, height],
             sample_count,
             DEPTH_FORMAT,
             attachment,
