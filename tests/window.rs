@@ -98,7 +98,7 @@ fn display_for(what: &str) -> bool {
         !tools_required(),
         "no DISPLAY, and EULERLAB_REQUIRE_TOOLS=1: run the tests under Xvfb"
     );
-    println!("no DISPLAY: {what} is not opened (run under xvfb-run -a)");
+    println!("no DISPLAY: {what} is not opened (run under xvfb-run -a -s -noreset)");
     false
 }
 
@@ -187,10 +187,10 @@ fn the_window_opens_on_gl_and_on_vulkan_and_saves_what_it_draws() {
     if std::env::var_os("DISPLAY").is_none() {
         assert!(
             !tools_required(),
-            "no DISPLAY, and EULERLAB_REQUIRE_TOOLS=1: run the tests under Xvfb (xvfb-run -a cargo test)"
+            "no DISPLAY, and EULERLAB_REQUIRE_TOOLS=1: run the tests under Xvfb (xvfb-run -a -s -noreset cargo test)"
         );
         println!(
-            "no DISPLAY: the real window is not opened (run under xvfb-run -a, as .ci/run does); checking the no-display message instead"
+            "no DISPLAY: the real window is not opened (run under xvfb-run -a -s -noreset, as .ci/run does); checking the no-display message instead"
         );
         without_a_display_it_says_so_and_points_to_render();
         return;
