@@ -88,11 +88,6 @@ fn vs_main(@builtin(vertex_index) index: u32, segment: Segment) -> VertexOutput 
     return out;
 }
 
-fn depth_of(world: vec3<f32>) -> f32 {
-    let clip = globals.clip_from_world * vec4<f32>(world, 1.0);
-    return clip.z / clip.w;
-}
-
 // A line on the sphere takes, at each fragment, the depth where the fragment's own ray meets
 // the sphere it lies on (the crossing nearer the centre line's depth), not the one flat depth
 // of its centre line: across a wide line the sphere's surface rises towards the eye, and would
@@ -100,8 +95,9 @@ fn depth_of(world: vec3<f32>) -> f32 {
 // the flat depth stays.
 fn depth_on_sphere(pixel: vec2<f32>, radius: f32, flat_depth: f32) -> f32 {
     let ndc = vec2<f32>(pixel.x / globals.viewport.x * 2.0 - 1.0, 1.0 - pixel.y / globals.viewport.y * 2.0);
+    // The ray from the near plane (depth 0) to the far plane (depth 1) through this pixel.
     let near = globals.world_from_clip * vec4<f32>(ndc, 0.0, 1.0);
-    let far = globals.world_from_clip * vec4<f32>(ndc, 1.0, 1.0);
+    let far = near + globals.world_from_clip[2];
     let origin = near.xyz / near.w;
     let ray = far.xyz / far.w - origin;
     let a = dot(ray, ray);
@@ -112,9 +108,17 @@ fn depth_on_sphere(pixel: vec2<f32>, radius: f32, flat_depth: f32) -> f32 {
         return flat_depth;
     }
     let root = sqrt(discriminant);
-    let front = depth_of(origin + ray * ((-b - root) / (2.0 * a)));
-    let back = depth_of(origin + ray * ((-b + root) / (2.0 * a)));
+    let front = depth_along(near.w, far.w, (-b - root) / (2.0 * a));
+    let back = depth_along(near.w, far.w, (-b + root) / (2.0 * a));
     return select(back, front, abs(front - flat_depth) <= abs(back - flat_depth));
+}
+
+// The depth of the point a fraction `t` of the way along that ray: clip space is linear in
+// the world, so the point's clip coordinates are (1 - t) (ndc, 0, 1) / near_w + t (ndc, 1, 1)
+// / far_w, with no matrix to apply.
+fn depth_along(near_w: f32, far_w: f32, t: f32) -> f32 {
+    let z = t / far_w;
+    return z / ((1.0 - t) / near_w + z);
 }
 
 @fragment

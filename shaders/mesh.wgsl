@@ -42,8 +42,14 @@ fn fs_main(in: VertexOutput) -> @location(0) vec4<f32> {
     let shade = 0.35 + diffuse;
     if translucent {
         let facing = abs(dot(n, to_eye));
-        let rim = pow(1.0 - facing, 2.5);
-        let highlight = pow(max(dot(reflect(-key, n), to_eye), 0.0), 24.0) * 0.35;
+        // Powers by multiplication: a software rasteriser's pow is an exp2 of a log2.
+        let away = 1.0 - facing;
+        let rim = away * away * sqrt(away);
+        let specular = max(dot(reflect(-key, n), to_eye), 0.0);
+        let s3 = specular * specular * specular;
+        let s6 = s3 * s3;
+        let s12 = s6 * s6;
+        let highlight = s12 * s12 * 0.35;
         let color = in.color.rgb * (0.75 + 0.35 * diffuse) + vec3<f32>(highlight);
         // Anti-aliased outline without multisampling: a pixel's coverage is 1/2 plus how
         // far (in pixels) its centre lies inside the silhouette, where `facing` falls to

@@ -43,14 +43,7 @@ pub fn encode_png(
 ) -> Result<Vec<u8>, EncodeError> {
     let mut bytes = Vec::new();
     let size = [image.width(), image.height()];
-    encode_frames(
-        std::iter::once(image.clone()),
-        1,
-        size,
-        None,
-        text,
-        &mut bytes,
-    )?;
+    encode_frames(std::iter::once(image), 1, size, None, text, &mut bytes)?;
     Ok(bytes)
 }
 
@@ -58,8 +51,8 @@ pub fn encode_png(
 /// still PNG; more, with `delay` (seconds as numerator and denominator), an animated PNG
 /// (APNG) that loops for ever, each frame after the first stored as the rectangle that
 /// changed. Viewers without APNG show the first frame.
-pub fn encode_frames(
-    frames: impl IntoIterator<Item = image::RgbaImage>,
+pub fn encode_frames<Frame: std::borrow::Borrow<image::RgbaImage>>(
+    frames: impl IntoIterator<Item = Frame>,
     count: u32,
     size: [u32; 2],
     delay: Option<(u16, u16)>,
@@ -80,19 +73,20 @@ pub fn encode_frames(
     }
     let mut writer = encoder.write_header()?;
     let mut written = 0;
-    let mut previous: Option<image::RgbaImage> = None;
+    let mut previous: Option<Frame> = None;
     for frame in frames.into_iter().take(count as usize) {
-        if frame.dimensions() != (size[0], size[1]) {
+        if frame.borrow().dimensions() != (size[0], size[1]) {
             return Err(EncodeError::FrameSize);
         }
         match &previous {
-            None => writer.write_image_data(frame.as_raw())?,
+            None => writer.write_image_data(frame.borrow().as_raw())?,
             Some(before) => {
-                let rect = changed_rect(before, &frame);
+                let (before, frame) = (before.borrow(), frame.borrow());
+                let rect = changed_rect(before, frame);
                 writer.reset_frame_position()?;
                 writer.set_frame_dimension(rect.width, rect.height)?;
                 writer.set_frame_position(rect.x, rect.y)?;
-                writer.write_image_data(&crop(&frame, rect))?;
+                writer.write_image_data(&crop(frame, rect))?;
             }
         }
         previous = Some(frame);
