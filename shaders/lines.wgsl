@@ -7,7 +7,7 @@
 // sphere (both ends at one radius just above it) takes the depth of that sphere along each
 // fragment's ray (`depth_on_sphere`), so the sphere never shows through its edges.
 
-// `Globals` and `globals` come from include/globals.wgsl.
+// `Globals`, `globals`, `pixel_ray` and `depth_along` come from include/globals.wgsl.
 
 struct Segment {
     @location(0) p0: vec3<f32>,
@@ -94,31 +94,18 @@ fn vs_main(@builtin(vertex_index) index: u32, segment: Segment) -> VertexOutput 
 // otherwise show through the line's edge. Where the ray misses that sphere (beyond the outline)
 // the flat depth stays.
 fn depth_on_sphere(pixel: vec2<f32>, radius: f32, flat_depth: f32) -> f32 {
-    let ndc = vec2<f32>(pixel.x / globals.viewport.x * 2.0 - 1.0, 1.0 - pixel.y / globals.viewport.y * 2.0);
-    // The ray from the near plane (depth 0) to the far plane (depth 1) through this pixel.
-    let near = globals.world_from_clip * vec4<f32>(ndc, 0.0, 1.0);
-    let far = near + globals.world_from_clip[2];
-    let origin = near.xyz / near.w;
-    let ray = far.xyz / far.w - origin;
-    let a = dot(ray, ray);
-    let b = 2.0 * dot(origin, ray);
-    let c = dot(origin, origin) - radius * radius;
+    let ray = pixel_ray(pixel);
+    let a = dot(ray.direction, ray.direction);
+    let b = 2.0 * dot(ray.origin, ray.direction);
+    let c = dot(ray.origin, ray.origin) - radius * radius;
     let discriminant = b * b - 4.0 * a * c;
     if discriminant < 0.0 {
         return flat_depth;
     }
     let root = sqrt(discriminant);
-    let front = depth_along(near.w, far.w, (-b - root) / (2.0 * a));
-    let back = depth_along(near.w, far.w, (-b + root) / (2.0 * a));
+    let front = depth_along(ray, (-b - root) / (2.0 * a));
+    let back = depth_along(ray, (-b + root) / (2.0 * a));
     return select(back, front, abs(front - flat_depth) <= abs(back - flat_depth));
-}
-
-// The depth of the point a fraction `t` of the way along that ray: clip space is linear in
-// the world, so the point's clip coordinates are (1 - t) (ndc, 0, 1) / near_w + t (ndc, 1, 1)
-// / far_w, with no matrix to apply.
-fn depth_along(near_w: f32, far_w: f32, t: f32) -> f32 {
-    let z = t / far_w;
-    return z / ((1.0 - t) / near_w + z);
 }
 
 @fragment

@@ -9,6 +9,7 @@ fn the_renderers_sources_validate() {
     for source in [
         eulerlab::render::renderer::LINES_WGSL,
         eulerlab::render::renderer::MESH_WGSL,
+        eulerlab::render::renderer::SPHERE_WGSL,
         eulerlab::render::blit::BLIT_WGSL,
         eulerlab::render::egui_painter::EGUI_WGSL,
     ] {

@@ -1,5 +1,6 @@
-// The uniforms every shader reads, prefixed to each shader by the renderer (WGSL has no
-// include); it must match `Globals` in src/render/draw_data.rs.
+// The uniforms every 3D shader reads, and the ray through a pixel that they derive from
+// them; prefixed to each shader by the renderer (WGSL has no include). `Globals` must match
+// `Globals` in src/render/draw_data.rs.
 
 struct Globals {
     clip_from_world: mat4x4<f32>,
@@ -14,3 +15,55 @@ struct Globals {
 };
 
 @group(0) @binding(0) var<uniform> globals: Globals;
+
+// The line of sight through a pixel of the view, from the near plane (depth 0, at t = 0) to
+// the far plane (depth 1, at t = 1): the world point origin + t * direction.
+struct PixelRay {
+    origin: vec3<f32>,
+    direction: vec3<f32>,
+    // The clip w of the near and far points, for `depth_along`.
+    near_w: f32,
+    far_w: f32,
+};
+
+fn pixel_ray(pixel: vec2<f32>) -> PixelRay {
+    let ndc = vec2<f32>(pixel.x / globals.viewport.x * 2.0 - 1.0, 1.0 - pixel.y / globals.viewport.y * 2.0);
+    let near = near_point(ndc);
+    return ray_between(near, far_point(near));
+}
+
+// The homogeneous world points at depth 0 and depth 1 under a point of the view (NDC).
+fn near_point(ndc: vec2<f32>) -> vec4<f32> {
+    return globals.world_from_clip * vec4<f32>(ndc, 0.0, 1.0);
+}
+
+fn far_point(near: vec4<f32>) -> vec4<f32> {
+    return near + globals.world_from_clip[2];
+}
+
+fn ray_between(near: vec4<f32>, far: vec4<f32>) -> PixelRay {
+    var ray: PixelRay;
+    ray.origin = near.xyz / near.w;
+    ray.direction = far.xyz / far.w - ray.origin;
+    ray.near_w = near.w;
+    ray.far_w = far.w;
+    return ray;
+}
+
+// The depth of the point at `t` along a pixel's ray: clip space is linear in the world, so
+// that point's clip coordinates are (1 - t) (ndc, 0, 1) / near_w + t (ndc, 1, 1) / far_w,
+// with no matrix to apply.
+fn depth_along(ray: PixelRay, t: f32) -> f32 {
+    let z = t / ray.far_w;
+    return z / ((1.0 - t) / ray.near_w + z);
+}
+
+// The lights of the lit surfaces (arrowheads, sphere): a key light from the upper left of the
+// viewer, and a headlight.
+fn key_light(to_eye: vec3<f32>) -> vec3<f32> {
+    return normalize(to_eye + vec3<f32>(0.0, 0.0, 0.8));
+}
+
+fn diffuse_light(normal: vec3<f32>, to_eye: vec3<f32>, key: vec3<f32>) -> f32 {
+    return 0.55 * max(dot(normal, key), 0.0) + 0.25 * max(dot(normal, to_eye), 0.0);
+}

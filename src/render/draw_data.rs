@@ -1,5 +1,5 @@
 //! The scene as the GPU takes it: segment instances for lines and markers, triangles for the
-//! arrowheads, the static unit-sphere mesh, and the uniforms. Pure, so tested without a GPU.
+//! arrowheads, the octagon the sphere is drawn on, and the uniforms. Pure, so tested without a GPU.
 
 use crate::scene::{Cone, MARKER_LIFT, Scene};
 use bytemuck::{Pod, Zeroable};
@@ -17,6 +17,15 @@ pub struct SegmentInstance {
     pub style: [f32; 4],
     /// 1 where the segment ends its polyline (a round cap), 0 where the next one goes on.
     pub caps: [f32; 2],
+}
+
+/// A corner of the octagon the sphere is drawn on, and the centre of the circle it lies
+/// around; see `sphere.wgsl`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct SphereCorner {
+    pub position: [f32; 3],
+    pub centre: [f32; 3],
 }
 
 /// A vertex of a lit mesh; see `mesh.wgsl`.
@@ -268,36 +277,46 @@ fn convex_hull(points: &[glam::DVec2]) -> Vec<usize> {
     hull
 }
 
-/// The unit sphere as latitude–longitude triangles (vertices, indices), built once. It lies
-/// inside the true sphere, so curves drawn on the sphere stay in front of it.
-pub fn unit_sphere(stacks: u32, slices: u32) -> (Vec<MeshVertex>, Vec<u32>) {
-    let mut vertices = Vec::new();
-    for i in 0..=stacks {
-        let polar = std::f64::consts::PI * i as f64 / stacks as f64;
-        for j in 0..=slices {
-            let azimuth = std::f64::consts::TAU * j as f64 / slices as f64;
-            let n = DVec3::new(
-                polar.sin() * azimuth.cos(),
-                polar.sin() * azimuth.sin(),
-                polar.cos(),
-            );
-            vertices.push(MeshVertex {
-                position: f32x3(n),
-                normal: f32x3(n),
-                color: [1.0; 4],
-            });
+/// The corners of the octagon the sphere is drawn on.
+pub const SPHERE_OCTAGON: usize = 8;
+
+/// Triangles (a fan) around the unit sphere's outline as the scene's camera sees it: the
+/// octagon around the circle where the lines of sight graze the sphere, in that circle's
+/// plane, so its picture holds the outline's and is little larger. `sphere.wgsl` widens it
+/// by the anti-aliased rim and finds the sphere along each pixel's ray.
+pub fn sphere_fan(scene: &Scene) -> Vec<SphereCorner> {
+    // In perspective, the lines of sight from an eye at distance d graze the unit sphere on
+    // the circle at 1/d from the centre towards the eye, of radius sqrt(1 - 1/d²); in an
+    // orthographic view (clip w the same everywhere) on the great circle across the view.
+    let orthographic = scene.clip_from_world.row(3).truncate().length() < 1e-12;
+    let (toward_eye, centre, radius) = if orthographic {
+        // Clip z grows away from the eye.
+        let away_from_eye = scene.clip_from_world.inverse().col(2).truncate();
+        (-away_from_eye.normalize(), DVec3::ZERO, 1.0)
+    } else {
+        let d = scene.eye.length();
+        let toward_eye = scene.eye / d;
+        (
+            toward_eye,
+            toward_eye / d,
+            (1.0 - 1.0 / (d * d)).max(0.0).sqrt(),
+        )
+    };
+    let u = crate::scene::geometry::any_perpendicular(toward_eye);
+    let v = toward_eye.cross(u);
+    let half_turn = std::f64::consts::PI / SPHERE_OCTAGON as f64;
+    let corner = |k: usize| {
+        let angle = half_turn * (2 * k + 1) as f64;
+        SphereCorner {
+            position: f32x3(
+                centre + (u * angle.cos() + v * angle.sin()) * (radius / half_turn.cos()),
+            ),
+            centre: f32x3(centre),
         }
-    }
-    let mut indices = Vec::new();
-    let row = slices + 1;
-    for i in 0..stacks {
-        for j in 0..slices {
-            let (a, b) = (i * row + j, (i + 1) * row + j);
-            // Counter-clockwise seen from outside.
-            indices.extend_from_slice(&[a, b, a + 1, a + 1, b, b + 1]);
-        }
-    }
-    (vertices, indices)
+    };
+    (1..SPHERE_OCTAGON - 1)
+        .flat_map(|k| [corner(0), corner(k), corner(k + 1)])
+        .collect()
 }
 
 #[cfg(test)]
@@ -387,18 +406,63 @@ mod tests {
         assert!(!touches_apex(&end_on));
     }
 
+    /// Points on the sphere's outline, seen from the scene's eye, project inside the octagon.
     #[test]
-    fn sphere_mesh_is_closed_and_outward() {
-        let (v, i) = unit_sphere(8, 16);
-        assert_eq!(v.len(), 9 * 17);
-        assert_eq!(i.len(), 8 * 16 * 6);
-        for tri in i.chunks(3).filter(|t| {
-            let p = |k: u32| glam::Vec3::from(v[k as usize].position);
-            (p(t[1]) - p(t[0])).cross(p(t[2]) - p(t[0])).length() > 1e-6
-        }) {
-            let p = |k: u32| glam::Vec3::from(v[k as usize].position);
-            let normal = (p(tri[1]) - p(tri[0])).cross(p(tri[2]) - p(tri[0]));
-            assert!(normal.dot(p(tri[0]) + p(tri[1]) + p(tri[2])) > 0.0);
+    fn the_sphere_octagon_holds_its_outline_in_perspective_and_orthographic_views() {
+        for ortho in [false, true] {
+            let mut params = Params::default();
+            if ortho {
+                params.camera.projection = crate::scene::Projection::Orthographic { fov_deg: 27.0 };
+            }
+            params.camera.distance = 2.5;
+            let scene = build_scene(&params, 4.0 / 3.0);
+            let fan = sphere_fan(&scene);
+            let to_screen = |p: DVec3| scene.clip_from_world.project_point3(p).truncate();
+            let corners: Vec<_> = std::iter::once(&fan[0])
+                .chain(fan.iter().skip(1).step_by(3))
+                .chain(std::iter::once(&fan[fan.len() - 1]))
+                .map(|c| to_screen(DVec3::from(c.position.map(f64::from))))
+                .collect();
+            assert_eq!(corners.len(), SPHERE_OCTAGON);
+            // Signed distances from the edges, in NDC (a pixel of a 1600-wide view is 1.25e-3):
+            // all of one sign inside the octagon, whichever way round it winds.
+            let inside = |p: glam::DVec2| {
+                let sides: Vec<f64> = (0..SPHERE_OCTAGON)
+                    .map(|i| {
+                        let (a, b) = (corners[i], corners[(i + 1) % SPHERE_OCTAGON]);
+                        (b - a).perp_dot(p - a) / (b - a).length()
+                    })
+                    .collect();
+                sides.iter().all(|&d| d >= -1e-5) || sides.iter().all(|&d| d <= 1e-5)
+            };
+            // The outline: for each direction on the screen, the point where a ray from the
+            // eye (or along the view, orthographic) grazes the sphere.
+            let eye = params.camera.eye();
+            let toward_eye = if ortho {
+                params.camera.eye_direction()
+            } else {
+                eye.normalize()
+            };
+            let u = crate::scene::geometry::any_perpendicular(toward_eye);
+            let v = toward_eye.cross(u);
+            let d = eye.length();
+            let (along, radius) = if ortho {
+                (0.0, 1.0)
+            } else {
+                (1.0 / d, (1.0 - 1.0 / (d * d)).sqrt())
+            };
+            let mut reach: f64 = 0.0;
+            for k in 0..360 {
+                let angle = f64::from(k).to_radians();
+                let grazed = toward_eye * along + (u * angle.cos() + v * angle.sin()) * radius;
+                assert!((grazed.length() - 1.0).abs() < 1e-9);
+                if !ortho {
+                    assert!(grazed.dot(eye - grazed).abs() < 1e-9, "a tangent");
+                }
+                assert!(inside(to_screen(grazed)), "ortho {ortho}, {k}°");
+                reach = reach.max(to_screen(grazed).length());
+            }
+            assert!(reach > 0.1, "the outline is on the screen: {reach}");
         }
     }
 }

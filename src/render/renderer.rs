@@ -6,9 +6,8 @@
 //! behind the sphere is seen through it, dimmed.
 
 use super::DEPTH_FORMAT;
-use super::draw_data::{self, Globals, MeshVertex, SegmentInstance, ViewRect};
+use super::draw_data::{self, Globals, MeshVertex, SegmentInstance, SphereCorner, ViewRect};
 use crate::scene::Scene;
-use wgpu::util::DeviceExt;
 
 /// A vertex buffer that grows as needed and is rewritten only when its contents change.
 struct DynamicBuffer<T: bytemuck::Pod + PartialEq> {
@@ -69,12 +68,10 @@ pub struct Renderer {
     sphere: wgpu::RenderPipeline,
     globals_buffer: wgpu::Buffer,
     globals_bind_group: wgpu::BindGroup,
-    sphere_vertices: wgpu::Buffer,
-    sphere_indices: wgpu::Buffer,
-    sphere_index_count: u32,
     segments: DynamicBuffer<SegmentInstance>,
     cone_vertices: DynamicBuffer<MeshVertex>,
-    draw_sphere: bool,
+    /// The octagon the sphere is drawn on (empty when the sphere is hidden).
+    sphere_fan: DynamicBuffer<SphereCorner>,
     pub sample_count: u32,
 }
 
@@ -86,6 +83,10 @@ pub const LINES_WGSL: &str = concat!(
 pub const MESH_WGSL: &str = concat!(
     include_str!("../../shaders/include/globals.wgsl"),
     include_str!("../../shaders/mesh.wgsl")
+);
+pub const SPHERE_WGSL: &str = concat!(
+    include_str!("../../shaders/include/globals.wgsl"),
+    include_str!("../../shaders/sphere.wgsl")
 );
 
 fn blend() -> wgpu::BlendState {
@@ -107,7 +108,6 @@ fn blend() -> wgpu::BlendState {
 struct PipelineSpec<'a> {
     label: &'static str,
     module: &'a wgpu::ShaderModule,
-    constants: &'a [(&'a str, f64)],
     buffer: wgpu::VertexBufferLayout<'a>,
     cull_mode: Option<wgpu::Face>,
     depth_write: bool,
@@ -121,10 +121,7 @@ fn pipeline(
     layout: &wgpu::PipelineLayout,
     spec: PipelineSpec<'_>,
 ) -> wgpu::RenderPipeline {
-    let options = wgpu::PipelineCompilationOptions {
-        constants: spec.constants,
-        ..Default::default()
-    };
+    let options = wgpu::PipelineCompilationOptions::default();
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some(spec.label),
         layout: Some(layout),
@@ -178,6 +175,10 @@ impl Renderer {
             label: Some("mesh.wgsl"),
             source: wgpu::ShaderSource::Wgsl(MESH_WGSL.into()),
         });
+        let sphere_module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("sphere.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(SPHERE_WGSL.into()),
+        });
         let globals_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("globals"),
             entries: &[wgpu::BindGroupLayoutEntry {
@@ -228,7 +229,6 @@ impl Renderer {
             PipelineSpec {
                 label: "lines",
                 module: &lines_module,
-                constants: &[],
                 buffer: segment_layout,
                 cull_mode: None,
                 depth_write: true,
@@ -243,8 +243,7 @@ impl Renderer {
             PipelineSpec {
                 label: "cones",
                 module: &mesh_module,
-                constants: &[("translucent", 0.0)],
-                buffer: mesh_layout.clone(),
+                buffer: mesh_layout,
                 cull_mode: None,
                 depth_write: true,
                 blend: None,
@@ -257,39 +256,28 @@ impl Renderer {
             &layout,
             PipelineSpec {
                 label: "sphere",
-                module: &mesh_module,
-                constants: &[("translucent", 1.0)],
-                buffer: mesh_layout,
-                cull_mode: Some(wgpu::Face::Back),
+                module: &sphere_module,
+                buffer: wgpu::VertexBufferLayout {
+                    array_stride: std::mem::size_of::<SphereCorner>() as u64,
+                    step_mode: wgpu::VertexStepMode::Vertex,
+                    attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3],
+                },
+                cull_mode: None,
                 depth_write: false,
                 blend: Some(blend()),
                 sample_count,
                 format,
             },
         );
-        let (vertices, indices) = draw_data::unit_sphere(64, 128);
-        let sphere_vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("sphere vertices"),
-            contents: bytemuck::cast_slice(&vertices),
-            usage: wgpu::BufferUsages::VERTEX,
-        });
-        let sphere_indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("sphere indices"),
-            contents: bytemuck::cast_slice(&indices),
-            usage: wgpu::BufferUsages::INDEX,
-        });
         Renderer {
             lines,
             cones,
             sphere,
             globals_buffer,
             globals_bind_group,
-            sphere_vertices,
-            sphere_indices,
-            sphere_index_count: indices.len() as u32,
             segments: DynamicBuffer::new(device, "segments"),
             cone_vertices: DynamicBuffer::new(device, "cones"),
-            draw_sphere: false,
+            sphere_fan: DynamicBuffer::new(device, "sphere"),
             sample_count,
         }
     }
@@ -305,7 +293,11 @@ impl Renderer {
     ) {
         let globals = draw_data::globals(scene, view);
         queue.write_buffer(&self.globals_buffer, 0, bytemuck::bytes_of(&globals));
-        self.draw_sphere = scene.sphere.is_some();
+        let sphere = match scene.sphere {
+            Some(_) => draw_data::sphere_fan(scene),
+            None => Vec::new(),
+        };
+        self.sphere_fan.update(device, queue, sphere);
         let pixels_per_point = view.pixels_per_point;
         self.segments
             .update(device, queue, draw_data::segments(scene, pixels_per_point));
@@ -326,11 +318,10 @@ impl Renderer {
             pass.set_vertex_buffer(0, self.segments.slice());
             pass.draw(0..6, 0..self.segments.len());
         }
-        if self.draw_sphere {
+        if self.sphere_fan.len() > 0 {
             pass.set_pipeline(&self.sphere);
-            pass.set_vertex_buffer(0, self.sphere_vertices.slice(..));
-            pass.set_index_buffer(self.sphere_indices.slice(..), wgpu::IndexFormat::Uint32);
-            pass.draw_indexed(0..self.sphere_index_count, 0, 0..1);
+            pass.set_vertex_buffer(0, self.sphere_fan.slice());
+            pass.draw(0..self.sphere_fan.len(), 0..1);
         }
     }
 }
