@@ -47,8 +47,8 @@ pub struct FigureOptions {
     #[arg(long, value_name = "LIST")]
     #[serde(default, deserialize_with = "list_or_string")]
     pub hide: Option<String>,
-    /// Multisampling: 4 (the default, smoothest outlines) or 1 (about twice as fast on a
-    /// software rasteriser; lines stay anti-aliased)
+    /// Samples per pixel, 1 or 4 [default: 1 on a software rasteriser (llvmpipe, lavapipe,
+    /// WARP), 4 on a GPU; every edge is anti-aliased either way]
     #[arg(long, value_name = "N")]
     pub msaa: Option<u32>,
     /// The decomposition the path shows: zyz (the north pole to Q) or zyx (the tip of x to n) [default: zyx when --zyx gives the rotation, else zyz]
