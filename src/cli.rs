@@ -266,7 +266,11 @@ fn render_one(args: &RenderArgs) -> Result<(), Failure> {
     if let Some(path) = &args.annotations {
         check_writable(path).map_err(Failure::input)?;
     }
-    let mut renderer = LazyRenderer::new(FigureRenderer::headless);
+    let size = [spec.width, spec.height];
+    let room_for_captions = spec.animation.is_none();
+    let mut renderer = LazyRenderer::new(|| {
+        FigureRenderer::headless_for(&spec.params, size, spec.scale, room_for_captions)
+    });
     if !format.is_vector() {
         let gpu = &renderer.get().map_err(Failure::failed)?.gpu;
         gpu.check_size(spec.width, spec.height)
@@ -281,7 +285,12 @@ fn render_one(args: &RenderArgs) -> Result<(), Failure> {
     let figure = render_figure(&mut renderer, &args.figure, &spec, &to, &mut || bar.inc(1))
         .map_err(Failure::failed)?;
     bar.finish_and_clear();
-    figure.write().map_err(Failure::failed)
+    // The device is torn down (Mesa joins its threads and frees its compiled shaders, about
+    // 6 ms) while the figure is encoded and written.
+    std::thread::scope(|scope| {
+        scope.spawn(move || drop(renderer));
+        figure.write().map_err(Failure::failed)
+    })
 }
 
 /// A progress bar on stderr (drawn only on a terminal) for `length` steps.

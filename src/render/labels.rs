@@ -148,20 +148,81 @@ pub fn paint_labels(painter: &egui::Painter, scene: &Scene, rect: Rect) {
     }
 }
 
-/// The headless label pass: a private egui context and renderer that paint the labels onto
-/// an already rendered image.
-pub struct LabelOverlay {
+/// The label pass's text: a private egui context with the bundled fonts, and the texture
+/// changes (the font atlas) its passes made that no painter has taken yet. It needs no
+/// device, so a first figure's fonts can load and its glyphs be rasterised while the device
+/// starts on another thread.
+pub struct LabelText {
     context: egui::Context,
+    unpainted: egui::TexturesDelta,
+}
+
+/// The label pass's font atlas is at most this wide: the side any device takes (WebGL 2's
+/// limit), so a context warmed before its device exists keeps its atlas once it does.
+const ATLAS_SIDE: usize = 2048;
+
+impl Default for LabelText {
+    fn default() -> Self {
+        let context = egui::Context::default();
+        super::fonts::install(&context);
+        LabelText {
+            context,
+            unpainted: egui::TexturesDelta::default(),
+        }
+    }
+}
+
+impl LabelText {
+    /// Sets `scene`'s labels once, so that their glyphs are in the atlas when it is drawn.
+    pub fn warm_up(&mut self, scene: &Scene, size_in_pixels: [u32; 2], pixels_per_point: f32) {
+        let output = self.pass(scene, size_in_pixels, pixels_per_point);
+        self.unpainted.append(output.textures_delta);
+    }
+
+    /// One egui pass painting `scene`'s labels over a view of `size_in_pixels`.
+    fn pass(
+        &mut self,
+        scene: &Scene,
+        size_in_pixels: [u32; 2],
+        pixels_per_point: f32,
+    ) -> egui::FullOutput {
+        let rect = Rect::from_min_size(
+            Pos2::ZERO,
+            egui::vec2(size_in_pixels[0] as f32, size_in_pixels[1] as f32) / pixels_per_point,
+        );
+        let mut input = egui::RawInput {
+            screen_rect: Some(rect),
+            max_texture_side: Some(ATLAS_SIDE),
+            ..Default::default()
+        };
+        input
+            .viewports
+            .entry(egui::ViewportId::ROOT)
+            .or_default()
+            .native_pixels_per_point = Some(pixels_per_point);
+        self.context.run_pass(input, |ctx| {
+            let painter = ctx.layer_painter(egui::LayerId::background());
+            paint_labels(&painter, scene, rect);
+        })
+    }
+}
+
+/// The headless label pass: the labels' egui context and a painter that draws them onto an
+/// already rendered image.
+pub struct LabelOverlay {
+    text: LabelText,
     painter: EguiPainter,
 }
 
 impl LabelOverlay {
-    /// A label pass drawing into views of `format`.
-    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> LabelOverlay {
-        let context = egui::Context::default();
-        super::fonts::install(&context);
+    /// A label pass drawing into views of `format`, with `text`'s context (and its atlas).
+    pub fn new(
+        device: &wgpu::Device,
+        format: wgpu::TextureFormat,
+        text: LabelText,
+    ) -> LabelOverlay {
         LabelOverlay {
-            context,
+            text,
             painter: EguiPainter::new(device, format),
         }
     }
@@ -178,27 +239,12 @@ impl LabelOverlay {
         size_in_pixels: [u32; 2],
         pixels_per_point: f32,
     ) {
-        let rect = Rect::from_min_size(
-            Pos2::ZERO,
-            egui::vec2(size_in_pixels[0] as f32, size_in_pixels[1] as f32) / pixels_per_point,
-        );
-        let mut input = egui::RawInput {
-            screen_rect: Some(rect),
-            max_texture_side: Some(device.limits().max_texture_dimension_2d as usize),
-            ..Default::default()
-        };
-        input
-            .viewports
-            .entry(egui::ViewportId::ROOT)
-            .or_default()
-            .native_pixels_per_point = Some(pixels_per_point);
-        let output = self.context.run_pass(input, |ctx| {
-            let painter = ctx.layer_painter(egui::LayerId::background());
-            paint_labels(&painter, scene, rect);
-        });
-        let mut textures = output.textures_delta;
+        let output = self.text.pass(scene, size_in_pixels, pixels_per_point);
+        let mut textures = std::mem::take(&mut self.text.unpainted);
+        textures.append(output.textures_delta);
         let freed = self.painter.set_textures(device, queue, &mut textures);
         let jobs = self
+            .text
             .context
             .tessellate(output.shapes, output.pixels_per_point);
         let screen = Screen {

@@ -26,6 +26,16 @@ pub struct View3d {
     pub room_for_captions: bool,
 }
 
+/// The scene a view of `size` pixels draws: with its captions given a band of their own at
+/// the top where `room_for_captions` (a still figure).
+pub fn scene_for(params: &Params, size: [u32; 2], scale: f32, room_for_captions: bool) -> Scene {
+    let mut scene = build_scene(params, f64::from(size[0]) / f64::from(size[1]));
+    if room_for_captions {
+        make_room_for_captions(&mut scene, size, scale);
+    }
+    scene
+}
+
 impl View3d {
     pub fn new(device: &wgpu::Device, sample_count: u32) -> View3d {
         View3d {
@@ -69,10 +79,7 @@ impl View3d {
             ));
             self.last = None;
         }
-        let mut scene = build_scene(params, width as f64 / height as f64);
-        if self.room_for_captions {
-            make_room_for_captions(&mut scene, [width, height], scale);
-        }
+        let scene = scene_for(params, [width, height], scale, self.room_for_captions);
         if self
             .last
             .as_ref()
