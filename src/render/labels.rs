@@ -172,6 +172,14 @@ impl Default for LabelText {
     }
 }
 
+impl Drop for LabelText {
+    /// A context warmed for a figure that was never drawn (no device, a size too large)
+    /// leaves its atlas unpainted, on purpose.
+    fn drop(&mut self) {
+        self.unpainted.clear();
+    }
+}
+
 impl LabelText {
     /// Sets `scene`'s labels once, so that their glyphs are in the atlas when it is drawn.
     pub fn warm_up(&mut self, scene: &Scene, size_in_pixels: [u32; 2], pixels_per_point: f32) {
