@@ -18,6 +18,9 @@ struct Segment {
     @location(3) style: vec4<f32>,
     // x: 1 for a round cap at p0, y: 1 for a round cap at p1.
     @location(4) caps: vec2<f32>,
+    // The polyline's points before p0 and after p1 (p0 and p1 themselves at its ends).
+    @location(5) before: vec3<f32>,
+    @location(6) after: vec3<f32>,
 };
 
 struct VertexOutput {
@@ -39,6 +42,30 @@ struct Fragment {
 // Curves drawn on the sphere (both ends at one radius, just above it).
 const LOWEST_ON_SPHERE: f32 = 1.0;
 const HIGHEST_ON_SPHERE: f32 = 1.02;
+
+// A bend sharper than this (the cosine of half the turn) keeps the square end: its halving
+// line would reach far beyond the line's width.
+const SHARPEST_HALVED_BEND: f32 = 0.5;
+
+// The offset, per unit of the line's half width, from a joint to the edge of its quad along
+// the line that halves the bend there: `normal` is this segment's, `neighbour` the other
+// segment's direction in pixels (either way along the polyline: only its line matters).
+fn bend_halving(normal: vec2<f32>, neighbour: vec2<f32>) -> vec2<f32> {
+    let length = length(neighbour);
+    if length < 1e-4 {
+        return normal;
+    }
+    var other = vec2<f32>(-neighbour.y, neighbour.x) / length;
+    if dot(other, normal) < 0.0 {
+        other = -other;
+    }
+    let halving = normalize(normal + other);
+    let cosine = dot(halving, normal);
+    if cosine < SHARPEST_HALVED_BEND {
+        return normal;
+    }
+    return halving / cosine;
+}
 
 fn to_pixels(clip: vec4<f32>) -> vec2<f32> {
     let ndc = clip.xy / clip.w;
@@ -65,7 +92,17 @@ fn vs_main(@builtin(vertex_index) index: u32, segment: Segment) -> VertexOutput 
     let normal = vec2<f32>(-dir.y, dir.x);
     let reach = segment.style.x + 1.0;
     let cap = mix(segment.caps.x, segment.caps.y, corner.x);
-    let pixel = mix(a, b, corner.x) + dir * (corner.x * 2.0 - 1.0) * reach * cap + normal * corner.y * reach;
+    // Where the polyline goes on, this end of the quad lies on the line that halves the bend
+    // (the next segment's quad starts on the same line), not square across the segment.
+    var across = normal;
+    if cap < 0.5 && len > 1e-4 {
+        var neighbour = b - to_pixels(globals.clip_from_world * vec4<f32>(segment.after, 1.0));
+        if corner.x < 0.5 {
+            neighbour = to_pixels(globals.clip_from_world * vec4<f32>(segment.before, 1.0)) - a;
+        }
+        across = bend_halving(normal, neighbour);
+    }
+    let pixel = mix(a, b, corner.x) + dir * (corner.x * 2.0 - 1.0) * reach * cap + across * corner.y * reach;
     let depth = mix(c0.z / c0.w, c1.z / c1.w, corner.x);
     var out: VertexOutput;
     out.position = vec4<f32>(

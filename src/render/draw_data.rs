@@ -17,6 +17,11 @@ pub struct SegmentInstance {
     pub style: [f32; 4],
     /// 1 where the segment ends its polyline (a round cap), 0 where the next one goes on.
     pub caps: [f32; 2],
+    /// The polyline's point before `p0` and after `p1` (`p0` and `p1` themselves at its
+    /// ends): where it goes on, the quads of two segments meet on the line that halves
+    /// their bend, so that neither a gap nor an overlap is left between them.
+    pub before: [f32; 3],
+    pub after: [f32; 3],
 }
 
 /// A corner of the octagon the sphere is drawn on, and the centre of the circle it lies
@@ -103,12 +108,16 @@ pub fn segments(scene: &Scene, pixels_per_point: f32) -> Vec<SegmentInstance> {
             let length = (pair[1] - pair[0]).length() as f32;
             // Dashes end square at every segment, so every segment is capped in a dashed line.
             let capped = |end: bool| f32::from(u8::from(end || dash > 0.0));
+            let before = if i > 0 { line.points[i - 1] } else { pair[0] };
+            let after = line.points.get(i + 2).copied().unwrap_or(pair[1]);
             out.push(SegmentInstance {
                 p0: f32x3(pair[0]),
                 p1: f32x3(pair[1]),
                 color: line.color,
                 style: [half_width, dash, along, length],
                 caps: [capped(i == 0), capped(i == last)],
+                before: f32x3(before),
+                after: f32x3(after),
             });
             along += length;
         }
@@ -128,6 +137,8 @@ pub fn segments(scene: &Scene, pixels_per_point: f32) -> Vec<SegmentInstance> {
                 color,
                 style: [radius * pixels_per_point, 0.0, 0.0, 0.0],
                 caps: [1.0, 1.0],
+                before: p,
+                after: p,
             });
         }
     }
@@ -233,6 +244,8 @@ fn cone_outlines(scene: &Scene) -> Vec<SegmentInstance> {
                 color,
                 style: [0.5, 0.0, 0.0, 0.0],
                 caps: [1.0, 1.0],
+                before: lifted(i),
+                after: lifted(j),
             });
         }
     }
