@@ -236,16 +236,29 @@ fn cone_outlines(scene: &Scene) -> Vec<SegmentInstance> {
             let p = points[i];
             f32x3(p + (scene.eye - p).normalize_or_zero() * OUTLINE_LIFT)
         };
-        for (k, &i) in hull.iter().enumerate() {
-            let j = hull[(k + 1) % hull.len()];
+        // One closed line: at a corner that turns by a right angle or less (the rim's) the
+        // two sides join, each ending on the line that halves the turn; at a sharper one (the
+        // tip) each side ends in a round cap.
+        let n = hull.len();
+        let at = |k: usize| hull[k % n];
+        let joined = |k: usize| {
+            let (before, here, after) = (
+                projected[at(k + n - 1)],
+                projected[at(k)],
+                projected[at(k + 1)],
+            );
+            (here - before).dot(after - here) > 0.0
+        };
+        let capped = |k: usize| f32::from(u8::from(!joined(k)));
+        for k in 0..n {
             out.push(SegmentInstance {
-                p0: lifted(i),
-                p1: lifted(j),
+                p0: lifted(at(k)),
+                p1: lifted(at(k + 1)),
                 color,
                 style: [0.5, 0.0, 0.0, 0.0],
-                caps: [1.0, 1.0],
-                before: lifted(i),
-                after: lifted(j),
+                caps: [capped(k), capped(k + 1)],
+                before: lifted(at(k + n - 1)),
+                after: lifted(at(k + 2)),
             });
         }
     }
@@ -409,6 +422,22 @@ mod tests {
         };
         assert!(side.len() >= 3 && side.len() <= CONE_SIDES + 1);
         assert!(touches_apex(&side), "the apex is a corner of the outline");
+        // One closed line: each side starts where the one before ends, and knows its
+        // neighbours; the tip is capped, the rim's gentle corners are joined.
+        for (k, s) in side.iter().enumerate() {
+            let next = &side[(k + 1) % side.len()];
+            assert_eq!(s.p1, next.p0);
+            assert_eq!(s.after, next.p1);
+            assert_eq!(next.before, s.p0);
+            assert_eq!(s.caps[1], next.caps[0]);
+        }
+        let at_apex = |p: [f32; 3]| (glam::Vec3::from(p) - apex).length() < 0.02;
+        for s in &side {
+            assert_eq!(
+                s.caps,
+                [at_apex(s.p0), at_apex(s.p1)].map(|a| f32::from(u8::from(a)))
+            );
+        }
         let axis = (cone.apex - cone.base).normalize();
         scene.eye = cone.apex + axis * 5.0;
         let up = crate::scene::geometry::any_perpendicular(axis);
@@ -417,6 +446,10 @@ mod tests {
         let end_on = cone_outlines(&scene);
         assert_eq!(end_on.len(), CONE_SIDES, "end on: the whole rim");
         assert!(!touches_apex(&end_on));
+        assert!(
+            end_on.iter().all(|s| s.caps == [0.0, 0.0]),
+            "a rim joined all round"
+        );
     }
 
     /// Points on the sphere's outline, seen from the scene's eye, project inside the octagon.
