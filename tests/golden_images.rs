@@ -202,7 +202,7 @@ fn averaged(big: &image::RgbaImage, factor: u32) -> image::RgbaImage {
 /// 16×-supersampled reference (the figure at 4× the size and scale, 4× MSAA, averaged 4×4 in
 /// linear light; labels hidden, as text is egui's own), the share of pixels off by more than
 /// 32 levels. Issue 8 asks for one sample to be no worse than 4×; it is not yet (the numbers
-/// are printed: up to 5 % worse), and this keeps it there: no more than 1.1 times 4×'s share
+/// are printed: up to 6 % worse), and this keeps it there: no more than 1.1 times 4×'s share
 /// (aliased arrowheads, before their outlines, made it twice; the sphere showing through
 /// the edges of the lines drawn on it, before those took the sphere's depth pixel by pixel,
 /// 1.22 times).
