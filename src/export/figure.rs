@@ -10,10 +10,9 @@ use super::png::{PARAMS_KEY, encode_png};
 use crate::figure_format::OutputFormat;
 use crate::input::figure_options::{FigureOptions, FigureSpec};
 use crate::math::rows_of;
-use crate::projected::layout::make_room_for_captions;
 use crate::projected::project;
+use crate::render::view3d::scene_for;
 use crate::render::{FigureRenderer, RenderError};
-use crate::scene::build_scene;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -157,10 +156,12 @@ pub fn render_figure(
             software: software(),
             params: provenance(options, spec, None),
         };
-        let mut scene = build_scene(&spec.params, f64::from(width) / f64::from(height));
-        if spec.animation.is_none() {
-            make_room_for_captions(&mut scene, [width, height], spec.scale);
-        }
+        let scene = scene_for(
+            &spec.params,
+            [width, height],
+            spec.scale,
+            spec.animation.is_none(),
+        );
         let flat = project(&scene, &camera, width, height, f64::from(spec.scale));
         let bytes = match to.format {
             OutputFormat::Svg => super::svg::svg_document(&flat, &provenance).into_bytes(),
