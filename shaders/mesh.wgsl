@@ -1,5 +1,6 @@
-// Lit triangle meshes: the opaque arrowheads (their outlines are anti-aliased lines, drawn
-// by lines.wgsl).
+// Lit triangle meshes: the opaque arrowheads. Each is drawn straight after its outline
+// (lines.wgsl), which covers its edge's pixels and leaves it those more than half a pixel
+// inside.
 
 // `Globals`, `globals` and the lights come from include/globals.wgsl.
 

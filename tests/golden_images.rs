@@ -201,13 +201,15 @@ fn averaged(big: &image::RgbaImage, factor: u32) -> image::RgbaImage {
 /// The anti-aliasing that one sample gets by coverage, against 4× MSAA: against a
 /// 16×-supersampled reference (the figure at 4× the size and scale, 4× MSAA, averaged 4×4 in
 /// linear light; labels hidden, as text is egui's own), the share of pixels off by more than
-/// 32 levels. Issue 8 asks for one sample to be no worse than 4×; it is not yet (the numbers
-/// are printed: up to 6 % worse), and this keeps it there: no more than 1.1 times 4×'s share
-/// (aliased arrowheads, before their outlines, made it twice; the sphere showing through
-/// the edges of the lines drawn on it, before those took the sphere's depth pixel by pixel,
-/// 1.22 times).
+/// 32 levels. Issue 8 asks for one sample to be no worse than 4× (it measured 0.47 % at one
+/// sample, 0.37 % at 4×, on the lecture example). Every edge now has its own coverage at
+/// either count, so the two differ only where 4×'s samples split a pixel between two
+/// segments' quads drawn in different order: a few pixels (the numbers are printed). One
+/// sample may be off on at most 0.005 % of the pixels (6 of 400×300) more than 4×.
 #[test]
-fn one_sample_stays_near_4x_msaa_against_a_16x_reference() {
+fn one_sample_is_as_good_as_4x_msaa_against_a_16x_reference() {
+    /// The share of the pixels by which one sample may be off more often than 4×.
+    const ONE_SAMPLE_SLACK: f64 = 0.00005;
     let mut report = Vec::new();
     let mut failed = false;
     for (backend, mut renderer) in renderers() {
@@ -247,12 +249,12 @@ fn one_sample_stays_near_4x_msaa_against_a_16x_reference() {
                 e1 * 100.0,
                 e4 * 100.0
             ));
-            failed |= e1 > 1.1 * e4;
+            failed |= e1 > e4 + ONE_SAMPLE_SLACK;
         }
     }
     println!("{}", report.join("\n"));
     assert!(
         !failed,
-        "one sample is off on 1.1× 4× MSAA's share or more: {report:#?}"
+        "one sample is off on more pixels than 4× MSAA: {report:#?}"
     );
 }

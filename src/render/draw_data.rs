@@ -4,6 +4,7 @@
 use crate::scene::{Cone, MARKER_LIFT, Scene};
 use bytemuck::{Pod, Zeroable};
 use glam::{DMat4, DVec3};
+use std::ops::Range;
 
 /// One segment of a thick line (or a round marker, when `p0 == p1`); see `lines.wgsl`.
 #[repr(C)]
@@ -22,6 +23,11 @@ pub struct SegmentInstance {
     /// their bend, so that neither a gap nor an overlap is left between them.
     pub before: [f32; 3],
     pub after: [f32; 3],
+    /// Zero for a line. For an edge of a lit surface's outline (an arrowhead's): the
+    /// surface's normal there; the edge is then lit like the surface, and its coverage ramps
+    /// across the edge from outside the outline to half a pixel inside it, where the surface
+    /// itself takes over.
+    pub normal: [f32; 3],
 }
 
 /// A corner of the octagon the sphere is drawn on, and the centre of the circle it lies
@@ -95,22 +101,56 @@ pub fn globals(scene: &Scene, view: ViewRect) -> Globals {
     }
 }
 
-/// Segments for every polyline, then the arrowheads' outlines, then every marker (an outline
-/// in the background colour under each, so points read on top of lines).
-pub fn segments(scene: &Scene, pixels_per_point: f32) -> Vec<SegmentInstance> {
-    let mut out = Vec::new();
+/// What the 3D pass draws, in the order it draws it (farthest first; see `scene_draws`).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SceneDraws {
+    pub segments: Vec<SegmentInstance>,
+    pub cone_vertices: Vec<MeshVertex>,
+    pub steps: Vec<DrawStep>,
+}
+
+/// One draw call of the 3D pass.
+#[derive(Clone, Debug, PartialEq)]
+pub enum DrawStep {
+    /// These instances of `SceneDraws::segments`, marking the stencil with `mark` where they
+    /// draw: 0 for lines and markers, an arrowhead's own mark (1 to 255) for its outline.
+    Segments { instances: Range<u32>, mark: u8 },
+    /// These vertices of `SceneDraws::cone_vertices`: one arrowhead's fill, drawn right after
+    /// its outline, where the stencil is not its `mark`.
+    Cone { vertices: Range<u32>, mark: u8 },
+}
+
+/// One thing to sort by its distance from the eye.
+enum Drawn {
+    /// Segments drawn together, in this order.
+    Segments(Vec<SegmentInstance>),
+    /// An arrowhead: its outline, then its fill.
+    Cone(Vec<SegmentInstance>, Vec<MeshVertex>),
+}
+
+/// Every polyline's segments, every arrowhead, every marker (an outline in the background
+/// colour under each, so points read on top of lines), farthest from the eye first: where
+/// two lines cross, the nearer one's anti-aliased fringe then blends over the farther one,
+/// rather than its depth cutting a notch into it. An arrowhead's outline blends its edge
+/// over whatever lies behind it and marks its own pixels in the stencil; its fill, drawn
+/// straight after, then covers only the pixels more than half a pixel inside the outline,
+/// so its edge is anti-aliased by its coverage alone, with no multisampling.
+pub fn scene_draws(scene: &Scene, pixels_per_point: f32) -> SceneDraws {
+    let eye = scene.eye;
+    let mut drawn: Vec<(f64, Drawn)> = Vec::new();
     for line in &scene.lines {
         let half_width = line.width * pixels_per_point / 2.0;
         let dash = line.dash.unwrap_or(0.0);
         let mut along = 0.0f32;
         let last = line.points.len().saturating_sub(2);
+        // The stretch of segments on the sphere's near or far side that goes on.
+        let mut stretch: Option<(bool, Vec<(f64, SegmentInstance)>)> = None;
         for (i, pair) in line.points.windows(2).enumerate() {
             let length = (pair[1] - pair[0]).length() as f32;
-            // Dashes end square at every segment, so every segment is capped in a dashed line.
-            let capped = |end: bool| f32::from(u8::from(end || dash > 0.0));
+            let capped = |end: bool| f32::from(u8::from(end));
             let before = if i > 0 { line.points[i - 1] } else { pair[0] };
             let after = line.points.get(i + 2).copied().unwrap_or(pair[1]);
-            out.push(SegmentInstance {
+            let segment = SegmentInstance {
                 p0: f32x3(pair[0]),
                 p1: f32x3(pair[1]),
                 color: line.color,
@@ -118,151 +158,269 @@ pub fn segments(scene: &Scene, pixels_per_point: f32) -> Vec<SegmentInstance> {
                 caps: [capped(i == 0), capped(i == last)],
                 before: f32x3(before),
                 after: f32x3(after),
-            });
+                normal: [0.0; 3],
+            };
             along += length;
+            let middle = (pair[0] + pair[1]) / 2.0;
+            let distance = middle.distance_squared(eye);
+            let side = on_sphere(pair[0], pair[1])
+                .then(|| middle.dot(scene.toward_eye_from(middle)) > 0.0);
+            let goes_on = stretch.as_ref().is_some_and(|(near, segments)| {
+                Some(*near) == side && segments.len() < STRETCH_SEGMENTS
+            });
+            if !goes_on {
+                drawn.extend(stretch.take().map(|(_, segments)| sorted_stretch(segments)));
+            }
+            match side {
+                Some(near) => stretch
+                    .get_or_insert((near, Vec::new()))
+                    .1
+                    .push((distance, segment)),
+                None => drawn.push((distance, Drawn::Segments(vec![segment]))),
+            }
         }
+        drawn.extend(stretch.map(|(_, segments)| sorted_stretch(segments)));
     }
-    out.extend(cone_outlines(scene));
+    for cone in &scene.cones {
+        let middle = (cone.apex + cone.base) / 2.0;
+        drawn.push((
+            middle.distance_squared(eye),
+            Drawn::Cone(cone_outline(scene, cone), cone_triangles(cone)),
+        ));
+    }
     let outline = scene.halo_color();
     for marker in &scene.markers {
-        let toward_eye = (scene.eye - marker.position).normalize_or_zero();
-        let p = f32x3(marker.position + toward_eye * MARKER_LIFT);
+        let lifted = marker.position + scene.toward_eye_from(marker.position) * MARKER_LIFT;
+        let p = f32x3(lifted);
         for (color, radius) in [
             (outline, marker.radius + 1.5),
             (marker.color, marker.radius),
         ] {
-            out.push(SegmentInstance {
-                p0: p,
-                p1: p,
-                color,
-                style: [radius * pixels_per_point, 0.0, 0.0, 0.0],
-                caps: [1.0, 1.0],
-                before: p,
-                after: p,
-            });
+            drawn.push((
+                lifted.distance_squared(eye),
+                Drawn::Segments(vec![SegmentInstance {
+                    p0: p,
+                    p1: p,
+                    color,
+                    style: [radius * pixels_per_point, 0.0, 0.0, 0.0],
+                    caps: [1.0, 1.0],
+                    before: p,
+                    after: p,
+                    normal: [0.0; 3],
+                }]),
+            ));
         }
     }
-    // Farthest first: where two lines cross, the nearer one's anti-aliased fringe then
-    // blends over the farther one, rather than its depth cutting a notch into it. (The sort
-    // is stable: a marker stays over its own outline.)
-    let eye = f32x3(scene.eye);
-    out.sort_by(|a, b| squared_distance(b, eye).total_cmp(&squared_distance(a, eye)));
-    out
+    // The sort is stable: a marker stays over its own ring.
+    drawn.sort_by(|a, b| b.0.total_cmp(&a.0));
+    let mut draws = SceneDraws::default();
+    let mut run_start = 0;
+    let mut cones = 0usize;
+    for (_, item) in drawn {
+        match item {
+            Drawn::Segments(segments) => draws.segments.extend(segments),
+            Drawn::Cone(outline, fill) => {
+                // Marks 1 to 255 in turn: a fill only ever meets its own outline's mark and
+                // the 0 of lines, or the mark of an outline 255 arrowheads before.
+                let mark = (cones % 255 + 1) as u8;
+                cones += 1;
+                draws.end_segment_run(&mut run_start, 0);
+                draws.segments.extend(outline);
+                draws.end_segment_run(&mut run_start, mark);
+                let first = draws.cone_vertices.len() as u32;
+                draws.cone_vertices.extend(fill);
+                let end = draws.cone_vertices.len() as u32;
+                if end > first {
+                    draws.steps.push(DrawStep::Cone {
+                        vertices: first..end,
+                        mark,
+                    });
+                }
+            }
+        }
+    }
+    draws.end_segment_run(&mut run_start, 0);
+    draws
 }
 
-/// The squared distance from `eye` to the middle of `segment`.
-fn squared_distance(segment: &SegmentInstance, eye: [f32; 3]) -> f32 {
-    (0..3)
-        .map(|i| ((segment.p0[i] + segment.p1[i]) / 2.0 - eye[i]).powi(2))
-        .sum()
+/// Lines whose ends lie at one radius this close above the unit sphere lie on it (as
+/// `lines.wgsl` takes them).
+const ON_SPHERE_RADII: std::ops::Range<f64> = 1.0..1.02;
+
+/// The most segments sorted as one stretch.
+const STRETCH_SEGMENTS: usize = 16;
+
+/// Whether a segment lies on the sphere: both ends at one radius just above it.
+fn on_sphere(p0: DVec3, p1: DVec3) -> bool {
+    let (r0, r1) = (p0.length(), p1.length());
+    (r0 - r1).abs() < 1e-3 && ON_SPHERE_RADII.contains(&r0)
+}
+
+/// A stretch of a line on one side of the sphere, sorted as one: at its segments' mean
+/// distance. Lines on one sphere meet at one depth, so which of two overlapping lines there
+/// is drawn over the other is the order of drawing alone; sorted segment by segment, two
+/// such lines would take turns, and the one on top would change at every segment.
+fn sorted_stretch(segments: Vec<(f64, SegmentInstance)>) -> (f64, Drawn) {
+    let mean = segments.iter().map(|(d, _)| d).sum::<f64>() / segments.len().max(1) as f64;
+    (
+        mean,
+        Drawn::Segments(segments.into_iter().map(|(_, s)| s).collect()),
+    )
+}
+
+impl SceneDraws {
+    /// Ends the run of segments that began at `*start` with a draw of them marking `mark`
+    /// (none if the run is empty).
+    fn end_segment_run(&mut self, start: &mut u32, mark: u8) {
+        let end = self.segments.len() as u32;
+        if end > *start {
+            self.steps.push(DrawStep::Segments {
+                instances: *start..end,
+                mark,
+            });
+        }
+        *start = end;
+    }
 }
 
 /// The sides of an arrowhead's mesh.
 const CONE_SIDES: usize = 24;
 
-/// An arrowhead's axis (base to apex), height, and the directions from its base's centre to
-/// its rim's points, shared by its mesh and its outline; none for a cone of no height.
-fn cone_rim(cone: &Cone) -> Option<(DVec3, f64, [DVec3; CONE_SIDES])> {
-    let axis = (cone.apex - cone.base).try_normalize()?;
-    let u = crate::scene::geometry::any_perpendicular(axis);
-    let v = axis.cross(u);
-    let rim = std::array::from_fn(|i| {
-        let a = std::f64::consts::TAU * i as f64 / CONE_SIDES as f64;
-        u * a.cos() + v * a.sin()
-    });
-    Some((axis, (cone.apex - cone.base).length(), rim))
+/// An arrowhead's shape: its axis (base to apex), height, and the directions from its
+/// base's centre to its rim's points, shared by its mesh and its outline.
+struct ConeShape<'a> {
+    cone: &'a Cone,
+    axis: DVec3,
+    height: f64,
+    rim: [DVec3; CONE_SIDES],
 }
 
-/// Triangles of every arrowhead: the side, smooth-shaded, and the base disc.
-pub fn cone_triangles(scene: &Scene) -> Vec<MeshVertex> {
-    let mut out = Vec::with_capacity(scene.cones.len() * CONE_SIDES * 6);
-    for cone in &scene.cones {
-        let Some((axis, height, rims)) = cone_rim(cone) else {
-            continue;
-        };
-        let rim = |i: usize| rims[i % CONE_SIDES];
-        let vertex = |p: DVec3, n: DVec3| MeshVertex {
-            position: f32x3(p),
-            normal: f32x3(n),
+impl ConeShape<'_> {
+    /// None for a cone of no height.
+    fn of(cone: &Cone) -> Option<ConeShape<'_>> {
+        let axis = (cone.apex - cone.base).try_normalize()?;
+        let u = crate::scene::geometry::any_perpendicular(axis);
+        let v = axis.cross(u);
+        let rim = std::array::from_fn(|i| {
+            let a = std::f64::consts::TAU * i as f64 / CONE_SIDES as f64;
+            u * a.cos() + v * a.sin()
+        });
+        Some(ConeShape {
+            cone,
+            axis,
+            height: (cone.apex - cone.base).length(),
+            rim,
+        })
+    }
+
+    /// The rim's point in the direction `r` from the base's centre.
+    fn rim_point(&self, r: DVec3) -> DVec3 {
+        self.cone.base + r * self.cone.radius
+    }
+
+    /// The side's normal along the line from the apex to the rim in the direction `r`.
+    fn side_normal(&self, r: DVec3) -> DVec3 {
+        (r * self.height + self.axis * self.cone.radius).normalize()
+    }
+}
+
+/// Triangles of one arrowhead: the side, smooth-shaded, and the base disc.
+fn cone_triangles(cone: &Cone) -> Vec<MeshVertex> {
+    let Some(shape) = ConeShape::of(cone) else {
+        return Vec::new();
+    };
+    let rim = |i: usize| shape.rim[i % CONE_SIDES];
+    let vertex = |p: DVec3, n: DVec3| MeshVertex {
+        position: f32x3(p),
+        normal: f32x3(n),
+        color: cone.color,
+    };
+    let mut out = Vec::with_capacity(CONE_SIDES * 6);
+    for i in 0..CONE_SIDES {
+        let (r0, r1) = (rim(i), rim(i + 1));
+        let apex_normal = shape.side_normal((r0 + r1).normalize());
+        out.push(vertex(shape.rim_point(r0), shape.side_normal(r0)));
+        out.push(vertex(shape.rim_point(r1), shape.side_normal(r1)));
+        out.push(vertex(cone.apex, apex_normal));
+        out.push(vertex(cone.base, -shape.axis));
+        out.push(vertex(shape.rim_point(r1), -shape.axis));
+        out.push(vertex(shape.rim_point(r0), -shape.axis));
+    }
+    out
+}
+
+/// The edges of an arrowhead's silhouette, along which `lines.wgsl` ramps its coverage from
+/// half a pixel outside to half a pixel inside (the fill, drawn after, covers the rest). A
+/// cone is convex, so its outline on screen is the convex hull of its apex and its rim's
+/// points as projected; each hull corner is one of those points, so the hull is drawn
+/// between them in the world, lifted toward the eye so that the cone's own surface does not
+/// hide it. Each edge is lit with the normal of the surface just inside it.
+fn cone_outline(scene: &Scene, cone: &Cone) -> Vec<SegmentInstance> {
+    let Some(shape) = ConeShape::of(cone) else {
+        return Vec::new();
+    };
+    const APEX: usize = CONE_SIDES;
+    let mut points: Vec<DVec3> = shape.rim.iter().map(|r| shape.rim_point(*r)).collect();
+    points.push(cone.apex);
+    let projected: Option<Vec<glam::DVec2>> = points
+        .iter()
+        .map(|p| {
+            let clip = scene.clip_from_world * p.extend(1.0);
+            (clip.w > 1e-9).then(|| clip.truncate().truncate() / clip.w)
+        })
+        .collect();
+    let Some(projected) = projected else {
+        return Vec::new();
+    };
+    let hull = convex_hull(&projected);
+    let toward_eye = scene.toward_eye_from(cone.base);
+    let base_faces_eye = (-shape.axis).dot(toward_eye) > 0.0;
+    // The surface just inside the edge from hull point i to hull point j: along the side
+    // when one end is the apex; on the rim, the base where it faces the eye, else the side.
+    let edge_normal = |i: usize, j: usize| {
+        if i == APEX || j == APEX {
+            return shape.side_normal(shape.rim[i.min(j)]);
+        }
+        if base_faces_eye {
+            return -shape.axis;
+        }
+        let across = toward_eye - shape.axis * toward_eye.dot(shape.axis);
+        let middle = (shape.rim[i] + shape.rim[j])
+            .try_normalize()
+            .or_else(|| across.try_normalize())
+            .unwrap_or(shape.rim[i]);
+        shape.side_normal(middle)
+    };
+    let lifted = |i: usize| {
+        let p = points[i];
+        f32x3(p + scene.toward_eye_from(p) * OUTLINE_LIFT)
+    };
+    // One closed line: at a corner that turns by a right angle or less (the rim's) the two
+    // sides join, each ending on the line that halves the turn; at a sharper one (the tip)
+    // each side ends in a round cap, and the two share its pixels along that line too.
+    let n = hull.len();
+    let at = |k: usize| hull[k % n];
+    let joined = |k: usize| {
+        let (before, here, after) = (
+            projected[at(k + n - 1)],
+            projected[at(k)],
+            projected[at(k + 1)],
+        );
+        (here - before).dot(after - here) > 0.0
+    };
+    let capped = |k: usize| f32::from(u8::from(!joined(k)));
+    (0..n)
+        .map(|k| SegmentInstance {
+            p0: lifted(at(k)),
+            p1: lifted(at(k + 1)),
             color: cone.color,
-        };
-        for i in 0..CONE_SIDES {
-            let (r0, r1) = (rim(i), rim(i + 1));
-            let side_normal = |r: DVec3| (r * height + axis * cone.radius).normalize();
-            let apex_normal = side_normal((r0 + r1).normalize());
-            out.push(vertex(cone.base + r0 * cone.radius, side_normal(r0)));
-            out.push(vertex(cone.base + r1 * cone.radius, side_normal(r1)));
-            out.push(vertex(cone.apex, apex_normal));
-            out.push(vertex(cone.base, -axis));
-            out.push(vertex(cone.base + r1 * cone.radius, -axis));
-            out.push(vertex(cone.base + r0 * cone.radius, -axis));
-        }
-    }
-    out
-}
-
-/// A line along each arrowhead's silhouette, so that its edge is anti-aliased by its own
-/// coverage without multisampling (half a pixel either side of the edge: the outer half
-/// blends the cone into what is behind it). A cone is convex, so its outline on screen is the
-/// convex hull of its apex and its rim's points as projected; each hull corner is one of
-/// those points, so the hull is drawn between them in the world, lifted toward the eye so
-/// that the cone's own surface does not hide it.
-fn cone_outlines(scene: &Scene) -> Vec<SegmentInstance> {
-    let mut out = Vec::new();
-    for cone in &scene.cones {
-        let Some((_, _, rim)) = cone_rim(cone) else {
-            continue;
-        };
-        let mut points: Vec<DVec3> = rim.iter().map(|r| cone.base + *r * cone.radius).collect();
-        points.push(cone.apex);
-        let projected: Option<Vec<glam::DVec2>> = points
-            .iter()
-            .map(|p| {
-                let clip = scene.clip_from_world * p.extend(1.0);
-                (clip.w > 1e-9).then(|| clip.truncate().truncate() / clip.w)
-            })
-            .collect();
-        let Some(projected) = projected else {
-            continue;
-        };
-        let hull = convex_hull(&projected);
-        let color = [
-            cone.color[0] * 0.8,
-            cone.color[1] * 0.8,
-            cone.color[2] * 0.8,
-            cone.color[3],
-        ];
-        let lifted = |i: usize| {
-            let p = points[i];
-            f32x3(p + (scene.eye - p).normalize_or_zero() * OUTLINE_LIFT)
-        };
-        // One closed line: at a corner that turns by a right angle or less (the rim's) the
-        // two sides join, each ending on the line that halves the turn; at a sharper one (the
-        // tip) each side ends in a round cap.
-        let n = hull.len();
-        let at = |k: usize| hull[k % n];
-        let joined = |k: usize| {
-            let (before, here, after) = (
-                projected[at(k + n - 1)],
-                projected[at(k)],
-                projected[at(k + 1)],
-            );
-            (here - before).dot(after - here) > 0.0
-        };
-        let capped = |k: usize| f32::from(u8::from(!joined(k)));
-        for k in 0..n {
-            out.push(SegmentInstance {
-                p0: lifted(at(k)),
-                p1: lifted(at(k + 1)),
-                color,
-                style: [0.5, 0.0, 0.0, 0.0],
-                caps: [capped(k), capped(k + 1)],
-                before: lifted(at(k + n - 1)),
-                after: lifted(at(k + 2)),
-            });
-        }
-    }
-    out
+            style: [0.0; 4],
+            caps: [capped(k), capped(k + 1)],
+            before: lifted(at(k + n - 1)),
+            after: lifted(at(k + 2)),
+            normal: f32x3(edge_normal(at(k), at(k + 1))),
+        })
+        .collect()
 }
 
 /// How far an arrowhead's outline is lifted toward the eye (world units; the arrowheads are
@@ -314,11 +472,8 @@ pub fn sphere_fan(scene: &Scene) -> Vec<SphereCorner> {
     // In perspective, the lines of sight from an eye at distance d graze the unit sphere on
     // the circle at 1/d from the centre towards the eye, of radius sqrt(1 - 1/d²); in an
     // orthographic view (clip w the same everywhere) on the great circle across the view.
-    let orthographic = scene.clip_from_world.row(3).truncate().length() < 1e-12;
-    let (toward_eye, centre, radius) = if orthographic {
-        // Clip z grows away from the eye.
-        let away_from_eye = scene.clip_from_world.inverse().col(2).truncate();
-        (-away_from_eye.normalize(), DVec3::ZERO, 1.0)
+    let (toward_eye, centre, radius) = if scene.is_orthographic() {
+        (scene.toward_eye_from(DVec3::ZERO), DVec3::ZERO, 1.0)
     } else {
         let d = scene.eye.length();
         let toward_eye = scene.eye / d;
@@ -353,9 +508,13 @@ mod tests {
     #[test]
     fn segments_carry_dash_distance_along_the_line() {
         let scene = build_scene(&Params::default(), 1.0);
-        let segs = segments(&scene, 2.0);
+        let segs = scene_draws(&scene, 2.0).segments;
         let total: usize = scene.lines.iter().map(|l| l.points.len() - 1).sum();
-        let outlines = cone_outlines(&scene).len();
+        let outlines: usize = scene
+            .cones
+            .iter()
+            .map(|c| cone_outline(&scene, c).len())
+            .sum();
         assert_eq!(segs.len(), total + outlines + 2 * scene.markers.len());
         let first = &scene.lines[0];
         let find = |i: usize| {
@@ -369,31 +528,161 @@ mod tests {
         assert_eq!(s0.style[2], 0.0);
         assert!((s1.style[2] - s0.style[3]).abs() < 1e-6);
         assert_eq!(s0.caps, [1.0, 0.0]);
+        assert_eq!(s0.normal, [0.0; 3], "a line is not lit");
         let markers: Vec<_> = segs.iter().filter(|m| m.p0 == m.p1).collect();
         assert_eq!(markers.len(), 2 * scene.markers.len());
         assert!(markers.iter().all(|m| m.caps == [1.0, 1.0]));
-        // Each marker over its own outline (the sort is stable), all drawn farthest first.
+        // Each marker over its own outline (the sort is stable).
         for pair in markers.chunks(2) {
             assert!(pair[0].style[0] > pair[1].style[0], "outline, then marker");
         }
-        let eye = f32x3(scene.eye);
+    }
+
+    #[test]
+    fn lines_markers_and_arrowheads_are_drawn_farthest_first_each_fill_after_its_outline() {
+        let mut params = Params::default();
+        params.show.set(crate::scene::Element::Gimbal, true);
+        let scene = build_scene(&params, 4.0 / 3.0);
+        let draws = scene_draws(&scene, 1.0);
+        let eye = scene.eye.as_vec3();
+        let from_eye = |p: [f32; 3]| glam::Vec3::from(p).distance_squared(eye);
+        let middle = |s: &SegmentInstance| {
+            (glam::Vec3::from(s.p0) + glam::Vec3::from(s.p1))
+                .to_array()
+                .map(|c| c / 2.0)
+        };
+        let mut distances = Vec::new();
+        let (mut segments_drawn, mut vertices_drawn) = (0, 0);
+        let mut last_outline_mark = None;
+        for step in &draws.steps {
+            match step {
+                DrawStep::Segments { instances, mark } => {
+                    assert_eq!(
+                        instances.start, segments_drawn,
+                        "every segment once, in order"
+                    );
+                    segments_drawn = instances.end;
+                    let run = &draws.segments[instances.start as usize..instances.end as usize];
+                    let outline = run.iter().all(|s| s.normal != [0.0; 3]);
+                    let plain = run.iter().all(|s| s.normal == [0.0; 3]);
+                    assert!(outline || plain, "outlines are drawn apart from lines");
+                    if outline {
+                        assert_ne!(*mark, 0, "an outline marks its pixels");
+                        last_outline_mark = Some(*mark);
+                    } else {
+                        assert_eq!(*mark, 0, "lines do not mark an arrowhead's pixels");
+                        // (A line's stretches on the sphere are sorted as wholes.)
+                        distances.extend(
+                            run.iter()
+                                .filter(|s| !lies_on_sphere(s))
+                                .map(|s| from_eye(middle(s))),
+                        );
+                    }
+                }
+                DrawStep::Cone { vertices, mark } => {
+                    assert_eq!(
+                        vertices.start, vertices_drawn,
+                        "every vertex once, in order"
+                    );
+                    vertices_drawn = vertices.end;
+                    assert_eq!(Some(*mark), last_outline_mark.take(), "after its outline");
+                    let fill = &draws.cone_vertices[vertices.start as usize..vertices.end as usize];
+                    let cone = scene
+                        .cones
+                        .iter()
+                        .find(|c| fill[2].position == f32x3(c.apex))
+                        .expect("an arrowhead of the scene");
+                    distances.push(from_eye(f32x3((cone.apex + cone.base) / 2.0)));
+                }
+            }
+        }
+        assert_eq!(segments_drawn as usize, draws.segments.len());
+        assert_eq!(vertices_drawn as usize, draws.cone_vertices.len());
+        assert!(scene.cones.len() > 3);
+        // (Measured here in f32, sorted in f64.)
         assert!(
-            segs.windows(2)
-                .all(|w| squared_distance(&w[0], eye) >= squared_distance(&w[1], eye))
+            distances.windows(2).all(|w| w[0] >= w[1] - 1e-5),
+            "farthest first"
+        );
+    }
+
+    fn lies_on_sphere(s: &SegmentInstance) -> bool {
+        let point = |p: [f32; 3]| DVec3::from(p.map(f64::from));
+        on_sphere(point(s.p0), point(s.p1))
+    }
+
+    #[test]
+    fn a_line_on_the_sphere_is_drawn_in_stretches_along_it() {
+        // Three paths that meet at A and B, on the sphere: each is drawn in stretches of
+        // consecutive segments (up to STRETCH_SEGMENTS, on one side of the sphere), so that
+        // where two of them overlap the same one mostly stays on top.
+        let mut params = Params::default();
+        params.show.set(crate::scene::Element::Interpolation, true);
+        params.interpolation_from = glam::DMat3::from_rotation_z(0.3);
+        let scene = build_scene(&params, 4.0 / 3.0);
+        let draws = scene_draws(&scene, 1.0);
+        let on: Vec<&SegmentInstance> = draws
+            .segments
+            .iter()
+            .filter(|s| lies_on_sphere(s))
+            .collect();
+        assert!(on.len() > 500);
+        let (mut stretches, mut longest) = (1, 1);
+        let mut length = 1;
+        for pair in on.windows(2) {
+            if pair[0].p1 == pair[1].p0 {
+                length += 1;
+            } else {
+                stretches += 1;
+                length = 1;
+            }
+            longest = longest.max(length);
+        }
+        assert!(longest >= STRETCH_SEGMENTS, "whole stretches");
+        let lines = scene
+            .lines
+            .iter()
+            .filter(|l| on_sphere(l.points[0], l.points[1]))
+            .count();
+        assert!(
+            stretches <= on.len() / STRETCH_SEGMENTS + 3 * lines,
+            "{stretches} stretches for {} segments of {lines} lines",
+            on.len()
         );
     }
 
     #[test]
     fn cones_point_from_base_to_apex() {
         let scene = build_scene(&Params::default(), 1.0);
-        let tris = cone_triangles(&scene);
-        assert_eq!(tris.len(), scene.cones.len() * 24 * 6);
+        let tris = cone_triangles(&scene.cones[0]);
+        assert_eq!(tris.len(), 24 * 6);
         let apex = scene.cones[0].apex.as_vec3();
-        assert!(
-            tris.iter()
-                .take(144)
-                .any(|v| glam::Vec3::from(v.position) == apex)
-        );
+        assert!(tris.iter().any(|v| glam::Vec3::from(v.position) == apex));
+    }
+
+    #[test]
+    fn an_arrowhead_s_outline_is_lit_like_the_surface_just_inside_it() {
+        // In every direction of view, the surface inside an edge of the outline is seen,
+        // so its normal faces the eye (or grazes it, along the side).
+        for view in [[25.0, 20.0], [25.0, -60.0], [200.0, 5.0], [110.0, 80.0]] {
+            let mut params = Params::default();
+            params.camera.azimuth_deg = view[0];
+            params.camera.elevation_deg = view[1];
+            let scene = build_scene(&params, 4.0 / 3.0);
+            for cone in &scene.cones {
+                for edge in cone_outline(&scene, cone) {
+                    let normal = DVec3::from(edge.normal.map(f64::from));
+                    assert!((normal.length() - 1.0).abs() < 1e-5);
+                    let toward_eye = scene.toward_eye_from(cone.base);
+                    assert!(
+                        normal.dot(toward_eye) > -0.15,
+                        "{view:?}: an edge lit as a surface facing away ({})",
+                        normal.dot(toward_eye)
+                    );
+                    assert_eq!(edge.style[0], 0.0, "an edge, not a line of some width");
+                }
+            }
+        }
     }
 
     #[test]
@@ -412,9 +701,8 @@ mod tests {
         // Seen from the side, a cone's outline runs through its apex and along its rim; seen
         // down its axis (apex toward the eye), the rim alone is the outline.
         let mut scene = build_scene(&Params::default(), 1.0);
-        scene.cones.truncate(1);
         let cone = scene.cones[0].clone();
-        let side = cone_outlines(&scene);
+        let side = cone_outline(&scene, &cone);
         let apex = cone.apex.as_vec3();
         let touches_apex = |segs: &[SegmentInstance]| {
             segs.iter()
@@ -443,7 +731,7 @@ mod tests {
         let up = crate::scene::geometry::any_perpendicular(axis);
         scene.clip_from_world = DMat4::perspective_rh(0.5, 1.0, 0.1, 20.0)
             * DMat4::look_at_rh(scene.eye, cone.base, up);
-        let end_on = cone_outlines(&scene);
+        let end_on = cone_outline(&scene, &cone);
         assert_eq!(end_on.len(), CONE_SIDES, "end on: the whole rim");
         assert!(!touches_apex(&end_on));
         assert!(

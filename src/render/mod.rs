@@ -22,7 +22,11 @@ pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrg
 /// The same bytes read as they are, without sRGB decoding: where egui draws over the 3D image
 /// (it blends its sRGB colours in sRGB space), and where the window takes the picture's bytes.
 pub const PLAIN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
-pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
-/// Multisampling of the 3D pass, by default: 4× (lines are also anti-aliased by their own
-/// coverage; MSAA smooths the sphere's outline and the arrowheads).
+/// Depth, and a stencil in which each arrowhead's outline marks its pixels for its fill to
+/// leave alone.
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24PlusStencil8;
+/// Multisampling of the 3D pass on a GPU, by default: 4×. Every edge (lines, dashes, the
+/// sphere's outline, the arrowheads') is anti-aliased by its own coverage already, so a
+/// software rasteriser draws one sample; on a GPU, 4× also smooths where one line crosses
+/// into another's depth.
 pub const DEFAULT_SAMPLE_COUNT: u32 = 4;

@@ -6,7 +6,9 @@
 //! behind the sphere is seen through it, dimmed.
 
 use super::DEPTH_FORMAT;
-use super::draw_data::{self, Globals, MeshVertex, SegmentInstance, SphereCorner, ViewRect};
+use super::draw_data::{
+    self, DrawStep, Globals, MeshVertex, SegmentInstance, SphereCorner, ViewRect,
+};
 use crate::scene::Scene;
 
 /// A vertex buffer that grows as needed and is rewritten only when its contents change.
@@ -70,6 +72,8 @@ pub struct Renderer {
     globals_bind_group: wgpu::BindGroup,
     segments: DynamicBuffer<SegmentInstance>,
     cone_vertices: DynamicBuffer<MeshVertex>,
+    /// The draws of segments and arrowheads, farthest first.
+    steps: Vec<DrawStep>,
     /// The octagon the sphere is drawn on (empty when the sphere is hidden).
     sphere_fan: DynamicBuffer<SphereCorner>,
     pub sample_count: u32,
@@ -112,8 +116,43 @@ struct PipelineSpec<'a> {
     cull_mode: Option<wgpu::Face>,
     depth_write: bool,
     blend: Option<wgpu::BlendState>,
+    stencil: wgpu::StencilState,
     sample_count: u32,
     format: wgpu::TextureFormat,
+}
+
+/// The stencil test of every face of a pipeline, with `write_mask` 0xff where it writes.
+fn stencil(face: wgpu::StencilFaceState, write_mask: u32) -> wgpu::StencilState {
+    wgpu::StencilState {
+        front: face,
+        back: face,
+        read_mask: 0xff,
+        write_mask,
+    }
+}
+
+/// Lines write the stencil reference where they draw: 0 for a line, the arrowhead's mark for
+/// its outline.
+fn marking_stencil() -> wgpu::StencilState {
+    stencil(
+        wgpu::StencilFaceState {
+            compare: wgpu::CompareFunction::Always,
+            pass_op: wgpu::StencilOperation::Replace,
+            ..wgpu::StencilFaceState::IGNORE
+        },
+        0xff,
+    )
+}
+
+/// An arrowhead's fill draws where its outline did not: where the stencil is not its mark.
+fn unmarked_stencil() -> wgpu::StencilState {
+    stencil(
+        wgpu::StencilFaceState {
+            compare: wgpu::CompareFunction::NotEqual,
+            ..wgpu::StencilFaceState::IGNORE
+        },
+        0,
+    )
 }
 
 fn pipeline(
@@ -140,7 +179,7 @@ fn pipeline(
             format: DEPTH_FORMAT,
             depth_write_enabled: Some(spec.depth_write),
             depth_compare: Some(wgpu::CompareFunction::LessEqual),
-            stencil: wgpu::StencilState::default(),
+            stencil: spec.stencil,
             bias: wgpu::DepthBiasState::default(),
         }),
         multisample: wgpu::MultisampleState {
@@ -214,7 +253,7 @@ impl Renderer {
         let segment_layout = wgpu::VertexBufferLayout {
             array_stride: std::mem::size_of::<SegmentInstance>() as u64,
             step_mode: wgpu::VertexStepMode::Instance,
-            attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32x4, 4 => Float32x2, 5 => Float32x3, 6 => Float32x3],
+            attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32x4, 4 => Float32x2, 5 => Float32x3, 6 => Float32x3, 7 => Float32x3],
         };
         let mesh_attributes =
             wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4];
@@ -233,6 +272,7 @@ impl Renderer {
                 cull_mode: None,
                 depth_write: true,
                 blend: Some(blend()),
+                stencil: marking_stencil(),
                 sample_count,
                 format,
             },
@@ -247,6 +287,7 @@ impl Renderer {
                 cull_mode: None,
                 depth_write: true,
                 blend: None,
+                stencil: unmarked_stencil(),
                 sample_count,
                 format,
             },
@@ -265,6 +306,7 @@ impl Renderer {
                 cull_mode: None,
                 depth_write: false,
                 blend: Some(blend()),
+                stencil: wgpu::StencilState::default(),
                 sample_count,
                 format,
             },
@@ -277,6 +319,7 @@ impl Renderer {
             globals_bind_group,
             segments: DynamicBuffer::new(device, "segments"),
             cone_vertices: DynamicBuffer::new(device, "cones"),
+            steps: Vec::new(),
             sphere_fan: DynamicBuffer::new(device, "sphere"),
             sample_count,
         }
@@ -298,25 +341,31 @@ impl Renderer {
             None => Vec::new(),
         };
         self.sphere_fan.update(device, queue, sphere);
-        let pixels_per_point = view.pixels_per_point;
-        self.segments
-            .update(device, queue, draw_data::segments(scene, pixels_per_point));
+        let draws = draw_data::scene_draws(scene, view.pixels_per_point);
+        self.segments.update(device, queue, draws.segments);
         self.cone_vertices
-            .update(device, queue, draw_data::cone_triangles(scene));
+            .update(device, queue, draws.cone_vertices);
+        self.steps = draws.steps;
     }
 
     /// Records the draw calls of the prepared scene.
     pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
         pass.set_bind_group(0, &self.globals_bind_group, &[]);
-        if self.cone_vertices.len() > 0 {
-            pass.set_pipeline(&self.cones);
-            pass.set_vertex_buffer(0, self.cone_vertices.slice());
-            pass.draw(0..self.cone_vertices.len(), 0..1);
-        }
-        if self.segments.len() > 0 {
-            pass.set_pipeline(&self.lines);
-            pass.set_vertex_buffer(0, self.segments.slice());
-            pass.draw(0..6, 0..self.segments.len());
+        for step in &self.steps {
+            match step {
+                DrawStep::Segments { instances, mark } => {
+                    pass.set_pipeline(&self.lines);
+                    pass.set_stencil_reference(u32::from(*mark));
+                    pass.set_vertex_buffer(0, self.segments.slice());
+                    pass.draw(0..6, instances.clone());
+                }
+                DrawStep::Cone { vertices, mark } => {
+                    pass.set_pipeline(&self.cones);
+                    pass.set_stencil_reference(u32::from(*mark));
+                    pass.set_vertex_buffer(0, self.cone_vertices.slice());
+                    pass.draw(vertices.clone(), 0..1);
+                }
+            }
         }
         if self.sphere_fan.len() > 0 {
             pass.set_pipeline(&self.sphere);

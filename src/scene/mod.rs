@@ -139,6 +139,22 @@ impl Scene {
         self.clip_from_world = shrink * self.clip_from_world;
     }
 
+    /// Whether the view is orthographic (clip w the same everywhere).
+    pub fn is_orthographic(&self) -> bool {
+        self.clip_from_world.row(3).truncate().length() < 1e-12
+    }
+
+    /// The unit vector from `point` along its line of sight toward the eye: toward the eye
+    /// itself in perspective, against the view's depth in an orthographic view.
+    pub fn toward_eye_from(&self, point: DVec3) -> DVec3 {
+        if self.is_orthographic() {
+            // Clip z grows away from the eye.
+            -self.clip_from_world.inverse().col(2).truncate().normalize()
+        } else {
+            (self.eye - point).normalize_or_zero()
+        }
+    }
+
     /// The colour of the ring under each marker and of the labels' halo: the background's,
     /// or white on a transparent one.
     pub fn halo_color(&self) -> Rgba {
