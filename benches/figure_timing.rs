@@ -1,6 +1,8 @@
 //! Where the time of one headless figure goes: device start, renderer set-up (pipelines,
-//! sphere mesh, fonts), the first frame, a steady frame, and PNG encoding, at 1600×1200.
-//! Run with `cargo bench --bench figure_timing`.
+//! sphere mesh, fonts), the first frame, a steady frame, and PNG encoding, at 1600×1200 (or
+//! `FIGURE_SIZE=64x48`). Run with `cargo bench --bench figure_timing`. The program itself
+//! also has the Vulkan loader open lavapipe alone on a machine without a GPU
+//! (`render::vulkan_drivers`); set `VK_LOADER_DRIVERS_SELECT='*lvp_icd*'` to time that here.
 
 use eulerlab::export::png::encode_png;
 use eulerlab::render::{FigureRenderer, GpuContext};
@@ -12,7 +14,13 @@ fn ms(start: Instant) -> f64 {
 }
 
 fn main() {
-    let (w, h) = (1600, 1200);
+    let (w, h) = std::env::var("FT_SIZE")
+        .ok()
+        .and_then(|s| {
+            let (a, b) = s.split_once("x")?;
+            Some((a.parse().ok()?, b.parse().ok()?))
+        })
+        .unwrap_or((1600, 1200));
     let t = Instant::now();
     let gpu = GpuContext::headless().expect("an adapter");
     let device_ms = ms(t);

@@ -7,6 +7,8 @@ use std::process::ExitCode;
 
 fn main() -> ExitCode {
     quiet_vulkan_device_select();
+    // SAFETY: first thing in main, before any other thread exists.
+    unsafe { eulerlab::render::vulkan_drivers::open_only_the_software_driver_without_a_gpu() };
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {

@@ -26,8 +26,15 @@ impl FigureRenderer {
     }
 
     fn with_text(gpu: GpuContext, text: LabelText) -> FigureRenderer {
-        let view = View3d::new(&gpu.device, gpu.default_sample_count());
-        let labels = LabelOverlay::new(&gpu.device, super::PLAIN_FORMAT, text);
+        // The label pass's pipeline is compiled on another thread beside the 3D pass's.
+        let (view, labels) = std::thread::scope(|scope| {
+            let labels = scope.spawn(|| LabelOverlay::new(&gpu.device, super::PLAIN_FORMAT, text));
+            let view = View3d::new(&gpu.device, gpu.default_sample_count());
+            let labels = labels
+                .join()
+                .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+            (view, labels)
+        });
         FigureRenderer { gpu, view, labels }
     }
 

@@ -12,6 +12,7 @@ pub mod offscreen;
 pub mod passes;
 pub mod renderer;
 pub mod view3d;
+pub mod vulkan_drivers;
 
 pub use figure::FigureRenderer;
 pub use gpu::{GpuContext, RenderError};

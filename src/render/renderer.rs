@@ -206,10 +206,6 @@ impl Renderer {
     /// Pipelines for targets of this sample count and colour format (an sRGB one, so that
     /// blending happens in linear light).
     pub fn new(device: &wgpu::Device, sample_count: u32, format: wgpu::TextureFormat) -> Renderer {
-        let lines_module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("lines.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(LINES_WGSL.into()),
-        });
         let mesh_module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("mesh.wgsl"),
             source: wgpu::ShaderSource::Wgsl(MESH_WGSL.into()),
@@ -262,55 +258,69 @@ impl Renderer {
             step_mode: wgpu::VertexStepMode::Vertex,
             attributes: &mesh_attributes,
         };
-        let lines = pipeline(
-            device,
-            &layout,
-            PipelineSpec {
-                label: "lines",
-                module: &lines_module,
-                buffer: segment_layout,
-                cull_mode: None,
-                depth_write: true,
-                blend: Some(blend()),
-                stencil: marking_stencil(),
-                sample_count,
-                format,
-            },
-        );
-        let cones = pipeline(
-            device,
-            &layout,
-            PipelineSpec {
-                label: "cones",
-                module: &mesh_module,
-                buffer: mesh_layout,
-                cull_mode: None,
-                depth_write: true,
-                blend: None,
-                stencil: unmarked_stencil(),
-                sample_count,
-                format,
-            },
-        );
-        let sphere = pipeline(
-            device,
-            &layout,
-            PipelineSpec {
-                label: "sphere",
-                module: &sphere_module,
-                buffer: wgpu::VertexBufferLayout {
-                    array_stride: std::mem::size_of::<SphereCorner>() as u64,
-                    step_mode: wgpu::VertexStepMode::Vertex,
-                    attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3],
+        // The line pipeline, the largest, is compiled on a second thread beside the other
+        // two (a software rasteriser compiles each with LLVM).
+        let (lines, cones, sphere) = std::thread::scope(|scope| {
+            let lines = scope.spawn(|| {
+                let lines_module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                    label: Some("lines.wgsl"),
+                    source: wgpu::ShaderSource::Wgsl(LINES_WGSL.into()),
+                });
+                pipeline(
+                    device,
+                    &layout,
+                    PipelineSpec {
+                        label: "lines",
+                        module: &lines_module,
+                        buffer: segment_layout,
+                        cull_mode: None,
+                        depth_write: true,
+                        blend: Some(blend()),
+                        stencil: marking_stencil(),
+                        sample_count,
+                        format,
+                    },
+                )
+            });
+            let cones = pipeline(
+                device,
+                &layout,
+                PipelineSpec {
+                    label: "cones",
+                    module: &mesh_module,
+                    buffer: mesh_layout,
+                    cull_mode: None,
+                    depth_write: true,
+                    blend: None,
+                    stencil: unmarked_stencil(),
+                    sample_count,
+                    format,
                 },
-                cull_mode: None,
-                depth_write: false,
-                blend: Some(blend()),
-                stencil: wgpu::StencilState::default(),
-                sample_count,
-                format,
-            },
-        );
+            );
+            let sphere = pipeline(
+                device,
+                &layout,
+                PipelineSpec {
+                    label: "sphere",
+                    module: &sphere_module,
+                    buffer: wgpu::VertexBufferLayout {
+                        array_stride: std::mem::size_of::<SphereCorner>() as u64,
+                        step_mode: wgpu::VertexStepMode::Vertex,
+                        attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3],
+                    },
+                    cull_mode: None,
+                    depth_write: false,
+                    blend: Some(blend()),
+                    stencil: wgpu::StencilState::default(),
+                    sample_count,
+                    format,
+                },
+            );
+            let lines = lines
+                .join()
+                .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+            (lines, cones, sphere)
+        });
         Renderer {
             lines,
             cones,
