@@ -100,9 +100,9 @@ fn to_pixels(clip: vec4<f32>) -> vec2<f32> {
 
 @vertex
 fn vs_main(@builtin(vertex_index) index: u32, segment: Segment) -> VertexOutput {
-    var corners = array<vec2<f32>, 6>(
-        vec2<f32>(0.0, -1.0), vec2<f32>(0.0, 1.0), vec2<f32>(1.0, -1.0),
-        vec2<f32>(1.0, -1.0), vec2<f32>(0.0, 1.0), vec2<f32>(1.0, 1.0),
+    // The quad as a strip of two triangles: four vertices an instance, not six.
+    var corners = array<vec2<f32>, 4>(
+        vec2<f32>(0.0, -1.0), vec2<f32>(0.0, 1.0), vec2<f32>(1.0, -1.0), vec2<f32>(1.0, 1.0),
     );
     let corner = corners[index];
     let c0 = globals.clip_from_world * vec4<f32>(segment.p0, 1.0);
@@ -117,10 +117,20 @@ fn vs_main(@builtin(vertex_index) index: u32, segment: Segment) -> VertexOutput 
     }
     let normal = vec2<f32>(-dir.y, dir.x);
     let reach = segment.style.x + 1.0;
-    let before = to_pixels(globals.clip_from_world * vec4<f32>(segment.before, 1.0));
-    let after = to_pixels(globals.clip_from_world * vec4<f32>(segment.after, 1.0));
     let caps = segment.caps;
     let cap = mix(caps.x, caps.y, corner.x);
+    let outline_edge = dot(segment.normal, segment.normal) > 0.0;
+    // The neighbours in pixels, projected only where they are used (vertex work is a large
+    // share of a frame on a software rasteriser): an outline's edge needs both, a line's
+    // vertex at a joint the one on its own side.
+    var before = a;
+    var after = b;
+    if outline_edge || (cap < 0.5 && corner.x < 0.5) {
+        before = to_pixels(globals.clip_from_world * vec4<f32>(segment.before, 1.0));
+    }
+    if outline_edge || (cap < 0.5 && corner.x > 0.5) {
+        after = to_pixels(globals.clip_from_world * vec4<f32>(segment.after, 1.0));
+    }
     // Where the polyline goes on, this end of the quad lies on the line that halves the bend
     // (the next segment's quad starts on the same line), not square across the segment.
     var across = normal;
@@ -143,7 +153,7 @@ fn vs_main(@builtin(vertex_index) index: u32, segment: Segment) -> VertexOutput 
     out.color = segment.color;
     out.edge = vec2<f32>(0.0);
     out.corner_split = vec4<f32>(0.0);
-    if dot(segment.normal, segment.normal) > 0.0 {
+    if outline_edge {
         let world = mix(segment.p0, segment.p1, corner.x);
         let to_eye = normalize(globals.eye.xyz - world);
         let lit = diffuse_light(normalize(segment.normal), to_eye, key_light(to_eye));

@@ -1,10 +1,10 @@
 //! The scene as the GPU takes it: segment instances for lines and markers, triangles for the
 //! arrowheads, the octagon the sphere is drawn on, and the uniforms. Pure, so tested without a GPU.
 
+use super::draw_order::{self, Drawn, Projection, SceneDraws};
 use crate::scene::{Cone, MARKER_LIFT, Scene};
 use bytemuck::{Pod, Zeroable};
 use glam::{DMat4, DVec3};
-use std::ops::Range;
 
 /// One segment of a thick line (or a round marker, when `p0 == p1`); see `lines.wgsl`.
 #[repr(C)]
@@ -101,33 +101,6 @@ pub fn globals(scene: &Scene, view: ViewRect) -> Globals {
     }
 }
 
-/// What the 3D pass draws, in the order it draws it (farthest first; see `scene_draws`).
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct SceneDraws {
-    pub segments: Vec<SegmentInstance>,
-    pub cone_vertices: Vec<MeshVertex>,
-    pub steps: Vec<DrawStep>,
-}
-
-/// One draw call of the 3D pass.
-#[derive(Clone, Debug, PartialEq)]
-pub enum DrawStep {
-    /// These instances of `SceneDraws::segments`, marking the stencil with `mark` where they
-    /// draw: 0 for lines and markers, an arrowhead's own mark (1 to 255) for its outline.
-    Segments { instances: Range<u32>, mark: u8 },
-    /// These vertices of `SceneDraws::cone_vertices`: one arrowhead's fill, drawn right after
-    /// its outline, where the stencil is not its `mark`.
-    Cone { vertices: Range<u32>, mark: u8 },
-}
-
-/// One thing to sort by its distance from the eye.
-enum Drawn {
-    /// Segments drawn together, in this order.
-    Segments(Vec<SegmentInstance>),
-    /// An arrowhead: its outline, then its fill.
-    Cone(Vec<SegmentInstance>, Vec<MeshVertex>),
-}
-
 /// Every polyline's segments, every arrowhead, every marker (an outline in the background
 /// colour under each, so points read on top of lines), farthest from the eye first: where
 /// two lines cross, the nearer one's anti-aliased fringe then blends over the farther one,
@@ -135,7 +108,8 @@ enum Drawn {
 /// over whatever lies behind it and marks its own pixels in the stencil; its fill, drawn
 /// straight after, then covers only the pixels more than half a pixel inside the outline,
 /// so its edge is anti-aliased by its coverage alone, with no multisampling.
-pub fn scene_draws(scene: &Scene, pixels_per_point: f32) -> SceneDraws {
+pub fn scene_draws(scene: &Scene, view: ViewRect) -> SceneDraws {
+    let pixels_per_point = view.pixels_per_point;
     let eye = scene.eye;
     let mut drawn: Vec<(f64, Drawn)> = Vec::new();
     for line in &scene.lines {
@@ -213,34 +187,11 @@ pub fn scene_draws(scene: &Scene, pixels_per_point: f32) -> SceneDraws {
     }
     // The sort is stable: a marker stays over its own ring.
     drawn.sort_by(|a, b| b.0.total_cmp(&a.0));
-    let mut draws = SceneDraws::default();
-    let mut run_start = 0;
-    let mut cones = 0usize;
-    for (_, item) in drawn {
-        match item {
-            Drawn::Segments(segments) => draws.segments.extend(segments),
-            Drawn::Cone(outline, fill) => {
-                // Marks 1 to 255 in turn: a fill only ever meets its own outline's mark and
-                // the 0 of lines, or the mark of an outline 255 arrowheads before.
-                let mark = (cones % 255 + 1) as u8;
-                cones += 1;
-                draws.end_segment_run(&mut run_start, 0);
-                draws.segments.extend(outline);
-                draws.end_segment_run(&mut run_start, mark);
-                let first = draws.cone_vertices.len() as u32;
-                draws.cone_vertices.extend(fill);
-                let end = draws.cone_vertices.len() as u32;
-                if end > first {
-                    draws.steps.push(DrawStep::Cone {
-                        vertices: first..end,
-                        mark,
-                    });
-                }
-            }
-        }
-    }
-    draws.end_segment_run(&mut run_start, 0);
-    draws
+    let projection = Projection {
+        clip_from_world: scene.clip_from_world,
+        size: view.size,
+    };
+    draw_order::assemble(drawn.into_iter().map(|(_, d)| d).collect(), &projection)
 }
 
 /// Lines whose ends lie at one radius this close above the unit sphere lie on it (as
@@ -266,21 +217,6 @@ fn sorted_stretch(segments: Vec<(f64, SegmentInstance)>) -> (f64, Drawn) {
         mean,
         Drawn::Segments(segments.into_iter().map(|(_, s)| s).collect()),
     )
-}
-
-impl SceneDraws {
-    /// Ends the run of segments that began at `*start` with a draw of them marking `mark`
-    /// (none if the run is empty).
-    fn end_segment_run(&mut self, start: &mut u32, mark: u8) {
-        let end = self.segments.len() as u32;
-        if end > *start {
-            self.steps.push(DrawStep::Segments {
-                instances: *start..end,
-                mark,
-            });
-        }
-        *start = end;
-    }
 }
 
 /// The sides of an arrowhead's mesh.
@@ -508,7 +444,7 @@ mod tests {
     #[test]
     fn segments_carry_dash_distance_along_the_line() {
         let scene = build_scene(&Params::default(), 1.0);
-        let segs = scene_draws(&scene, 2.0).segments;
+        let segs = scene_draws(&scene, ViewRect::whole(800, 600, 2.0)).segments;
         let total: usize = scene.lines.iter().map(|l| l.points.len() - 1).sum();
         let outlines: usize = scene
             .cones
@@ -539,11 +475,12 @@ mod tests {
     }
 
     #[test]
-    fn lines_markers_and_arrowheads_are_drawn_farthest_first_each_fill_after_its_outline() {
+    fn lines_and_markers_are_drawn_farthest_first_each_fill_after_its_outline() {
+        use crate::render::draw_order::DrawStep;
         let mut params = Params::default();
         params.show.set(crate::scene::Element::Gimbal, true);
         let scene = build_scene(&params, 4.0 / 3.0);
-        let draws = scene_draws(&scene, 1.0);
+        let draws = scene_draws(&scene, ViewRect::whole(800, 600, 1.0));
         let eye = scene.eye.as_vec3();
         let from_eye = |p: [f32; 3]| glam::Vec3::from(p).distance_squared(eye);
         let middle = |s: &SegmentInstance| {
@@ -586,19 +523,22 @@ mod tests {
                     );
                     vertices_drawn = vertices.end;
                     assert_eq!(Some(*mark), last_outline_mark.take(), "after its outline");
-                    let fill = &draws.cone_vertices[vertices.start as usize..vertices.end as usize];
-                    let cone = scene
-                        .cones
-                        .iter()
-                        .find(|c| fill[2].position == f32x3(c.apex))
-                        .expect("an arrowhead of the scene");
-                    distances.push(from_eye(f32x3((cone.apex + cone.base) / 2.0)));
                 }
             }
         }
         assert_eq!(segments_drawn as usize, draws.segments.len());
         assert_eq!(vertices_drawn as usize, draws.cone_vertices.len());
         assert!(scene.cones.len() > 3);
+        let batches = draws
+            .steps
+            .iter()
+            .filter(|s| matches!(s, DrawStep::Cone { .. }))
+            .count();
+        assert!(
+            batches < scene.cones.len(),
+            "arrowheads gathered into few draws: {batches} for {}",
+            scene.cones.len()
+        );
         // (Measured here in f32, sorted in f64.)
         assert!(
             distances.windows(2).all(|w| w[0] >= w[1] - 1e-5),
@@ -620,7 +560,7 @@ mod tests {
         params.show.set(crate::scene::Element::Interpolation, true);
         params.interpolation_from = glam::DMat3::from_rotation_z(0.3);
         let scene = build_scene(&params, 4.0 / 3.0);
-        let draws = scene_draws(&scene, 1.0);
+        let draws = scene_draws(&scene, ViewRect::whole(800, 600, 1.0));
         let on: Vec<&SegmentInstance> = draws
             .segments
             .iter()

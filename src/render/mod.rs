@@ -3,6 +3,7 @@
 
 pub mod blit;
 pub mod draw_data;
+pub mod draw_order;
 pub mod egui_painter;
 pub mod figure;
 pub mod fonts;

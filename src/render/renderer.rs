@@ -6,9 +6,8 @@
 //! behind the sphere is seen through it, dimmed.
 
 use super::DEPTH_FORMAT;
-use super::draw_data::{
-    self, DrawStep, Globals, MeshVertex, SegmentInstance, SphereCorner, ViewRect,
-};
+use super::draw_data::{self, Globals, MeshVertex, SegmentInstance, SphereCorner, ViewRect};
+use super::draw_order::DrawStep;
 use crate::scene::Scene;
 
 /// A vertex buffer that grows as needed and is rewritten only when its contents change.
@@ -113,6 +112,8 @@ struct PipelineSpec<'a> {
     label: &'static str,
     module: &'a wgpu::ShaderModule,
     buffer: wgpu::VertexBufferLayout<'a>,
+    /// A list of triangles, or for the lines a strip (each instance's quad its own).
+    topology: wgpu::PrimitiveTopology,
     cull_mode: Option<wgpu::Face>,
     depth_write: bool,
     blend: Option<wgpu::BlendState>,
@@ -171,7 +172,7 @@ fn pipeline(
             buffers: &[Some(spec.buffer)],
         },
         primitive: wgpu::PrimitiveState {
-            topology: wgpu::PrimitiveTopology::TriangleList,
+            topology: spec.topology,
             cull_mode: spec.cull_mode,
             ..Default::default()
         },
@@ -273,6 +274,7 @@ impl Renderer {
                         label: "lines",
                         module: &lines_module,
                         buffer: segment_layout,
+                        topology: wgpu::PrimitiveTopology::TriangleStrip,
                         cull_mode: None,
                         depth_write: true,
                         blend: Some(blend()),
@@ -289,6 +291,7 @@ impl Renderer {
                     label: "cones",
                     module: &mesh_module,
                     buffer: mesh_layout,
+                    topology: wgpu::PrimitiveTopology::TriangleList,
                     cull_mode: None,
                     depth_write: true,
                     blend: None,
@@ -303,6 +306,7 @@ impl Renderer {
                 PipelineSpec {
                     label: "sphere",
                     module: &sphere_module,
+                    topology: wgpu::PrimitiveTopology::TriangleList,
                     buffer: wgpu::VertexBufferLayout {
                         array_stride: std::mem::size_of::<SphereCorner>() as u64,
                         step_mode: wgpu::VertexStepMode::Vertex,
@@ -351,7 +355,7 @@ impl Renderer {
             None => Vec::new(),
         };
         self.sphere_fan.update(device, queue, sphere);
-        let draws = draw_data::scene_draws(scene, view.pixels_per_point);
+        let draws = draw_data::scene_draws(scene, view);
         self.segments.update(device, queue, draws.segments);
         self.cone_vertices
             .update(device, queue, draws.cone_vertices);
@@ -367,7 +371,7 @@ impl Renderer {
                     pass.set_pipeline(&self.lines);
                     pass.set_stencil_reference(u32::from(*mark));
                     pass.set_vertex_buffer(0, self.segments.slice());
-                    pass.draw(0..6, instances.clone());
+                    pass.draw(0..4, instances.clone());
                 }
                 DrawStep::Cone { vertices, mark } => {
                     pass.set_pipeline(&self.cones);
