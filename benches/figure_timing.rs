@@ -14,11 +14,11 @@ fn ms(start: Instant) -> f64 {
 }
 
 fn main() {
-    let (w, h) = std::env::var("FT_SIZE")
+    let (w, h) = std::env::var("FIGURE_SIZE")
         .ok()
         .and_then(|s| {
-            let (a, b) = s.split_once("x")?;
-            Some((a.parse().ok()?, b.parse().ok()?))
+            let (w, h) = s.split_once('x')?;
+            Some((w.parse().ok()?, h.parse().ok()?))
         })
         .unwrap_or((1600, 1200));
     let t = Instant::now();
