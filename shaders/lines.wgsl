@@ -117,8 +117,7 @@ fn vs_main(@builtin(vertex_index) index: u32, segment: Segment) -> VertexOutput 
     }
     let normal = vec2<f32>(-dir.y, dir.x);
     let reach = segment.style.x + 1.0;
-    let caps = segment.caps;
-    let cap = mix(caps.x, caps.y, corner.x);
+    let cap = mix(segment.caps.x, segment.caps.y, corner.x);
     let outline_edge = dot(segment.normal, segment.normal) > 0.0;
     // The neighbours in pixels, projected only where they are used (vertex work is a large
     // share of a frame on a software rasteriser): an outline's edge needs both, a line's
@@ -164,17 +163,17 @@ fn vs_main(@builtin(vertex_index) index: u32, segment: Segment) -> VertexOutput 
             inside = dot(before - a, normal);
         }
         out.edge = vec2<f32>(1.0, select(-1.0, 1.0, inside >= 0.0));
-        if caps.x > 0.5 {
+        if segment.caps.x > 0.5 {
             out.corner_split = vec4<f32>(direction(before, a) + dir, out.corner_split.zw);
         }
-        if caps.y > 0.5 {
+        if segment.caps.y > 0.5 {
             out.corner_split = vec4<f32>(out.corner_split.xy, dir + direction(b, after));
         }
     }
     out.a = a;
     out.b = b;
     out.style = segment.style;
-    out.caps = caps;
+    out.caps = segment.caps;
     let r0 = length(segment.p0);
     let r1 = length(segment.p1);
     out.on_sphere = 0.0;

@@ -107,7 +107,8 @@ pub fn globals(scene: &Scene, view: ViewRect) -> Globals {
 /// rather than its depth cutting a notch into it. An arrowhead's outline blends its edge
 /// over whatever lies behind it and marks its own pixels in the stencil; its fill, drawn
 /// straight after, then covers only the pixels more than half a pixel inside the outline,
-/// so its edge is anti-aliased by its coverage alone, with no multisampling.
+/// so its edge is anti-aliased by its coverage alone, with no multisampling. (An arrowhead
+/// may wait for the next one past lines that do not overlap it: `draw_order::assemble`.)
 pub fn scene_draws(scene: &Scene, view: ViewRect) -> SceneDraws {
     let pixels_per_point = view.pixels_per_point;
     let eye = scene.eye;
