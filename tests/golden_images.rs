@@ -210,6 +210,8 @@ fn averaged(big: &image::RgbaImage, factor: u32) -> image::RgbaImage {
 fn one_sample_is_as_good_as_4x_msaa_against_a_16x_reference() {
     /// The share of the pixels by which one sample may be off more often than 4×.
     const ONE_SAMPLE_SLACK: f64 = 0.00005;
+    /// 4× MSAA's share on the lecture example when issue 8 was filed.
+    const ISSUE_4X_LECTURE_EXAMPLE: f64 = 0.0037;
     let mut report = Vec::new();
     let mut failed = false;
     for (backend, mut renderer) in renderers() {
@@ -250,6 +252,8 @@ fn one_sample_is_as_good_as_4x_msaa_against_a_16x_reference() {
                 e4 * 100.0
             ));
             failed |= e1 > e4 + ONE_SAMPLE_SLACK;
+            // And below what 4× MSAA was when the issue measured it.
+            failed |= name == "lecture-example" && e1 > ISSUE_4X_LECTURE_EXAMPLE;
         }
     }
     println!("{}", report.join("\n"));
