@@ -33,10 +33,15 @@ fn fs_main(in: Varyings) -> @location(0) vec4<f32> {
     return texel_at(in.uv);
 }
 
-// The sRGB transfer function, channel by channel.
+// The sRGB transfer function, channel by channel: above the linear toe, a degree-5
+// polynomial in √x, fitted to 1.055 x^(1/2.4) − 0.055 (within 0.09 of a level over
+// 0.0031308..1, so every byte read from the picture is written back unchanged). `pow`
+// costs llvmpipe a log and an exp per channel: 2 ms of a 1280×720 frame.
 fn encode_srgb(linear: vec3<f32>) -> vec3<f32> {
     let low = linear * 12.92;
-    let high = 1.055 * pow(linear, vec3<f32>(1.0 / 2.4)) - 0.055;
+    let t = sqrt(linear);
+    let high = -0.040107451 + t * (1.517923 + t * (-1.4024956 + t * (2.0308325
+        + t * (-1.6227846 + t * 0.51695871))));
     return select(high, low, linear <= vec3<f32>(0.0031308));
 }
 
