@@ -52,7 +52,7 @@ fn blitted_through_the_encoding_shader(gpu: &GpuContext) -> Vec<u8> {
     {
         let frame_view = frame.create_view(&Default::default());
         let mut pass = clearing_pass(&mut encoder, &frame_view, None, None, [0.0; 4]);
-        blit.draw(&mut pass, &source, [0, 0], size);
+        blit.draw(&mut pass, &source, [0, 0], size, [0, 0, size[0], size[1]]);
     }
     queue.submit([encoder.finish()]);
     read_texture(device, queue, &frame, size[0], size[1], &mut None).expect("read back")

@@ -18,6 +18,7 @@ use crate::render::labels::paint_labels;
 use crate::render::offscreen::texture;
 use crate::render::passes::clearing_pass;
 use crate::render::{COLOR_FORMAT, DEPTH_FORMAT, GpuContext, PLAIN_FORMAT, Renderer};
+use crate::scene::palette::srgb8;
 use crate::scene::{Params, Scene, build_scene};
 
 /// What the frame's 3D pass draws: recorded by the UI pass, drawn by `encode`.
@@ -42,6 +43,10 @@ struct Picture {
     size: [u32; 2],
     /// The request its still frame was drawn for; `None` until drawn, or after a quick one.
     holds: Option<ViewRequest>,
+    /// Where its last 3D pass drew (x, y, width, height): the rest is background, which the
+    /// frame's clear already holds, so only this part is blitted (on a software rasteriser
+    /// the blit costs by the pixel: 3 ms for all of a 880×720 view).
+    painted: [u32; 4],
 }
 
 pub struct ViewPane {
@@ -53,8 +58,13 @@ pub struct ViewPane {
     last: Option<(Params, [u32; 4], f32)>,
     /// The format the blit reads the picture in, where it is not the picture's own.
     plain_view: Option<wgpu::TextureFormat>,
+    /// Whether the frames are sRGB (they take the background in linear light, as the
+    /// picture does) or plain (they take it encoded).
+    srgb_frame: bool,
     /// How many 3D passes it has drawn (quick and still ones).
     passes_drawn: u64,
+    /// Blits all of the picture, not only where it was drawn (to test that the two agree).
+    blit_whole: bool,
 }
 
 fn attachment(
@@ -88,10 +98,12 @@ impl ViewPane {
             still: Renderer::new(device, still_samples, COLOR_FORMAT),
             blit: Blit::new(device, format, plain_view.is_some()),
             plain_view,
+            srgb_frame: format.is_srgb(),
             picture: None,
             request: None,
             last: None,
             passes_drawn: 0,
+            blit_whole: false,
         }
     }
 
@@ -184,6 +196,7 @@ impl ViewPane {
                 }),
                 size: [w, h],
                 holds: None,
+                painted: [0, 0, w, h],
             });
         }
         let picture = self.picture.as_mut().expect("just made");
@@ -200,6 +213,7 @@ impl ViewPane {
             self.moving.draw(&mut pass);
             drop(pass);
             self.passes_drawn += 1;
+            picture.painted = self.moving.painted();
             // At one sample the quick frame is the still frame too: nothing to refine.
             picture.holds = (samples == 1).then(|| ViewRequest {
                 full: true,
@@ -215,10 +229,22 @@ impl ViewPane {
             self.still.draw(&mut pass);
             drop(pass);
             self.passes_drawn += 1;
+            picture.painted = self.still.painted();
             picture.holds = Some(request.clone());
         }
-        let mut pass = clearing_pass(encoder, &target_view, None, None, background);
-        self.blit.draw(&mut pass, &picture.source, [x, y], [w, h]);
+        let frame_background = if self.srgb_frame {
+            background
+        } else {
+            srgb8(background).map(|byte| f32::from(byte) / 255.0)
+        };
+        let mut pass = clearing_pass(encoder, &target_view, None, None, frame_background);
+        let only = if self.blit_whole {
+            [0, 0, w, h]
+        } else {
+            picture.painted
+        };
+        self.blit
+            .draw(&mut pass, &picture.source, [x, y], [w, h], only);
     }
 }
 
@@ -246,6 +272,85 @@ mod tests {
             gpu.queue.submit([encoder.finish()]);
         }
         pane.passes_drawn
+    }
+
+    /// The frame a pane draws for `params` at `size`, read back; `blit_whole`: all of the
+    /// picture blitted, not only where it was drawn.
+    fn frame_bytes(
+        gpu: &GpuContext,
+        format: wgpu::TextureFormat,
+        params: &Params,
+        blit_whole: bool,
+    ) -> (Vec<u8>, [u32; 4]) {
+        let size = [240, 180];
+        let mut pane = ViewPane::new(gpu, format, 1);
+        pane.blit_whole = blit_whole;
+        let target = crate::app::studio::frame_texture(&gpu.device, format, size);
+        // The view beside a panel, as in the window.
+        let rect = [40, 0, 200, 180];
+        pane.request = Some(ViewRequest {
+            scene: build_scene(params, 200.0 / 180.0),
+            rect,
+            pixels_per_point: 1.0,
+            full: false,
+        });
+        let mut encoder = gpu.device.create_command_encoder(&Default::default());
+        pane.encode(gpu, &mut encoder, &target, size);
+        gpu.queue.submit([encoder.finish()]);
+        let bytes = crate::render::offscreen::read_texture(
+            &gpu.device,
+            &gpu.queue,
+            &target,
+            size[0],
+            size[1],
+            &mut None,
+        )
+        .expect("read back");
+        let painted = pane.picture.expect("drawn").painted;
+        (bytes, painted)
+    }
+
+    #[test]
+    fn blitting_only_where_the_view_was_drawn_changes_no_pixel() {
+        use crate::scene::params::Background;
+        let mut tried = 0;
+        for backends in [wgpu::Backends::GL, wgpu::Backends::VULKAN] {
+            let Ok(gpu) = GpuContext::headless_on(&[backends]) else {
+                continue;
+            };
+            tried += 1;
+            let dark = Params {
+                background: Background::Dark,
+                ..Params::default()
+            };
+            let mut near = Params::default();
+            near.camera.distance = 2.6;
+            for format in [
+                wgpu::TextureFormat::Rgba8Unorm,
+                wgpu::TextureFormat::Rgba8UnormSrgb,
+            ] {
+                for (name, params) in [
+                    ("default", Params::default()),
+                    ("dark", dark),
+                    ("near", near),
+                ] {
+                    let (whole, _) = frame_bytes(&gpu, format, &params, true);
+                    let (part, painted) = frame_bytes(&gpu, format, &params, false);
+                    let differing = whole.iter().zip(&part).filter(|(a, b)| a != b).count();
+                    assert_eq!(
+                        differing, 0,
+                        "{backends:?} {format:?} {name}: {differing} bytes differ (painted {painted:?})"
+                    );
+                    if name != "near" {
+                        assert!(
+                            painted[2] * painted[3] < 200 * 180 * 9 / 10,
+                            "{name}: the painted box {painted:?} should leave some of the view out"
+                        );
+                    }
+                }
+            }
+        }
+        assert!(tried > 0, "no adapter on GL or Vulkan");
     }
 
     #[test]

@@ -94,18 +94,25 @@ impl Blit {
         }
     }
 
-    /// Draws `source` into `pass` at `origin`, `size` pixels (the picture's own size).
+    /// Draws `source` into `pass` at `origin`, `size` pixels (the picture's own size); only
+    /// its part `only` (x, y, width, height within the picture).
     pub fn draw(
         &self,
         pass: &mut wgpu::RenderPass<'_>,
         source: &BlitSource,
         origin: [u32; 2],
         size: [u32; 2],
+        only: [u32; 4],
     ) {
         let [x, y] = origin;
         let [w, h] = size;
+        let [left, top] = [only[0].min(w), only[1].min(h)];
+        let [width, height] = [only[2].min(w - left), only[3].min(h - top)];
+        if width == 0 || height == 0 {
+            return;
+        }
         pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
-        pass.set_scissor_rect(x, y, w, h);
+        pass.set_scissor_rect(x + left, y + top, width, height);
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &source.bind_group, &[]);
         pass.draw(0..3, 0..1);

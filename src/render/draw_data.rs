@@ -192,8 +192,18 @@ pub fn scene_draws(scene: &Scene, view: ViewRect) -> SceneDraws {
         clip_from_world: scene.clip_from_world,
         size: view.size,
     };
-    draw_order::assemble(drawn.into_iter().map(|(_, d)| d).collect(), &projection)
+    let mut draws = draw_order::assemble(drawn.into_iter().map(|(_, d)| d).collect(), &projection);
+    if scene.sphere.is_some() {
+        // `sphere.wgsl` moves each corner this far out, and its rim fades within them.
+        let corners = sphere_fan(scene).into_iter();
+        let sphere = projection.points_box(corners.map(|c| (c.position, SPHERE_CORNER_PUSH + 2.0)));
+        draws.painted = draws.painted.union(&sphere);
+    }
+    draws
 }
+
+/// How far (pixels) `sphere.wgsl` moves each corner of the sphere's octagon outwards.
+const SPHERE_CORNER_PUSH: f64 = 2.5;
 
 /// Lines whose ends lie at one radius this close above the unit sphere lie on it (as
 /// `lines.wgsl` takes them).

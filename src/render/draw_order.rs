@@ -1,7 +1,8 @@
 //! The order of the 3D pass's draws: farthest first, each arrowhead's outline right before
 //! its fill, and arrowheads that nothing drawn between them overlaps on screen gathered into
 //! one outline draw and one fill draw (each draw call costs on wgpu's GL backend: 37 draws
-//! for the lecture's figure took 7 % of a dragged frame there).
+//! for the lecture's figure took 7 % of a dragged frame there). And the box on screen that
+//! all of it lies in, outside which the view holds only its background.
 
 use super::draw_data::{MeshVertex, SegmentInstance};
 use glam::{DMat4, DVec2, DVec3};
@@ -13,6 +14,8 @@ pub struct SceneDraws {
     pub segments: Vec<SegmentInstance>,
     pub cone_vertices: Vec<MeshVertex>,
     pub steps: Vec<DrawStep>,
+    /// Where every pixel they draw lies (an arrowhead's fill lies inside its outline).
+    pub painted: ScreenBox,
 }
 
 /// One draw call of the 3D pass.
@@ -42,11 +45,39 @@ pub struct ScreenBox {
     max: DVec2,
 }
 
+impl Default for ScreenBox {
+    /// The empty box.
+    fn default() -> ScreenBox {
+        ScreenBox {
+            min: DVec2::splat(f64::INFINITY),
+            max: DVec2::splat(f64::NEG_INFINITY),
+        }
+    }
+}
+
 impl ScreenBox {
     const EVERYWHERE: ScreenBox = ScreenBox {
         min: DVec2::splat(f64::NEG_INFINITY),
         max: DVec2::splat(f64::INFINITY),
     };
+
+    /// The smallest box holding both.
+    pub fn union(&self, other: &ScreenBox) -> ScreenBox {
+        ScreenBox {
+            min: self.min.min(other.min),
+            max: self.max.max(other.max),
+        }
+    }
+
+    /// The whole pixels of a view of `size` that this box touches, as x, y, width, height
+    /// (nothing: width and height 0).
+    pub fn pixels_within(&self, size: [u32; 2]) -> [u32; 4] {
+        let limit = DVec2::new(f64::from(size[0]), f64::from(size[1]));
+        let min = self.min.floor().clamp(DVec2::ZERO, limit);
+        let max = self.max.ceil().clamp(DVec2::ZERO, limit).max(min);
+        let [x0, y0, x1, y1] = [min.x, min.y, max.x, max.y].map(|v| v as u32);
+        [x0, y0, x1 - x0, y1 - y0]
+    }
 
     pub fn overlaps(&self, other: &ScreenBox) -> bool {
         self.min.x <= other.max.x
@@ -112,19 +143,22 @@ impl Projection {
     /// The box every pixel of these segments lies in (their quads reach their half width
     /// and one pixel more).
     fn segments_box(&self, segments: &[SegmentInstance]) -> ScreenBox {
-        let mut found = ScreenBox {
-            min: DVec2::splat(f64::INFINITY),
-            max: DVec2::splat(f64::NEG_INFINITY),
-        };
-        for segment in segments {
+        let reached = segments.iter().flat_map(|segment| {
             let reach = f64::from(segment.style[0]) + 2.0;
-            for p in [segment.p0, segment.p1] {
-                let Some(at) = self.pixel(p) else {
-                    return ScreenBox::EVERYWHERE;
-                };
-                found.min = found.min.min(at - reach);
-                found.max = found.max.max(at + reach);
-            }
+            [(segment.p0, reach), (segment.p1, reach)]
+        });
+        self.points_box(reached)
+    }
+
+    /// The box holding a square of half side `reach` pixels round each of these points.
+    pub fn points_box(&self, points: impl IntoIterator<Item = ([f32; 3], f64)>) -> ScreenBox {
+        let mut found = ScreenBox::default();
+        for (p, reach) in points {
+            let Some(at) = self.pixel(p) else {
+                return ScreenBox::EVERYWHERE;
+            };
+            found.min = found.min.min(at - reach);
+            found.max = found.max.max(at + reach);
         }
         found
     }
@@ -164,6 +198,10 @@ pub fn assemble(drawn: Vec<Drawn>, projection: &Projection) -> SceneDraws {
     }
     draws.flush(&mut batch, &mut run_start, &mut batches);
     draws.end_segment_run(&mut run_start, 0);
+    let fills = draws.cone_vertices.iter().map(|v| (v.position, 2.0));
+    draws.painted = projection
+        .segments_box(&draws.segments)
+        .union(&projection.points_box(fills));
     draws
 }
 
@@ -296,6 +334,34 @@ mod tests {
             })
             .collect();
         assert_eq!(marks, [1, 1, 2, 2]);
+    }
+
+    #[test]
+    fn a_box_covers_the_whole_pixels_it_touches_within_the_view() {
+        let touched = ScreenBox {
+            min: DVec2::new(-3.2, 5.5),
+            max: DVec2::new(10.1, 300.0),
+        };
+        assert_eq!(touched.pixels_within([100, 200]), [0, 5, 11, 195]);
+        assert_eq!(ScreenBox::default().pixels_within([100, 200])[2..], [0, 0]);
+        assert_eq!(
+            ScreenBox::EVERYWHERE.pixels_within([100, 200]),
+            [0, 0, 100, 200]
+        );
+        // Everything drawn is inside: a line's quad and an arrowhead's fill.
+        let draws = assemble(
+            vec![
+                cone([0.5, 0.5, 0.0]),
+                Drawn::Segments(vec![segment([-0.5, 0.0, 0.0], [0.0, 0.0, 0.0])]),
+            ],
+            &projection(),
+        );
+        let [x, y, w, h] = draws.painted.pixels_within([200, 200]);
+        assert!(
+            x <= 48 && x + w >= 152 && y <= 47 && y + h >= 102,
+            "{:?}",
+            [x, y, w, h]
+        );
     }
 
     #[test]

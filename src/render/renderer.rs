@@ -75,6 +75,8 @@ pub struct Renderer {
     steps: Vec<DrawStep>,
     /// The octagon the sphere is drawn on (empty when the sphere is hidden).
     sphere_fan: DynamicBuffer<SphereCorner>,
+    /// Where in the view the prepared scene draws: x, y, width, height in pixels.
+    painted: [u32; 4],
     pub sample_count: u32,
 }
 
@@ -335,6 +337,7 @@ impl Renderer {
             cone_vertices: DynamicBuffer::new(device, "cones"),
             steps: Vec::new(),
             sphere_fan: DynamicBuffer::new(device, "sphere"),
+            painted: [0; 4],
             sample_count,
         }
     }
@@ -360,6 +363,13 @@ impl Renderer {
         self.cone_vertices
             .update(device, queue, draws.cone_vertices);
         self.steps = draws.steps;
+        self.painted = draws.painted.pixels_within(view.size);
+    }
+
+    /// The rectangle of the view (x, y, width, height in pixels) that holds every pixel the
+    /// prepared scene draws: outside it the view shows only its background.
+    pub fn painted(&self) -> [u32; 4] {
+        self.painted
     }
 
     /// Records the draw calls of the prepared scene.
