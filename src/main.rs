@@ -6,6 +6,7 @@ use eulerlab::cli::{Cli, run};
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
+    eulerlab::huge_pages::restart_with_huge_pages();
     quiet_vulkan_device_select();
     // SAFETY: first thing in main, before any other thread exists.
     unsafe { eulerlab::render::vulkan_drivers::open_only_the_software_driver_without_a_gpu() };

@@ -309,3 +309,50 @@ fn readme_render_examples_work() {
         assert!(dir.path().join(png).is_file(), "{args:?} wrote {png}");
     }
 }
+
+/// The program starts itself again with glibc's huge-page tunable (`eulerlab::huge_pages`)
+/// and its own arguments: seen in its environment while it renders a batch, which then
+/// succeeds as ever. (glibc rewrites that variable in place where it holds several
+/// tunables, so that the user's are kept is tested on `tunables_with_huge_pages`.)
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
+#[test]
+fn the_program_runs_with_huge_pages_asked_of_glibc() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("batch.toml");
+    let figures: String = (0..40)
+        .map(|i| format!("\n[[figure]]\nname = \"f{i:02}\"\nzyz = \"{i},20,30\"\n"))
+        .collect();
+    std::fs::write(&scene, format!("size = \"64x48\"\n{figures}")).unwrap();
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_eulerlab"))
+        .args([
+            "render",
+            "--scene",
+            arg(&scene),
+            "--out-dir",
+            arg(dir.path()),
+        ])
+        .env_remove("GLIBC_TUNABLES")
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let environ = format!("/proc/{}/environ", child.id());
+    let tunables_of = |bytes: &[u8]| {
+        bytes
+            .split(|&b| b == 0)
+            .find_map(|entry| entry.strip_prefix(b"GLIBC_TUNABLES="))
+            .map(|v| String::from_utf8_lossy(v).into_owned())
+    };
+    let mut seen = None;
+    while child.try_wait().unwrap().is_none() {
+        let now = std::fs::read(&environ).ok().and_then(|b| tunables_of(&b));
+        if now.as_ref().is_some_and(|v| v.contains("hugetlb")) {
+            seen = now;
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(1));
+    }
+    assert!(child.wait().unwrap().success());
+    assert_eq!(seen.as_deref(), Some("glibc.malloc.hugetlb=1"));
+    assert_eq!(files_in(dir.path()).len(), 41, "40 figures and the scene");
+}
