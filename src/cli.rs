@@ -4,6 +4,7 @@ use crate::convert::ConvertReport;
 use crate::export::atomic::check_writable;
 use crate::export::batch::render_batch;
 use crate::export::figure::{Destination, LazyRenderer, render_figure};
+use crate::figure_format::OutputFormat;
 use crate::input::figure_options::FigureOptions;
 use crate::input::rotation::{AngleUnit, RotationArgs};
 use crate::input::{Origin, SceneFile};
@@ -47,6 +48,26 @@ impl Failure {
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
+}
+
+impl Cli {
+    /// Whether this run draws raster images on the GPU (a PNG, GIF or APNG figure, a scene
+    /// file's batch, the window): what huge pages speed up (`crate::huge_pages`), where the
+    /// text commands and vector figures would only pay for the restart.
+    pub fn draws_raster_images(&self) -> bool {
+        match &self.command {
+            Some(Command::Convert(_) | Command::Interpolate(_)) => false,
+            Some(Command::Render(args)) => {
+                let format = match (&args.figure.format, args.out.as_deref()) {
+                    (Some(name), _) => name.parse::<OutputFormat>().ok(),
+                    (None, Some(out)) => OutputFormat::from_path(out).ok(),
+                    (None, None) => None,
+                };
+                args.scene.is_some() || format.is_some_and(|f| !f.is_vector())
+            }
+            Some(Command::View(_) | Command::Lesson(_) | Command::Practice(_)) | None => true,
+        }
+    }
 }
 
 #[derive(Debug, Subcommand)]
@@ -478,4 +499,41 @@ fn practice(args: &PracticeArgs) -> Result<(), Failure> {
     let (kinds, seed) = practice_set(args).map_err(Failure::input)?;
     let practice = crate::ui::practice::PracticeState::new(&kinds, seed);
     open_window(crate::ui::PanelState::practising(practice), &args.window)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::Parser;
+
+    fn draws(args: &[&str]) -> bool {
+        let cli = Cli::try_parse_from(std::iter::once("eulerlab").chain(args.iter().copied()))
+            .unwrap_or_else(|e| panic!("{args:?}: {e}"));
+        cli.draws_raster_images()
+    }
+
+    #[test]
+    fn only_runs_that_draw_raster_images_start_again_with_huge_pages() {
+        for raster in [
+            &[][..],
+            &["view"],
+            &["render", "-o", "a.png"],
+            &["render", "-o", "a.gif", "--animate", "construction"],
+            &["render", "--scene", "s.toml"],
+            &["lesson"],
+        ] {
+            assert!(draws(raster), "{raster:?}");
+        }
+        for text_or_vector in [
+            &["convert", "--zyz", "30,45,60"][..],
+            &["interpolate", "--from", "ZYZ:0,0,0", "--to", "ZYZ:0,90,0"],
+            &["render", "-o", "a.svg"],
+            &["render", "-o", "a.pdf"],
+            &["render", "-o", "a.tex"],
+            &["render", "-o", "a.png", "--format", "svg"],
+            &["render"],
+        ] {
+            assert!(!draws(text_or_vector), "{text_or_vector:?}");
+        }
+    }
 }

@@ -5,9 +5,10 @@
 //! gives a new block its 4 KB pages one fault at a time, zeroed: 17 000 faults in one
 //! figure, a quarter of its time on a software rasteriser (Mesa's allocations go through
 //! glibc's `malloc` as ours do). Asked for transparent huge pages (`madvise`, what most
-//! distributions' kernels grant on request), the same figure takes 8 300 faults and 9 % less
-//! time; starting again costs about a millisecond. Off Linux with glibc, and wherever the
-//! user has chosen a `hugetlb` tunable, nothing changes.
+//! distributions' kernels grant on request), the same figure takes 8 300 faults and 2–9 %
+//! less time. Starting again costs about 3 ms, so only runs that draw raster images do it
+//! (`Cli::draws_raster_images`). Off Linux with glibc, and wherever the user has chosen a
+//! `hugetlb` tunable, nothing changes.
 
 use std::ffi::{OsStr, OsString};
 
@@ -31,7 +32,7 @@ pub fn tunables_with_huge_pages(current: Option<&OsStr>) -> Option<OsString> {
 
 /// Starts this program again, with the same arguments and the tunable set, where that is
 /// needed and possible; returns (and the program goes on as it is) where it is not.
-/// Call it first thing in `main`, before any thread exists.
+/// Call it at the start of `main`, before any thread exists.
 pub fn restart_with_huge_pages() {
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
     {

@@ -6,11 +6,14 @@ use eulerlab::cli::{Cli, run};
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    eulerlab::huge_pages::restart_with_huge_pages();
+    let parsed = Cli::try_parse();
+    if parsed.as_ref().is_ok_and(Cli::draws_raster_images) {
+        eulerlab::huge_pages::restart_with_huge_pages();
+    }
     quiet_vulkan_device_select();
-    // SAFETY: first thing in main, before any other thread exists.
+    // SAFETY: first thing in main after parsing, before any other thread exists.
     unsafe { eulerlab::render::vulkan_drivers::open_only_the_software_driver_without_a_gpu() };
-    let cli = match Cli::try_parse() {
+    let cli = match parsed {
         Ok(cli) => cli,
         Err(e) => {
             return match e.kind() {
