@@ -18,14 +18,11 @@ fn every_byte() -> Vec<u8> {
 fn blitted_through_the_encoding_shader(gpu: &GpuContext) -> Vec<u8> {
     let (device, queue) = (&gpu.device, &gpu.queue);
     let size = [256, 1];
-    let picture = texture(
-        device,
+    let row = |label, format, usage| texture(device, label, size, 1, format, usage, &[]);
+    let picture = row(
         "picture",
-        size,
-        1,
         wgpu::TextureFormat::Rgba8UnormSrgb,
         wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-        &[],
     );
     queue.write_texture(
         picture.as_image_copy(),
@@ -37,14 +34,10 @@ fn blitted_through_the_encoding_shader(gpu: &GpuContext) -> Vec<u8> {
         },
         picture.size(),
     );
-    let frame = texture(
-        device,
+    let frame = row(
         "frame",
-        size,
-        1,
         wgpu::TextureFormat::Rgba8Unorm,
         wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        &[],
     );
     let blit = Blit::new(device, wgpu::TextureFormat::Rgba8Unorm, false);
     let source = blit.source(device, &picture.create_view(&Default::default()));
