@@ -43,3 +43,10 @@ fn vs_main(
 fn fs_main(in: Varyings) -> @location(0) vec4<f32> {
     return in.color * textureSample(image, image_sampler, in.uv);
 }
+
+// For triangles egui paints in one opaque colour on the atlas's white texel: the colour
+// alone, drawn without blending, which is what `fs_main` blends to there.
+@fragment
+fn fs_opaque(in: Varyings) -> @location(0) vec4<f32> {
+    return in.color;
+}

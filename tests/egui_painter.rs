@@ -2,7 +2,8 @@
 //! frames (text in the bundled font, filled and translucent shapes, a clipped scroll area, an
 //! image with nearest filtering) through both, over the same background, pixel for pixel;
 //! then a frame with new glyphs (a partial update of the font atlas) and one after the image
-//! is freed.
+//! is freed. Ours draws the panel's opaque background without blending, egui-wgpu blends
+//! everything: the two must still agree.
 
 use egui::epaint::textures::TexturesDelta;
 use eulerlab::render::egui_painter::{EguiPainter, Screen};
@@ -228,6 +229,10 @@ fn paints_what_egui_wgpu_paints() {
         assert!(
             painted(&ours, &background) > 5_000,
             "frame {index}: the frame has little on it"
+        );
+        assert!(
+            painters.ours.opaque_runs() > 0,
+            "frame {index}: the panel's background is drawn opaque, unblended"
         );
         assert!(
             largest <= 1 && differing * 1000 <= ours.len() / 4,

@@ -27,12 +27,76 @@ struct Image {
     bind_group: wgpu::BindGroup,
 }
 
-/// One mesh of the frame: its indices in the shared index buffer, under its clip rectangle.
+/// How a run of a mesh's triangles is drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Fill {
+    /// Colour times texel, blended over what is there: anything egui paints.
+    Blended,
+    /// Colour alone, not blended: triangles that egui paints in one opaque colour (on the
+    /// atlas's white texel), where the blended result is that colour exactly.
+    Opaque,
+}
+
+/// A run of one mesh: its indices in the shared index buffer, under its clip rectangle.
 struct Draw {
     image: TextureId,
     indices: Range<u32>,
     /// x, y, width, height in pixels, never empty.
     scissor: [u32; 4],
+    fill: Fill,
+}
+
+/// The least area (pixels) for which a run of opaque triangles gets a draw of its own: the
+/// panel's background and its large boxes. Smaller runs (a slider's rail, a checkbox) are
+/// drawn blended with their neighbours, which paints the same pixels in fewer draws.
+const LEAST_OPAQUE_RUN_PIXELS: f32 = 4096.0;
+
+/// Whether egui paints this vertex in one opaque colour: on the font atlas's white texel
+/// (`WHITE_UV`), with alpha 255.
+fn is_opaque_colour(vertex: &Vertex) -> bool {
+    vertex.uv == egui::epaint::WHITE_UV && vertex.color.a() == 255
+}
+
+/// A mesh's triangles (in `mesh.indices`, three at a time) as runs in egui's order, each to
+/// be drawn one way: blended, or (in runs of at least `LEAST_OPAQUE_RUN_PIXELS`) opaque.
+/// Painting the runs in this order paints what painting the whole mesh blended does: an
+/// opaque triangle on the white texel blends to its own colour.
+fn fill_runs(mesh: &egui::Mesh, pixels_per_point: f32) -> Vec<(Fill, Range<usize>)> {
+    let (triangles, _) = mesh.indices.as_chunks::<3>();
+    let is_font_atlas = mesh.texture_id == TextureId::default();
+    let mut runs: Vec<(Fill, Range<usize>, f32)> = Vec::new();
+    for (n, triangle) in triangles.iter().enumerate() {
+        let corners = (*triangle).map(|i| &mesh.vertices[i as usize]);
+        let fill = if is_font_atlas && corners.iter().all(|v| is_opaque_colour(v)) {
+            Fill::Opaque
+        } else {
+            Fill::Blended
+        };
+        let [a, b, c] = corners.map(|v| v.pos);
+        let (u, v) = (b - a, c - a);
+        let area = 0.5 * (u.x * v.y - u.y * v.x).abs() * pixels_per_point * pixels_per_point;
+        let range = 3 * n..3 * n + 3;
+        match runs.last_mut() {
+            Some((last, indices, total)) if *last == fill => {
+                indices.end = range.end;
+                *total += area;
+            }
+            _ => runs.push((fill, range, area)),
+        }
+    }
+    let mut merged: Vec<(Fill, Range<usize>)> = Vec::new();
+    for (fill, indices, area) in runs {
+        let fill = if fill == Fill::Opaque && area < LEAST_OPAQUE_RUN_PIXELS {
+            Fill::Blended
+        } else {
+            fill
+        };
+        match merged.last_mut() {
+            Some((last, run)) if *last == fill => run.end = indices.end,
+            _ => merged.push((fill, indices)),
+        }
+    }
+    merged
 }
 
 /// A buffer of one usage that grows (to the next power of two) when a frame needs more.
@@ -68,6 +132,7 @@ impl GrowingBuffer {
 
 pub struct EguiPainter {
     pipeline: wgpu::RenderPipeline,
+    opaque_pipeline: wgpu::RenderPipeline,
     screen_buffer: wgpu::Buffer,
     screen_bind_group: wgpu::BindGroup,
     image_layout: wgpu::BindGroupLayout,
@@ -171,51 +236,59 @@ impl EguiPainter {
             bind_group_layouts: &[Some(&screen_layout), Some(&image_layout)],
             immediate_size: 0,
         });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("egui"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
-                buffers: &[Some(wgpu::VertexBufferLayout {
-                    array_stride: std::mem::size_of::<Vertex>() as u64,
-                    step_mode: wgpu::VertexStepMode::Vertex,
-                    attributes: &wgpu::vertex_attr_array![
-                        0 => Float32x2, 1 => Float32x2, 2 => Unorm8x4
-                    ],
-                })],
-            },
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format,
-                    // egui's colours are premultiplied.
-                    blend: Some(wgpu::BlendState {
-                        color: wgpu::BlendComponent {
-                            src_factor: wgpu::BlendFactor::One,
-                            dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
-                            operation: wgpu::BlendOperation::Add,
-                        },
-                        alpha: wgpu::BlendComponent {
-                            src_factor: wgpu::BlendFactor::OneMinusDstAlpha,
-                            dst_factor: wgpu::BlendFactor::One,
-                            operation: wgpu::BlendOperation::Add,
-                        },
-                    }),
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
+        let pipeline_for = |entry_point: &str, blend: Option<wgpu::BlendState>| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some("egui"),
+                layout: Some(&pipeline_layout),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some("vs_main"),
+                    compilation_options: Default::default(),
+                    buffers: &[Some(wgpu::VertexBufferLayout {
+                        array_stride: std::mem::size_of::<Vertex>() as u64,
+                        step_mode: wgpu::VertexStepMode::Vertex,
+                        attributes: &wgpu::vertex_attr_array![
+                            0 => Float32x2, 1 => Float32x2, 2 => Unorm8x4
+                        ],
+                    })],
+                },
+                primitive: wgpu::PrimitiveState::default(),
+                depth_stencil: None,
+                multisample: wgpu::MultisampleState::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some(entry_point),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format,
+                        blend,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        // egui's colours are premultiplied.
+        let pipeline = pipeline_for(
+            "fs_main",
+            Some(wgpu::BlendState {
+                color: wgpu::BlendComponent {
+                    src_factor: wgpu::BlendFactor::One,
+                    dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
+                    operation: wgpu::BlendOperation::Add,
+                },
+                alpha: wgpu::BlendComponent {
+                    src_factor: wgpu::BlendFactor::OneMinusDstAlpha,
+                    dst_factor: wgpu::BlendFactor::One,
+                    operation: wgpu::BlendOperation::Add,
+                },
             }),
-            multiview_mask: None,
-            cache: None,
-        });
+        );
+        let opaque_pipeline = pipeline_for("fs_opaque", None);
         EguiPainter {
             pipeline,
+            opaque_pipeline,
             screen_buffer,
             screen_bind_group,
             image_layout,
@@ -367,16 +440,24 @@ impl EguiPainter {
             let start = indices.len() as u32;
             vertices.extend_from_slice(&mesh.vertices);
             indices.extend(mesh.indices.iter().map(|i| i + base));
-            self.draws.push(Draw {
-                image: mesh.texture_id,
-                indices: start..indices.len() as u32,
-                scissor,
-            });
+            for (fill, run) in fill_runs(mesh, screen.pixels_per_point) {
+                self.draws.push(Draw {
+                    image: mesh.texture_id,
+                    indices: start + run.start as u32..start + run.end as u32,
+                    scissor,
+                    fill,
+                });
+            }
         }
         self.vertices
             .write(device, queue, bytemuck::cast_slice(&vertices));
         self.indices
             .write(device, queue, bytemuck::cast_slice(&indices));
+    }
+
+    /// How many of the prepared frame's draws are opaque runs (see `fill_runs`).
+    pub fn opaque_runs(&self) -> usize {
+        self.draws.iter().filter(|d| d.fill == Fill::Opaque).count()
     }
 
     /// Draws the prepared meshes into `pass` (over the whole target).
@@ -387,11 +468,18 @@ impl EguiPainter {
         if self.draws.is_empty() {
             return;
         }
-        pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &self.screen_bind_group, &[]);
         pass.set_vertex_buffer(0, vertices.slice(..));
         pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
+        let mut bound = None;
         for draw in &self.draws {
+            if bound != Some(draw.fill) {
+                pass.set_pipeline(match draw.fill {
+                    Fill::Blended => &self.pipeline,
+                    Fill::Opaque => &self.opaque_pipeline,
+                });
+                bound = Some(draw.fill);
+            }
             let [x, y, w, h] = draw.scissor;
             pass.set_scissor_rect(x, y, w, h);
             pass.set_bind_group(1, &self.images[&draw.image].bind_group, &[]);
@@ -403,6 +491,63 @@ impl EguiPainter {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use egui::{Color32, Pos2, Rect, pos2};
+
+    /// A mesh on the font atlas: rectangles in order, each in its colour, on the white texel
+    /// or (for `textured`) on another texel, as a glyph is.
+    fn mesh_of(rects: &[(Rect, Color32, bool)]) -> egui::Mesh {
+        let mut mesh = egui::Mesh::default();
+        for &(rect, color, textured) in rects {
+            let uv = if textured {
+                Rect::from_min_max(pos2(0.1, 0.1), pos2(0.2, 0.2))
+            } else {
+                Rect::from_min_max(egui::epaint::WHITE_UV, egui::epaint::WHITE_UV)
+            };
+            mesh.add_rect_with_uv(rect, uv, color);
+        }
+        mesh
+    }
+
+    fn square(x: f32, side: f32) -> Rect {
+        Rect::from_min_size(Pos2::new(x, 0.0), egui::vec2(side, side))
+    }
+
+    #[test]
+    fn large_opaque_runs_are_drawn_opaque_and_everything_else_blended_in_order() {
+        let opaque = Color32::from_rgb(240, 240, 240);
+        let translucent = Color32::from_rgba_premultiplied(20, 20, 20, 128);
+        let mesh = mesh_of(&[
+            (square(0.0, 100.0), opaque, false),      // the panel: 10 000 px
+            (square(0.0, 100.0), opaque, false),      // a box on it, the same run
+            (square(0.0, 10.0), opaque, true),        // a glyph
+            (square(0.0, 10.0), opaque, false),       // a small fill: 100 px
+            (square(0.0, 100.0), translucent, false), // translucent: blended
+            (square(0.0, 70.0), opaque, false),       // 4 900 px
+        ]);
+        assert_eq!(
+            fill_runs(&mesh, 1.0),
+            vec![
+                (Fill::Opaque, 0..12),
+                (Fill::Blended, 12..30),
+                (Fill::Opaque, 30..36),
+            ]
+        );
+        // At 2 pixels a point, the small fill's 400 px are still blended, and the glyph's.
+        assert_eq!(fill_runs(&mesh, 2.0)[1], (Fill::Blended, 12..30));
+        // At half a pixel a point the last square is 1 225 px: blended with the rest.
+        assert_eq!(
+            fill_runs(&mesh, 0.5),
+            vec![(Fill::Opaque, 0..12), (Fill::Blended, 12..36)]
+        );
+    }
+
+    #[test]
+    fn only_the_font_atlas_white_texel_is_known_to_be_white() {
+        let mut mesh = mesh_of(&[(square(0.0, 100.0), Color32::WHITE, false)]);
+        assert_eq!(fill_runs(&mesh, 1.0), vec![(Fill::Opaque, 0..6)]);
+        mesh.texture_id = TextureId::User(7);
+        assert_eq!(fill_runs(&mesh, 1.0), vec![(Fill::Blended, 0..6)]);
+    }
 
     #[test]
     fn clip_rectangles_round_and_clamp_to_the_target() {
