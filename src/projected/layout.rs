@@ -228,11 +228,14 @@ pub fn free_spot(center: [f64; 2], size: [f64; 2], placed: &[Rect], keep_off: &O
             + STROKE_COST * keep_off.stroke_length_in(rect)
             + FORBIDDEN * (keep_off.boxes_covered(rect) + usize::from(outside)) as f64
     };
+    // Each candidate's cost once (`min_by` would work it out again at every comparison);
+    // the first of equal costs wins, as with `min_by`.
     candidates
         .iter()
         .filter(|rect| !placed.iter().any(|p| p.expand(1.0).intersects(rect)))
-        .min_by(|a, b| cost(a).total_cmp(&cost(b)))
-        .unwrap_or(&candidates[0])
+        .map(|rect| (cost(rect), rect))
+        .min_by(|(a, _), (b, _)| a.total_cmp(b))
+        .map_or(&candidates[0], |(_, rect)| rect)
         .to_owned()
 }
 

@@ -125,7 +125,12 @@ fn clipped_length([a, b]: &[[f64; 2]; 2], rect: &Rect) -> f64 {
         enter = enter.max(t0.min(t1));
         leave = leave.min(t0.max(t1));
     }
-    (leave - enter).max(0.0) * d[0].hypot(d[1])
+    if leave <= enter {
+        return 0.0;
+    }
+    // Pixel coordinates: no overflow for `hypot` to guard against, and this runs for every
+    // stroke segment under every candidate place of every label.
+    (leave - enter) * (d[0] * d[0] + d[1] * d[1]).sqrt()
 }
 
 #[cfg(test)]
@@ -143,6 +148,8 @@ mod tests {
         assert_eq!(clipped_length(&[[-5.0, -1.0], [15.0, -1.0]], &rect), 0.0);
         let diagonal = clipped_length(&[[-10.0, -10.0], [20.0, 20.0]], &rect);
         assert!((diagonal - 200f64.sqrt()).abs() < 1e-9);
+        // A diagonal that passes by a corner, inside neither slab where the other is.
+        assert_eq!(clipped_length(&[[-5.0, 4.0], [4.0, -5.0]], &rect), 0.0);
     }
 
     #[test]
