@@ -19,7 +19,7 @@ use crate::render::offscreen::texture;
 use crate::render::passes::clearing_pass;
 use crate::render::{COLOR_FORMAT, DEPTH_FORMAT, GpuContext, PLAIN_FORMAT, Renderer};
 use crate::scene::palette::srgb8;
-use crate::scene::{Params, Scene, build_scene};
+use crate::scene::{Params, Scene, build_raster_scene};
 
 /// What the frame's 3D pass draws: recorded by the UI pass, drawn by `encode`.
 #[derive(Clone, Debug, PartialEq)]
@@ -129,7 +129,7 @@ impl ViewPane {
             // Moving: a quick frame now, and one more to refine it.
             ui.ctx().request_repaint();
         }
-        let scene = build_scene(params, rect_px[2] as f64 / rect_px[3] as f64);
+        let scene = build_raster_scene(params, f64::from(rect_px[2]), f64::from(rect_px[3]));
         paint_labels(ui.painter(), &scene, rect);
         self.request = Some(ViewRequest {
             scene,
@@ -251,6 +251,7 @@ impl ViewPane {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scene::build_scene;
 
     /// The 3D passes drawn for a quick frame and then the same view held still.
     fn passes_for_a_move_then_a_pause(still_samples: u32) -> u64 {

@@ -11,7 +11,7 @@ use crate::figure_format::OutputFormat;
 use crate::input::figure_options::{FigureOptions, FigureSpec};
 use crate::math::rows_of;
 use crate::projected::project;
-use crate::render::view3d::scene_for;
+use crate::render::view3d::vector_scene_for;
 use crate::render::{FigureRenderer, RenderError};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -156,7 +156,7 @@ pub fn render_figure(
             software: software(),
             params: provenance(options, spec, None),
         };
-        let scene = scene_for(
+        let scene = vector_scene_for(
             &spec.params,
             [width, height],
             spec.scale,

@@ -6,7 +6,7 @@ use super::draw_data::ViewRect;
 use super::offscreen::OffscreenTarget;
 use super::{GpuContext, RenderError, Renderer};
 use crate::projected::layout::make_room_for_captions;
-use crate::scene::{Params, Scene, build_scene};
+use crate::scene::{Params, Scene, build_raster_scene, build_scene};
 
 /// What `View3d::draw` did.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -26,10 +26,32 @@ pub struct View3d {
     pub room_for_captions: bool,
 }
 
-/// The scene a view of `size` pixels draws: with its captions given a band of their own at
-/// the top where `room_for_captions` (a still figure).
+/// The scene a raster view of `size` pixels at `scale` pixels per point draws (its grid
+/// as fine as that size needs): with its captions given a band of their own at the top
+/// where `room_for_captions` (a still figure).
 pub fn scene_for(params: &Params, size: [u32; 2], scale: f32, room_for_captions: bool) -> Scene {
-    let mut scene = build_scene(params, f64::from(size[0]) / f64::from(size[1]));
+    let points = size.map(|s| f64::from(s) / f64::from(scale));
+    let scene = build_raster_scene(params, points[0], points[1]);
+    with_room_for_captions(scene, size, scale, room_for_captions)
+}
+
+/// The same for a vector figure, which is zoomed: its grid as fine as the largest raster's.
+pub fn vector_scene_for(
+    params: &Params,
+    size: [u32; 2],
+    scale: f32,
+    room_for_captions: bool,
+) -> Scene {
+    let scene = build_scene(params, f64::from(size[0]) / f64::from(size[1]));
+    with_room_for_captions(scene, size, scale, room_for_captions)
+}
+
+fn with_room_for_captions(
+    mut scene: Scene,
+    size: [u32; 2],
+    scale: f32,
+    room_for_captions: bool,
+) -> Scene {
     if room_for_captions {
         make_room_for_captions(&mut scene, size, scale);
     }

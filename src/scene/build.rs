@@ -24,8 +24,23 @@ use crate::math::{Caveat, Readout};
 use crate::shown::degrees_label;
 use glam::DVec3;
 
-/// Builds the figure for a viewport of this aspect ratio (width / height).
+/// Builds the figure for a viewport of this aspect ratio (width / height), its grid as
+/// fine as the largest figures need (for vector figures, which are zoomed).
 pub fn build_scene(params: &Params, aspect: f64) -> Scene {
+    build_scene_with_grid(params, aspect, FINEST_GRID_STEP_DEG)
+}
+
+/// Builds the figure for a raster view `width × height` points (a figure's pixels at scale
+/// 1, the window's own pixels): its grid's circles in steps that keep each chord within
+/// `GRID_CHORD_POINTS` of its circle there (`grid_step_for`). A figure at `--scale 4` keeps
+/// the grid of scale 1, so that it is the same figure with more pixels.
+pub fn build_raster_scene(params: &Params, width: f64, height: f64) -> Scene {
+    let aspect = width / height;
+    let radius = params.camera.sphere_radius_on_screen(aspect) * height / 2.0;
+    build_scene_with_grid(params, aspect, grid_step_for(radius))
+}
+
+fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Scene {
     let theme = match params.background {
         Background::White => Theme::light(false),
         Background::Transparent => Theme::light(true),
@@ -52,6 +67,7 @@ pub fn build_scene(params: &Params, aspect: f64) -> Scene {
         camera: params.camera,
         theme,
         frame_shown: params.show.contains(Element::Frame),
+        grid_step_deg,
     };
     let animated = params.animation.map(|a| a.evaluate(params));
     let show = shown_while_animating(params);
@@ -294,17 +310,32 @@ fn turn_in_progress(b: &mut Builder, turning: &super::animation::Turning) {
     b.labelled_turn(Element::Frame, turn, name, color, 0.75);
 }
 
-/// The grid's circles are drawn in steps of 3°, not the 1° of the figure's own arcs: a 3°
-/// chord strays from its circle by 0.034 % of the radius (R(1 − cos 1.5°), 0.15 px on a
-/// 1600×1200 figure's sphere), and at 1° the grid alone was 4000 of a figure's 4500
-/// segments, a fifth of a 1600×1200 frame's time. The thick arcs keep 1°: where their
+/// The grid's circles are drawn in steps of at least 3°, not the 1° of the figure's own
+/// arcs: a 3° chord strays from its circle by 0.034 % of the radius (R(1 − cos 1.5°),
+/// 0.15 px on a sphere of radius 437 px), and at 1° the grid alone was 4000 of a figure's
+/// 4500 segments, a fifth of a 1600×1200 frame's time. The thick arcs keep 1°: where their
 /// segments meet, their anti-aliased rims join more closely.
-const GRID_STEP_DEG: f64 = 3.0;
+const FINEST_GRID_STEP_DEG: f64 = 3.0;
+/// On smaller views the steps grow while each chord stays within this distance (points) of
+/// its circle: a 1600×1200 figure (a sphere of radius 358 px) takes 3.3°, the window's 3D
+/// view (880×720, radius 197 px) 4.5°, a third fewer segments than 3°, each of which costs
+/// a software rasteriser about 2.7 µs a frame.
+const GRID_CHORD_POINTS: f64 = 0.15;
+/// And no larger than this, so that the middle of every chord stays above the sphere
+/// (1.004 cos 3° > 1), as the lines on it must.
+const COARSEST_GRID_STEP_DEG: f64 = 6.0;
+
+/// The grid's step (degrees) on a sphere of `radius` points: the largest whose chords stray
+/// from their circle by at most `GRID_CHORD_POINTS` (R(1 − cos(step / 2))), within 3° to 6°.
+pub fn grid_step_for(radius: f64) -> f64 {
+    let cosine = 1.0 - GRID_CHORD_POINTS / radius.max(GRID_CHORD_POINTS);
+    (2.0 * cosine.acos().to_degrees()).clamp(FINEST_GRID_STEP_DEG, COARSEST_GRID_STEP_DEG)
+}
 
 /// 1. Meridians every 30° and circles of latitude every 30°, the equator stronger.
 fn grid(b: &mut Builder) {
-    let circle =
-        |start, axis| swept_arc_in_steps(start, axis, std::f64::consts::TAU, GRID_STEP_DEG);
+    let step = b.grid_step_deg;
+    let circle = |start, axis| swept_arc_in_steps(start, axis, std::f64::consts::TAU, step);
     let (grid, equator) = (b.theme.grid, b.theme.equator);
     for i in 0..6 {
         let azimuth = (i as f64 * 30.0).to_radians();
@@ -579,6 +610,60 @@ mod tests {
             .iter()
             .filter(|l| l.element == element)
             .collect()
+    }
+
+    #[test]
+    fn the_grid_s_step_keeps_its_chords_within_the_tolerance() {
+        let mut last = COARSEST_GRID_STEP_DEG;
+        for radius in [1.0, 12.0, 100.0, 152.0, 218.0, 437.0, 2000.0] {
+            let step = grid_step_for(radius);
+            assert!((FINEST_GRID_STEP_DEG..=COARSEST_GRID_STEP_DEG).contains(&step));
+            assert!(step <= last, "finer as the sphere grows");
+            last = step;
+            let stray = radius * (1.0 - (step / 2.0).to_radians().cos());
+            assert!(
+                stray <= GRID_CHORD_POINTS + 1e-9 || step == FINEST_GRID_STEP_DEG,
+                "radius {radius}: step {step}° strays {stray}"
+            );
+        }
+        assert_eq!(grid_step_for(1.0), COARSEST_GRID_STEP_DEG);
+        assert_eq!(grid_step_for(2000.0), FINEST_GRID_STEP_DEG);
+    }
+
+    #[test]
+    fn a_small_raster_view_draws_a_coarser_grid_and_a_large_one_the_vector_grid() {
+        let params = Params::default();
+        let grid_segments = |scene: &Scene| -> usize {
+            lines_of(scene, Element::Grid)
+                .iter()
+                .map(|l| l.points.len() - 1)
+                .sum()
+        };
+        let vector = grid_segments(&build_scene(&params, 4.0 / 3.0));
+        assert_eq!(vector, 11 * 120);
+        assert_eq!(
+            grid_segments(&build_raster_scene(&params, 3200.0, 2400.0)),
+            vector
+        );
+        // A 1600×1200 figure's sphere is 358 px across: 109 steps a circle, not 120.
+        assert_eq!(
+            grid_segments(&build_raster_scene(&params, 1600.0, 1200.0)),
+            11 * 109
+        );
+        // The window's view (880×720 on a 1280×720 screen) and a small figure.
+        let window = grid_segments(&build_raster_scene(&params, 880.0, 720.0));
+        let small = grid_segments(&build_raster_scene(&params, 400.0, 300.0));
+        assert!(window < vector * 3 / 4, "{window} of {vector}");
+        assert_eq!(small, 11 * 60);
+        // Everything but the grid is the same scene.
+        let strip = |mut scene: Scene| {
+            scene.lines.retain(|l| l.element != Element::Grid);
+            scene
+        };
+        assert_eq!(
+            strip(build_raster_scene(&params, 400.0, 300.0)),
+            strip(build_scene(&params, 4.0 / 3.0))
+        );
     }
 
     #[test]

@@ -41,6 +41,8 @@ pub(super) struct Builder {
     pub theme: Theme,
     /// Whether the rotated frame is shown (its animation steps go with it).
     pub frame_shown: bool,
+    /// The angle (degrees) between the points of the grid's circles.
+    pub grid_step_deg: f64,
 }
 
 impl Builder {

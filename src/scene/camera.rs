@@ -119,6 +119,22 @@ impl Camera {
         }
     }
 
+    /// The radius of the unit sphere's outline on screen, as a fraction of half the
+    /// viewport's height (for a sphere seen straight on: the figure's is a few per cent off
+    /// the axis, which changes it by less than a thousandth).
+    pub fn sphere_radius_on_screen(&self, aspect: f64) -> f64 {
+        match self.projection {
+            Projection::Perspective { fov_deg } => {
+                let distance = self.eye().length().max(1.0 + 1e-9);
+                let half_angle = (1.0 / distance).asin();
+                half_angle.tan() / Camera::half_height_tangent(fov_deg, aspect)
+            }
+            Projection::Orthographic { fov_deg } => {
+                1.0 / (self.distance * Camera::half_height_tangent(fov_deg, aspect))
+            }
+        }
+    }
+
     pub fn clip_from_world(&self, aspect: f64) -> DMat4 {
         self.clip_from_view(aspect) * self.view_from_world()
     }
@@ -169,6 +185,60 @@ pub fn pixel_of(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The largest distance (pixels) from the projected centre to the projected outline of
+    /// the unit sphere: the circle where the lines of sight graze it.
+    fn outline_radius_pixels(camera: &Camera, aspect: f64, height: f64) -> f64 {
+        let m = camera.clip_from_world(aspect);
+        let width = height * aspect;
+        let centre = pixel_of(&m, DVec3::ZERO, width, height).unwrap();
+        let toward_eye = camera.eye_direction();
+        let side = toward_eye.any_orthonormal_vector();
+        let other = toward_eye.cross(side);
+        let (lift, radius) = match camera.projection {
+            Projection::Perspective { .. } => {
+                let d = camera.eye().length();
+                (1.0 / d, (1.0 - 1.0 / (d * d)).sqrt())
+            }
+            Projection::Orthographic { .. } => (0.0, 1.0),
+        };
+        (0..720)
+            .map(|i| {
+                let a = f64::from(i).to_radians() / 2.0;
+                let p =
+                    camera.eye().normalize() * lift + (side * a.cos() + other * a.sin()) * radius;
+                let q = pixel_of(&m, p, width, height).unwrap();
+                (q[0] - centre[0]).hypot(q[1] - centre[1])
+            })
+            .fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn the_sphere_s_radius_on_screen_is_its_outline_s() {
+        for projection in [
+            Projection::Perspective { fov_deg: 27.0 },
+            Projection::Orthographic { fov_deg: 27.0 },
+        ] {
+            for (distance, aspect) in [
+                (7.0, 4.0 / 3.0),
+                (3.0, 1.0),
+                (7.0, 16.0 / 9.0),
+                (12.0, 0.75),
+            ] {
+                let camera = Camera {
+                    distance,
+                    projection,
+                    ..Camera::default()
+                };
+                let found = outline_radius_pixels(&camera, aspect, 600.0);
+                let said = camera.sphere_radius_on_screen(aspect) * 300.0;
+                assert!(
+                    (found - said).abs() < 0.01 * found,
+                    "{projection:?} at {distance}, {aspect}: {said} against {found}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn textbook_view_puts_x_lower_left_y_right_z_up() {
