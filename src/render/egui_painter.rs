@@ -508,8 +508,8 @@ mod tests {
         mesh
     }
 
-    fn square(x: f32, side: f32) -> Rect {
-        Rect::from_min_size(Pos2::new(x, 0.0), egui::vec2(side, side))
+    fn square(side: f32) -> Rect {
+        Rect::from_min_size(Pos2::ZERO, egui::vec2(side, side))
     }
 
     #[test]
@@ -517,12 +517,12 @@ mod tests {
         let opaque = Color32::from_rgb(240, 240, 240);
         let translucent = Color32::from_rgba_premultiplied(20, 20, 20, 128);
         let mesh = mesh_of(&[
-            (square(0.0, 100.0), opaque, false),      // the panel: 10 000 px
-            (square(0.0, 100.0), opaque, false),      // a box on it, the same run
-            (square(0.0, 10.0), opaque, true),        // a glyph
-            (square(0.0, 10.0), opaque, false),       // a small fill: 100 px
-            (square(0.0, 100.0), translucent, false), // translucent: blended
-            (square(0.0, 70.0), opaque, false),       // 4 900 px
+            (square(100.0), opaque, false),      // the panel: 10 000 px
+            (square(100.0), opaque, false),      // a box on it, the same run
+            (square(10.0), opaque, true),        // a glyph
+            (square(10.0), opaque, false),       // a small fill: 100 px
+            (square(100.0), translucent, false), // translucent: blended
+            (square(70.0), opaque, false),       // 4 900 px
         ]);
         assert_eq!(
             fill_runs(&mesh, 1.0),
@@ -543,7 +543,7 @@ mod tests {
 
     #[test]
     fn only_the_font_atlas_white_texel_is_known_to_be_white() {
-        let mut mesh = mesh_of(&[(square(0.0, 100.0), Color32::WHITE, false)]);
+        let mut mesh = mesh_of(&[(square(100.0), Color32::WHITE, false)]);
         assert_eq!(fill_runs(&mesh, 1.0), vec![(Fill::Opaque, 0..6)]);
         mesh.texture_id = TextureId::User(7);
         assert_eq!(fill_runs(&mesh, 1.0), vec![(Fill::Blended, 0..6)]);

@@ -327,7 +327,7 @@ const COARSEST_GRID_STEP_DEG: f64 = 6.0;
 
 /// The grid's step (degrees) on a sphere of `radius` points: the largest whose chords stray
 /// from their circle by at most `GRID_CHORD_POINTS` (R(1 − cos(step / 2))), within 3° to 6°.
-pub fn grid_step_for(radius: f64) -> f64 {
+fn grid_step_for(radius: f64) -> f64 {
     let cosine = 1.0 - GRID_CHORD_POINTS / radius.max(GRID_CHORD_POINTS);
     (2.0 * cosine.acos().to_degrees()).clamp(FINEST_GRID_STEP_DEG, COARSEST_GRID_STEP_DEG)
 }
@@ -645,7 +645,7 @@ mod tests {
             grid_segments(&build_raster_scene(&params, 3200.0, 2400.0)),
             vector
         );
-        // A 1600×1200 figure's sphere is 358 px across: 109 steps a circle, not 120.
+        // A 1600×1200 figure's sphere has a radius of 358 px: 109 steps a circle, not 120.
         assert_eq!(
             grid_segments(&build_raster_scene(&params, 1600.0, 1200.0)),
             11 * 109

@@ -14,7 +14,7 @@ pub mod palette;
 pub mod params;
 
 pub use animation::{AnimationFrame, AnimationKind};
-pub use build::{build_raster_scene, build_scene, grid_step_for};
+pub use build::{build_raster_scene, build_scene};
 pub use camera::{Camera, Projection};
 pub use elements::{Element, ElementSet};
 pub use params::{Background, Construction, Params};
