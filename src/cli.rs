@@ -65,7 +65,8 @@ impl Cli {
                 };
                 args.scene.is_some() || format.is_some_and(|f| !f.is_vector())
             }
-            Some(Command::View(_) | Command::Lesson(_) | Command::Practice(_)) | None => true,
+            Some(Command::Practice(args)) => args.worksheet.is_none(),
+            Some(Command::View(_) | Command::Lesson(_)) | None => true,
         }
     }
 }
@@ -80,7 +81,7 @@ pub enum Command {
     View(Box<ViewArgs>),
     /// Walk the lecture one idea at a time, in the window: PageDown / PageUp (a clicker), Right / Left, Home / End
     Lesson(Box<LessonArgs>),
-    /// Practise alone: find the angles of a target frame, read θ and k off a matrix, predict Q (opens the window)
+    /// Practise alone: find the angles of a target frame, read θₖ and k off a matrix, predict Q (opens the window; --worksheet writes a problem set instead)
     Practice(PracticeArgs),
     /// Print the orientations from one rotation to another: slerp, or linear in ZYZ or ZYX angles
     Interpolate(InterpolateArgs),
@@ -105,7 +106,10 @@ pub struct WindowArgs {
 
 #[derive(Debug, Args)]
 pub struct LessonArgs {
-    /// The step to open at, from 1 [default: 1]
+    /// A lesson of your own, in the format of assets/lesson/lecture-9.toml (see assets/lesson/example.toml) [default: the built-in lecture]
+    #[arg(long, value_name = "FILE.toml")]
+    pub file: Option<PathBuf>,
+    /// The step to open at, from 1 (of --file's steps where given) [default: 1]
     #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub step: Option<String>,
     /// The rotation the steps without one of their own show [default: the lecture's example]
@@ -126,6 +130,24 @@ pub struct PracticeArgs {
     /// The same seed gives the same exercises, in the same order, on every machine [default: a new one each time]
     #[arg(long, value_name = "S", allow_hyphen_values = true)]
     pub seed: Option<String>,
+    /// Write a problem set instead of opening the window: OUT.tex (a LaTeX document) or OUT.json, the window's exercises for this seed and kind
+    #[arg(
+        long,
+        value_name = "OUT.tex|OUT.json",
+        conflicts_with_all = ["screenshot", "exit_after_frames", "window_size", "presenter"]
+    )]
+    pub worksheet: Option<PathBuf>,
+    /// With --worksheet: how many problems, 1 to 200 [default: 10]
+    #[arg(
+        long,
+        value_name = "N",
+        requires = "worksheet",
+        allow_hyphen_values = true
+    )]
+    pub count: Option<String>,
+    /// With --worksheet: add the answer key (each answer and its hints), for the teacher
+    #[arg(long, requires = "worksheet")]
+    pub answers: bool,
     #[command(flatten)]
     pub window: WindowArgs,
 }
@@ -474,9 +496,28 @@ pub fn practice_set(
     Ok((kinds, seed))
 }
 
-/// The lesson's state for `lesson`'s flags: the step, and the student's own rotation.
+/// The lesson `--file` names (read and checked, an error naming the file and its line), or
+/// the built-in one.
+fn chosen_lesson(
+    file: Option<&std::path::Path>,
+) -> Result<crate::lesson::Lesson, crate::input::InputError> {
+    let Some(path) = file else {
+        return Ok(crate::lesson::Lesson::built_in());
+    };
+    let shown = crate::shown::shown_path(path);
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        crate::input::InputError::invalid(
+            "--file",
+            format!("cannot read lesson file '{shown}': {e}"),
+        )
+    })?;
+    crate::lesson::Lesson::parse_file(&shown, &text)
+}
+
+/// The lesson's state for `lesson`'s flags: the lesson (`--file`'s or the built-in one), the
+/// step, and the student's own rotation.
 pub fn lesson_state(args: &LessonArgs) -> Result<crate::ui::PanelState, crate::input::InputError> {
-    let lesson = crate::lesson::Lesson::built_in();
+    let lesson = chosen_lesson(args.file.as_deref())?;
     let index = match &args.step {
         Some(text) => lesson.step_index(text)?,
         None => 0,
@@ -497,8 +538,33 @@ fn lesson(args: &LessonArgs) -> Result<(), Failure> {
 
 fn practice(args: &PracticeArgs) -> Result<(), Failure> {
     let (kinds, seed) = practice_set(args).map_err(Failure::input)?;
+    if let Some(out) = &args.worksheet {
+        return worksheet(args, out, &kinds, seed);
+    }
     let practice = crate::ui::practice::PracticeState::new(&kinds, seed);
     open_window(crate::ui::PanelState::practising(practice), &args.window)
+}
+
+/// `practice --worksheet`: every input checked before anything is written.
+fn worksheet(
+    args: &PracticeArgs,
+    out: &std::path::Path,
+    kinds: &[crate::practice::Kind],
+    seed: u64,
+) -> Result<(), Failure> {
+    use crate::export::worksheet::{Worksheet, WorksheetFormat, parse_count};
+    let count = parse_count(args.count.as_deref()).map_err(Failure::input)?;
+    let format = WorksheetFormat::from_path(out).map_err(Failure::input)?;
+    let unwritable =
+        |e: crate::export::atomic::WriteError| Failure::input(anyhow::anyhow!("--worksheet: {e}"));
+    check_writable(out).map_err(unwritable)?;
+    let sheet = Worksheet::new(kinds, seed, count, args.answers);
+    crate::export::atomic::write_atomically(out, &sheet.to_bytes(format)).map_err(unwritable)?;
+    eprintln!(
+        "eulerlab: wrote {count} problems (seed {seed}) to {}",
+        crate::shown::shown_path(out)
+    );
+    Ok(())
 }
 
 #[cfg(test)]
@@ -521,6 +587,7 @@ mod tests {
             &["render", "-o", "a.gif", "--animate", "construction"],
             &["render", "--scene", "s.toml"],
             &["lesson"],
+            &["practice", "--seed", "3"],
         ] {
             assert!(draws(raster), "{raster:?}");
         }
@@ -532,8 +599,40 @@ mod tests {
             &["render", "-o", "a.tex"],
             &["render", "-o", "a.png", "--format", "svg"],
             &["render"],
+            &["practice", "--worksheet", "sheet.tex"],
         ] {
             assert!(!draws(text_or_vector), "{text_or_vector:?}");
         }
+    }
+
+    /// `eulerlab lesson` with these flags, as clap reads them.
+    fn lesson_args(args: &[&str]) -> LessonArgs {
+        let all = ["eulerlab", "lesson"]
+            .into_iter()
+            .chain(args.iter().copied());
+        match Cli::try_parse_from(all).map(|cli| cli.command) {
+            Ok(Some(Command::Lesson(args))) => *args,
+            other => panic!("{args:?}: {other:?}"),
+        }
+    }
+
+    #[test]
+    fn a_lesson_file_opens_on_its_own_steps() {
+        let example = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/lesson/example.toml");
+        let state = lesson_state(&lesson_args(&["--file", example, "--step", "3"])).unwrap();
+        let lesson = state.lesson.as_ref().expect("in Lesson mode");
+        assert_eq!(lesson.position(), "3 / 3");
+        assert!(lesson.step().title.starts_with("A half turn"));
+        let own = lesson.step().rotation.expect("the step's own rotation");
+        assert!(crate::math::max_abs_difference(&state.params.rotation, &own) < 1e-12);
+        let first = lesson_state(&lesson_args(&["--file", example])).unwrap();
+        assert_eq!(first.step_index(), Some(0));
+        // --step counts within the file's steps.
+        let e = lesson_state(&lesson_args(&["--file", example, "--step", "4"])).unwrap_err();
+        assert!(e.to_string().contains("give 1 to 3"), "{e}");
+        // The window's flags go with it.
+        let slide = lesson_args(&["--file", example, "--presenter", "--step", "2"]);
+        assert!(slide.window.presenter);
+        assert_eq!(lesson_state(&slide).unwrap().step_index(), Some(1));
     }
 }

@@ -17,6 +17,21 @@ pub struct LockReport {
     pub combination: Combination,
 }
 
+/// Near (not at) gimbal lock: how far, and how much faster the outer angles move than R.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct NearLockReport {
+    /// The lock angle it is near, in the user's unit.
+    pub lock: f64,
+    /// How far θ is from it, in the user's unit.
+    pub distance: f64,
+    /// 1 / sin(distance): how many times as far as R a small turn can move φ and ψ.
+    pub gain: f64,
+    /// The combination that stays well defined ("phi + psi" or "phi - psi").
+    pub steady: String,
+    #[serde(skip)]
+    pub combination: Combination,
+}
+
 /// φ, θ, ψ of the lecture's two conventions.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct LectureAngles {
@@ -26,6 +41,8 @@ pub struct LectureAngles {
     pub gimbal_lock: bool,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub family: Option<LockReport>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub near_gimbal_lock: Option<NearLockReport>,
 }
 
 /// a, b, c of any convention.
@@ -100,14 +117,22 @@ fn lock_report(e: &EulerAngles, first: &str, last: &str, unit: AngleUnit) -> Opt
     })
 }
 
-fn lecture_angles(e: &EulerAngles, unit: AngleUnit) -> LectureAngles {
+fn lecture_angles(readout: &Readout, sequence: Sequence, unit: AngleUnit) -> LectureAngles {
+    let e = readout.angles_in(sequence);
     let [phi, theta, psi] = e.angles.map(|a| unit.from_radians(a));
     LectureAngles {
         phi,
         theta,
         psi,
         gimbal_lock: e.gimbal_lock.is_some(),
-        family: lock_report(e, "phi", "psi", unit),
+        family: lock_report(&e, "phi", "psi", unit),
+        near_gimbal_lock: readout.near_lock(sequence).map(|near| NearLockReport {
+            lock: unit.from_radians(near.lock),
+            distance: unit.from_radians(near.distance),
+            gain: near.gain,
+            steady: format!("phi {} psi", near.steady.ascii_sign()),
+            combination: near.steady,
+        }),
     }
 }
 
@@ -137,8 +162,8 @@ impl ConvertReport {
         ConvertReport {
             units: unit.name(),
             matrix: rows_of(&readout.rotation),
-            zyz: lecture_angles(&readout.zyz, unit),
-            zyx: lecture_angles(&readout.zyx, unit),
+            zyz: lecture_angles(readout, Sequence::ZYZ, unit),
+            zyx: lecture_angles(readout, Sequence::ZYX, unit),
             axis_angle: AxisAngleReport {
                 axis: axis_angle.axis.to_array(),
                 angle: unit.from_radians(axis_angle.angle),
@@ -199,12 +224,26 @@ impl ConvertReport {
                     fixed(f.value)
                 );
             }
+            if let Some(near) = &a.near_gimbal_lock {
+                let _ = writeln!(
+                    out,
+                    "  near gimbal lock: θ is {}{u} from {}{u}; a small turn of R can move φ and ψ {:.1} times as far (only {} moves slowly)",
+                    fixed(near.distance),
+                    if u == "°" {
+                        crate::shown::shown_number(near.lock)
+                    } else {
+                        fixed(near.lock)
+                    },
+                    near.gain,
+                    near.combination.between("φ", "ψ")
+                );
+            }
         }
         let k = self.axis_angle.axis;
         if self.axis_angle.axis_defined {
             let _ = writeln!(
                 out,
-                "Euler's theorem: θ = {}{u} about k = ({}, {}, {})",
+                "Euler's theorem: θₖ = {}{u} about k = ({}, {}, {})",
                 fixed(self.axis_angle.angle),
                 fixed(k[0]),
                 fixed(k[1]),
@@ -213,7 +252,7 @@ impl ConvertReport {
         } else {
             let _ = writeln!(
                 out,
-                "Euler's theorem: θ = 0, the identity: every axis k works"
+                "Euler's theorem: θₖ = 0, the identity: every axis k works"
             );
         }
         let q = &self.quaternion;
@@ -257,7 +296,7 @@ impl ConvertReport {
     pub fn notes(&self) -> Vec<String> {
         let mut notes = Vec::new();
         if self.axis_angle.sign_arbitrary {
-            notes.push("θ = 180°: k and −k give the same rotation; the sign shown is the convention (first non-zero component positive)".to_string());
+            notes.push("θₖ = 180°: k and −k give the same rotation; the sign shown is the convention (first non-zero component positive)".to_string());
         }
         notes
     }

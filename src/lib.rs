@@ -6,6 +6,7 @@ pub mod cli;
 pub mod convert;
 pub mod export;
 pub mod figure_format;
+pub mod formula;
 pub mod huge_pages;
 pub mod input;
 pub mod interpolate;

@@ -195,3 +195,35 @@ fn help_and_version_succeed() {
         assert!(!out.stdout.is_empty());
     }
 }
+
+#[test]
+fn near_gimbal_lock_is_said_with_how_much_faster_the_angles_move() {
+    let out = eulerlab(&["convert", "--zyz", "30,2,60"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(
+        text.contains("  near gimbal lock: θ is 2.000000° from 0°; a small turn of R can move φ and ψ 28.7 times as far (only φ + ψ moves slowly)"),
+        "{text}"
+    );
+    assert!(text.contains("Euler's theorem: θₖ = "), "{text}");
+    let v = json(&["convert", "--zyx", "10,-87,20", "--json"]);
+    let near = &v["zyx"]["near_gimbal_lock"];
+    assert!(
+        (near["lock"].as_f64().unwrap() + 90.0).abs() < 1e-12,
+        "{near}"
+    );
+    assert!(
+        (near["distance"].as_f64().unwrap() - 3.0).abs() < 1e-9,
+        "{near}"
+    );
+    assert_eq!(near["steady"], "phi + psi");
+    assert!((near["gain"].as_f64().unwrap() - 1.0 / 3f64.to_radians().sin()).abs() < 1e-9);
+    // Far from a lock, and at one, no such note.
+    for args in [
+        ["convert", "--zyz", "30,45,60"],
+        ["convert", "--zyz", "30,0,60"],
+    ] {
+        let text = stdout(&eulerlab(&args));
+        assert!(!text.contains("near gimbal lock"), "{args:?}: {text}");
+    }
+}

@@ -34,7 +34,11 @@ fn every_step_shows_its_content_and_sets_its_scene() {
     let lesson = Lesson::built_in();
     for (i, step) in lesson.steps.iter().enumerate() {
         let harness = harness(i);
-        assert!(shows(&harness, &format!("{} / 7", i + 1)), "step {}", i + 1);
+        assert!(
+            shows(&harness, &format!("{} / {}", i + 1, lesson.len())),
+            "step {}",
+            i + 1
+        );
         assert!(shows(&harness, &step.title), "{}", step.title);
         assert!(shows(&harness, &step.formula), "{}", step.formula);
         let first_words: String = step.text.chars().take(30).collect();
@@ -57,19 +61,48 @@ fn every_step_shows_its_content_and_sets_its_scene() {
             assert!(eulerlab::math::max_abs_difference(&state.params.rotation, &r) < 1e-12);
         }
     }
-    // The live numbers of the first step: Q for the lecture's example.
-    assert!(shows(
-        &harness(0),
-        "Q = Rz(φ) Ry(θ) N = (0.612, 0.354, 0.707)"
-    ));
+    // The live numbers of the first step follow the frame on screen: N itself as the
+    // construction starts, and Q for the lecture's example once it has finished.
+    let mut first = harness(0);
+    assert!(shows(&first, "Q = Rz(φ) Ry(θ) N = (0.000, 0.000, 1.000)"));
+    first
+        .state_mut()
+        .animation
+        .advance(eulerlab::ui::animation::RUN_SECONDS * 2.0);
+    first.run();
+    assert!(shows(&first, "Q = Rz(φ) Ry(θ) N = (0.612, 0.354, 0.707)"));
+    let index = |title: &str| {
+        lesson
+            .steps
+            .iter()
+            .position(|s| s.title.starts_with(title))
+            .unwrap()
+    };
     // The Tait–Bryan step says the lecture's range cannot reach its rotation.
-    assert!(shows(&harness(3), "does not reach this rotation"));
+    let zyx = index("Tait–Bryan");
+    assert!(shows(&harness(zyx), "does not reach this rotation"));
+    assert!(shows(&harness(zyx), "yaw φ = 0.00°, pitch θ ="));
     assert_eq!(
-        harness(3).state().shown().construction,
+        harness(zyx).state().shown().construction,
         eulerlab::scene::Construction::Zyx
     );
-    assert!(harness(4).state().shown().show.contains(Element::Gimbal));
-    assert_eq!(harness(4).state().animation.kind, AnimationKind::GimbalLock);
+    let gimbal = index("Gimbal lock");
+    assert_eq!(
+        gimbal,
+        index("Getting the angles back") + 1,
+        "right after ZYZ"
+    );
+    assert!(
+        harness(gimbal)
+            .state()
+            .shown()
+            .show
+            .contains(Element::Gimbal)
+    );
+    assert_eq!(
+        harness(gimbal).state().animation.kind,
+        AnimationKind::GimbalLock
+    );
 }
 
 #[test]
@@ -93,11 +126,12 @@ fn clicker_keys_and_buttons_walk_the_steps_and_stop_at_the_ends() {
     assert_eq!(step(&harness), 0, "before the first step it stays");
     harness.key_press(egui::Key::End);
     harness.run();
-    assert_eq!(step(&harness), 6);
+    let last = Lesson::built_in().len() - 1;
+    assert_eq!(step(&harness), last);
     harness.key_press(egui::Key::PageDown);
     harness.run();
-    assert_eq!(step(&harness), 6, "past the last step it stays");
-    assert!(shows(&harness, "7 / 7"));
+    assert_eq!(step(&harness), last, "past the last step it stays");
+    assert!(shows(&harness, &format!("{0} / {0}", last + 1)));
     harness.key_press(egui::Key::Home);
     harness.run();
     assert_eq!(step(&harness), 0);
@@ -111,22 +145,25 @@ fn clicker_keys_and_buttons_walk_the_steps_and_stop_at_the_ends() {
 
 #[test]
 fn the_rotation_changes_inside_a_step_and_comes_back_after_a_special_one() {
-    let mut harness = harness(2);
+    // Step 6 (getting the angles back) shows the student's own rotation.
+    let mut harness = harness(5);
     harness
         .get_by_role_and_label(Role::Slider, "θ")
         .set_value_accesskit(70.0);
     harness.run();
     assert!(shows(&harness, "θ = 70.00°"), "the live numbers follow");
     let own = harness.state().params.rotation;
-    // Step 4 has its own rotation (Ry(−30°)); step 6 has none, so the student's comes back.
+    // Steps 7 and 8 have their own rotations (the lecture's example, Ry(−30°)); step 9 has
+    // none, so the student's comes back.
     harness.key_press(egui::Key::PageDown);
     harness.run();
     assert!(eulerlab::math::max_abs_difference(&harness.state().params.rotation, &own) > 0.1);
     harness.key_press(egui::Key::PageDown);
     harness.run();
+    assert!(eulerlab::math::max_abs_difference(&harness.state().params.rotation, &own) > 0.1);
     harness.key_press(egui::Key::PageDown);
     harness.run();
-    assert_eq!(harness.state().step_index(), Some(5));
+    assert_eq!(harness.state().step_index(), Some(8));
     assert!(eulerlab::math::max_abs_difference(&harness.state().params.rotation, &own) < 1e-12);
 }
 

@@ -72,7 +72,7 @@ fn find_the_angles_is_solved_with_the_sliders_and_scored() {
     );
     harness.run();
     assert!(
-        shows(&harness, "apart (the angle of R_target"),
+        shows(&harness, "apart (the angle of the one turn"),
         "live feedback from the start"
     );
     let deg = angles.map(f64::to_degrees);
@@ -130,11 +130,11 @@ fn a_wrong_matrix_reading_gets_feedback_and_hints_come_one_at_a_time() {
     let mut harness = harness(Kind::ReadMatrix, 5);
     let aa = eulerlab::math::AxisAngle::from_matrix(&current(&harness).rotation());
     let theta = aa.angle.to_degrees();
-    type_into(&mut harness, "θ", &format!("{}", (theta + 20.0).round()));
+    type_into(&mut harness, "θₖ", &format!("{}", (theta + 20.0).round()));
     type_into(&mut harness, "k", "1, 0, 0");
     harness.get_by_label("Check").click();
     harness.run();
-    assert!(shows(&harness, "is too large"), "wrong θ");
+    assert!(shows(&harness, "is too large"), "wrong θₖ");
     assert!(!shows(&harness, "Hint 1:"));
     harness.get_by_label("Hint (0 of 2)").click();
     harness.run();
@@ -151,7 +151,7 @@ fn a_wrong_matrix_reading_gets_feedback_and_hints_come_one_at_a_time() {
     harness.run();
     harness.get_by_label("Check").click();
     harness.run();
-    assert!(shows(&harness, "Solved: θ and k are right."));
+    assert!(shows(&harness, "Solved: θₖ and k are right."));
 }
 
 #[test]
@@ -181,13 +181,13 @@ fn bad_typed_input_names_the_field_and_reveal_gives_the_answer() {
         "Q shown"
     );
     let mut harness = harness_read_matrix_bad();
-    assert!(shows(&harness, "θ: expected 1 numbers"));
+    assert!(shows(&harness, "θₖ: expected 1 numbers"));
     harness.run();
 }
 
 fn harness_read_matrix_bad() -> Harness<'static, PanelState> {
     let mut harness = harness(Kind::ReadMatrix, 5);
-    type_into(&mut harness, "θ", "1, 2");
+    type_into(&mut harness, "θₖ", "1, 2");
     harness.get_by_label("Check").click();
     harness.run();
     harness

@@ -380,11 +380,11 @@ fn bad_lesson_flags_are_input_errors() {
     assert_input_errors(&[
         (
             &["lesson", "--step", "0"][..],
-            "--step: '0' is not a step: give 1 to 7",
+            "--step: '0' is not a step: give 1 to 11",
         ),
         (
             &["lesson", "--step", "99"][..],
-            "--step: '99' is not a step: give 1 to 7",
+            "--step: '99' is not a step: give 1 to 11",
         ),
         (
             &["lesson", "--step", "two"][..],

@@ -1,6 +1,6 @@
 //! What leaves the program as files: PNG images with their provenance, SVG, PDF and TikZ
 //! figures, animations (APNG, GIF), the annotations of named points, and batches of figures
-//! from scene files. Every file is written atomically.
+//! from scene files, and practice worksheets (LaTeX, JSON). Every file is written atomically.
 
 pub mod animation;
 pub mod annotations;
@@ -12,6 +12,7 @@ pub mod pdf;
 pub mod png;
 pub mod svg;
 pub mod tikz;
+pub mod worksheet;
 
 use crate::render::RenderError;
 use std::sync::Arc;

@@ -75,6 +75,7 @@ pub fn latex(text: &str, math: bool) -> String {
             '‖' => "\\|",
             '≤' => "\\le",
             '±' => "\\pm",
+            '′' => "^{\\prime}",
             _ => return None,
         })
     };
@@ -310,6 +311,7 @@ mod tests {
         assert_eq!(latex("θ = 45°", true), "$\\theta = 45^\\circ$");
         assert_eq!(latex("φ = 30°", true), "$\\phi = 30^\\circ$");
         assert_eq!(latex("Q", true), "$Q$");
+        assert_eq!(latex("n′", true), "$n^{\\prime}$", "a ghost frame's label");
         assert_eq!(latex("k", true), "$\\mathbf{k}$");
         assert_eq!(
             latex("only φ − ψ = 10° is fixed; k k^T & 50%", false),

@@ -100,6 +100,14 @@ pub enum InputError {
         line: usize,
         error: Box<InputError>,
     },
+    /// A lesson file's problem, at its line where it has one, as compilers write it
+    /// (`MY.toml:12: …`), so an editor can jump there.
+    #[error("{path}{}: {error}", .line.map_or(String::new(), |l| format!(":{l}")))]
+    AtLine {
+        path: String,
+        line: Option<usize>,
+        error: Box<InputError>,
+    },
 }
 
 impl InputError {

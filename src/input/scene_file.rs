@@ -30,8 +30,10 @@ pub struct SceneFile {
     pub figures: Vec<FigureEntry>,
 }
 
-fn line_at(text: &str, offset: usize) -> usize {
-    text[..offset.min(text.len())].matches('\n').count() + 1
+/// The line (from 1) that byte `offset` of `text` is on.
+pub(crate) fn line_at(text: &str, offset: usize) -> usize {
+    let before = &text.as_bytes()[..offset.min(text.len())];
+    before.iter().filter(|&&b| b == b'\n').count() + 1
 }
 
 /// The line where `key = ` first starts a line, for errors in the shared defaults.
@@ -46,7 +48,7 @@ fn line_of_key(text: &str, key: &str) -> usize {
 }
 
 /// toml's message, on one line.
-fn syntax(error: &toml::de::Error) -> InputError {
+pub(crate) fn syntax(error: &toml::de::Error) -> InputError {
     let message = error.message();
     let first = message
         .lines()

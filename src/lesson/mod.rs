@@ -1,15 +1,20 @@
 //! The lesson: the lecture as a sequence of steps, each with its title, text, formula, live
-//! numbers and the scene set up for it. The steps live in one data file
-//! (`assets/lesson/lecture-9.toml`, built in), read and checked here; pure, no egui.
+//! numbers and the scene set up for it. The steps live in one data file, the lecture's
+//! (`assets/lesson/lecture-9.toml`, built in) or a teacher's own (`lesson --file`), read and
+//! checked here, each error placed at its step, key and line; pure, no egui, no I/O.
 
 pub mod numbers;
 
 use crate::figure_format::parse_animation_kind;
 use crate::input::rotation::resolve_spec;
+use crate::input::scene_file::{line_at, syntax};
 use crate::input::{AngleUnit, InputError};
 use crate::scene::{AnimationKind, ElementSet};
 use glam::DMat3;
 use serde::Deserialize;
+use serde::de::DeserializeOwned;
+use std::collections::BTreeMap;
+use toml::Spanned;
 
 /// The lesson that comes with the program.
 pub const BUILT_IN: &str = include_str!("../../assets/lesson/lecture-9.toml");
@@ -30,23 +35,38 @@ pub struct Step {
     pub rotation: Option<DMat3>,
 }
 
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct StepText {
-    title: String,
-    text: String,
-    formula: String,
-    numbers: String,
-    show: Vec<String>,
-    view: [f64; 2],
-    animate: Option<String>,
-    rotation: Option<String>,
-}
+/// How many of [`STEP_KEYS`], from the first, every step has.
+pub const REQUIRED_KEYS: usize = 6;
 
+/// The keys of a `[[step]]`, the required ones first.
+pub const STEP_KEYS: [&str; 8] = [
+    "title", "text", "formula", "numbers", "show", "view", "animate", "rotation",
+];
+
+/// A step's keys as written, each value with where it starts.
+type StepTable = BTreeMap<String, Spanned<toml::Value>>;
+
+/// The file's shape: its `[[step]]` tables, each with where it starts.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct LessonText {
-    step: Vec<StepText>,
+    #[serde(default)]
+    step: Vec<Spanned<StepTable>>,
+}
+
+/// What is wrong with a lesson file, and the byte where it is (where it has a place).
+struct Located {
+    at: Option<usize>,
+    error: InputError,
+}
+
+impl Located {
+    fn at(offset: usize, error: InputError) -> Located {
+        Located {
+            at: Some(offset),
+            error,
+        }
+    }
 }
 
 /// The steps in order.
@@ -63,11 +83,32 @@ impl Lesson {
 
     /// Reads a lesson file; an error names the step and the key at fault.
     pub fn parse(text: &str) -> Result<Lesson, InputError> {
-        let raw: LessonText = toml::from_str(text).map_err(|e| InputError::SceneSyntax {
-            message: e.message().to_string(),
+        Lesson::parse_located(text).map_err(|located| located.error)
+    }
+
+    /// Reads a teacher's lesson file: as [`Lesson::parse`], each error also naming the file
+    /// (`path`, as the user gave it) and its line where it has one: `MY.toml:40: step 3: …`.
+    pub fn parse_file(path: &str, text: &str) -> Result<Lesson, InputError> {
+        Lesson::parse_located(text).map_err(|located| InputError::AtLine {
+            path: path.to_string(),
+            line: located.at.map(|offset| line_at(text, offset)),
+            error: Box::new(located.error),
+        })
+    }
+
+    fn parse_located(text: &str) -> Result<Lesson, Located> {
+        let raw: LessonText = toml::from_str(text).map_err(|e| Located {
+            at: e.span().map(|s| s.start),
+            error: not_a_lesson(text, &e),
         })?;
         if raw.step.is_empty() {
-            return Err(InputError::invalid("lesson", "it has no [[step]]"));
+            return Err(Located {
+                at: None,
+                error: InputError::invalid(
+                    "lesson",
+                    "it has no [[step]]: give each step a [[step]] table",
+                ),
+            });
         }
         let steps = raw
             .step
@@ -106,38 +147,157 @@ impl Lesson {
     }
 }
 
-impl Step {
-    fn check(number: usize, s: StepText) -> Result<Step, InputError> {
-        let label = |key: &str| format!("step {number}: {key}");
-        if !numbers::KEYS.contains(&s.numbers.as_str()) {
-            return Err(InputError::invalid(
-                label("numbers"),
-                format!(
-                    "unknown '{}' (known: {})",
-                    crate::shown::shown_text(&s.numbers),
-                    numbers::KEYS.join(", ")
+/// Why `text` does not read as a lesson: toml's message, and, where the text is TOML but not
+/// a lesson's shape (a key outside the steps, `step` not an array of tables), what is.
+fn not_a_lesson(text: &str, error: &toml::de::Error) -> InputError {
+    match toml::from_str::<toml::Table>(text) {
+        Err(_) => syntax(error),
+        Ok(_) => InputError::invalid(
+            "lesson",
+            format!("it holds only [[step]] tables ({})", syntax(error)),
+        ),
+    }
+}
+
+/// One key's value as read: its label (`step 3: show`) and where it starts.
+struct Entry<T> {
+    value: T,
+    label: String,
+    at: usize,
+}
+
+impl<T> Entry<T> {
+    /// The value checked by `check`, an error placed at the value.
+    fn check<U>(self, check: impl FnOnce(T, &str) -> Result<U, InputError>) -> Result<U, Located> {
+        check(self.value, &self.label).map_err(|error| Located::at(self.at, error))
+    }
+}
+
+/// A `[[step]]` table being read, one key at a time.
+struct Fields {
+    number: usize,
+    /// Where the table starts (its `[[step]]` header).
+    header: usize,
+    table: StepTable,
+}
+
+impl Fields {
+    /// The table, its keys checked against [`STEP_KEYS`].
+    fn new(number: usize, spanned: Spanned<StepTable>) -> Result<Fields, Located> {
+        let fields = Fields {
+            number,
+            header: spanned.span().start,
+            table: spanned.into_inner(),
+        };
+        match fields
+            .table
+            .iter()
+            .find(|(key, _)| !STEP_KEYS.contains(&key.as_str()))
+        {
+            Some((key, value)) => Err(Located::at(
+                value.span().start,
+                InputError::invalid(
+                    fields.label(&crate::shown::shown_text(key)),
+                    format!("unknown key (known: {})", STEP_KEYS.join(", ")),
                 ),
-            ));
+            )),
+            None => Ok(fields),
         }
-        let show = ElementSet::parse_list(&s.show.join(","))
-            .map_err(|e| InputError::invalid(label("show"), e.to_string()))?;
-        let animate = s
-            .animate
-            .as_deref()
-            .map(|a| parse_animation_kind(a).map_err(|e| InputError::invalid(label("animate"), e)))
+    }
+
+    fn label(&self, key: &str) -> String {
+        format!("step {}: {key}", self.number)
+    }
+
+    /// The value of `key` as a `T`, where the step has it.
+    fn optional<T: DeserializeOwned>(&mut self, key: &str) -> Result<Option<Entry<T>>, Located> {
+        let Some(spanned) = self.table.remove(key) else {
+            return Ok(None);
+        };
+        let (label, at) = (self.label(key), spanned.span().start);
+        let value = spanned
+            .into_inner()
+            .try_into::<T>()
+            .map_err(|e| Located::at(at, InputError::invalid(&label, syntax(&e).to_string())))?;
+        Ok(Some(Entry { value, label, at }))
+    }
+
+    /// The value of `key` as a `T`; its absence is placed at the step's header.
+    fn required<T: DeserializeOwned>(&mut self, key: &str) -> Result<Entry<T>, Located> {
+        self.optional(key)?.ok_or_else(|| {
+            Located::at(
+                self.header,
+                InputError::invalid(
+                    self.label(key),
+                    format!(
+                        "missing (every step has {})",
+                        STEP_KEYS[..REQUIRED_KEYS].join(", ")
+                    ),
+                ),
+            )
+        })
+    }
+}
+
+/// `numbers`: one of [`numbers::KEYS`].
+fn known_numbers(key: String, label: &str) -> Result<String, InputError> {
+    if numbers::KEYS.contains(&key.as_str()) {
+        return Ok(key);
+    }
+    Err(InputError::invalid(
+        label,
+        format!(
+            "unknown '{}' (known: {})",
+            crate::shown::shown_text(&key),
+            numbers::KEYS.join(", ")
+        ),
+    ))
+}
+
+/// `view`: azimuth and elevation, finite.
+fn finite_view([azimuth, elevation]: [f64; 2], label: &str) -> Result<(f64, f64), InputError> {
+    if azimuth.is_finite() && elevation.is_finite() {
+        return Ok((azimuth, elevation));
+    }
+    Err(InputError::invalid(
+        label,
+        "give two finite numbers, [azimuth, elevation] in degrees",
+    ))
+}
+
+impl Step {
+    fn check(number: usize, table: Spanned<StepTable>) -> Result<Step, Located> {
+        let mut fields = Fields::new(number, table)?;
+        let title = fields.required("title")?.value;
+        let text = fields.required("text")?.value;
+        let formula = fields.required("formula")?.value;
+        let numbers = fields.required("numbers")?.check(known_numbers)?;
+        let show = fields
+            .required::<Vec<String>>("show")?
+            .check(|names, label| {
+                ElementSet::parse_list(&names.join(","))
+                    .map_err(|e| InputError::invalid(label, e.to_string()))
+            })?;
+        let view = fields.required("view")?.check(finite_view)?;
+        let animate = fields
+            .optional::<String>("animate")?
+            .map(|entry| {
+                entry.check(|name, label| {
+                    parse_animation_kind(&name).map_err(|e| InputError::invalid(label, e))
+                })
+            })
             .transpose()?;
-        let rotation = s
-            .rotation
-            .as_deref()
-            .map(|r| resolve_spec(&label("rotation"), r, AngleUnit::Degrees))
+        let rotation = fields
+            .optional::<String>("rotation")?
+            .map(|entry| entry.check(|spec, label| resolve_spec(label, &spec, AngleUnit::Degrees)))
             .transpose()?;
         Ok(Step {
-            title: s.title,
-            text: s.text,
-            formula: s.formula,
-            numbers: s.numbers,
+            title,
+            text,
+            formula,
+            numbers,
             show,
-            view: (s.view[0], s.view[1]),
+            view,
             animate,
             rotation,
         })
@@ -153,42 +313,187 @@ mod tests {
     #[test]
     fn the_built_in_lesson_walks_the_lecture() {
         let lesson = Lesson::built_in();
-        assert_eq!(lesson.len(), 7);
         let titles: Vec<&str> = lesson.steps.iter().map(|s| s.title.as_str()).collect();
-        assert_eq!(titles[0], "Rotations act on points");
         assert_eq!(
-            titles[1], "The isotropy subgroup of N",
-            "isotropy before Euler's theorem"
+            titles,
+            [
+                "Rotations act on points",
+                "The frame n, o, a: the columns of R",
+                "The isotropy subgroup of N",
+                "ZYZ Euler angles",
+                "Three orders, one matrix",
+                "Getting the angles back",
+                "Gimbal lock",
+                "Tait–Bryan angles: ZYX",
+                "Euler's theorem",
+                "Rodrigues' formula",
+                "Recovering θₖ and k from X",
+            ],
+            "isotropy before ZYZ, gimbal lock right after it, Rodrigues after Euler's theorem"
         );
-        assert!(titles[5].starts_with("Euler's theorem"));
         for step in &lesson.steps {
             let sentences = step.text.matches(". ").count() + 1;
             assert!(
-                (2..=5).contains(&sentences),
+                (2..=6).contains(&sentences),
                 "{}: {sentences} sentences",
+                step.title
+            );
+            assert!(
+                step.text.to_lowercase().contains("look at")
+                    || step.text.to_lowercase().contains("watch"),
+                "{}: says what to look at",
                 step.title
             );
             assert!(!step.formula.is_empty());
             let lines = numbers::live_numbers(
                 &step.numbers,
-                &Readout::of(&DMat3::IDENTITY),
+                &numbers::OnScreen::still(&DMat3::IDENTITY),
                 AngleUnit::Degrees,
             );
             assert!(!lines.is_empty(), "{}", step.title);
         }
+        let step = |title: &str| {
+            lesson
+                .steps
+                .iter()
+                .find(|s| s.title.starts_with(title))
+                .unwrap_or_else(|| panic!("{title}"))
+        };
         // The steps that matter say where the lecture's prose is wrong.
-        assert!(lesson.steps[0].text.contains("ERRATA 1"));
-        assert!(lesson.steps[3].text.contains("ERRATA 3"));
-        assert!(lesson.steps[5].text.contains("ERRATA 4"));
-        // Step 4's rotation is one the lecture's range cannot reach.
-        let r = lesson.steps[3].rotation.unwrap();
+        assert!(step("Rotations").text.contains("ERRATA 1"));
+        assert!(step("The isotropy").text.contains("ERRATA 2"));
+        assert!(step("The isotropy").text.contains("stabilizer"));
+        assert!(step("Tait").text.contains("ERRATA 3"));
+        assert!(step("Euler's theorem").text.contains("ERRATA 4"));
+        // The Tait–Bryan step's rotation is Ry(−30°), which the lecture's range cannot reach,
+        // and it is written as the lecture's ZYX (upper case: intrinsic).
+        let r = step("Tait").rotation.unwrap();
+        let ry = crate::math::rotation::ry(-30f64.to_radians());
+        assert!(crate::math::max_abs_difference(&r, &ry) < 1e-15);
         assert!(r.x_axis.z > 0.4, "R₃₁ = sin 30°");
-        assert!(lesson.steps[4].show.contains(Element::Gimbal));
-        assert_eq!(lesson.steps[4].animate, Some(AnimationKind::GimbalLock));
+        assert!(BUILT_IN.contains("rotation = \"ZYX:0,-30,0\""));
+        let gimbal = step("Gimbal lock");
+        assert!(gimbal.show.contains(Element::Gimbal));
+        assert_eq!(gimbal.animate, Some(AnimationKind::GimbalLock));
         assert!(
-            lesson.steps[5].show.contains(Element::FrameC),
-            "Euler's theorem draws C"
+            step("Euler's theorem").show.contains(Element::FrameC),
+            "draws C"
         );
+        // The recovery step's rotation is one where acos of the trace and atan2 part in the
+        // tenth decimal of a degree, as its text says to look there.
+        let recovery = Readout::of(&step("Recovering").rotation.unwrap()).recovery;
+        let ten = |r: f64| format!("{:.10}", r.to_degrees());
+        assert_ne!(
+            ten(recovery.theta_acos),
+            ten(recovery.theta),
+            "acos loses digits here"
+        );
+        assert_eq!(ten(recovery.theta), "179.9999000000");
+    }
+
+    #[test]
+    fn the_lesson_s_numbers_follow_the_frame_on_screen() {
+        // Step 7 (gimbal lock) at the moment its animation holds θ at 0: the panel says ZYZ is
+        // locked, with the family's sum, and that the pair on screen is as right as ψ = 0.
+        use crate::scene::{AnimationFrame, Params};
+        let params = Params::from_angles(
+            crate::scene::Construction::Zyz,
+            [30f64, 45.0, 60.0].map(f64::to_radians),
+        );
+        let at_lock = AnimationFrame {
+            kind: AnimationKind::GimbalLock,
+            t: 0.5,
+        };
+        let shown = numbers::OnScreen::of(&params, Some(at_lock));
+        assert!(
+            shown.angles[1].abs() < 1e-12,
+            "θ held at 0: {:?}",
+            shown.angles
+        );
+        let lines = numbers::live_numbers("gimbal-lock", &shown, AngleUnit::Degrees);
+        assert!(
+            lines
+                .iter()
+                .any(|l| l == "ZYZ is locked: only φ + ψ = 90.00° is fixed"),
+            "{lines:?}"
+        );
+        assert!(
+            lines
+                .iter()
+                .any(|l| l.contains("ψ = 0 is chosen") && l.contains("just as right")),
+            "{lines:?}"
+        );
+        assert!(
+            !lines.iter().any(|l| l.contains("ZYZ is not locked")),
+            "{lines:?}"
+        );
+        // Still, the step's rotation is not locked, and the panel says so.
+        let still = numbers::OnScreen::of(&params, None);
+        let lines = numbers::live_numbers("gimbal-lock", &still, AngleUnit::Degrees);
+        assert!(
+            lines.iter().any(|l| l == "ZYZ is not locked here"),
+            "{lines:?}"
+        );
+        // A student who drags θ to 2°: near the lock, with how much faster φ and ψ move.
+        let near = Params::from_angles(
+            crate::scene::Construction::Zyz,
+            [30f64, 2.0, 60.0].map(f64::to_radians),
+        );
+        let lines = numbers::live_numbers(
+            "gimbal-lock",
+            &numbers::OnScreen::of(&near, None),
+            AngleUnit::Degrees,
+        );
+        assert!(
+            lines
+                .iter()
+                .any(|l| l.starts_with("Near the lock: θ is 2.00° from 0.00°")),
+            "{lines:?}"
+        );
+    }
+
+    #[test]
+    fn every_live_formula_gives_the_angles_it_names() {
+        // The ZYZ and ZYX formulas the lesson shows, evaluated as written, give the angles
+        // back; and at each lock the one formula gives the fixed combination.
+        use crate::math::Sequence;
+        let deg = |d: f64| d.to_radians();
+        for (phi, theta, psi) in [
+            (30.0, 45.0, 60.0),
+            (200.0, 170.0, 10.0),
+            (350.0, 5.0, 300.0),
+        ] {
+            let r = Sequence::ZYZ.compose([deg(phi), deg(theta), deg(psi)]);
+            let got: Vec<f64> = numbers::zyz_formulas()
+                .iter()
+                .map(|(_, f)| crate::math::wrap_full_turn(f.eval(&r)).to_degrees())
+                .collect();
+            for (g, want) in got.iter().zip([theta, phi, psi]) {
+                assert!((g - want).abs() < 1e-9, "{got:?} for {phi}, {theta}, {psi}");
+            }
+        }
+        for (phi, theta, psi) in [(30.0, -45.0, 60.0), (200.0, 80.0, 10.0)] {
+            let r = Sequence::ZYX.compose([deg(phi), deg(theta), deg(psi)]);
+            let [t, p, s] = numbers::zyx_formulas().map(|(_, f)| f.eval(&r).to_degrees());
+            assert!((t - theta).abs() < 1e-9);
+            assert!((p.rem_euclid(360.0) - phi).abs() < 1e-9);
+            assert!((s.rem_euclid(360.0) - psi).abs() < 1e-9);
+        }
+        for (sequence, theta, sign) in [
+            (Sequence::ZYZ, 0.0, 1.0),
+            (Sequence::ZYZ, 180.0, -1.0),
+            (Sequence::ZYX, 90.0, -1.0),
+            (Sequence::ZYX, -90.0, 1.0),
+        ] {
+            let (phi, psi) = (100.0, 20.0);
+            let r = sequence.compose([deg(phi), deg(theta), deg(psi)]);
+            let fixed = numbers::lock_formula().eval(&r).to_degrees();
+            let want = phi + sign * psi;
+            assert!(
+                ((fixed - want).rem_euclid(360.0)).min((want - fixed).rem_euclid(360.0)) < 1e-9,
+                "{sequence} θ = {theta}: {fixed} against {want}"
+            );
+        }
     }
 
     #[test]
@@ -231,7 +536,133 @@ mod tests {
         assert_eq!(lesson.step_index("3").unwrap(), 2);
         for bad in ["0", "99", "two", "-1"] {
             let e = lesson.step_index(bad).unwrap_err().to_string();
-            assert!(e.contains("is not a step: give 1 to 7"), "{bad}: {e}");
+            assert!(e.contains("is not a step: give 1 to 11"), "{bad}: {e}");
+        }
+    }
+
+    /// The example lesson teachers start from.
+    const EXAMPLE: &str = include_str!("../../assets/lesson/example.toml");
+
+    #[test]
+    fn the_example_lesson_is_right() {
+        use crate::math::rotation::{ry, rz};
+        use glam::DVec3;
+        let lesson = Lesson::parse(EXAMPLE).unwrap();
+        assert_eq!(lesson.len(), 3);
+        let quarter_turns = rz(90f64.to_radians()) * ry(90f64.to_radians());
+        for step in &lesson.steps[..2] {
+            let r = step.rotation.expect("its own rotation");
+            assert!(crate::math::max_abs_difference(&r, &quarter_turns) < 1e-12);
+        }
+        let q = lesson.steps[0].rotation.unwrap() * DVec3::Z;
+        assert!(q.abs_diff_eq(DVec3::Y, 1e-12), "Q = (0, 1, 0): {q}");
+        let one_turn = Readout::of(&quarter_turns).axis_angle;
+        assert!((one_turn.angle.to_degrees() - 120.0).abs() < 1e-9);
+        let k = DVec3::new(-1.0, 1.0, 1.0).normalize();
+        assert!(one_turn.axis.abs_diff_eq(k, 1e-12), "{}", one_turn.axis);
+        assert_eq!(lesson.steps[1].animate, Some(AnimationKind::EulerTheorem));
+        assert!(lesson.steps[1].show.contains(Element::EulerAxis));
+        let half = Readout::of(&lesson.steps[2].rotation.unwrap()).axis_angle;
+        assert!((half.angle.to_degrees() - 180.0).abs() < 1e-9);
+        let k = DVec3::new(1.0, 0.0, 1.0).normalize();
+        assert!(half.axis.abs_diff_eq(k, 1e-12), "{}", half.axis);
+        // Its header documents every key a step's numbers may name.
+        for key in numbers::KEYS {
+            assert!(
+                EXAMPLE.contains(&format!(" {key},")) || EXAMPLE.contains(&format!(" {key};")),
+                "{key}"
+            );
+        }
+    }
+
+    /// `text` read as the file `my.toml`: the error's line and its one-line message.
+    fn located(text: &str) -> (Option<usize>, String) {
+        let e = Lesson::parse_file("my.toml", text).unwrap_err();
+        let message = e.to_string();
+        assert_eq!(message.lines().count(), 1, "{message}");
+        match e {
+            InputError::AtLine { line, .. } => (line, message),
+            other => panic!("not located: {other}"),
+        }
+    }
+
+    #[test]
+    fn a_lesson_file_error_names_the_file_line_step_and_key() {
+        let good = "# two steps\n\n[[step]]\ntitle = \"a\"\ntext = \"a. b.\"\nformula = \"f\"\nnumbers = \"zyz\"\nshow = [\"sphere\"]\nview = [25, 20]\n";
+        let two = format!("{good}\n{}", &good[12..]);
+        assert_eq!(Lesson::parse_file("my.toml", &two).unwrap().len(), 2);
+        let in_second = |from: &str, to: &str| {
+            let (first, second) = two.split_at(good.len());
+            located(&format!("{first}{}", second.replacen(from, to, 1)))
+        };
+        let cases = [
+            (
+                in_second("\"sphere\"", "\"spheres\""),
+                17,
+                "step 2: show: unknown element 'spheres'",
+            ),
+            (
+                in_second("\"zyz\"", "\"abc\""),
+                16,
+                "step 2: numbers: unknown 'abc'",
+            ),
+            (
+                in_second("view = [25, 20]", "view = [25, 20]\nanimate = \"spin\""),
+                19,
+                "step 2: animate: unknown animation 'spin'",
+            ),
+            (
+                in_second("view = [25, 20]", "rotation = \"ZYZ:1,2\"\nview = [25, 20]"),
+                18,
+                "step 2: rotation: expected 3 numbers",
+            ),
+            (
+                in_second("view = [25, 20]", "rotation = \"zyz:1,2,3\"\ncolour = 1"),
+                19,
+                "step 2: colour: unknown key (known: title, text,",
+            ),
+            (
+                in_second("title = \"a\"\n", ""),
+                12,
+                "step 2: title: missing",
+            ),
+            (
+                in_second("[\"sphere\"]", "\"sphere\""),
+                17,
+                "step 2: show: invalid type",
+            ),
+            (
+                in_second("[25, 20]", "[nan, 20]"),
+                18,
+                "step 2: view: give two finite numbers",
+            ),
+            (in_second("[[step]]", "[[step]"), 12, "my.toml:12: "),
+        ];
+        for ((line, message), want_line, want) in cases {
+            assert_eq!(line, Some(want_line), "{message}");
+            assert!(
+                message.starts_with(&format!("my.toml:{want_line}: ")),
+                "{message}"
+            );
+            assert!(message.contains(want), "{message} lacks {want}");
+        }
+        let (line, message) = located("# nothing yet\n");
+        assert_eq!(line, None);
+        assert!(
+            message.starts_with("my.toml: lesson: it has no [[step]]"),
+            "{message}"
+        );
+        for outside in [
+            "\ntitel = \"x\"\n",
+            "\nstep = 3\n",
+            "\n[step]\ntitle = \"x\"\n",
+        ] {
+            let (line, message) = located(outside);
+            assert_eq!(line, Some(2), "{message}");
+            assert!(
+                message.starts_with("my.toml:2: lesson: it holds only [[step]] tables ("),
+                "{message}"
+            );
         }
     }
 }

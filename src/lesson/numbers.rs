@@ -1,25 +1,162 @@
 //! The live numbers of a lesson step: the step's formula with the rotation in hand put in,
 //! named in the lesson file by a key. Pure: lines of text from a `Readout`.
 
-use crate::math::axis_angle::frame_with_third_column;
+use crate::formula::{Expr, entry};
+use crate::math::axis_angle::{frame_with_third_column, rodrigues};
+use crate::math::max_abs_difference;
+use crate::math::rotation::{ry, rz};
 use crate::math::{Readout, rows_of};
+use crate::scene::{AnimationFrame, Construction, Params};
 use crate::shown::{AngleUnit, fixed};
-use glam::DVec3;
+use glam::{DMat3, DVec3};
+
+/// What the figure shows now: the frame's rotation and the construction's angles that made
+/// it (the sliders', or the animation's at this moment), so that the numbers follow the
+/// picture, not the rotation the step started from.
+#[derive(Clone, Debug, PartialEq)]
+pub struct OnScreen {
+    pub readout: Readout,
+    pub angles: [f64; 3],
+    pub construction: Construction,
+}
+
+impl OnScreen {
+    /// The figure of `params`, at `animation`'s moment where one is playing.
+    pub fn of(params: &Params, animation: Option<AnimationFrame>) -> OnScreen {
+        let (rotation, angles): (DMat3, [f64; 3]) = match animation {
+            Some(frame) => {
+                let animated = frame.evaluate(params);
+                (animated.rotation, animated.angles)
+            }
+            None => (params.rotation, params.angles),
+        };
+        OnScreen {
+            readout: Readout::of(&rotation),
+            angles,
+            construction: params.construction,
+        }
+    }
+
+    /// A still rotation, made from the lecture's ZYZ angles read back from it.
+    pub fn still(rotation: &DMat3) -> OnScreen {
+        let readout = Readout::of(rotation);
+        OnScreen {
+            angles: readout.zyz.angles,
+            readout,
+            construction: Construction::Zyz,
+        }
+    }
+}
 
 /// The keys a step's `numbers` may name.
-pub const KEYS: [&str; 7] = [
+pub const KEYS: [&str; 12] = [
     "north-pole",
+    "columns",
+    "stabilizer",
     "isotropy",
     "zyz",
+    "orders",
+    "zyz-recovery",
     "zyx",
     "gimbal-lock",
     "euler-theorem",
+    "rodrigues",
     "recovery",
 ];
+
+/// "name = formula = numbers = value": a formula of the lecture as a line, with the
+/// rotation's numbers put in and the value it gives.
+fn formula_line(name: &str, formula: &Expr, r: &DMat3, unit: AngleUnit) -> String {
+    let value = formula.eval(r);
+    let mut line = format!(
+        "{name} = {} = {} = {}",
+        formula.symbols(),
+        formula.numbers(r),
+        unit.show(value, 2)
+    );
+    // atan2 answers in (−180°, 180°]; φ and ψ are given over [0°, 360°).
+    if value < 0.0 && matches!(name, "φ" | "ψ") {
+        line += &format!(
+            ", that is {}",
+            unit.show(crate::math::wrap_full_turn(value), 2)
+        );
+    }
+    line
+}
+
+/// The lecture's ZYZ angles back from R with atan2 (θ from the third column's length and
+/// height, φ from the third column, ψ from the third row).
+pub fn zyz_formulas() -> [(&'static str, Expr); 3] {
+    [
+        (
+            "θ",
+            Expr::atan2(
+                entry(1, 3).squared().plus(entry(2, 3).squared()).sqrt(),
+                entry(3, 3),
+            ),
+        ),
+        ("φ", Expr::atan2(entry(2, 3), entry(1, 3))),
+        ("ψ", Expr::atan2(entry(3, 2), entry(3, 1).negative())),
+    ]
+}
+
+/// The ZYX angles back from R: θ from R₃₁ = −sin θ, φ from the first column, ψ from the
+/// third row.
+pub fn zyx_formulas() -> [(&'static str, Expr); 3] {
+    [
+        ("θ", entry(3, 1).negative().asin()),
+        ("φ", Expr::atan2(entry(2, 1), entry(1, 1))),
+        ("ψ", Expr::atan2(entry(3, 2), entry(3, 3))),
+    ]
+}
+
+/// At a lock, the one combination of φ and ψ the upper-left block fixes (φ + ψ at ZYZ θ = 0
+/// and ZYX θ = −90°, φ − ψ at ZYZ θ = 180° and ZYX θ = +90°).
+pub fn lock_formula() -> Expr {
+    Expr::atan2(entry(1, 2).negative(), entry(2, 2))
+}
+
+/// A vector whose entries may be tiny, in e-notation where three decimals would show 0.
+fn small_vector(v: DVec3) -> String {
+    if v.abs().max_element() >= 1e-3 {
+        return vector(v);
+    }
+    let [x, y, z] = v.to_array().map(|c| format!("{c:.3e}"));
+    format!("({x}, {y}, {z})")
+}
 
 fn vector(v: DVec3) -> String {
     let [x, y, z] = v.to_array().map(|c| fixed(c, 3));
     format!("({x}, {y}, {z})")
+}
+
+/// How far acos of the trace and atan2 agree, in words: in how many significant digits.
+pub fn agreement(acos: f64, atan2: f64) -> String {
+    let difference = (acos - atan2).abs();
+    if difference == 0.0 {
+        return "acos and atan2 agree in every digit".into();
+    }
+    let digits = (atan2.abs().max(f64::MIN_POSITIVE) / difference)
+        .log10()
+        .floor()
+        .max(0.0);
+    format!(
+        "acos and atan2 agree to {digits} significant digits (they differ by {:.1e}°)",
+        difference.to_degrees()
+    )
+}
+
+/// How many significant digits of `truth` an approximation gets right, in words.
+fn digits_right(approximation: f64, truth: f64) -> String {
+    let error = (approximation - truth).abs();
+    if error == 0.0 {
+        return "every digit right".into();
+    }
+    let digits = (truth.abs().max(f64::MIN_POSITIVE) / error)
+        .log10()
+        .floor()
+        .max(0.0);
+    format!("only {digits} significant digits right; atan2 keeps them all")
 }
 
 fn matrix(m: &glam::DMat3) -> String {
@@ -31,8 +168,30 @@ fn matrix(m: &glam::DMat3) -> String {
 }
 
 /// The lines for `key` (one of [`KEYS`]); an unknown key gives none (the lesson file is
-/// checked when it is read).
-pub fn live_numbers(key: &str, readout: &Readout, unit: AngleUnit) -> Vec<String> {
+/// checked when it is read). Negative numbers carry a true minus sign, as the lesson's text.
+pub fn live_numbers(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
+    lines_for(key, on_screen, unit)
+        .into_iter()
+        .map(|line| true_minus(&line))
+        .collect()
+}
+
+/// "-0.5" as "−0.5": a hyphen before a digit becomes the minus sign.
+pub fn true_minus(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut chars = text.chars().peekable();
+    while let Some(c) = chars.next() {
+        if c == '-' && chars.peek().is_some_and(|n| n.is_ascii_digit()) {
+            out.push('−');
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
+    let readout = &on_screen.readout;
     let a = |radians: f64| unit.show(radians, 2);
     let [phi, theta, psi] = readout.zyz.angles;
     match key {
@@ -60,29 +219,120 @@ pub fn live_numbers(key: &str, readout: &Readout, unit: AngleUnit) -> Vec<String
             format!("φ = {}, θ = {}, ψ = {}", a(phi), a(theta), a(psi)),
             format!("R = [{}]", matrix(&readout.rotation)),
         ],
-        "zyx" => {
-            let [phi, theta, psi] = readout.zyx.angles;
-            let r31 = readout.rotation.x_axis.z;
+        "columns" => {
+            let r = readout.rotation;
             vec![
-                format!("φ = {}, θ = {}, ψ = {}", a(phi), a(theta), a(psi)),
+                format!("n = R x̂ = {}", vector(r.x_axis)),
+                format!("o = R ŷ = {}", vector(r.y_axis)),
+                format!("a = R ẑ = {} = Q", vector(r.z_axis)),
                 format!(
-                    "R₃₁ = {} = −sin θ, so θ = {}",
-                    fixed(r31, 3),
-                    a((-r31).clamp(-1.0, 1.0).asin())
+                    "n × o − a: largest entry {:.1e}; n · o = {}",
+                    (r.x_axis.cross(r.y_axis) - r.z_axis).abs().max_element(),
+                    fixed(r.x_axis.dot(r.y_axis), 3)
                 ),
-                if theta < 0.0 {
-                    "θ < 0: the lecture's range [0°, 180°] does not reach this rotation".into()
-                } else {
-                    "θ ≥ 0: the lecture's range [0°, 180°] reaches this one".into()
-                },
             ]
         }
-        "gimbal-lock" => {
+        "stabilizer" => {
+            let iso = &readout.isotropy;
+            let t = iso.t;
+            vec![
+                format!(
+                    "g = Ry(θ)ᵀ Rz(φ)ᵀ R (the next step's T; φ = {}, θ = {}) keeps N: g N = {}",
+                    a(iso.phi),
+                    a(iso.theta),
+                    vector(t.z_axis)
+                ),
+                format!(
+                    "its first two columns {} and {} lie in the x–y plane",
+                    vector(t.x_axis),
+                    vector(t.y_axis)
+                ),
+                format!(
+                    "det g = {}, so g = Rz(ψ) with ψ = {}",
+                    fixed(t.determinant(), 3),
+                    a(iso.psi)
+                ),
+            ]
+        }
+        "orders" => {
+            let [phi, theta, psi] = readout.zyz.angles;
+            let q = readout.north_pole_image;
+            let product = readout.rotation;
+            let third_way = rodrigues(q, psi) * rz(phi) * ry(theta);
+            vec![
+                format!("φ = {}, θ = {}, ψ = {}", a(phi), a(theta), a(psi)),
+                "intrinsic: about z by φ, the new y by θ, the newest z by ψ".into(),
+                "extrinsic: about the fixed z by ψ, the fixed y by θ, the fixed z by φ".into(),
+                format!(
+                    "Rot(Q, ψ) Rz(φ) Ry(θ) − Rz(φ) Ry(θ) Rz(ψ): largest entry {:.1e}, with Q = {}",
+                    max_abs_difference(&third_way, &product),
+                    vector(q)
+                ),
+            ]
+        }
+        "zyz-recovery" => {
+            let r = readout.rotation;
+            let mut lines = vec![format!("φ = {}, θ = {}, ψ = {}", a(phi), a(theta), a(psi))];
+            lines.extend(
+                zyz_formulas()
+                    .iter()
+                    .map(|(name, f)| formula_line(name, f, &r, unit)),
+            );
+            if let Some(lock) = readout.zyz.gimbal_lock {
+                lines.truncate(2);
+                lines.push("R₁₃ = R₂₃ = 0, and atan2(0, 0) decides nothing".into());
+                let which = lock.combination.between("φ", "ψ");
+                lines.push(format!("only {which} is fixed:"));
+                lines.push(formula_line(&which, &lock_formula(), &r, unit));
+            } else {
+                let [phi, theta, psi] = readout.zyz.angles;
+                let pi = std::f64::consts::PI;
+                let other = crate::math::Sequence::ZYZ.compose([phi + pi, -theta, psi + pi]);
+                lines.push(format!(
+                    "(φ + 180°, −θ, ψ + 180°) gives the same R to {:.1e}, with θ = {} out of range",
+                    max_abs_difference(&other, &r),
+                    a(-theta)
+                ));
+            }
+            lines
+        }
+        "zyx" => {
+            let [phi, theta, psi] = readout.zyx.angles;
+            let r = readout.rotation;
             let mut lines = vec![format!(
-                "ZYZ: φ = {}, θ = {}, ψ = {}",
+                "yaw φ = {}, pitch θ = {}, roll ψ = {}",
                 a(phi),
                 a(theta),
                 a(psi)
+            )];
+            lines.extend(
+                zyx_formulas()
+                    .iter()
+                    .map(|(name, f)| formula_line(name, f, &r, unit)),
+            );
+            if let Some(lock) = readout.zyx.gimbal_lock {
+                // At θ = ±90° the φ and ψ formulas read atan2 of rounding: only one
+                // combination can be read.
+                lines.truncate(2);
+                let which = lock.combination.between("φ", "ψ");
+                lines.push(format!("locked at θ = ±90°: only {which} is fixed:"));
+                lines.push(formula_line(&which, &lock_formula(), &r, unit));
+            }
+            lines.push(if theta < 0.0 {
+                "θ < 0: the lecture's range [0°, 180°] does not reach this rotation".into()
+            } else {
+                "θ ≥ 0: the lecture's range [0°, 180°] reaches this one".into()
+            });
+            lines
+        }
+        "gimbal-lock" => {
+            let name = on_screen.construction.sequence().name();
+            let [p, t, q] = on_screen.angles;
+            let mut lines = vec![format!(
+                "{name} on screen: φ = {}, θ = {}, ψ = {}",
+                a(p),
+                a(t),
+                a(q)
             )];
             for (name, e) in [("ZYZ", &readout.zyz), ("ZYX", &readout.zyx)] {
                 match e.gimbal_lock {
@@ -93,6 +343,23 @@ pub fn live_numbers(key: &str, readout: &Readout, unit: AngleUnit) -> Vec<String
                     )),
                     None => lines.push(format!("{name} is not locked here")),
                 }
+            }
+            let sequence = on_screen.construction.sequence();
+            if let Some(near) = readout.near_lock(sequence) {
+                lines.push(format!(
+                    "Near the lock: θ is {} from {}; a small turn of R moves φ and ψ up to {:.0} times as far, only {} slowly",
+                    a(near.distance),
+                    a(near.lock),
+                    near.gain,
+                    near.steady.between("φ", "ψ")
+                ));
+            }
+            let own = sequence.decompose(&readout.rotation);
+            if own.gimbal_lock.is_some() {
+                lines.push(format!(
+                    "Read back from R: ψ = 0 is chosen, so φ = {}; the φ, ψ on screen are just as right",
+                    a(own.angles[0])
+                ));
             }
             lines
         }
@@ -106,7 +373,7 @@ pub fn live_numbers(key: &str, readout: &Readout, unit: AngleUnit) -> Vec<String
                 format!("θₖ = {} about k = {}", a(aa.angle), vector(aa.axis)),
                 format!("C = [{}]", matrix(&c)),
                 format!(
-                    "C Rz(θₖ) Cᵀ = R to {:.1e}",
+                    "C Rz(θₖ) Cᵀ = X (that is R) to {:.1e}",
                     crate::math::max_abs_difference(
                         &(c * crate::math::rotation::rz(aa.angle) * c.transpose()),
                         &readout.rotation
@@ -114,24 +381,91 @@ pub fn live_numbers(key: &str, readout: &Readout, unit: AngleUnit) -> Vec<String
                 ),
             ]
         }
+        "rodrigues" => {
+            let aa = readout.axis_angle;
+            if !aa.axis_defined {
+                return vec!["θₖ = 0: X = I, and every axis k gives it".into()];
+            }
+            let k = aa.axis;
+            let c = frame_with_third_column(k);
+            // Another frame with the same third column: C turned about its own z.
+            let c_other = c * rz(40f64.to_radians());
+            let conjugate = |c: DMat3| c * rz(aa.angle) * c.transpose();
+            vec![
+                format!("θₖ = {} about k = {}", a(aa.angle), vector(k)),
+                format!(
+                    "cos θₖ I + sin θₖ [k]× + (1 − cos θₖ) k kᵀ − X: largest entry {:.1e}",
+                    max_abs_difference(&rodrigues(k, aa.angle), &readout.rotation)
+                ),
+                format!(
+                    "C and C′ = C Rz(40°), both with third column k: C Rz(θₖ) Cᵀ − C′ Rz(θₖ) C′ᵀ: largest entry {:.1e}",
+                    max_abs_difference(&conjugate(c), &conjugate(c_other))
+                ),
+            ]
+        }
         "recovery" => {
             let rec = &readout.recovery;
-            // Enough digits to see acos lose them near 0° and 180°.
+            // Enough digits to see acos lose them near 0° and 180°: the angles to ten decimals,
+            // and their distance from the nearer end, where the loss shows.
             let deg = |r: f64| format!("{:.10}°", r.to_degrees());
-            vec![
+            let near_half_turn = rec.theta > std::f64::consts::FRAC_PI_2;
+            let distance_from_end = |r: f64| {
+                if near_half_turn {
+                    std::f64::consts::PI - r
+                } else {
+                    r
+                }
+            };
+            let from_end = |r: f64| format!("{:.6e}°", distance_from_end(r).to_degrees());
+            let end = if near_half_turn {
+                "180° − θₖ"
+            } else {
+                "θₖ"
+            };
+            let mut lines = vec![
                 format!(
-                    "tr X = {}, cos θₖ = {}",
+                    "tr X = {}, cos θₖ = {}, cos θₖ {} 1 = {:.3e}",
                     fixed(rec.trace, 6),
-                    fixed(rec.cos_theta, 6)
+                    fixed(rec.cos_theta, 6),
+                    if near_half_turn { "+" } else { "−" },
+                    if near_half_turn {
+                        rec.cos_theta + 1.0
+                    } else {
+                        rec.cos_theta - 1.0
+                    }
                 ),
-                format!("acos: θₖ = {}", deg(rec.theta_acos)),
                 format!(
-                    "atan2: θₖ = {} (they differ by {:.1e}°)",
-                    deg(rec.theta),
-                    (rec.theta_acos - rec.theta).to_degrees().abs()
+                    "acos:  θₖ = {}, {end} = {}",
+                    deg(rec.theta_acos),
+                    from_end(rec.theta_acos)
                 ),
-                format!("2 sin θₖ k = {}", vector(rec.k_sin_theta * 2.0)),
-            ]
+                format!(
+                    "atan2: θₖ = {}, {end} = {}",
+                    deg(rec.theta),
+                    from_end(rec.theta)
+                ),
+                agreement(rec.theta_acos, rec.theta),
+                format!(
+                    "of {end} itself, acos gets {}",
+                    digits_right(
+                        distance_from_end(rec.theta_acos),
+                        distance_from_end(rec.theta)
+                    )
+                ),
+                format!("2 sin θₖ k = {}", small_vector(rec.k_sin_theta * 2.0)),
+            ];
+            if readout.axis_angle.axis_defined && near_half_turn {
+                lines.push(format!(
+                    "k = {} from ((X + Xᵀ)/2 − cos θₖ I)/(1 − cos θₖ) = k kᵀ, its sign from the differences (above 90°)",
+                    vector(readout.axis_angle.axis)
+                ));
+            } else if readout.axis_angle.axis_defined {
+                lines.push(format!(
+                    "k = {} from the differences, as used up to 90°",
+                    vector(readout.axis_angle.axis)
+                ));
+            }
+            lines
         }
         _ => Vec::new(),
     }

@@ -14,7 +14,7 @@ pub mod rotation;
 pub use axis_angle::AxisAngle;
 pub use euler::{EulerAngles, Frame, GimbalLock, Sequence};
 pub use interpolation::{Interpolation, Method};
-pub use readout::{Caveat, Readout};
+pub use readout::{Caveat, NEAR_LOCK_DEG, NearLock, Readout};
 pub use rotation::{Axis, MatrixError, ValidatedRotation};
 
 /// How close (radians) a decomposition may come to a singularity before it is treated as

@@ -44,7 +44,51 @@ pub enum Caveat {
     HalfTurn,
 }
 
+/// Within this many degrees of a lock angle (and not at it) a decomposition is near gimbal
+/// lock: there a small turn of R can move the outer angles 1/sin 5° ≈ 11.5 times as far or
+/// more (the wrist singularity). The rotation itself loses nothing; the angle map loses rank.
+pub const NEAR_LOCK_DEG: f64 = 5.0;
+
+/// A middle angle close to, but not at, a lock.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NearLock {
+    /// The lock angle it is near (radians): 0 or π for proper Euler, ±π/2 for Tait–Bryan.
+    pub lock: f64,
+    /// How far the middle angle is from it (radians, > 0).
+    pub distance: f64,
+    /// How many times as far as R a small turn can move the outer angles: 1 / sin(distance).
+    pub gain: f64,
+    /// The combination of the outer angles that stays well defined (the one fixed at the lock).
+    pub steady: super::euler::Combination,
+}
+
 impl Readout {
+    /// Whether the decomposition into `sequence` is near (not at) gimbal lock.
+    pub fn near_lock(&self, sequence: Sequence) -> Option<NearLock> {
+        let angles = self.angles_in(sequence);
+        if angles.gimbal_lock.is_some() {
+            return None;
+        }
+        let middle = angles.angles[1];
+        let (lock, distance) = sequence
+            .lock_angles()
+            .into_iter()
+            .map(|lock| (lock, (middle - lock).abs()))
+            .min_by(|a, b| a.1.total_cmp(&b.1))?;
+        if distance.to_degrees() > NEAR_LOCK_DEG {
+            return None;
+        }
+        // At the lock itself the fixed combination is the one the family keeps.
+        let at_lock = sequence.compose([angles.angles[0], lock, angles.angles[2]]);
+        let steady = sequence.decompose(&at_lock).gimbal_lock?.combination;
+        Some(NearLock {
+            lock,
+            distance,
+            gain: 1.0 / distance.sin(),
+            steady,
+        })
+    }
+
     pub fn of(r: &DMat3) -> Readout {
         Readout {
             rotation: *r,
@@ -119,5 +163,44 @@ mod tests {
             half_turn.caveats(Sequence::ZYZ)[..],
             [Caveat::GimbalLock { .. }, Caveat::HalfTurn]
         ));
+    }
+
+    #[test]
+    fn near_a_lock_the_outer_angles_move_one_over_sine_as_far() {
+        let deg = |d: f64| d.to_radians();
+        let near = Readout::of(&Sequence::ZYZ.compose([deg(30.0), deg(2.0), deg(60.0)]));
+        let n = near.near_lock(Sequence::ZYZ).expect("2° from θ = 0");
+        assert_eq!(n.lock, 0.0);
+        assert!((n.distance - deg(2.0)).abs() < 1e-12);
+        assert_eq!(n.steady, Combination::Sum);
+        // A turn of 1e-7 rad about x moves φ and ψ by about gain × 1e-7, oppositely.
+        let nudged = Readout::of(&(crate::math::rotation::rx(1e-7) * near.rotation));
+        let dphi = nudged.zyz.angles[0] - near.zyz.angles[0];
+        let dpsi = nudged.zyz.angles[2] - near.zyz.angles[2];
+        assert!(
+            dphi.abs() > 0.5 * n.gain * 1e-7 && dphi.abs() < 1.01 * n.gain * 1e-7,
+            "{dphi}"
+        );
+        assert!(
+            (dphi + dpsi).abs() < 0.1 * dphi.abs(),
+            "φ + ψ steady: {dphi} {dpsi}"
+        );
+        let tb = Readout::of(&Sequence::ZYX.compose([deg(10.0), deg(-87.0), deg(20.0)]));
+        let n = tb.near_lock(Sequence::ZYX).unwrap();
+        assert!((n.lock + deg(90.0)).abs() < 1e-12 && n.steady == Combination::Sum);
+        let tb = Readout::of(&Sequence::ZYX.compose([deg(10.0), deg(88.0), deg(20.0)]));
+        assert_eq!(
+            tb.near_lock(Sequence::ZYX).unwrap().steady,
+            Combination::Difference
+        );
+        for far in [[30.0, 45.0, 60.0], [30.0, 0.0, 60.0], [30.0, 174.0, 60.0]] {
+            let r = Readout::of(&Sequence::ZYZ.compose(far.map(deg)));
+            assert!(r.near_lock(Sequence::ZYZ).is_none(), "{far:?}");
+        }
+        let r = Readout::of(&Sequence::ZYZ.compose([deg(30.0), deg(176.0), deg(60.0)]));
+        assert_eq!(
+            r.near_lock(Sequence::ZYZ).unwrap().steady,
+            Combination::Difference
+        );
     }
 }

@@ -1,11 +1,115 @@
 //! The three kinds of exercise, how each is made from a seed, checked and hinted. Pure: no
 //! egui, no wgpu.
 
+use crate::formula::{Expr, VectorExpr, entry, given, number, shown};
+use crate::math::euler::Combination;
 use crate::math::interpolation::angle_between;
 use crate::math::{AxisAngle, Readout};
 use crate::scene::Construction;
 use crate::shown::{degrees_label, fixed};
 use glam::{DMat3, DVec3};
+
+/// One hint: the sentence the student reads, and what its formula computes where it has one
+/// (the sentence is written from that formula).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Hint {
+    pub text: String,
+    pub gives: Option<Gives>,
+}
+
+/// What a hint's formula gives a student who evaluates it as written.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Gives {
+    /// One of the exercise's angles: φ (0), θ (1) or ψ (2).
+    Angle { index: usize, formula: Expr },
+    /// At a gimbal lock: the one combination of φ and ψ that is fixed.
+    Lock {
+        combination: Combination,
+        formula: Expr,
+    },
+    /// Euler's angle θₖ.
+    TurnAngle(Expr),
+    /// A vector along k (of any length; scaled to unit length it is k or −k).
+    Axis(VectorExpr),
+    /// The point Q.
+    Point(VectorExpr),
+}
+
+impl Hint {
+    fn prose(text: impl Into<String>) -> Hint {
+        Hint {
+            text: text.into(),
+            gives: None,
+        }
+    }
+
+    fn gives(gives: Gives, text: String) -> Hint {
+        Hint {
+            text,
+            gives: Some(gives),
+        }
+    }
+
+    /// A hint for angle `index`, its sentence written by `write(symbols, numbers)`.
+    fn angle(index: usize, formula: Expr, r: &DMat3, write: impl Fn(&str, &str) -> String) -> Hint {
+        let text = write(&formula.symbols(), &formula.numbers(r));
+        Hint::gives(Gives::Angle { index, formula }, text)
+    }
+}
+
+impl std::fmt::Display for Hint {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.text)
+    }
+}
+
+/// A convention's name and its product, as the prompts write them.
+pub fn convention_words(construction: Construction) -> (&'static str, &'static str) {
+    match construction {
+        Construction::Zyz => ("ZYZ", "Rz(φ) Ry(θ) Rz(ψ)"),
+        Construction::Zyx => ("ZYX", "Rz(φ) Ry(θ) Rx(ψ)"),
+    }
+}
+
+/// What a hint adds after an angle that atan2 gives: the sliders run over [0°, 360°).
+const FULL_TURN: &str = " (add 360° if it comes out negative: the slider runs from 0° to 360°)";
+
+fn sum_or_difference(combination: Combination) -> &'static str {
+    if combination.sign() == '+' {
+        "sum"
+    } else {
+        "difference"
+    }
+}
+
+/// θₖ = 180°: the differences vanish, and k comes from the symmetric part (R + I)/2 = k kᵀ.
+/// Its diagonal gives only k₁², k₂², k₃² (no signs); its column j is k_j k, a multiple of k,
+/// and the column with the largest diagonal entry is the one furthest from zero.
+fn half_turn_hint(r: &DMat3) -> Hint {
+    let half = |row: usize, col: usize| {
+        let e = entry(row, col);
+        if row == col {
+            e.plus(number(1.0)).over(number(2.0))
+        } else {
+            e.over(number(2.0))
+        }
+    };
+    let diagonal = [0, 1, 2].map(|i| (r.col(i)[i] + 1.0) / 2.0);
+    let j = (0..3)
+        .max_by(|a, b| diagonal[*a].total_cmp(&diagonal[*b]))
+        .unwrap_or(0)
+        + 1;
+    let column = VectorExpr([half(1, j), half(2, j), half(3, j)]);
+    let text = format!(
+        "sin θₖ = 0, so the off-diagonal differences are all 0 and say nothing. Use the symmetric part: (R + I)/2 = k kᵀ. Its diagonal ({}, {}, {}) gives only kx², ky², kz², not their signs; each column is a multiple of k. Take column {j}, the one with the largest diagonal entry: {} = {}, and scale it to unit length. k and −k are both right.",
+        shown(diagonal[0]),
+        shown(diagonal[1]),
+        shown(diagonal[2]),
+        column.symbols(),
+        column.numbers(r)
+    );
+    Hint::gives(Gives::Axis(column), text)
+}
 
 /// What the student is asked to do.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, strum::VariantArray, strum::IntoStaticStr)]
@@ -129,22 +233,32 @@ impl Exercise {
     pub fn prompt(&self) -> String {
         match self {
             Exercise::FindAngles { construction, .. } => {
-                let (name, product) = match construction {
-                    Construction::Zyz => ("ZYZ", "Rz(φ) Ry(θ) Rz(ψ)"),
-                    Construction::Zyx => ("ZYX", "Rz(φ) Ry(θ) Rx(ψ)"),
-                };
+                let (name, product) = convention_words(*construction);
                 format!(
                     "Move the {name} sliders (R = {product}) until the frame n, o, a lies on the faint target frame n′, o′, a′."
                 )
             }
             Exercise::ReadMatrix { .. } => {
-                "By Euler's theorem this R is one turn by θ about an axis k. Find θ and k.".into()
+                "By Euler's theorem this R is one turn by an angle θₖ in [0°, 180°] about a unit axis k. Find θₖ and k.".into()
             }
             Exercise::PredictQ { phi, theta } => format!(
                 "N = (0, 0, 1) is turned about y by θ = {}, then about z by φ = {}. Where is Q = R N?",
                 degrees_label(*theta),
                 degrees_label(*phi)
             ),
+        }
+    }
+
+    /// What to do on paper (a worksheet), where there are no sliders and no window.
+    pub fn paper_prompt(&self) -> String {
+        match self {
+            Exercise::FindAngles { construction, .. } => {
+                let (name, product) = convention_words(*construction);
+                format!(
+                    "Find the {name} angles φ, θ, ψ, R = {product}, of the target frame n′, o′, a′ drawn beside, the columns of"
+                )
+            }
+            _ => self.prompt(),
         }
     }
 
@@ -200,7 +314,7 @@ impl Exercise {
             ),
             (true, None) => format!("Solved: the frames agree to {}.", degrees_label(error)),
             (false, _) => format!(
-                "The frames are {} apart (the angle of R_targetᵀ R); below {FRAME_TOLERANCE_DEG}° is solved.",
+                "The frames are {} apart (the angle of the one turn that takes the target to your frame); below {FRAME_TOLERANCE_DEG}° is solved.",
                 degrees_label(error)
             ),
         };
@@ -226,102 +340,175 @@ impl Exercise {
         let lock = e.gimbal_lock?;
         Some(format!(
             "The target is at gimbal lock (θ = {}): Rz(φ) and the last turn are about one axis, so only {} = {} is fixed, and every φ, ψ with that {} is right.",
-            degrees_label(e.angles[1]),
+            degrees_label(e.angles[1]).replace('-', "−"),
             lock.combination.between("φ", "ψ"),
             degrees_label(lock.value),
-            if lock.combination.sign() == '+' {
-                "sum"
-            } else {
-                "difference"
-            }
+            sum_or_difference(lock.combination)
         ))
     }
 
-    /// The hints, one at a time: the lecture's formulas with this exercise's numbers.
-    pub fn hints(&self) -> Vec<String> {
+    /// The hints, one at a time: the lecture's formulas with this exercise's numbers. Each
+    /// hint that computes something carries its formula (`Hint::gives`), from which its text
+    /// is written, so that a test can follow it.
+    pub fn hints(&self) -> Vec<Hint> {
         let r = self.rotation();
-        let x = |row: usize, col: usize| r.col(col - 1)[row - 1];
-        let n = |v: f64| fixed(v, 3);
+        let n = |row: usize, col: usize| shown(r.col(col - 1)[row - 1]);
         match self {
-            Exercise::FindAngles { construction: Construction::Zyz, .. } => {
+            Exercise::FindAngles {
+                construction: Construction::Zyz,
+                ..
+            } => {
                 let mut hints = vec![
-                    format!(
-                        "a′, the target's third column, is (cos φ sin θ, sin φ sin θ, cos θ) = ({}, {}, {}).",
-                        n(x(1, 3)), n(x(2, 3)), n(x(3, 3))
-                    ),
-                    format!("So cos θ = R₃₃ = {}: set θ first.", n(x(3, 3))),
+                    Hint::prose(format!(
+                        "In these hints R is the target, R = [n′ o′ a′]. Its third column a′ is Q = (cos φ sin θ, sin φ sin θ, cos θ) = ({}, {}, {}).",
+                        n(1, 3),
+                        n(2, 3),
+                        n(3, 3)
+                    )),
+                    Hint::angle(1, entry(3, 3).acos(), &r, |f, v| {
+                        format!(
+                            "So cos θ = R₃₃: θ = {f} = {v}, in [0°, 180°] (acos is as good as the lesson's atan2 form at three decimals). Set θ first."
+                        )
+                    }),
                 ];
                 if self.degenerate() == Some(Degenerate::GimbalLock) {
-                    hints.push(format!(
-                        "At θ = 0 or 180° a′ is ±z and φ, ψ turn about one axis: the upper-left block gives only φ ± ψ, tan(φ ± ψ) = R₂₁ / R₁₁ = {} / {}.",
-                        n(x(2, 1)), n(x(1, 1))
-                    ));
+                    hints.push(self.lock_hint(&r));
                 } else {
-                    hints.push(format!(
-                        "φ from the third column: φ = atan2(R₂₃, R₁₃) = atan2({}, {}).",
-                        n(x(2, 3)), n(x(1, 3))
+                    hints.push(Hint::angle(
+                        0,
+                        Expr::atan2(entry(2, 3), entry(1, 3)),
+                        &r,
+                        |f, v| format!("φ from the third column: φ = {f} = {v}{FULL_TURN}."),
                     ));
-                    hints.push(format!(
-                        "ψ from the third row: ψ = atan2(R₃₂, −R₃₁) = atan2({}, {}).",
-                        n(x(3, 2)), n(-x(3, 1))
+                    hints.push(Hint::angle(
+                        2,
+                        Expr::atan2(entry(3, 2), entry(3, 1).negative()),
+                        &r,
+                        |f, v| format!("ψ from the third row: ψ = {f} = {v}{FULL_TURN}."),
                     ));
                 }
                 hints
             }
-            Exercise::FindAngles { construction: Construction::Zyx, .. } => {
-                let mut hints = vec![
+            Exercise::FindAngles {
+                construction: Construction::Zyx,
+                ..
+            } => {
+                let mut hints = vec![Hint::angle(1, entry(3, 1).negative().asin(), &r, |f, v| {
                     format!(
-                        "In R = Rz(φ) Ry(θ) Rx(ψ) the bottom-left entry is R₃₁ = −sin θ = {}: set θ first (it lies in [−90°, 90°]).",
-                        n(x(3, 1))
-                    ),
-                ];
+                        "In these hints R is the target, R = [n′ o′ a′] = Rz(φ) Ry(θ) Rx(ψ). Its bottom-left entry is R₃₁ = −sin θ: θ = {f} = {v}, in [−90°, 90°]. Set θ first."
+                    )
+                })];
                 if self.degenerate() == Some(Degenerate::GimbalLock) {
-                    hints.push(format!(
-                        "At θ = 90° the first and last turns are about one axis: only φ − ψ is fixed, φ − ψ = atan2(−R₁₂, R₂₂) = atan2({}, {}).",
-                        n(-x(1, 2)), n(x(2, 2))
-                    ));
+                    hints.push(self.lock_hint(&r));
                 } else {
-                    hints.push(format!(
-                        "φ from the first column: φ = atan2(R₂₁, R₁₁) = atan2({}, {}).",
-                        n(x(2, 1)), n(x(1, 1))
+                    hints.push(Hint::angle(
+                        0,
+                        Expr::atan2(entry(2, 1), entry(1, 1)),
+                        &r,
+                        |f, v| format!("φ from the first column: φ = {f} = {v}{FULL_TURN}."),
                     ));
-                    hints.push(format!(
-                        "ψ from the third row: ψ = atan2(R₃₂, R₃₃) = atan2({}, {}).",
-                        n(x(3, 2)), n(x(3, 3))
+                    hints.push(Hint::angle(
+                        2,
+                        Expr::atan2(entry(3, 2), entry(3, 3)),
+                        &r,
+                        |f, v| format!("ψ from the third row: ψ = {f} = {v}{FULL_TURN}."),
                     ));
                 }
                 hints
             }
             Exercise::ReadMatrix { degenerate, .. } => {
-                let trace = x(1, 1) + x(2, 2) + x(3, 3);
-                let mut hints = vec![format!(
-                    "The trace gives the angle: cos θ = (tr R − 1) / 2 = ({} − 1) / 2 = {}.",
-                    n(trace),
-                    n((trace - 1.0) / 2.0)
+                let cos = Expr::Trace.minus(number(1.0)).over(number(2.0));
+                let mut hints = vec![Hint::gives(
+                    Gives::TurnAngle(cos.clone().acos()),
+                    format!(
+                        "The trace gives the angle: tr R = 1 + 2 cos θₖ, so θₖ = acos({}) = acos({}) = acos({}), in [0°, 180°].",
+                        cos.symbols(),
+                        cos.numbers(&r),
+                        shown(cos.eval(&r))
+                    ),
                 )];
                 match degenerate {
-                    Some(Degenerate::NoTurn) => hints.push(
-                        "cos θ = 1: R = I turns nothing, and every axis k is right.".into(),
-                    ),
-                    Some(Degenerate::HalfTurn) => hints.push(format!(
-                        "sin θ = 0, so the off-diagonal differences are all 0 and say nothing. Use the symmetric part: (R + I)/2 = k kᵀ; its diagonal ({}, {}, {}) is (k₁², k₂², k₃²), and k and −k are both right.",
-                        n((x(1, 1) + 1.0) / 2.0), n((x(2, 2) + 1.0) / 2.0), n((x(3, 3) + 1.0) / 2.0)
+                    Some(Degenerate::NoTurn) => hints.push(Hint::prose(
+                        "cos θₖ = 1: θₖ = 0, R = I turns nothing, and every axis k is right.",
                     )),
-                    _ => hints.push(format!(
-                        "The axis from the off-diagonals: 2 sin θ k = (R₃₂ − R₂₃, R₁₃ − R₃₁, R₂₁ − R₁₂) = ({}, {}, {}).",
-                        n(x(3, 2) - x(2, 3)), n(x(1, 3) - x(3, 1)), n(x(2, 1) - x(1, 2))
-                    )),
+                    Some(Degenerate::HalfTurn) => hints.push(half_turn_hint(&r)),
+                    _ => {
+                        let differences = VectorExpr([
+                            entry(3, 2).minus(entry(2, 3)),
+                            entry(1, 3).minus(entry(3, 1)),
+                            entry(2, 1).minus(entry(1, 2)),
+                        ]);
+                        hints.push(Hint::gives(
+                            Gives::Axis(differences.clone()),
+                            format!(
+                                "The axis from the off-diagonal differences: 2 sin θₖ k = {} = {}. Scale it to unit length: that is k.",
+                                differences.symbols(),
+                                differences.numbers(&r)
+                            ),
+                        ));
+                    }
                 }
                 hints
             }
-            Exercise::PredictQ { phi, theta } => vec![
-                "Q = R N is the third column of Rz(φ) Ry(θ): Ry(θ) takes N down the meridian in the x–z plane, then Rz(φ) turns it along the latitude (ERRATA 1: θ first).".into(),
-                "Q = (cos φ sin θ, sin φ sin θ, cos θ).".into(),
-                format!(
-                    "cos θ = {}, sin θ = {}; cos φ = {}, sin φ = {}.",
-                    n(theta.cos()), n(theta.sin()), n(phi.cos()), n(phi.sin())
-                ),
-            ],
+            Exercise::PredictQ { phi, theta } => {
+                let q = VectorExpr([
+                    given("φ", *phi).cos().times(given("θ", *theta).sin()),
+                    given("φ", *phi).sin().times(given("θ", *theta).sin()),
+                    given("θ", *theta).cos(),
+                ]);
+                let mut hints = vec![Hint::prose(
+                    "Q = R N is the third column of Rz(φ) Ry(θ): Ry(θ) takes N down the meridian in the x–z plane, then Rz(φ) turns it along its circle of latitude (ERRATA 1: the turn about y comes first).",
+                )];
+                if self.degenerate().is_some() {
+                    let (first, q) = if theta.cos() > 0.0 {
+                        ("leaves N where it is", "N = (0, 0, 1)")
+                    } else {
+                        ("takes N to the south pole −N", "−N = (0, 0, −1)")
+                    };
+                    hints.push(Hint::prose(format!(
+                        "Here θ = {}: the turn about y {first}, and a turn about z leaves every point of the z axis where it is. So φ does nothing: Q = {q}.",
+                        degrees_label(*theta),
+                    )));
+                }
+                hints.push(Hint::gives(
+                    Gives::Point(q.clone()),
+                    format!("Q = {} = {}.", q.symbols(), q.numbers(&r)),
+                ));
+                hints
+            }
+        }
+    }
+
+    /// At a gimbal-lock target: the one combination of φ and ψ the upper-left block fixes,
+    /// with the formula and sign right for this lock (atan2(−R₁₂, R₂₂) is φ + ψ at ZYZ θ = 0
+    /// and ZYX θ = −90°, φ − ψ at ZYZ θ = 180° and ZYX θ = +90°).
+    fn lock_hint(&self, r: &DMat3) -> Hint {
+        let e = Readout::of(r).angles_in(self.construction_sequence());
+        let lock = e
+            .gimbal_lock
+            .expect("a gimbal-lock exercise's target is at a lock");
+        let which = lock.combination.between("φ", "ψ");
+        let formula = Expr::atan2(entry(1, 2).negative(), entry(2, 2));
+        let text = format!(
+            "At θ = {} the first and last turns are about one axis, so only {which} is fixed: {which} = {} = {}{FULL_TURN}. Any φ and ψ with that {} are right; ψ = 0 is the simplest.",
+            degrees_label(e.angles[1]).replace('-', "−"),
+            formula.symbols(),
+            formula.numbers(r),
+            sum_or_difference(lock.combination)
+        );
+        Hint::gives(
+            Gives::Lock {
+                combination: lock.combination,
+                formula,
+            },
+            text,
+        )
+    }
+
+    fn construction_sequence(&self) -> crate::math::Sequence {
+        match self {
+            Exercise::FindAngles { construction, .. } => construction.sequence(),
+            _ => Construction::Zyz.sequence(),
         }
     }
 
@@ -334,7 +521,7 @@ impl Exercise {
                 angles,
                 ..
             } => {
-                let [phi, theta, psi] = angles.map(degrees_label);
+                let [phi, theta, psi] = angles.map(|a| degrees_label(a).replace('-', "−"));
                 let name = match construction {
                     Construction::Zyz => "ZYZ",
                     Construction::Zyx => "ZYX",
@@ -347,24 +534,24 @@ impl Exercise {
             }
             Exercise::ReadMatrix { degenerate, .. } => {
                 let aa = AxisAngle::from_matrix(&r);
-                let k = aa.axis.to_array().map(|v| fixed(v, 3)).join(", ");
+                let k = aa.axis.to_array().map(shown).join(", ");
                 match degenerate {
-                    Some(Degenerate::NoTurn) => "θ = 0°: R = I, and any axis k is right.".into(),
+                    Some(Degenerate::NoTurn) => "θₖ = 0°: R = I, and any axis k is right.".into(),
                     Some(Degenerate::HalfTurn) => {
-                        format!("θ = 180° about k = ({k}); −k is just as right.")
+                        format!("θₖ = 180° about k = ({k}); −k is just as right.")
                     }
-                    _ => format!("θ = {} about k = ({k}).", degrees_label(aa.angle)),
+                    _ => format!("θₖ = {} about k = ({k}).", degrees_label(aa.angle)),
                 }
             }
             Exercise::PredictQ { .. } => {
-                let q = r.z_axis.to_array().map(|v| fixed(v, 3)).join(", ");
+                let q = r.z_axis.to_array().map(shown).join(", ");
                 format!("Q = ({q}).")
             }
         }
     }
 }
 
-/// θ and k typed for the rotation `matrix`.
+/// θₖ and k typed for the rotation `matrix`.
 fn check_axis_angle(matrix: &DMat3, angle: f64, axis: DVec3) -> Feedback {
     let truth = AxisAngle::from_matrix(matrix);
     let angle_off = (angle - truth.angle).abs();
@@ -375,13 +562,26 @@ fn check_axis_angle(matrix: &DMat3, angle: f64, axis: DVec3) -> Feedback {
         error: Some(angle_off),
     };
     if !angle_right {
+        // A turn by θ about k is the turn by 360° − θ about −k: the same rotation, outside
+        // the range Euler's theorem takes.
+        let other_way = std::f64::consts::TAU - angle;
+        if ((other_way - truth.angle).abs().to_degrees() < ANGLE_TOLERANCE_DEG)
+            && angle > truth.angle
+        {
+            return not_right(format!(
+                "θₖ = {} about your k is the same turn as {} about −k. Euler's theorem takes θₖ in [0°, 180°]: give {} and −k.",
+                degrees_label(angle),
+                degrees_label(other_way),
+                degrees_label(other_way),
+            ));
+        }
         let hint = if angle > truth.angle {
             "too large"
         } else {
             "too small"
         };
         return not_right(format!(
-            "θ = {} is {hint}: it is {} off.",
+            "θₖ = {} is {hint}: it is {} off.",
             degrees_label(angle),
             degrees_label(angle_off)
         ));
@@ -389,12 +589,12 @@ fn check_axis_angle(matrix: &DMat3, angle: f64, axis: DVec3) -> Feedback {
     if !truth.axis_defined {
         return Feedback {
             solved: true,
-            message: "Solved: θ = 0, R = I, and every axis is right, yours too.".into(),
+            message: "Solved: θₖ = 0, R = I, and every axis is right, yours too.".into(),
             error: Some(angle_off),
         };
     }
     let Some(k) = axis.try_normalize() else {
-        return not_right("θ is right; now give k, a direction such as 0, 0, 1.".into());
+        return not_right("θₖ is right; now give k, a direction such as 0, 0, 1.".into());
     };
     let off = |candidate: DVec3| k.dot(candidate).clamp(-1.0, 1.0).acos();
     let mut axis_off = off(truth.axis);
@@ -403,21 +603,24 @@ fn check_axis_angle(matrix: &DMat3, angle: f64, axis: DVec3) -> Feedback {
     }
     if axis_off.to_degrees() < AXIS_TOLERANCE_DEG {
         let both = if truth.sign_arbitrary {
-            " At θ = 180° k and −k are the same turn, so either sign is right."
+            " At θₖ = 180° k and −k are the same turn, so either sign is right."
         } else {
             ""
         };
         Feedback {
             solved: true,
-            message: format!("Solved: θ and k are right.{both}"),
+            message: format!("Solved: θₖ and k are right.{both}"),
             error: Some(axis_off),
         }
     } else if off(-truth.axis).to_degrees() < AXIS_TOLERANCE_DEG {
         not_right(
-            "θ is right and k points the wrong way: −k with θ is the turn the other way round. Check the sign of the off-diagonal differences.".into(),
+            "θₖ is right and k points the wrong way: −k with θₖ is the turn the other way round. Check the sign of the off-diagonal differences.".into(),
         )
     } else {
-        not_right(format!("θ is right; k is {} off.", degrees_label(axis_off)))
+        not_right(format!(
+            "θₖ is right; k is {} off.",
+            degrees_label(axis_off)
+        ))
     }
 }
 

@@ -4,7 +4,7 @@
 
 pub mod exercise;
 
-pub use exercise::{Answer, Degenerate, Exercise, Feedback, Kind, UnknownKind};
+pub use exercise::{Answer, Degenerate, Exercise, Feedback, Gives, Hint, Kind, UnknownKind};
 
 use crate::math::axis_angle::rodrigues;
 use crate::scene::Construction;
@@ -57,7 +57,7 @@ pub fn exercise(kinds: &[Kind], seed: u64, index: u64) -> Exercise {
             let (phi, psi) = (rng.angle(0, 355), rng.angle(0, 355));
             let theta = match (special, construction) {
                 (Some(n), Construction::Zyz) => [0.0, PI][(n % 2) as usize],
-                (Some(_), Construction::Zyx) => 90f64.to_radians(),
+                (Some(n), Construction::Zyx) => [90f64, -90.0][(n % 2) as usize].to_radians(),
                 (None, Construction::Zyz) => rng.angle(15, 165),
                 (None, Construction::Zyx) => rng.angle(-75, 75),
             };

@@ -63,7 +63,8 @@ fn find_the_angles_is_solved_below_one_degree() {
     let f = e.check(&Answer::Rotation(off));
     assert!(!f.solved);
     assert!(
-        f.message.contains("apart (the angle of R_targetᵀ R)"),
+        f.message
+            .contains("apart (the angle of the one turn that takes the target to your frame)"),
         "{}",
         f.message
     );
@@ -108,7 +109,7 @@ fn a_gimbal_lock_target_accepts_its_whole_family_and_says_why() {
     assert!(
         e.hints()
             .iter()
-            .any(|h| h.contains("fixed") || h.contains("φ ± ψ"))
+            .any(|h| h.text.contains("is fixed") && h.text.contains("atan2(−R₁₂, R₂₂)"))
     );
 }
 
@@ -158,7 +159,11 @@ fn at_half_turn_both_k_and_minus_k_and_at_no_turn_any_axis() {
             f.message
         );
     }
-    assert!(half.hints().iter().any(|h| h.contains("(R + I)/2 = k kᵀ")));
+    assert!(
+        half.hints()
+            .iter()
+            .any(|h| h.text.contains("(R + I)/2 = k kᵀ"))
+    );
     let none = (0..40)
         .map(|i| exercise(&[Kind::ReadMatrix], 3, i))
         .find(|e| e.degenerate() == Some(Degenerate::NoTurn))
@@ -205,33 +210,187 @@ fn hints_carry_the_exercises_own_numbers() {
             let hints = e.hints();
             assert!(hints.len() >= 2, "{kind:?}");
             assert!(
-                hints.iter().any(|h| h.chars().any(|c| c.is_ascii_digit())),
+                hints
+                    .iter()
+                    .any(|h| h.text.chars().any(|c| c.is_ascii_digit())),
                 "{kind:?}"
             );
             assert!(!e.solution().is_empty() && !e.prompt().is_empty());
         }
     }
-    // The ZYZ hints' atan2 give the target's angles back.
-    let e = (0..40)
-        .map(|i| exercise(&[Kind::FindAngles], 5, i))
-        .find(|e| {
-            matches!(
+}
+
+/// What a student who does exactly what the hints say answers: every formula evaluated as
+/// written (atan2 as atan2, acos as acos), put together as the hints say (at a lock ψ = 0
+/// and φ the fixed combination; k scaled to unit length; no axis where none is asked).
+fn follow_the_hints(e: &Exercise) -> Answer {
+    let r = e.rotation();
+    let hints = e.hints();
+    let mut angles = [None; 3];
+    let mut turn = None;
+    let mut axis = None;
+    for hint in &hints {
+        // "Add 360° if it comes out negative", as the φ and ψ hints say: the sliders run from
+        // 0° to 360° and would clamp a negative value.
+        let full_turn = |a: f64| {
+            assert!(hint.text.contains("add 360°"), "{}", hint.text);
+            if a < 0.0 {
+                a + std::f64::consts::TAU
+            } else {
+                a
+            }
+        };
+        match &hint.gives {
+            Some(Gives::Angle { index: 1, formula }) => angles[1] = Some(formula.eval(&r)),
+            Some(Gives::Angle { index, formula }) => {
+                angles[*index] = Some(full_turn(formula.eval(&r)))
+            }
+            // φ ± 0 = the fixed combination.
+            Some(Gives::Lock { formula, .. }) => {
+                angles[0] = Some(full_turn(formula.eval(&r)));
+                angles[2] = Some(0.0);
+            }
+            Some(Gives::TurnAngle(formula)) => turn = Some(formula.eval(&r)),
+            Some(Gives::Axis(v)) => axis = Some(v.eval(&r).normalize()),
+            Some(Gives::Point(v)) => return Answer::Point(v.eval(&r)),
+            None => {}
+        }
+    }
+    match e {
+        Exercise::FindAngles { construction, .. } => {
+            let angles = angles.map(|a| a.expect("the hints give every angle"));
+            let (low, high) = construction.sequence().middle_range();
+            let slider = 0.0..=std::f64::consts::TAU;
+            assert!(
+                slider.contains(&angles[0]),
+                "φ on its slider: {}",
+                angles[0]
+            );
+            assert!(
+                slider.contains(&angles[2]),
+                "ψ on its slider: {}",
+                angles[2]
+            );
+            assert!(
+                (low - 1e-12..=high + 1e-12).contains(&angles[1]),
+                "θ on its slider"
+            );
+            Answer::Rotation(construction.sequence().compose(angles))
+        }
+        Exercise::ReadMatrix { .. } => Answer::AxisAngle {
+            angle: turn.expect("a hint gives θₖ"),
+            axis: axis.unwrap_or(DVec3::ZERO),
+        },
+        Exercise::PredictQ { .. } => panic!("no hint gives Q"),
+    }
+}
+
+#[test]
+fn following_the_hints_solves_every_exercise_degenerate_ones_included() {
+    let mut cases = std::collections::HashMap::new();
+    for seed in 0..60 {
+        for index in 0..24 {
+            let e = exercise(Kind::ALL, seed, index);
+            let answer = follow_the_hints(&e);
+            let f = e.check(&answer);
+            assert!(
+                f.solved,
+                "seed {seed} no. {index}: {:?}\n{}\nhints: {:#?}",
                 e,
+                f.message,
+                e.hints().iter().map(|h| &h.text).collect::<Vec<_>>()
+            );
+            let case = match &e {
                 Exercise::FindAngles {
-                    construction: Construction::Zyz,
-                    degenerate: None,
+                    construction,
+                    angles,
                     ..
-                }
-            )
-        })
-        .unwrap();
-    let Exercise::FindAngles { angles, target, .. } = e else {
+                } => format!("{construction:?} θ = {:.0}", angles[1].to_degrees()),
+                other => format!("{:?} {:?}", other.kind(), other.degenerate()),
+            };
+            *cases
+                .entry(if e.degenerate().is_some() {
+                    case
+                } else {
+                    "usual".into()
+                })
+                .or_insert(0) += 1;
+        }
+    }
+    // Every degenerate case was among them: both ZYZ locks, both ZYX locks, the half turn,
+    // no turn, and Q = ±N.
+    for case in [
+        "Zyz θ = 0",
+        "Zyz θ = 180",
+        "Zyx θ = 90",
+        "Zyx θ = -90",
+        "ReadMatrix Some(HalfTurn)",
+        "ReadMatrix Some(NoTurn)",
+        "PredictQ Some(NoTurn)",
+    ] {
+        assert!(
+            cases.get(case).copied().unwrap_or(0) > 3,
+            "{case}: {cases:?}"
+        );
+    }
+}
+
+#[test]
+fn the_two_hints_that_misled_now_lead_to_the_answer() {
+    // ZYZ at θ = 180° with φ = 100°, ψ = 20°: atan2(R₂₁, R₁₁), the old hint, gives −100°; the
+    // fixed φ − ψ is 80°.
+    let target = Sequence::ZYZ.compose([100f64.to_radians(), PI, 20f64.to_radians()]);
+    let old = target.col(0)[1].atan2(target.col(0)[0]).to_degrees();
+    assert!((old + 100.0).abs() < 1e-9, "{old}");
+    let e = Exercise::FindAngles {
+        construction: Construction::Zyz,
+        angles: [100f64.to_radians(), PI, 20f64.to_radians()],
+        target,
+        degenerate: Some(Degenerate::GimbalLock),
+    };
+    let lock = e.hints().into_iter().find_map(|h| match h.gives {
+        Some(Gives::Lock {
+            formula,
+            combination,
+        }) => Some((formula.eval(&target), combination, h.text)),
+        _ => None,
+    });
+    let (value, combination, text) = lock.expect("a lock hint");
+    assert!((value.to_degrees() - 80.0).abs() < 1e-9, "{text}");
+    assert_eq!(combination.sign(), '−', "{text}");
+    assert!(text.contains("φ − ψ = atan2(−R₁₂, R₂₂)"), "{text}");
+    // The half turn about k = (1, −2, 2)/3: the diagonal gives (1, 2, 2)/3, 83.6° off; the
+    // hint's column gives ±k.
+    let k = DVec3::new(1.0, -2.0, 2.0) / 3.0;
+    let e = Exercise::ReadMatrix {
+        matrix: crate::math::axis_angle::rodrigues(k, PI),
+        degenerate: Some(Degenerate::HalfTurn),
+    };
+    let diagonal_only = DVec3::new(1.0, 2.0, 2.0) / 3.0;
+    assert!((diagonal_only.dot(k).acos().to_degrees() - 83.62).abs() < 0.01);
+    let Answer::AxisAngle { axis, .. } = follow_the_hints(&e) else {
         panic!()
     };
-    let x = |r: usize, c: usize| target.col(c - 1)[r - 1];
-    assert!((x(2, 3).atan2(x(1, 3)).rem_euclid(2.0 * PI) - angles[0]).abs() < 1e-9);
-    assert!((x(3, 2).atan2(-x(3, 1)).rem_euclid(2.0 * PI) - angles[2]).abs() < 1e-9);
-    assert!((Sequence::ZYZ.compose(angles) - target).abs_diff_eq(DMat3::ZERO, 1e-12));
+    assert!(axis.dot(k).abs() > 1.0 - 1e-12, "{axis}");
+}
+
+#[test]
+fn an_angle_past_180_degrees_is_explained_as_the_turn_the_other_way() {
+    let k = DVec3::new(0.0, 0.6, 0.8);
+    let e = Exercise::ReadMatrix {
+        matrix: crate::math::axis_angle::rodrigues(k, 100f64.to_radians()),
+        degenerate: None,
+    };
+    let f = e.check(&Answer::AxisAngle {
+        angle: 260f64.to_radians(),
+        axis: -k,
+    });
+    assert!(!f.solved);
+    assert!(
+        f.message.contains("same turn as 100° about −k") && f.message.contains("[0°, 180°]"),
+        "{}",
+        f.message
+    );
 }
 
 #[test]

@@ -31,7 +31,13 @@ pub fn italic_runs(text: &str, prose: bool) -> Vec<(&str, bool)> {
             continue;
         }
         let start = i;
-        while i < chars.len() && is_word_letter(chars[i].1) {
+        // A word goes on over an apostrophe between letters: the "s" of "ring's" is part of
+        // the word, not a symbol.
+        while i < chars.len()
+            && (is_word_letter(chars[i].1)
+                || (matches!(chars[i].1, '\'' | '’')
+                    && chars.get(i + 1).is_some_and(|(_, c)| is_word_letter(*c))))
+        {
             i += 1;
         }
         let word: String = chars[start..i].iter().map(|(_, c)| *c).collect();
@@ -46,6 +52,9 @@ pub fn italic_runs(text: &str, prose: bool) -> Vec<(&str, bool)> {
                 styles[i] = true;
                 i += 1;
             }
+        } else if i - start > 2 && matches!(chars[start + 1].1, '\'' | '’') {
+            // A symbol's possessive, "x's": the symbol italic, the "'s" upright.
+            styles[start] = true;
         } else {
             for (k, style) in styles.iter_mut().enumerate().take(i).skip(start) {
                 *style = is_greek(chars[k].1);
@@ -92,6 +101,15 @@ mod tests {
             "<k> from (<R> + <I>)/2 = <k> <k>ᵀ; a turn"
         );
         assert_eq!(italic("", false), "");
+        assert_eq!(
+            italic("the inner ring's axis, Euler’s k", true),
+            "the inner ring's axis, Euler’s <k>"
+        );
+        assert_eq!(italic("n′ and o'", false), "<n>′ and <o>'");
+        assert_eq!(
+            italic("x's point, C's axis", true),
+            "<x>'s point, <C>'s axis"
+        );
         let text = "slerp (solid): 156.8°";
         let joined: String = italic_runs(text, true).into_iter().map(|r| r.0).collect();
         assert_eq!(joined, text, "nothing lost");

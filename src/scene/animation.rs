@@ -2,7 +2,7 @@
 //! moment `t ∈ [0, 1]` of (1) the construction, (2) the composition read intrinsically or
 //! extrinsically, (3) Euler's theorem's single turn.
 
-use super::params::Params;
+use super::params::{Construction, Params};
 use crate::math::AxisAngle;
 use crate::math::axis_angle::rodrigues;
 use crate::math::rotation::elementary;
@@ -11,7 +11,8 @@ use glam::DMat3;
 /// Which story the animation tells.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
 pub enum AnimationKind {
-    /// The path: down the meridian by θ, along the latitude by φ, then the spin ψ about Q.
+    /// The path: for ZYZ N down the meridian by θ, along the latitude by φ to Q, then the
+    /// spin ψ about the axis through Q; for ZYX the tip of x carried to n, and ψ about n.
     #[default]
     Construction,
     /// About z by φ, then the new y by θ, then the new z by ψ (moving axes).
@@ -37,11 +38,21 @@ impl AnimationKind {
         AnimationKind::Interpolation,
     ];
 
-    pub fn title(self) -> &'static str {
+    /// The story's name, in the words of the construction drawn.
+    pub fn title(self, construction: Construction) -> &'static str {
         match self {
-            AnimationKind::Construction => "Construction: θ, then φ, then ψ about Q",
-            AnimationKind::Intrinsic => "Intrinsic: z, new y, new z",
-            AnimationKind::Extrinsic => "Extrinsic: fixed z, fixed y, fixed z",
+            AnimationKind::Construction => match construction {
+                Construction::Zyz => "Construction: θ, then φ, then ψ about Q",
+                Construction::Zyx => "Construction: θ, then φ, then ψ about n",
+            },
+            AnimationKind::Intrinsic => match construction {
+                Construction::Zyz => "Intrinsic: z, new y, new z",
+                Construction::Zyx => "Intrinsic: z, new y, new x",
+            },
+            AnimationKind::Extrinsic => match construction {
+                Construction::Zyz => "Extrinsic: fixed z, fixed y, fixed z",
+                Construction::Zyx => "Extrinsic: fixed x, fixed y, fixed z",
+            },
             AnimationKind::EulerTheorem => "Euler's theorem: one turn about k",
             AnimationKind::GimbalLock => "Gimbal lock: θ to the lock and back",
             AnimationKind::Interpolation => "From A to B: slerp, linear ZYZ, linear ZYX",
@@ -117,7 +128,12 @@ impl AnimationFrame {
                     0 => format!("1. about y by θ: {} of {}", deg(angles[1]), deg(theta)),
                     1 => format!("2. about z by φ: {} of {}", deg(angles[0]), deg(phi)),
                     _ => format!(
-                        "3. spin about the carried axis by ψ: {} of {}",
+                        "3. spin by ψ about {} ({} stays put): {} of {}",
+                        match params.construction {
+                            Construction::Zyz => "the axis through Q",
+                            Construction::Zyx => "n",
+                        },
+                        params.construction.carried_point().1,
                         deg(angles[2]),
                         deg(psi)
                     ),
@@ -271,7 +287,8 @@ fn gimbal_lock(params: &Params, [s0, s1, s2]: [f64; 3], step: usize) -> Animated
             deg(lock)
         ),
         1 => format!(
-            "2. locked: φ and ψ turn against each other ({fixed} stays), two rings move, the frame does not: a degree of freedom is lost"
+            "2. locked: φ and ψ change {} ({fixed} stays); the outer rings move, the inner ring and the frame do not: the angles' rates have lost a direction",
+            if sign < 0.0 { "oppositely" } else { "together" }
         ),
         _ => format!("3. θ back to {}: three independent turns again", deg(theta)),
     };
@@ -378,7 +395,13 @@ mod tests {
                 "{construction:?}"
             );
             assert!(max_abs_difference(&turning.rotation, &locked.rotation) < 1e-12);
-            assert!(turning.caption.contains("a degree of freedom is lost"));
+            assert!(
+                turning
+                    .caption
+                    .contains("the angles' rates have lost a direction"),
+                "{}",
+                turning.caption
+            );
             assert!(max_abs_difference(&frame(1.0).rotation, &params.rotation) < 1e-14);
             assert!(max_abs_difference(&frame(0.0).rotation, &params.rotation) < 1e-14);
         }

@@ -200,7 +200,7 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
         b.scene.labels.clear();
         b.scene.notes.clear();
     }
-    b.scene.legend = super::legend::legend(show, &b.theme);
+    b.scene.legend = super::legend::legend(show, params.construction, &b.theme);
     b.scene
 }
 

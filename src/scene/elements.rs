@@ -53,10 +53,10 @@ impl Element {
             Element::Pole => "the north pole N",
             Element::Q => "the point Q = R N",
             Element::Path => "N's path to Q: θ down the meridian, φ along the latitude",
-            Element::Spin => "the spin ψ about Q",
-            Element::EulerAxis => "Euler's axis k and the turn θ about it",
+            Element::Spin => "the spin ψ about the axis through Q",
+            Element::EulerAxis => "Euler's axis k and the turn θₖ about it",
             Element::FrameC => {
-                "Euler's theorem's frame C, dashed: its third axis on k, X = C Rz(θ) Cᵀ"
+                "Euler's theorem's frame C, dashed: its third axis on k, R = C Rz(θₖ) Cᵀ"
             }
             Element::Gimbal => {
                 "three nested rings, one per angle, the frame fixed to the inner one"
@@ -66,6 +66,21 @@ impl Element {
             }
             Element::Legend => "what each colour and line style means, in the lower corner",
             Element::Labels => "text labels",
+        }
+    }
+}
+
+impl Element {
+    /// What the element shows under `construction`: the path and the spin follow the
+    /// construction drawn (ZYX carries the tip of x to n, and spins about n).
+    pub fn description_in(self, construction: super::params::Construction) -> String {
+        use super::params::Construction;
+        match (self, construction) {
+            (Element::Path, Construction::Zyx) => {
+                "x's point on the sphere carried to n: θ about y along the x–z meridian, then φ about z along the latitude".into()
+            }
+            (Element::Spin, Construction::Zyx) => "the spin ψ about n".into(),
+            _ => self.description().into(),
         }
     }
 }

@@ -3,10 +3,12 @@
 
 use super::elements::{Element, ElementSet};
 use super::palette::{self, Theme};
+use super::params::Construction;
 use super::{EULER_TURN, LegendEntry};
 
-/// The legend's lines for the elements in `show` (none without `legend` or `labels`).
-pub fn legend(show: ElementSet, theme: &Theme) -> Vec<LegendEntry> {
+/// The legend's lines for the elements in `show` (none without `legend` or `labels`), in the
+/// words of the construction drawn.
+pub fn legend(show: ElementSet, construction: Construction, theme: &Theme) -> Vec<LegendEntry> {
     if !show.contains(Element::Legend) || !show.contains(Element::Labels) {
         return Vec::new();
     }
@@ -17,23 +19,23 @@ pub fn legend(show: ElementSet, theme: &Theme) -> Vec<LegendEntry> {
     }
     if show.contains(Element::Frame) {
         out.push(entry(
-            "n, o, a: the rotated frame, R's columns, coloured as x, y, z".into(),
+            "n, o, a (dashed): the rotated frame, R's columns, coloured as x, y, z".into(),
             theme.ink,
         ));
     }
     if show.contains(Element::Path) {
         out.push(entry(
-            "θ: N down the meridian, about y".into(),
+            format!("θ: {}", construction.theta_words()),
             theme.hue(palette::THETA),
         ));
         out.push(entry(
-            "φ: along the latitude to Q, about z".into(),
+            format!("φ: {}", construction.phi_words()),
             theme.hue(palette::PHI),
         ));
     }
     if show.contains(Element::Spin) {
         out.push(entry(
-            "ψ: the spin about Q (dashed)".into(),
+            format!("ψ: {}", construction.psi_words()),
             theme.hue(palette::PSI),
         ));
     }
@@ -45,7 +47,7 @@ pub fn legend(show: ElementSet, theme: &Theme) -> Vec<LegendEntry> {
     }
     if show.contains(Element::FrameC) {
         out.push(entry(
-            format!("C (dashed): k its z axis, R = C Rz({EULER_TURN}) Cᵀ"),
+            format!("C (dashed, in k's colour): k its z axis, R = C Rz({EULER_TURN}) Cᵀ"),
             palette::with_alpha(theme.k, 0.7),
         ));
     }
@@ -78,6 +80,34 @@ mod tests {
         params.show.set(Element::EulerAxis, false);
         let scene = build_scene(&params, 1.0);
         assert!(!scene.legend.iter().any(|e| e.text.contains("θₖ")));
+        // Under ZYX the figure draws the tip of x carried to n and the spin about n: the
+        // legend says so, and names neither N nor Q.
+        let zyx = params.with_construction(crate::scene::Construction::Zyx);
+        let texts: Vec<String> = build_scene(&zyx, 1.0)
+            .legend
+            .into_iter()
+            .map(|e| e.text)
+            .collect();
+        assert!(
+            texts
+                .iter()
+                .any(|t| t == "θ: x's point on the sphere along the x–z meridian, about y"),
+            "{texts:?}"
+        );
+        assert!(
+            texts
+                .iter()
+                .any(|t| t == "φ: along the latitude to n, about z"),
+            "{texts:?}"
+        );
+        assert!(
+            texts.iter().any(|t| t == "ψ: the spin about n"),
+            "{texts:?}"
+        );
+        assert!(
+            texts.iter().all(|t| !t.contains(" N ") && !t.contains('Q')),
+            "{texts:?}"
+        );
         params.show.set(Element::Labels, false);
         assert!(
             build_scene(&params, 1.0).legend.is_empty(),

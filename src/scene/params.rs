@@ -35,6 +35,39 @@ impl Construction {
         }
     }
 
+    /// The point the first two turns carry and where they take it, as the figure names them:
+    /// N to Q for ZYZ, the tip of x to n for ZYX.
+    pub fn carried_point(self) -> (&'static str, &'static str) {
+        match self {
+            Construction::Zyz => ("N", "Q"),
+            Construction::Zyx => ("x's point on the sphere", "n"),
+        }
+    }
+
+    /// What the θ arc of the path draws, in words.
+    pub fn theta_words(self) -> &'static str {
+        match self {
+            Construction::Zyz => "N down the meridian, about y",
+            Construction::Zyx => "x's point on the sphere along the x–z meridian, about y",
+        }
+    }
+
+    /// What the φ arc of the path draws, in words.
+    pub fn phi_words(self) -> &'static str {
+        match self {
+            Construction::Zyz => "along the latitude to Q, about z",
+            Construction::Zyx => "along the latitude to n, about z",
+        }
+    }
+
+    /// What the spin draws, in words.
+    pub fn psi_words(self) -> &'static str {
+        match self {
+            Construction::Zyz => "the spin about the axis through Q",
+            Construction::Zyx => "the spin about n",
+        }
+    }
+
     /// The frame axis whose turn shows the spin ψ.
     pub fn spin_reference(self) -> Axis {
         match self {

@@ -91,13 +91,14 @@ impl AnimationState {
         }
     }
 
-    pub fn ui(&mut self, ui: &mut egui::Ui) {
+    /// The story's controls; the titles name the points of `construction`.
+    pub fn ui(&mut self, ui: &mut egui::Ui, construction: crate::scene::Construction) {
         let mut kind = self.kind;
         egui::ComboBox::from_label("story")
-            .selected_text(kind.title())
+            .selected_text(kind.title(construction))
             .show_ui(ui, |ui| {
                 for k in AnimationKind::ALL {
-                    ui.selectable_value(&mut kind, k, k.title());
+                    ui.selectable_value(&mut kind, k, k.title(construction));
                 }
             });
         if kind != self.kind {

@@ -1,12 +1,11 @@
-//! The panel's Lesson mode: where the student is in the lesson ("3 / 7"), the step's title,
+//! The panel's Lesson mode: where the student is in the lesson ("3 / 11"), the step's title,
 //! text, formula and live numbers, Previous and Next; and each step's scene set up on
 //! entering it (elements, camera, its rotation, its animation).
 
 use super::AnimationState;
 use super::rotation_editor::{InputMode, RotationEditor};
-use crate::lesson::numbers::live_numbers;
+use crate::lesson::numbers::{OnScreen, live_numbers};
 use crate::lesson::{Lesson, Step};
-use crate::math::Readout;
 use crate::scene::{Construction, Params};
 use egui::RichText;
 
@@ -35,7 +34,7 @@ impl LessonState {
         &self.lesson.steps[self.index]
     }
 
-    /// "3 / 7".
+    /// "3 / 11".
     pub fn position(&self) -> String {
         format!("{} / {}", self.index + 1, self.lesson.len())
     }
@@ -139,7 +138,9 @@ pub fn lesson_ui(
     ui.add_space(4.0);
     ui.add(egui::Label::new(RichText::new(&step.formula).size(19.0).strong()).wrap());
     ui.add_space(4.0);
-    for line in live_numbers(&step.numbers, &Readout::of(&params.rotation), editor.unit) {
+    // The numbers of the frame on screen: the animation's at this moment while it plays.
+    let on_screen = OnScreen::of(params, animation.frame());
+    for line in live_numbers(&step.numbers, &on_screen, editor.unit) {
         ui.add(egui::Label::new(RichText::new(line).monospace()).wrap());
     }
     ui.separator();

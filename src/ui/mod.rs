@@ -208,7 +208,7 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
             egui::CollapsingHeader::new("Animation")
                 .default_open(true)
                 .show(ui, |ui| {
-                    state.animation.ui(ui);
+                    state.animation.ui(ui, state.params.construction);
                 });
             egui::CollapsingHeader::new("From A to B: slerp and Euler angles")
                 .default_open(false)
@@ -222,7 +222,7 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                         let mut shown = state.params.show.contains(element);
                         if ui
                             .checkbox(&mut shown, element.name())
-                            .on_hover_text(element.description())
+                            .on_hover_text(element.description_in(state.params.construction))
                             .changed()
                         {
                             state.params.show.set(element, shown);

@@ -14,7 +14,7 @@ use glam::DVec3;
 #[derive(Clone, Debug, PartialEq)]
 pub struct PracticeState {
     pub session: Session,
-    /// Read the matrix: θ as typed (in the panel's unit).
+    /// Read the matrix: θₖ as typed (in the panel's unit).
     pub angle_text: String,
     /// Read the matrix: k as typed.
     pub axis_text: String,
@@ -96,7 +96,7 @@ impl PracticeState {
                 Ok(Answer::Point(DVec3::from_array(q)))
             }
             _ => {
-                let [angle] = parse_numbers::<1>("θ", &self.angle_text, "THETA")?;
+                let [angle] = parse_numbers::<1>("θₖ", &self.angle_text, "THETA")?;
                 // At θ = 0 any axis is right, so an empty k is allowed there and checked.
                 let axis = if self.axis_text.trim().is_empty() {
                     DVec3::ZERO
@@ -146,7 +146,12 @@ pub fn practice_ui(
         Exercise::ReadMatrix { matrix, .. } => {
             ui.label("R =");
             matrix_grid(ui, "practice matrix", matrix, true);
-            typed_field(ui, "θ", &mut practice.angle_text, "e.g. 120");
+            // The example follows the panel's unit: 120° is 2.094 rad.
+            let example = match editor.unit {
+                AngleUnit::Degrees => "θₖ in [0, 180], e.g. 120",
+                AngleUnit::Radians => "θₖ in [0, π] rad, e.g. 2.094",
+            };
+            typed_field(ui, "θₖ", &mut practice.angle_text, example);
             typed_field(ui, "k", &mut practice.axis_text, "e.g. 1, 1, 0");
             if ui.button("Check").clicked() {
                 practice.check_typed(editor.unit);

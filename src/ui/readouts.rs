@@ -4,7 +4,7 @@
 
 use crate::math::euler::EulerAngles;
 use crate::math::lecture::RecoveryCase;
-use crate::math::{Readout, rows_of};
+use crate::math::{Readout, Sequence, rows_of};
 use crate::scene::palette;
 use crate::shown::{AngleUnit, fixed};
 use egui::{Color32, RichText};
@@ -61,7 +61,7 @@ fn lock_notice(ui: &mut egui::Ui, e: &EulerAngles, unit: AngleUnit, names: [&str
             names[2],
         ),
     );
-    for t in [0.5f64, 1.0, 2.0] {
+    for t in [30f64, 60.0, 120.0].map(f64::to_radians) {
         let [a, b, c] = lock.family(e.angles[1], t);
         ui.label(mono(format!(
             "  ({}, {}, {})",
@@ -70,6 +70,26 @@ fn lock_notice(ui: &mut egui::Ui, e: &EulerAngles, unit: AngleUnit, names: [&str
             angle(unit, c)
         )));
     }
+}
+
+/// Which of the ZYX angles is yaw, pitch and roll here, and that books differ.
+pub const YAW_PITCH_ROLL: &str = "In R = Rz(φ) Ry(θ) Rx(ψ): yaw φ about z, pitch θ about the new y, roll ψ about the newest x. Books differ: some name the yaw ψ and the roll φ, and aerospace books put z down.";
+
+/// Near (not at) a lock: how far, and how much faster than R the outer angles move there.
+fn near_lock_notice(ui: &mut egui::Ui, readout: &Readout, sequence: Sequence, unit: AngleUnit) {
+    let Some(near) = readout.near_lock(sequence) else {
+        return;
+    };
+    ui.colored_label(
+        ui.visuals().warn_fg_color,
+        format!(
+            "Near gimbal lock: θ is {} from {}. A small turn of R can move φ and ψ {:.0} times as far; only {} moves slowly.",
+            angle(unit, near.distance),
+            angle(unit, near.lock),
+            near.gain,
+            near.steady.between("φ", "ψ"),
+        ),
+    );
 }
 
 /// R, Q and the other representations.
@@ -87,10 +107,18 @@ pub fn readouts(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
         "Q = R N = {}",
         vector(readout.north_pole_image)
     )));
-    for (title, e) in [("ZYZ", &readout.zyz), ("ZYX", &readout.zyx)] {
+    for (sequence, e) in [(Sequence::ZYZ, &readout.zyz), (Sequence::ZYX, &readout.zyx)] {
         let [a, b, c] = e.angles.map(|x| angle(unit, x));
-        ui.label(mono(format!("{title}: φ = {a}, θ = {b}, ψ = {c}")));
+        if sequence == Sequence::ZYZ {
+            ui.label(mono(format!("ZYZ: φ = {a}, θ = {b}, ψ = {c}")));
+        } else {
+            ui.label(mono(format!(
+                "ZYX: yaw φ = {a}, pitch θ = {b}, roll ψ = {c}"
+            )))
+            .on_hover_text(YAW_PITCH_ROLL);
+        }
         lock_notice(ui, e, unit, ["φ", "θ", "ψ"]);
+        near_lock_notice(ui, readout, sequence, unit);
     }
     let aa = &readout.axis_angle;
     if aa.axis_defined {
@@ -106,12 +134,12 @@ pub fn readouts(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
     ui.label(mono(format!("q = (w {w}, x {x}, y {y}, z {z})")));
 }
 
-/// The isotropy step (ZYZ) with numbers: what is left of X after its first two turns keeps N.
+/// The isotropy step (ZYZ) with numbers: what is left of R after its first two turns keeps N.
 pub fn isotropy_step(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
     ui.label(RichText::new("The isotropy step (ZYZ)").strong());
     let iso = readout.isotropy;
     ui.label(mono(format!(
-        "T = Ry(θ)ᵀ Rz(φ)ᵀ X with φ = {}, θ = {}:",
+        "T = Ry(θ)ᵀ Rz(φ)ᵀ R with φ = {}, θ = {}:",
         angle(unit, iso.phi),
         angle(unit, iso.theta)
     )));
@@ -129,13 +157,14 @@ pub fn isotropy_step(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
     }
 }
 
-/// Euler's theorem with numbers: θₖ and k recovered from X as the lecture does, with the
-/// entries named by X's columns n, o, a as the lecture names them (it writes them with bars,
-/// which egui cannot set over n), and X = C Rz(θₖ) Cᵀ.
+/// Euler's theorem with numbers: θₖ and k recovered from X as the lecture does, X's entries
+/// written X₁₁ … X₃₃ (the lecture's barred n̄, ō, ā; unbarred, n, o, a are C's columns), and
+/// X = C Rz(θₖ) Cᵀ.
 pub fn euler_theorem_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
     let rec = readout.recovery;
     ui.label(RichText::new("Euler's theorem: θₖ and k from X").strong());
-    ui.label(mono(format!("tr X = nx + oy + az = {:.6}", rec.trace)));
+    ui.label("X is the lecture's name for R in Euler's theorem: the same matrix.");
+    ui.label(mono(format!("tr X = X₁₁ + X₂₂ + X₃₃ = {:.6}", rec.trace)));
     ui.label(mono(format!(
         "cos θₖ = (tr X − 1)/2 = {:.6}",
         rec.cos_theta
@@ -151,7 +180,7 @@ pub fn euler_theorem_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit
         unit.symbol()
     )));
     ui.label(mono(format!(
-        "k sin θₖ = ((oz − ay)/2, (ax − nz)/2, (ny − ox)/2) = {}",
+        "k sin θₖ = ((X₃₂ − X₂₃)/2, (X₁₃ − X₃₁)/2, (X₂₁ − X₁₂)/2) = {}",
         vector(rec.k_sin_theta)
     )));
     match rec.case {
@@ -160,6 +189,13 @@ pub fn euler_theorem_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit
                 ui.visuals().warn_fg_color,
                 "θₖ = 0: X = I and k sin θₖ = 0 — every axis works, k is undefined.",
             );
+        }
+        RecoveryCase::General if rec.theta > std::f64::consts::FRAC_PI_2 => {
+            ui.label(mono(format!(
+                "Above 90° the differences lose accuracy like ε / sin θₖ (sin θₖ = {:.6}): k comes from the symmetric part, (X + Xᵀ)/2 − cos θₖ I = (1 − cos θₖ) k kᵀ, its sign from k sin θₖ",
+                rec.sin_theta
+            )));
+            ui.label(mono(format!("k = {}", vector(rec.k.unwrap_or_default()))));
         }
         RecoveryCase::General => {
             ui.label(mono(format!(

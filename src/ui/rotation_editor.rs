@@ -272,7 +272,8 @@ impl RotationEditor {
                 ["a", "b", "c"]
             }
             InputMode::Zyx => {
-                ui.label("R = Rz(φ) Ry(θ) Rx(ψ), θ in [−90°, 90°]");
+                ui.label("R = Rz(φ) Ry(θ) Rx(ψ): yaw φ, pitch θ, roll ψ, θ in [−90°, 90°]")
+                    .on_hover_text(super::readouts::YAW_PITCH_ROLL);
                 ui.label(
                     "The lecture gives θ in [0°, 180°]; that misses every rotation with R₃₁ > 0, such as Ry(−30°) (ERRATA 3).",
                 );
@@ -314,7 +315,7 @@ impl RotationEditor {
         let mut value = unit.from_radians(self.axis_angle);
         let max = unit.from_radians(std::f64::consts::PI);
         if ui
-            .add(egui::Slider::new(&mut value, 0.0..=max).text("θ about k"))
+            .add(egui::Slider::new(&mut value, 0.0..=max).text("θₖ about k"))
             .changed()
         {
             self.axis_angle = unit.to_radians(value);
