@@ -109,10 +109,21 @@ pub fn fixed(value: f64, decimals: usize) -> String {
     }
 }
 
-/// Degrees for a label, with no needless decimals: 30°, 98.4°.
+/// Degrees for a label, with no needless decimals: 30°, 98.4°. An angle near but not at one
+/// of the singular places (0°, ±90°, 180°, where the formulas break) gets the decimals that
+/// show it is not there: 179.9999°, not 180°.
 pub fn degrees_label(radians: f64) -> String {
     let deg = radians.to_degrees();
     let rounded = (deg * 10.0).round() / 10.0;
+    let singular = [0.0, 90.0, -90.0, 180.0, -180.0].contains(&rounded);
+    if singular && (deg - rounded).abs() > 1e-9 {
+        for decimals in 2..=9 {
+            let text = format!("{deg:.decimals$}");
+            if text.parse::<f64>().is_ok_and(|v| v != rounded) {
+                return format!("{}°", text.trim_end_matches('0'));
+            }
+        }
+    }
     if (rounded - rounded.round()).abs() < 1e-9 {
         format!("{}°", rounded.round() as i64)
     } else {
@@ -123,6 +134,18 @@ pub fn degrees_label(radians: f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn labels_near_a_singular_angle_say_they_are_not_at_it() {
+        let label = |deg: f64| degrees_label(deg.to_radians());
+        assert_eq!(label(179.9999), "179.9999°");
+        assert_eq!(label(0.0001), "0.0001°");
+        assert_eq!(label(-89.99), "-89.99°");
+        assert_eq!(label(180.0), "180°");
+        assert_eq!(label(90.0 - 1e-13), "90°", "rounding is not a distance");
+        assert_eq!(label(98.4211), "98.4°");
+        assert_eq!(label(45.0), "45°");
+    }
 
     #[test]
     fn numbers_in_messages_are_short() {

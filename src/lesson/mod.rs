@@ -23,7 +23,10 @@ pub const BUILT_IN: &str = include_str!("../../assets/lesson/lecture-9.toml");
 #[derive(Clone, Debug, PartialEq)]
 pub struct Step {
     pub title: String,
+    /// What the slide says: a few sentences, one of them saying what to look at.
     pub text: String,
+    /// The argument in full, for a student reading alone (folded away in presenter mode).
+    pub details: Option<String>,
     pub formula: String,
     /// Which live numbers (one of [`numbers::KEYS`]).
     pub numbers: String,
@@ -39,8 +42,8 @@ pub struct Step {
 pub const REQUIRED_KEYS: usize = 6;
 
 /// The keys of a `[[step]]`, the required ones first.
-pub const STEP_KEYS: [&str; 8] = [
-    "title", "text", "formula", "numbers", "show", "view", "animate", "rotation",
+pub const STEP_KEYS: [&str; 9] = [
+    "title", "text", "formula", "numbers", "show", "view", "animate", "rotation", "details",
 ];
 
 /// A step's keys as written, each value with where it starts.
@@ -291,9 +294,13 @@ impl Step {
             .optional::<String>("rotation")?
             .map(|entry| entry.check(|spec, label| resolve_spec(label, &spec, AngleUnit::Degrees)))
             .transpose()?;
+        let details = fields
+            .optional::<String>("details")?
+            .map(|entry| entry.value);
         Ok(Step {
             title,
             text,
+            details,
             formula,
             numbers,
             show,
@@ -332,11 +339,14 @@ mod tests {
             "isotropy before ZYZ, gimbal lock right after it, Rodrigues after Euler's theorem"
         );
         for step in &lesson.steps {
+            // The slide's text is short enough for presenter mode; the argument in full is
+            // in the details.
             let sentences = step.text.matches(". ").count() + 1;
             assert!(
-                (2..=6).contains(&sentences),
-                "{}: {sentences} sentences",
-                step.title
+                (2..=3).contains(&sentences) && step.text.split_whitespace().count() <= 50,
+                "{}: {sentences} sentences, {} words",
+                step.title,
+                step.text.split_whitespace().count()
             );
             assert!(
                 step.text.to_lowercase().contains("look at")
@@ -360,11 +370,20 @@ mod tests {
                 .unwrap_or_else(|| panic!("{title}"))
         };
         // The steps that matter say where the lecture's prose is wrong.
-        assert!(step("Rotations").text.contains("ERRATA 1"));
-        assert!(step("The isotropy").text.contains("ERRATA 2"));
-        assert!(step("The isotropy").text.contains("stabilizer"));
-        assert!(step("Tait").text.contains("ERRATA 3"));
-        assert!(step("Euler's theorem").text.contains("ERRATA 4"));
+        let all = |title: &str| {
+            let s = step(title);
+            format!("{} {}", s.text, s.details.as_deref().unwrap_or(""))
+        };
+        assert!(all("Rotations").contains("ERRATA 1"));
+        assert!(all("The isotropy").contains("ERRATA 2"));
+        assert!(all("The isotropy").contains("stabilizer"));
+        assert!(
+            all("The isotropy").contains("det g = 1"),
+            "the converse, argued"
+        );
+        assert!(all("Tait").contains("ERRATA 3"));
+        assert!(all("Euler's theorem").contains("ERRATA 4"));
+        assert!(all("Rodrigues").contains("right-handed"));
         // The Tait–Bryan step's rotation is Ry(−30°), which the lecture's range cannot reach,
         // and it is written as the lecture's ZYX (upper case: intrinsic).
         let r = step("Tait").rotation.unwrap();

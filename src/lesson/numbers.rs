@@ -222,9 +222,10 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
         "columns" => {
             let r = readout.rotation;
             vec![
-                format!("n = R x̂ = {}", vector(r.x_axis)),
-                format!("o = R ŷ = {}", vector(r.y_axis)),
-                format!("a = R ẑ = {} = Q", vector(r.z_axis)),
+                // No combining hats here: the monospace face sets them apart from the letter.
+                format!("n = {}, the image of x", vector(r.x_axis)),
+                format!("o = {}, the image of y", vector(r.y_axis)),
+                format!("a = {}, the image of z: Q", vector(r.z_axis)),
                 format!(
                     "n × o − a: largest entry {:.1e}; n · o = {}",
                     (r.x_axis.cross(r.y_axis) - r.z_axis).abs().max_element(),

@@ -110,13 +110,18 @@ impl LessonState {
     }
 }
 
-/// The Lesson section of the panel.
+/// The heading of a step's argument in full.
+pub const DETAILS_HEADING: &str = "The argument in full";
+
+/// The Lesson section of the panel. In presenter mode (`presenting`) a step's argument in
+/// full starts folded, so that the slide shows its text, formula and numbers.
 pub fn lesson_ui(
     ui: &mut egui::Ui,
     lesson: &mut LessonState,
     params: &mut Params,
     editor: &mut RotationEditor,
     animation: &mut AnimationState,
+    presenting: bool,
 ) {
     ui.horizontal(|ui| {
         if ui
@@ -135,6 +140,14 @@ pub fn lesson_ui(
     ui.heading(&step.title);
     // Every line wraps to the panel, so a narrow panel (presenter mode) stays narrow.
     ui.add(egui::Label::new(RichText::new(&step.text).size(LESSON_TEXT_SIZE)).wrap());
+    if let Some(details) = &step.details {
+        egui::CollapsingHeader::new(DETAILS_HEADING)
+            .id_salt(("lesson details", presenting))
+            .default_open(!presenting)
+            .show(ui, |ui| {
+                ui.add(egui::Label::new(RichText::new(details).size(LESSON_TEXT_SIZE)).wrap());
+            });
+    }
     ui.add_space(4.0);
     ui.add(egui::Label::new(RichText::new(&step.formula).size(19.0).strong()).wrap());
     ui.add_space(4.0);

@@ -164,8 +164,12 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
     // The slider's row also holds its number box and its name (about 135 points): a slider
     // any wider would widen the panel a little more every frame.
     ui.spacing_mut().slider_width = (ui.available_width() - 150.0).clamp(100.0, 260.0);
+    // A solid scroll bar that always shows, so that a long step says it goes on below
+    // (egui's floating bars are invisible until the pointer comes near).
+    ui.spacing_mut().scroll = egui::style::ScrollStyle::solid();
     egui::ScrollArea::vertical()
         .auto_shrink([false, false])
+        .scroll_bar_visibility(egui::scroll_area::ScrollBarVisibility::AlwaysVisible)
         .show(ui, |ui| {
             match (&mut state.practice, &mut state.lesson) {
                 // The readouts would give the answers away: the exercise takes their place.
@@ -178,6 +182,7 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                     &mut state.params,
                     &mut state.editor,
                     &mut state.animation,
+                    state.presenter.on,
                 ),
                 (None, None) => {
                     ui.heading("Rotation");
