@@ -146,6 +146,16 @@ pub fn agreement(acos: f64, atan2: f64) -> String {
     )
 }
 
+/// A difference that is zero up to rounding: "0" where it is exactly zero (not "0.0e0"),
+/// else in e-notation.
+fn residual(value: f64) -> String {
+    if value == 0.0 {
+        "0".into()
+    } else {
+        format!("{value:.1e}")
+    }
+}
+
 /// How many significant digits of `truth` an approximation gets right, in words.
 fn digits_right(approximation: f64, truth: f64) -> String {
     let error = (approximation - truth).abs();
@@ -209,9 +219,9 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
                 format!("φ = {}, θ = {} from Q", a(iso.phi), a(iso.theta)),
                 format!("T = [{}]", matrix(&iso.t)),
                 format!(
-                    "T = Rz(ψ) with ψ = {} (off by {:.1e})",
+                    "T = Rz(ψ) with ψ = {} (off by {})",
                     a(iso.psi),
-                    iso.residual
+                    residual(iso.residual)
                 ),
             ]
         }
@@ -227,8 +237,8 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
                 format!("o = {}, the image of y", vector(r.y_axis)),
                 format!("a = {}, the image of z: Q", vector(r.z_axis)),
                 format!(
-                    "n × o − a: largest entry {:.1e}; n · o = {}",
-                    (r.x_axis.cross(r.y_axis) - r.z_axis).abs().max_element(),
+                    "n × o − a: largest entry {}; n · o = {}",
+                    residual((r.x_axis.cross(r.y_axis) - r.z_axis).abs().max_element()),
                     fixed(r.x_axis.dot(r.y_axis), 3)
                 ),
             ]
@@ -265,8 +275,8 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
                 "intrinsic: about z by φ, the new y by θ, the newest z by ψ".into(),
                 "extrinsic: about the fixed z by ψ, the fixed y by θ, the fixed z by φ".into(),
                 format!(
-                    "Rot(Q, ψ) Rz(φ) Ry(θ) − Rz(φ) Ry(θ) Rz(ψ): largest entry {:.1e}, with Q = {}",
-                    max_abs_difference(&third_way, &product),
+                    "Rot(Q, ψ) Rz(φ) Ry(θ) − Rz(φ) Ry(θ) Rz(ψ): largest entry {}, with Q = {}",
+                    residual(max_abs_difference(&third_way, &product)),
                     vector(q)
                 ),
             ]
@@ -290,8 +300,8 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
                 let pi = std::f64::consts::PI;
                 let other = crate::math::Sequence::ZYZ.compose([phi + pi, -theta, psi + pi]);
                 lines.push(format!(
-                    "(φ + 180°, −θ, ψ + 180°) gives the same R to {:.1e}, with θ = {} out of range",
-                    max_abs_difference(&other, &r),
+                    "(φ + 180°, −θ, ψ + 180°) gives the same R to {}, with θ = {} out of range",
+                    residual(max_abs_difference(&other, &r)),
                     a(-theta)
                 ));
             }
@@ -374,11 +384,11 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
                 format!("θₖ = {} about k = {}", a(aa.angle), vector(aa.axis)),
                 format!("C = [{}]", matrix(&c)),
                 format!(
-                    "C Rz(θₖ) Cᵀ = X (that is R) to {:.1e}",
-                    crate::math::max_abs_difference(
-                        &(c * crate::math::rotation::rz(aa.angle) * c.transpose()),
+                    "C Rz(θₖ) Cᵀ = X (that is R) to {}",
+                    residual(max_abs_difference(
+                        &(c * rz(aa.angle) * c.transpose()),
                         &readout.rotation
-                    )
+                    ))
                 ),
             ]
         }
@@ -395,12 +405,15 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
             vec![
                 format!("θₖ = {} about k = {}", a(aa.angle), vector(k)),
                 format!(
-                    "cos θₖ I + sin θₖ [k]× + (1 − cos θₖ) k kᵀ − X: largest entry {:.1e}",
-                    max_abs_difference(&rodrigues(k, aa.angle), &readout.rotation)
+                    "cos θₖ I + sin θₖ [k]× + (1 − cos θₖ) k kᵀ − X: largest entry {}",
+                    residual(max_abs_difference(
+                        &rodrigues(k, aa.angle),
+                        &readout.rotation
+                    ))
                 ),
                 format!(
-                    "C and C′ = C Rz(40°), both with third column k: C Rz(θₖ) Cᵀ − C′ Rz(θₖ) C′ᵀ: largest entry {:.1e}",
-                    max_abs_difference(&conjugate(c), &conjugate(c_other))
+                    "C and C′ = C Rz(40°), both with third column k: C Rz(θₖ) Cᵀ − C′ Rz(θₖ) C′ᵀ: largest entry {}",
+                    residual(max_abs_difference(&conjugate(c), &conjugate(c_other)))
                 ),
             ]
         }
