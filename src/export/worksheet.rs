@@ -143,6 +143,7 @@ pub fn degenerate_name(degenerate: Degenerate) -> &'static str {
         Degenerate::GimbalLock => "gimbal-lock",
         Degenerate::HalfTurn => "half-turn",
         Degenerate::NoTurn => "no-turn",
+        Degenerate::AtPole => "pole",
     }
 }
 

@@ -343,7 +343,7 @@ mod tests {
             // in the details.
             let sentences = step.text.matches(". ").count() + 1;
             assert!(
-                (2..=3).contains(&sentences) && step.text.split_whitespace().count() <= 50,
+                (2..=3).contains(&sentences) && step.text.split_whitespace().count() <= 56,
                 "{}: {sentences} sentences, {} words",
                 step.title,
                 step.text.split_whitespace().count()

@@ -68,14 +68,15 @@ pub const KEYS: [&str; 12] = [
 /// rotation's numbers put in and the value it gives.
 fn formula_line(name: &str, formula: &Expr, r: &DMat3, unit: AngleUnit) -> String {
     let value = formula.eval(r);
+    let shown = unit.show(value, 2);
     let mut line = format!(
-        "{name} = {} = {} = {}",
+        "{name} = {} = {} = {shown}",
         formula.symbols(),
         formula.numbers(r),
-        unit.show(value, 2)
     );
-    // atan2 answers in (−180°, 180°]; φ and ψ are given over [0°, 360°).
-    if value < 0.0 && matches!(name, "φ" | "ψ") {
+    // atan2 answers in (−180°, 180°]; φ, ψ and their sum or difference are given over
+    // [0°, 360°). A value that shows as zero needs no second form.
+    if shown.starts_with('-') && name != "θ" {
         line += &format!(
             ", that is {}",
             unit.show(crate::math::wrap_full_turn(value), 2)
@@ -146,6 +147,97 @@ pub fn agreement(acos: f64, atan2: f64) -> String {
     )
 }
 
+/// Within this of 0° or 180° the recovery lines show the distance to that end, where acos
+/// of the trace loses its digits.
+const NEAR_END_DEG: f64 = 1.0;
+
+/// The lecture's recovery of θₖ and k, with acos and atan2 side by side to ten decimals and,
+/// near an end, the distance to it by each (where acos's loss shows), and the way k was
+/// actually found.
+fn recovery_lines(readout: &Readout) -> Vec<String> {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let rec = &readout.recovery;
+    let deg = |r: f64| format!("{:.10}°", r.to_degrees());
+    let near_half_turn = rec.theta > FRAC_PI_2;
+    let mut lines = vec![if near_half_turn {
+        format!(
+            "tr X = {}, cos θₖ = {}, cos θₖ + 1 = {:.3e}",
+            fixed(rec.trace, 6),
+            fixed(rec.cos_theta, 6),
+            rec.cos_theta + 1.0
+        )
+    } else {
+        format!(
+            "tr X = {}, cos θₖ = {}, 1 − cos θₖ = {:.3e}",
+            fixed(rec.trace, 6),
+            fixed(rec.cos_theta, 6),
+            1.0 - rec.cos_theta
+        )
+    }];
+    let distance_from_end = |r: f64| if near_half_turn { PI - r } else { r };
+    let near_end = distance_from_end(rec.theta).to_degrees() < NEAR_END_DEG;
+    if near_end && readout.axis_angle.axis_defined && !readout.axis_angle.sign_arbitrary {
+        let end = if near_half_turn {
+            "180° − θₖ"
+        } else {
+            "θₖ"
+        };
+        let from_end = |r: f64| format!("{:.6e}°", distance_from_end(r).to_degrees());
+        lines.push(format!(
+            "acos:  θₖ = {}, {end} = {}",
+            deg(rec.theta_acos),
+            from_end(rec.theta_acos)
+        ));
+        lines.push(format!(
+            "atan2: θₖ = {}, {end} = {}",
+            deg(rec.theta),
+            from_end(rec.theta)
+        ));
+        lines.push(agreement(rec.theta_acos, rec.theta));
+        lines.push(format!(
+            "of {end} itself, acos gets {}",
+            digits_right(
+                distance_from_end(rec.theta_acos),
+                distance_from_end(rec.theta)
+            )
+        ));
+    } else {
+        lines.push(format!("acos:  θₖ = {}", deg(rec.theta_acos)));
+        lines.push(format!("atan2: θₖ = {}", deg(rec.theta)));
+        lines.push(agreement(rec.theta_acos, rec.theta));
+    }
+    lines.push(format!(
+        "2 sin θₖ k = {}",
+        small_vector(rec.k_sin_theta * 2.0)
+    ));
+    let axis = vector(readout.axis_angle.axis);
+    if !readout.axis_angle.axis_defined {
+        lines.push("θₖ = 0: X = I, and every axis k is right".into());
+    } else if readout.axis_angle.sign_arbitrary {
+        lines.push(format!(
+            "θₖ = 180°: the differences vanish; k = {axis} from (X + I)/2 = k kᵀ, and k and −k are both right"
+        ));
+    } else if near_half_turn {
+        lines.push(format!(
+            "k = {axis} from ((X + Xᵀ)/2 − cos θₖ I)/(1 − cos θₖ) = k kᵀ, its sign from the differences (above 90°)"
+        ));
+    } else {
+        lines.push(format!(
+            "k = {axis} from the differences, as used up to 90°"
+        ));
+    }
+    lines
+}
+
+/// An angle of [0°, 360°) that rounding left a hair below 360°, as 0.
+fn below_full_turn(angle: f64) -> f64 {
+    if std::f64::consts::TAU - angle < 1e-9 {
+        0.0
+    } else {
+        angle
+    }
+}
+
 /// A difference that is zero up to rounding: "0" where it is exactly zero (not "0.0e0"),
 /// else in e-notation.
 fn residual(value: f64) -> String {
@@ -205,14 +297,21 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
     let a = |radians: f64| unit.show(radians, 2);
     let [phi, theta, psi] = readout.zyz.angles;
     match key {
-        "north-pole" => vec![
-            format!("φ = {}, θ = {}", a(phi), a(theta)),
-            format!(
-                "Ry(θ) N = {}  (down the meridian)",
-                vector(crate::math::lecture::meridian_point(theta))
-            ),
-            format!("Q = Rz(φ) Ry(θ) N = {}", vector(readout.north_pole_image)),
-        ],
+        "north-pole" => {
+            // The angles on screen (the sliders', at a lock too, where Q does not fix φ).
+            let [phi, theta] = match on_screen.construction {
+                Construction::Zyz => [on_screen.angles[0], on_screen.angles[1]],
+                Construction::Zyx => [phi, theta],
+            };
+            vec![
+                format!("φ = {}, θ = {}", a(phi), a(theta)),
+                format!(
+                    "Ry(θ) N = {}  (down the meridian)",
+                    vector(crate::math::lecture::meridian_point(theta))
+                ),
+                format!("Q = Rz(φ) Ry(θ) N = {}", vector(readout.north_pole_image)),
+            ]
+        }
         "isotropy" => {
             let iso = &readout.isotropy;
             vec![
@@ -220,7 +319,7 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
                 format!("T = [{}]", matrix(&iso.t)),
                 format!(
                     "T = Rz(ψ) with ψ = {} (off by {})",
-                    a(iso.psi),
+                    a(below_full_turn(iso.psi)),
                     residual(iso.residual)
                 ),
             ]
@@ -261,7 +360,7 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
                 format!(
                     "det g = {}, so g = Rz(ψ) with ψ = {}",
                     fixed(t.determinant(), 3),
-                    a(iso.psi)
+                    a(below_full_turn(iso.psi))
                 ),
             ]
         }
@@ -417,70 +516,7 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
                 ),
             ]
         }
-        "recovery" => {
-            let rec = &readout.recovery;
-            // Enough digits to see acos lose them near 0° and 180°: the angles to ten decimals,
-            // and their distance from the nearer end, where the loss shows.
-            let deg = |r: f64| format!("{:.10}°", r.to_degrees());
-            let near_half_turn = rec.theta > std::f64::consts::FRAC_PI_2;
-            let distance_from_end = |r: f64| {
-                if near_half_turn {
-                    std::f64::consts::PI - r
-                } else {
-                    r
-                }
-            };
-            let from_end = |r: f64| format!("{:.6e}°", distance_from_end(r).to_degrees());
-            let end = if near_half_turn {
-                "180° − θₖ"
-            } else {
-                "θₖ"
-            };
-            let mut lines = vec![
-                format!(
-                    "tr X = {}, cos θₖ = {}, cos θₖ {} 1 = {:.3e}",
-                    fixed(rec.trace, 6),
-                    fixed(rec.cos_theta, 6),
-                    if near_half_turn { "+" } else { "−" },
-                    if near_half_turn {
-                        rec.cos_theta + 1.0
-                    } else {
-                        rec.cos_theta - 1.0
-                    }
-                ),
-                format!(
-                    "acos:  θₖ = {}, {end} = {}",
-                    deg(rec.theta_acos),
-                    from_end(rec.theta_acos)
-                ),
-                format!(
-                    "atan2: θₖ = {}, {end} = {}",
-                    deg(rec.theta),
-                    from_end(rec.theta)
-                ),
-                agreement(rec.theta_acos, rec.theta),
-                format!(
-                    "of {end} itself, acos gets {}",
-                    digits_right(
-                        distance_from_end(rec.theta_acos),
-                        distance_from_end(rec.theta)
-                    )
-                ),
-                format!("2 sin θₖ k = {}", small_vector(rec.k_sin_theta * 2.0)),
-            ];
-            if readout.axis_angle.axis_defined && near_half_turn {
-                lines.push(format!(
-                    "k = {} from ((X + Xᵀ)/2 − cos θₖ I)/(1 − cos θₖ) = k kᵀ, its sign from the differences (above 90°)",
-                    vector(readout.axis_angle.axis)
-                ));
-            } else if readout.axis_angle.axis_defined {
-                lines.push(format!(
-                    "k = {} from the differences, as used up to 90°",
-                    vector(readout.axis_angle.axis)
-                ));
-            }
-            lines
-        }
+        "recovery" => recovery_lines(readout),
         _ => Vec::new(),
     }
 }

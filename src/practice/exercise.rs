@@ -165,6 +165,8 @@ pub enum Degenerate {
     HalfTurn,
     /// θ = 0: R = I, every axis is right.
     NoTurn,
+    /// Predict Q at θ = 0 or 180°: Q = ±N, and φ does nothing.
+    AtPole,
 }
 
 /// One exercise.
@@ -279,7 +281,7 @@ impl Exercise {
                 *degenerate
             }
             Exercise::PredictQ { theta, .. } => {
-                (theta.sin().abs() < 1e-12).then_some(Degenerate::NoTurn)
+                (theta.sin().abs() < 1e-12).then_some(Degenerate::AtPole)
             }
         }
     }
@@ -367,7 +369,7 @@ impl Exercise {
                     )),
                     Hint::angle(1, entry(3, 3).acos(), &r, |f, v| {
                         format!(
-                            "So cos θ = R₃₃: θ = {f} = {v}, in [0°, 180°] (acos is as good as the lesson's atan2 form at three decimals). Set θ first."
+                            "So cos θ = R₃₃: θ = {f} = {v}, in [0°, 180°] (with three decimals acos is close enough here; near 0° or 180° use the lesson's atan2 form). Set θ first."
                         )
                     }),
                 ];

@@ -326,7 +326,7 @@ fn following_the_hints_solves_every_exercise_degenerate_ones_included() {
         "Zyx θ = -90",
         "ReadMatrix Some(HalfTurn)",
         "ReadMatrix Some(NoTurn)",
-        "PredictQ Some(NoTurn)",
+        "PredictQ Some(AtPole)",
     ] {
         assert!(
             cases.get(case).copied().unwrap_or(0) > 3,
