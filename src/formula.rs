@@ -206,7 +206,7 @@ impl Leaf for Numbers<'_> {
         shown(entry(row, col).eval(self.0))
     }
     fn given(&self, _: &str, radians: f64) -> String {
-        degrees_label(radians).replace('-', "−")
+        degrees_label(radians)
     }
     fn trace(&self) -> String {
         shown(Expr::Trace.eval(self.0))

@@ -109,10 +109,29 @@ pub fn fixed(value: f64, decimals: usize) -> String {
     }
 }
 
-/// Degrees for a label, with no needless decimals: 30°, 98.4°. An angle near but not at one
-/// of the singular places (0°, ±90°, 180°, where the formulas break) gets the decimals that
-/// show it is not there: 179.9999°, not 180°.
+/// Degrees for a label, with no needless decimals and a true minus sign: 30°, 98.4°, −60°.
+/// An angle near but not at one of the singular places (0°, ±90°, 180°, where the formulas
+/// break) gets the decimals that show it is not there: 179.9999°, not 180°.
 pub fn degrees_label(radians: f64) -> String {
+    true_minus(&degrees_label_ascii(radians))
+}
+
+/// "-0.5" as "−0.5": a hyphen before a digit becomes the minus sign (U+2212), as a textbook
+/// sets it. Text for the command line and JSON keeps the ASCII hyphen.
+pub fn true_minus(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut chars = text.chars().peekable();
+    while let Some(c) = chars.next() {
+        if c == '-' && chars.peek().is_some_and(|n| n.is_ascii_digit()) {
+            out.push('−');
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+fn degrees_label_ascii(radians: f64) -> String {
     let deg = radians.to_degrees();
     let rounded = (deg * 10.0).round() / 10.0;
     let singular = [0.0, 90.0, -90.0, 180.0, -180.0].contains(&rounded);
@@ -140,7 +159,9 @@ mod tests {
         let label = |deg: f64| degrees_label(deg.to_radians());
         assert_eq!(label(179.9999), "179.9999°");
         assert_eq!(label(0.0001), "0.0001°");
-        assert_eq!(label(-89.99), "-89.99°");
+        assert_eq!(label(-89.99), "−89.99°");
+        assert_eq!(label(-60.0), "−60°", "a true minus");
+        assert_eq!(true_minus("x-ray, -0.5, e-16"), "x-ray, −0.5, e−16");
         assert_eq!(label(180.0), "180°");
         assert_eq!(label(90.0 - 1e-13), "90°", "rounding is not a distance");
         assert_eq!(label(98.4211), "98.4°");

@@ -40,7 +40,10 @@ fn every_step_shows_its_content_and_sets_its_scene() {
             i + 1
         );
         assert!(shows(&harness, &step.title), "{}", step.title);
-        assert!(shows(&harness, &step.formula), "{}", step.formula);
+        // The formula in its parts, each whole (never broken inside an expression).
+        for part in eulerlab::ui::lesson::formula_parts(&step.formula) {
+            assert!(shows(&harness, part), "{part}");
+        }
         let first_words: String = step.text.chars().take(30).collect();
         assert!(shows(&harness, &first_words), "{first_words}");
         let state = harness.state();

@@ -302,3 +302,42 @@ fn euler_theorem_s_section_draws_frame_c_while_it_is_open() {
         "closed: C goes"
     );
 }
+
+/// Every label and value on the panel, for a rotation whose readouts are full of negative
+/// numbers: a minus sign is U+2212, never the hyphen (issue: "true minus signs").
+#[test]
+fn panel_numbers_carry_a_true_minus_sign() {
+    use egui_kittest::kittest::NodeT;
+    let mut harness = harness();
+    let zyx = eulerlab::math::Sequence::ZYX.compose([-40f64, -60.0, -25.0].map(f64::to_radians));
+    harness.state_mut().params = eulerlab::scene::Params::from_matrix(zyx);
+    let mut state = harness.state().clone();
+    state.editor.sync_from(&state.params);
+    *harness.state_mut() = state;
+    harness.run();
+    toggle_euler_theorem(&mut harness);
+    let mut seen = 0;
+    let mut negative = 0;
+    for node in harness.query_all_by_label_contains("") {
+        let node = node.accesskit_node();
+        for text in [node.label(), node.value()].into_iter().flatten() {
+            seen += 1;
+            let chars: Vec<char> = text.chars().collect();
+            assert!(
+                !chars
+                    .windows(2)
+                    .any(|w| w[0] == '-' && w[1].is_ascii_digit()),
+                "a hyphen for a minus in {text:?}"
+            );
+            negative += usize::from(
+                chars
+                    .windows(2)
+                    .any(|w| w[0] == '−' && w[1].is_ascii_digit()),
+            );
+        }
+    }
+    assert!(
+        seen > 30 && negative > 5,
+        "{seen} texts, {negative} with a negative number"
+    );
+}

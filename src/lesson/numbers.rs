@@ -274,22 +274,8 @@ fn matrix(m: &glam::DMat3) -> String {
 pub fn live_numbers(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
     lines_for(key, on_screen, unit)
         .into_iter()
-        .map(|line| true_minus(&line))
+        .map(|line| crate::shown::true_minus(&line))
         .collect()
-}
-
-/// "-0.5" as "−0.5": a hyphen before a digit becomes the minus sign.
-pub fn true_minus(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    let mut chars = text.chars().peekable();
-    while let Some(c) = chars.next() {
-        if c == '-' && chars.peek().is_some_and(|n| n.is_ascii_digit()) {
-            out.push('−');
-        } else {
-            out.push(c);
-        }
-    }
-    out
 }
 
 fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {

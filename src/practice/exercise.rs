@@ -342,7 +342,7 @@ impl Exercise {
         let lock = e.gimbal_lock?;
         Some(format!(
             "The target is at gimbal lock (θ = {}): Rz(φ) and the last turn are about one axis, so only {} = {} is fixed, and every φ, ψ with that {} is right.",
-            degrees_label(e.angles[1]).replace('-', "−"),
+            degrees_label(e.angles[1]),
             lock.combination.between("φ", "ψ"),
             degrees_label(lock.value),
             sum_or_difference(lock.combination)
@@ -493,7 +493,7 @@ impl Exercise {
         let formula = Expr::atan2(entry(1, 2).negative(), entry(2, 2));
         let text = format!(
             "At θ = {} the first and last turns are about one axis, so only {which} is fixed: {which} = {} = {}{FULL_TURN}. Any φ and ψ with that {} are right; ψ = 0 is the simplest.",
-            degrees_label(e.angles[1]).replace('-', "−"),
+            degrees_label(e.angles[1]),
             formula.symbols(),
             formula.numbers(r),
             sum_or_difference(lock.combination)
@@ -523,7 +523,7 @@ impl Exercise {
                 angles,
                 ..
             } => {
-                let [phi, theta, psi] = angles.map(|a| degrees_label(a).replace('-', "−"));
+                let [phi, theta, psi] = angles.map(degrees_label);
                 let name = match construction {
                     Construction::Zyz => "ZYZ",
                     Construction::Zyx => "ZYX",

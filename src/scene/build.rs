@@ -918,4 +918,46 @@ mod tests {
         let o_after_phi = rz(params.angles[0]) * DVec3::Y;
         assert!((mid.turning.unwrap().axis - o_after_phi).length() < 1e-12);
     }
+
+    #[test]
+    fn every_number_in_a_figure_has_a_true_minus_sign() {
+        // Negative angles everywhere: ZYX with θ < 0, the gimbal, an interpolation, a lock.
+        let deg = |d: [f64; 3]| d.map(f64::to_radians);
+        let mut figures = vec![
+            Params::from_angles(Construction::Zyx, deg([40.0, -60.0, 25.0])),
+            Params::from_angles(Construction::Zyx, deg([-10.0, -90.0, 20.0])),
+            Params::from_angles(Construction::Zyz, deg([30.0, 0.0, 60.0])),
+        ];
+        for p in &mut figures {
+            p.show = ElementSet::parse_list(
+                "sphere,grid,axes,frame,pole,q,path,spin,euler-axis,frame-c,gimbal,interpolation,legend,labels",
+            )
+            .unwrap();
+            p.interpolation_to =
+                Some(crate::math::Sequence::ZYX.compose(deg([-120.0, -45.0, -30.0])));
+        }
+        let mut negative = false;
+        for params in &figures {
+            let scene = build_scene(params, 4.0 / 3.0);
+            let texts = scene
+                .labels
+                .iter()
+                .map(|l| l.text.as_str())
+                .chain(scene.notes.iter().map(String::as_str))
+                .chain(scene.legend.iter().map(|e| e.text.as_str()));
+            for text in texts {
+                let chars: Vec<char> = text.chars().collect();
+                assert!(
+                    !chars
+                        .windows(2)
+                        .any(|w| w[0] == '-' && w[1].is_ascii_digit()),
+                    "a hyphen for a minus in {text:?}"
+                );
+                negative |= chars
+                    .windows(2)
+                    .any(|w| w[0] == '−' && w[1].is_ascii_digit());
+            }
+        }
+        assert!(negative, "the figures show negative numbers");
+    }
 }

@@ -110,6 +110,51 @@ impl LessonState {
     }
 }
 
+/// The size of a step's formula, in points.
+pub const FORMULA_SIZE: f32 = 19.0;
+
+/// The smallest a formula part is set to fit the panel, in points; below it, it wraps.
+const SMALLEST_FORMULA_SIZE: f32 = 13.0;
+
+/// A step's formula, broken only between its parts (written three spaces apart in the
+/// lesson file: "Q = …,   R₃₁ = …"), never inside an expression: a part wider than the panel
+/// is set smaller to fit.
+fn formula_ui(ui: &mut egui::Ui, formula: &str) {
+    let width = ui.available_width().max(1.0);
+    let color = ui.visuals().strong_text_color();
+    ui.horizontal_wrapped(|ui| {
+        ui.spacing_mut().item_spacing.x = FORMULA_SIZE;
+        for part in formula_parts(formula) {
+            let natural = ui.ctx().fonts_mut(|fonts| {
+                fonts
+                    .layout_no_wrap(
+                        part.to_string(),
+                        egui::FontId::proportional(FORMULA_SIZE),
+                        color,
+                    )
+                    .size()
+                    .x
+            });
+            let size = (FORMULA_SIZE * (width / natural).min(1.0)).max(SMALLEST_FORMULA_SIZE);
+            let label = egui::Label::new(RichText::new(part).size(size).strong());
+            ui.add(if size > SMALLEST_FORMULA_SIZE {
+                label.extend()
+            } else {
+                label.wrap()
+            });
+        }
+    });
+}
+
+/// The parts of a formula: what stands between runs of three or more spaces.
+pub fn formula_parts(formula: &str) -> Vec<&str> {
+    formula
+        .split("   ")
+        .map(str::trim)
+        .filter(|part| !part.is_empty())
+        .collect()
+}
+
 /// The heading of a step's argument in full.
 pub const DETAILS_HEADING: &str = "The argument in full";
 
@@ -149,7 +194,7 @@ pub fn lesson_ui(
             });
     }
     ui.add_space(4.0);
-    ui.add(egui::Label::new(RichText::new(&step.formula).size(19.0).strong()).wrap());
+    formula_ui(ui, &step.formula);
     ui.add_space(4.0);
     // The numbers of the frame on screen: the animation's at this moment while it plays.
     let on_screen = OnScreen::of(params, animation.frame());

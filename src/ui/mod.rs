@@ -279,7 +279,7 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                     state.screenshot_requested = true;
                 }
                 let label = ui.label("size");
-                ui.add(egui::TextEdit::singleline(&mut state.screenshot_size).desired_width(90.0))
+                ui.add(egui::TextEdit::singleline(&mut state.screenshot_size).desired_width(110.0))
                     .labelled_by(label.id);
             });
             if let Some(status) = &state.status {

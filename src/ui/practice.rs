@@ -130,9 +130,11 @@ pub fn practice_ui(
     editor: &mut RotationEditor,
 ) {
     let exercise = practice.session.current.clone();
-    ui.heading(format!(
-        "Practice: {} (set {}, no. {})",
-        exercise.kind().title(),
+    // The set and number on a line of their own, so that a narrow panel does not leave
+    // "1)" alone under the heading.
+    ui.heading(format!("Practice: {}", exercise.kind().title()));
+    ui.label(format!(
+        "set {}, no. {}",
         practice.session.seed,
         practice.session.index + 1
     ));

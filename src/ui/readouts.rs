@@ -6,7 +6,7 @@ use crate::math::euler::EulerAngles;
 use crate::math::lecture::RecoveryCase;
 use crate::math::{Readout, Sequence, rows_of};
 use crate::scene::palette;
-use crate::shown::{AngleUnit, fixed};
+use crate::shown::{AngleUnit, fixed, true_minus};
 use egui::{Color32, RichText};
 
 fn color(hex: u32) -> Color32 {
@@ -27,8 +27,9 @@ fn vector(v: glam::DVec3) -> String {
     format!("({x}, {y}, {z})")
 }
 
+/// A readout line: monospace, negative numbers with a true minus sign.
 fn mono(text: impl Into<String>) -> RichText {
-    RichText::new(text).monospace()
+    RichText::new(true_minus(&text.into())).monospace()
 }
 
 /// A 3×3 matrix as a grid, its columns in the colours of n, o, a when `coloured`.
@@ -52,14 +53,14 @@ fn lock_notice(ui: &mut egui::Ui, e: &EulerAngles, unit: AngleUnit, names: [&str
     };
     ui.colored_label(
         ui.visuals().warn_fg_color,
-        format!(
+        true_minus(&format!(
             "Gimbal lock at {} = {}: only {} = {} is fixed; {} = 0 is chosen. The same matrix:",
             names[1],
             angle(unit, e.angles[1]),
             lock.combination.between(names[0], names[2]),
             angle(unit, lock.value),
             names[2],
-        ),
+        )),
     );
     for t in [30f64, 60.0, 120.0].map(f64::to_radians) {
         let [a, b, c] = lock.family(e.angles[1], t);
@@ -82,13 +83,13 @@ fn near_lock_notice(ui: &mut egui::Ui, readout: &Readout, sequence: Sequence, un
     };
     ui.colored_label(
         ui.visuals().warn_fg_color,
-        format!(
+        true_minus(&format!(
             "Near gimbal lock: θ is {} from {}. A small turn of R can move φ and ψ {:.0} times as far; only {} moves slowly.",
             angle(unit, near.distance),
             angle(unit, near.lock),
             near.gain,
             near.steady.between("φ", "ψ"),
-        ),
+        )),
     );
 }
 

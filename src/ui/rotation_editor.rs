@@ -223,11 +223,21 @@ impl RotationEditor {
         let slider = egui::Slider::new(&mut value, unit.from_radians(lo)..=unit.from_radians(hi))
             .text(label)
             // Shown rounded, kept exact: rounding the value itself would move the rotation.
-            .custom_formatter(move |v, _| match unit {
-                AngleUnit::Degrees => format!("{v:.2}°"),
-                AngleUnit::Radians => format!("{v:.4}"),
+            // A true minus sign shown, and read back as typed either way.
+            .custom_formatter(move |v, _| {
+                crate::shown::true_minus(&match unit {
+                    AngleUnit::Degrees => format!("{v:.2}°"),
+                    AngleUnit::Radians => format!("{v:.4}"),
+                })
             })
-            .custom_parser(|text| text.trim().trim_end_matches('°').trim().parse().ok());
+            .custom_parser(|text| {
+                text.trim()
+                    .trim_end_matches('°')
+                    .trim()
+                    .replace('−', "-")
+                    .parse()
+                    .ok()
+            });
         let response = ui.add(slider);
         if response.has_focus() || response.dragged() {
             self.selected = index;
