@@ -131,6 +131,17 @@ pub fn true_minus(text: &str) -> String {
     out
 }
 
+/// Whether `text` writes a minus as a hyphen ("-0.5"), or as the true minus ("−0.5").
+pub fn minus_signs(text: &str) -> (bool, bool) {
+    let chars: Vec<char> = text.chars().collect();
+    let before_digit = |sign: char| {
+        chars
+            .windows(2)
+            .any(|w| w[0] == sign && w[1].is_ascii_digit())
+    };
+    (before_digit('-'), before_digit('−'))
+}
+
 fn degrees_label_ascii(radians: f64) -> String {
     let deg = radians.to_degrees();
     let rounded = (deg * 10.0).round() / 10.0;

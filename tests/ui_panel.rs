@@ -322,18 +322,9 @@ fn panel_numbers_carry_a_true_minus_sign() {
         let node = node.accesskit_node();
         for text in [node.label(), node.value()].into_iter().flatten() {
             seen += 1;
-            let chars: Vec<char> = text.chars().collect();
-            assert!(
-                !chars
-                    .windows(2)
-                    .any(|w| w[0] == '-' && w[1].is_ascii_digit()),
-                "a hyphen for a minus in {text:?}"
-            );
-            negative += usize::from(
-                chars
-                    .windows(2)
-                    .any(|w| w[0] == '−' && w[1].is_ascii_digit()),
-            );
+            let (hyphen, minus) = eulerlab::shown::minus_signs(&text);
+            assert!(!hyphen, "a hyphen for a minus in {text:?}");
+            negative += usize::from(minus);
         }
     }
     assert!(

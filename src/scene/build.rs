@@ -946,16 +946,9 @@ mod tests {
                 .chain(scene.notes.iter().map(String::as_str))
                 .chain(scene.legend.iter().map(|e| e.text.as_str()));
             for text in texts {
-                let chars: Vec<char> = text.chars().collect();
-                assert!(
-                    !chars
-                        .windows(2)
-                        .any(|w| w[0] == '-' && w[1].is_ascii_digit()),
-                    "a hyphen for a minus in {text:?}"
-                );
-                negative |= chars
-                    .windows(2)
-                    .any(|w| w[0] == '−' && w[1].is_ascii_digit());
+                let (hyphen, minus) = crate::shown::minus_signs(text);
+                assert!(!hyphen, "a hyphen for a minus in {text:?}");
+                negative |= minus;
             }
         }
         assert!(negative, "the figures show negative numbers");
