@@ -219,6 +219,7 @@ impl Studio {
             msaa: None,
             format: None,
             tikz_standalone: false,
+            print_width: None,
             animation: None,
             warnings: Vec::new(),
         };

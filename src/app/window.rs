@@ -3,7 +3,8 @@
 //! outdated surface; without a display it says so and points to `eulerlab render`.
 
 use super::studio::{Studio, UiFrame};
-use crate::export::figure::{Content, FinishedFigure, Provenance, software};
+use crate::export::figure::{Content, FinishedFigure};
+use crate::export::provenance::{Provenance, software};
 use crate::figure_format::OutputFormat;
 use crate::render::GpuContext;
 use crate::render::offscreen::read_texture;

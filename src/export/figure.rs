@@ -6,7 +6,9 @@ use super::ExportError;
 use super::animation::{FrameFormat, encode_animation, encode_gif};
 use super::annotations::Annotations;
 use super::atomic::write_atomically;
-use super::png::{PARAMS_KEY, encode_png};
+use super::png::encode_png;
+use super::provenance::{Provenance, software};
+use super::tikz::TikzWidth;
 use crate::figure_format::OutputFormat;
 use crate::input::figure_options::{FigureOptions, FigureSpec};
 use crate::math::rows_of;
@@ -15,11 +17,6 @@ use crate::render::view3d::vector_scene_for;
 use crate::render::{FigureRenderer, RenderError};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-
-/// The program and version, as written into every figure.
-pub fn software() -> String {
-    format!("eulerlab {}", env!("CARGO_PKG_VERSION"))
-}
 
 /// The exact parameters of a figure: the options as given and what they resolved to
 /// (`msaa`: the samples per pixel it was rendered with; none for a vector figure).
@@ -40,13 +37,6 @@ pub fn provenance(options: &FigureOptions, spec: &FigureSpec, msaa: Option<u32>)
         "animation": spec.animation,
     })
     .to_string()
-}
-
-/// What a figure file says about itself: the program, and the parameters as JSON.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Provenance {
-    pub software: String,
-    pub params: String,
 }
 
 /// The GPU renderer, made when a figure first needs it: vector figures need none, so they
@@ -164,9 +154,17 @@ pub fn render_figure(
         );
         let flat = project(&scene, &camera, width, height, f64::from(spec.scale));
         let bytes = match to.format {
-            OutputFormat::Svg => super::svg::svg_document(&flat, &provenance).into_bytes(),
-            OutputFormat::Pdf => super::pdf::pdf_document(&flat, &provenance)?,
-            _ => super::tikz::tikz_picture(&flat, &provenance, spec.tikz_standalone).into_bytes(),
+            OutputFormat::Svg => {
+                super::svg::svg_document(&flat, &provenance, spec.print_width).into_bytes()
+            }
+            OutputFormat::Pdf => super::pdf::pdf_document(&flat, &provenance, spec.print_width)?,
+            _ => super::tikz::tikz_picture(
+                &flat,
+                &provenance,
+                spec.tikz_standalone,
+                TikzWidth::for_figure(spec.print_width, spec.tikz_standalone),
+            )
+            .into_bytes(),
         };
         return Ok(finished(
             Content::Bytes(bytes),
@@ -252,25 +250,6 @@ fn encode_while_rendering(
         encoded
     })?;
     Ok(bytes)
-}
-
-impl Provenance {
-    /// A provenance for tests, with these parameters.
-    #[cfg(test)]
-    pub fn for_tests(params: &str) -> Provenance {
-        Provenance {
-            software: "eulerlab test".into(),
-            params: params.into(),
-        }
-    }
-
-    /// As PNG tEXt chunks.
-    pub fn text_chunks(&self) -> [(&'static str, String); 2] {
-        [
-            ("Software", self.software.clone()),
-            (PARAMS_KEY, self.params.clone()),
-        ]
-    }
 }
 
 /// The colours a figure draws solid: its background, lines, markers and text, in sRGB.

@@ -2,7 +2,8 @@
 //! 96 pixels to the inch (a pixel is 0.75 pt, as in CSS and SVG), text kept as text in an
 //! embedded subset of the bundled font so it can be searched and copied.
 
-use super::figure::Provenance;
+use super::provenance::Provenance;
+use crate::input::print_width::PrintWidth;
 use crate::projected::font::{FONT_BYTES, FontMetrics, ITALIC_FONT_BYTES};
 use crate::projected::{Projected, Shape, ShapeKind, Text};
 use crate::scene::Rgba;
@@ -202,8 +203,13 @@ fn draw_run(surface: &mut Surface, font: &Font, text: &Text, run: &str, start: P
 
 /// The figure as PDF bytes, the program as its creator and the parameters (JSON) as its
 /// subject.
-pub fn pdf_document(figure: &Projected, provenance: &Provenance) -> Result<Vec<u8>, PdfError> {
-    let k = POINTS_PER_PIXEL;
+pub fn pdf_document(
+    figure: &Projected,
+    provenance: &Provenance,
+    width: Option<PrintWidth>,
+) -> Result<Vec<u8>, PdfError> {
+    // Points per pixel: the page is `width` wide, else the figure's pixels at 96 px/in.
+    let k = width.map_or(POINTS_PER_PIXEL, |w| w.big_points() / figure.width.max(1.0));
     let (w, h) = (figure.width * k, figure.height * k);
     let settings = PageSettings::from_wh(w as f32, h as f32)
         .ok_or(PdfError::PageSize(figure.width, figure.height))?;
@@ -254,6 +260,7 @@ mod tests {
         let bytes = pdf_document(
             &crate::projected::lecture_example(),
             &Provenance::for_tests("{}"),
+            None,
         )
         .unwrap();
         assert!(bytes.starts_with(b"%PDF-"));

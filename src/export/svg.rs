@@ -2,7 +2,9 @@
 //! names it (what the sphere covers in `NAME-behind-sphere`, both with `class="NAME"`), so
 //! it can be restyled in Inkscape; text as `<text>`.
 
-use super::figure::Provenance;
+use super::color_names::Namer;
+use super::provenance::Provenance;
+use crate::input::print_width::PrintWidth;
 use crate::projected::font::FONT_FAMILY;
 use crate::projected::{Projected, Shape, ShapeKind, Text};
 use crate::scene::Rgba;
@@ -46,7 +48,16 @@ fn with_fill<T: svg::Node>(mut node: T, color: Rgba) -> T {
 
 const SPHERE_GRADIENT: &str = "sphere-shading";
 
-fn shape_node(shape: &Shape) -> Box<dyn svg::Node> {
+/// `node` of the class `class`, if it has one.
+fn classed<T: svg::Node>(mut node: T, class: Option<&str>) -> T {
+    if let Some(class) = class {
+        node.assign("class", class);
+    }
+    node
+}
+
+/// A shape as SVG, of the class of its colour's name.
+fn shape_node(shape: &Shape, class: Option<&str>) -> Box<dyn svg::Node> {
     match &shape.kind {
         ShapeKind::Stroke {
             points: line,
@@ -80,24 +91,28 @@ fn shape_node(shape: &Shape) -> Box<dyn svg::Node> {
                     .set("stroke-dasharray", format!("{0} {0}", number(dash.length)))
                     .set("stroke-dashoffset", number(dash.offset));
             }
-            Box::new(path)
+            Box::new(classed(path, class))
         }
-        ShapeKind::Polygon { points: hull } => Box::new(with_fill(
-            Polygon::new().set("points", points(hull)),
-            shape.color,
+        ShapeKind::Polygon { points: hull } => Box::new(classed(
+            with_fill(Polygon::new().set("points", points(hull)), shape.color),
+            class,
         )),
-        ShapeKind::Disc { center, radius } => Box::new(with_fill(
-            Circle::new()
-                .set("cx", number(center[0]))
-                .set("cy", number(center[1]))
-                .set("r", number(*radius)),
-            shape.color,
+        ShapeKind::Disc { center, radius } => Box::new(classed(
+            with_fill(
+                Circle::new()
+                    .set("cx", number(center[0]))
+                    .set("cy", number(center[1]))
+                    .set("r", number(*radius)),
+                shape.color,
+            ),
+            class,
         )),
-        ShapeKind::Sphere { outline, .. } => Box::new(
+        ShapeKind::Sphere { outline, .. } => Box::new(classed(
             Polygon::new()
                 .set("points", points(outline))
                 .set("fill", format!("url(#{SPHERE_GRADIENT})")),
-        ),
+            class,
+        )),
     }
 }
 
@@ -173,12 +188,20 @@ fn group_id(shape: &Shape) -> String {
 }
 
 /// The figure as an SVG document, the program in its `<title>` and the parameters (JSON)
-/// in its `<desc>`.
-pub fn svg_document(figure: &Projected, provenance: &Provenance) -> String {
+/// in its `<desc>`; `width` (else its pixels) is its printed width, the viewBox its pixels.
+pub fn svg_document(
+    figure: &Projected,
+    provenance: &Provenance,
+    width: Option<PrintWidth>,
+) -> String {
     let (w, h) = (figure.width, figure.height);
+    let (print_w, print_h) = match width {
+        Some(width) => (width.css(1.0), width.css(h / w)),
+        None => (number(w), number(h)),
+    };
     let mut document = Document::new()
-        .set("width", number(w))
-        .set("height", number(h))
+        .set("width", print_w)
+        .set("height", print_h)
         .set("viewBox", format!("0 0 {} {}", number(w), number(h)))
         .add(Title::new(provenance.software.clone()))
         .add(Description::new().add(svg::node::Text::new(provenance.params.clone())));
@@ -191,11 +214,15 @@ pub fn svg_document(figure: &Projected, provenance: &Provenance) -> String {
         document = document.add(with_fill(
             Rectangle::new()
                 .set("id", "background")
+                .set("class", "eulerlab-background")
                 .set("width", number(w))
                 .set("height", number(h)),
             figure.background,
         ));
     }
+    // Each shape and label is of the class of the colour it is drawn in (`eulerlab-theta`),
+    // so a stylesheet can restyle a colour; the attributes keep the colours without one.
+    let namer = Namer::for_figure(figure);
     let mut current: Option<(String, Group)> = None;
     for shape in &figure.shapes {
         let id = group_id(shape);
@@ -209,7 +236,7 @@ pub fn svg_document(figure: &Projected, provenance: &Provenance) -> String {
             current = Some((id, group));
         }
         if let Some((_, group)) = current.as_mut() {
-            group.append(shape_node(shape));
+            group.append(shape_node(shape, namer.shape(shape).name()));
         }
     }
     if let Some((_, group)) = current {
@@ -220,7 +247,11 @@ pub fn svg_document(figure: &Projected, provenance: &Provenance) -> String {
             .set("id", "labels")
             .set("font-family", FONT_FAMILY);
         for text in &figure.texts {
-            labels = labels.add(text_node(text));
+            let mut node = text_node(text);
+            if let Some(name) = namer.text(text.color).name() {
+                node = node.set("class", format!("{} {name}", text.element.name()));
+            }
+            labels = labels.add(node);
         }
         document = document.add(labels);
     }
@@ -236,6 +267,7 @@ mod tests {
         svg_document(
             &crate::projected::lecture_example(),
             &Provenance::for_tests("{\"a\": \"<&>\"}"),
+            None,
         )
     }
 
@@ -258,6 +290,11 @@ mod tests {
         assert!(svg.contains("<tspan font-style=\"italic\">θ</tspan> = 45°\n</text>"));
         assert!(svg.contains("<radialGradient"));
         assert!(svg.contains("stroke-dasharray"));
+        assert!(
+            svg.contains("class=\"eulerlab-theta\""),
+            "colours are classes"
+        );
+        assert!(svg.contains(" eulerlab-ink\""), "labels too");
     }
 
     #[test]

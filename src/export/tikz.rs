@@ -1,42 +1,57 @@
 //! TikZ: the projected figure as a `tikzpicture` to `\input` into a LaTeX document whose
-//! preamble has `\usepackage{tikz}` (and `amsmath`): coordinates in cm (a pixel is 1/96 in,
-//! 0.75 bp, as in the SVG and PDF), colours defined once with `\definecolor`, every label LaTeX
-//! math so it is set in the document's font. `standalone` wraps it in a whole document.
+//! preamble has `\usepackage{tikz}` (and `amsmath`). Its width is the document's
+//! `\eulerlabwidth` (else `\linewidth`), or one given: coordinates are the PNG's pixels in a
+//! unit computed from that width, while text keeps the document's font and size and lines
+//! and markers keep their printed weight in bp (a pixel at 96 px/in, 0.75 bp), as text does.
+//! Colours are named by meaning (`eulerlab-theta`) with `\providecolor`, so a document's own
+//! definition wins; every label is LaTeX math. `standalone` wraps it in a whole document.
 
-use super::figure::Provenance;
+use super::color_names::{ColorRef, Namer};
+use super::provenance::Provenance;
+use crate::input::print_width::PrintWidth;
 use crate::projected::{Projected, Shape, ShapeKind, Text};
-use crate::scene::Rgba;
 use crate::scene::palette::srgb_hex;
 use std::collections::BTreeSet;
 use std::fmt::Write;
 
-/// Centimetres per pixel: 96 pixels to the inch, as in the SVG and the PDF.
-const CM_PER_PIXEL: f64 = 2.54 / 96.0;
 /// Big (PostScript) points per pixel, the PDF's unit.
 const BP_PER_PIXEL: f64 = 0.75;
 const SPHERE_FADING: &str = "eulerlabspherefading";
 
-fn number(value: f64) -> String {
-    super::decimal(value, 2)
+/// How wide the picture is set.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TikzWidth {
+    /// The document's `\eulerlabwidth` if it defines one, else `\linewidth`.
+    Column,
+    /// The PNG's size at 96 px/in (a standalone page, a worksheet's figure).
+    Natural,
+    /// A width given (`--width`), whatever the document says.
+    Fixed(PrintWidth),
 }
 
-/// Pixels as centimetres, to 1/10000 cm (0.004 px), so a page of the figure's size
-/// rasterises to the PNG's size.
-fn cm(pixels: f64) -> String {
-    super::decimal(pixels * CM_PER_PIXEL, 4)
+impl TikzWidth {
+    /// `--width` if given, else the natural size for a standalone document (which has no
+    /// column), else the column's.
+    pub fn for_figure(width: Option<PrintWidth>, standalone: bool) -> TikzWidth {
+        match (width, standalone) {
+            (Some(width), _) => TikzWidth::Fixed(width),
+            (None, true) => TikzWidth::Natural,
+            (None, false) => TikzWidth::Column,
+        }
+    }
+}
+
+fn number(value: f64) -> String {
+    super::decimal(value, 2)
 }
 
 fn pt(pixels: f64) -> String {
     format!("{}bp", number(pixels * BP_PER_PIXEL))
 }
 
-fn color_name(c: Rgba) -> String {
-    format!("el{}", srgb_hex(c))
-}
-
-/// A point of the image (y down) in the picture's coordinates (y up).
+/// A point of the image (y down) in the picture's coordinates (y up), in pixels.
 fn at(figure: &Projected, p: [f64; 2]) -> String {
-    format!("({},{})", cm(p[0]), cm(figure.height - p[1]))
+    format!("({},{})", number(p[0]), number(figure.height - p[1]))
 }
 
 fn path(figure: &Projected, points: &[[f64; 2]]) -> String {
@@ -132,28 +147,50 @@ fn escape_into(out: &mut String, c: char, math: bool) {
     }
 }
 
-fn colors(figure: &Projected) -> BTreeSet<String> {
-    let mut set = BTreeSet::new();
-    set.insert(srgb_hex(figure.background));
-    for shape in &figure.shapes {
-        set.insert(srgb_hex(shape.color));
-    }
+/// Every colour the figure uses, as a document names it.
+fn colors(figure: &Projected, namer: &Namer) -> Vec<ColorRef> {
+    let mut used = vec![namer.plain(figure.background)];
+    used.extend(figure.shapes.iter().map(|s| namer.shape(s)));
     for text in &figure.texts {
-        set.insert(srgb_hex(text.color));
-        set.insert(srgb_hex(text.halo));
+        used.push(namer.text(text.color));
+        used.push(namer.plain(text.halo));
     }
-    set
+    used
 }
 
-fn shape_command(figure: &Projected, shape: &Shape) -> String {
-    let color = color_name(shape.color);
+/// The definitions: every named colour (so the document may use them too), then each
+/// colour no name explains; `\providecolor` leaves a colour the document defined alone.
+fn color_definitions(figure: &Projected, namer: &Namer) -> String {
+    let mut out = String::new();
+    for named in namer.named() {
+        writeln!(
+            out,
+            "\\providecolor{{{}}}{{HTML}}{{{}}}% {}",
+            named.name,
+            srgb_hex(named.color),
+            latex(named.meaning, false)
+        )
+        .ok();
+    }
+    let own: BTreeSet<(String, String)> = colors(figure, namer)
+        .into_iter()
+        .filter_map(|c| Some((c.xcolor(), c.own_hex()?.to_string())))
+        .collect();
+    for (name, hex) in own {
+        writeln!(out, "\\providecolor{{{name}}}{{HTML}}{{{hex}}}%").ok();
+    }
+    out
+}
+
+fn shape_command(figure: &Projected, namer: &Namer, shape: &Shape) -> String {
+    let color = namer.shape(shape).xcolor();
     match &shape.kind {
         ShapeKind::Stroke {
             points,
             width,
             dash,
         } => {
-            let mut style = format!("{color}, line width={}", pt(*width));
+            let mut style = format!("draw={color}, line width={}", pt(*width));
             style += &opacity_key("draw opacity", shape.color[3]);
             if let Some(d) = dash {
                 write!(
@@ -167,18 +204,18 @@ fn shape_command(figure: &Projected, shape: &Shape) -> String {
             format!("\\draw[{style}] {};", path(figure, points))
         }
         ShapeKind::Polygon { points } => format!(
-            "\\fill[{color}{}] {} -- cycle;",
+            "\\fill[fill={color}{}] {} -- cycle;",
             opacity_key("fill opacity", shape.color[3]),
             path(figure, points)
         ),
         ShapeKind::Disc { center, radius } => format!(
-            "\\fill[{color}{}] {} circle[radius={}];",
+            "\\fill[fill={color}{}] {} circle[radius={}];",
             opacity_key("fill opacity", shape.color[3]),
             at(figure, *center),
             pt(*radius)
         ),
         ShapeKind::Sphere { outline, .. } => format!(
-            "\\fill[{color}, path fading={SPHERE_FADING}] {} -- cycle;",
+            "\\fill[fill={color}, path fading={SPHERE_FADING}] {} -- cycle;",
             path(figure, outline)
         ),
     }
@@ -207,33 +244,69 @@ fn sphere_fading(shape: &Shape) -> Option<String> {
     ))
 }
 
-fn text_command(figure: &Projected, text: &Text) -> String {
+fn text_command(figure: &Projected, namer: &Namer, text: &Text) -> String {
+    let color = namer.text(text.color).xcolor();
     let halo = format!(
         "fill={}, fill opacity={}, text opacity={}",
-        color_name(text.halo),
+        namer.plain(text.halo).xcolor(),
         number(f64::from(text.halo[3])),
         number(f64::from(text.color[3]))
     );
     if text.caption {
+        // In the document's size a caption may be wider than a figure set narrow: it wraps
+        // within the figure's width, its margins kept.
+        let room = (figure.width - 2.0 * text.rect.min[0]).max(1.0);
         format!(
-            "\\node[anchor=base west, inner sep=1pt, font=\\small, text={}, {halo}] at {} {{{}}};",
-            color_name(text.color),
+            "\\node[anchor=base west, inner sep=1pt, font=\\small, text width={}*\\eulerlabunit, align=left, text={color}, {halo}] at {} {{{}}};",
+            number(room),
             at(figure, [text.rect.min[0], text.baseline]),
             latex(&text.text, false)
         )
     } else {
         format!(
-            "\\node[anchor=center, inner sep=1pt, rounded corners=1pt, text={}, {halo}] at {} {{{}}};",
-            color_name(text.color),
+            "\\node[anchor=center, inner sep=1pt, rounded corners=1pt, text={color}, {halo}] at {} {{{}}};",
             at(figure, text.rect.center()),
             latex(&text.text, true)
         )
     }
 }
 
-/// The figure as a `tikzpicture`; `standalone` wraps it in a whole `standalone` document.
-/// The provenance goes at the top as TeX comments.
-pub fn tikz_picture(figure: &Projected, provenance: &Provenance, standalone: bool) -> String {
+/// The TeX that sets `\eulerlabunit`, a pixel of the figure, from the width it is set at:
+/// the width divided by the pixels across, rounded down by TeX (to 1 sp, so 800 pixels
+/// lose at most 0.013 pt), so the picture is never wider than asked.
+fn unit_definition(figure: &Projected, width: TikzWidth) -> String {
+    let mut out = String::new();
+    match width {
+        // A length allocated in a group and set there is 0pt outside it: the column's then.
+        TikzWidth::Column => out.push_str(
+            "\\ifdefined\\eulerlabwidth\\dimen0=\\eulerlabwidth\\relax\\else\\dimen0=\\linewidth\\fi%\n\\ifdim\\dimen0>0pt\\else\\dimen0=\\linewidth\\fi%\n",
+        ),
+        TikzWidth::Natural => {
+            let bp = super::decimal(figure.width * BP_PER_PIXEL, 4);
+            writeln!(out, "\\dimen0={bp}bp\\relax%").ok();
+        }
+        TikzWidth::Fixed(width) => {
+            writeln!(out, "\\dimen0={}\\relax%", width.tex()).ok();
+        }
+    }
+    writeln!(
+        out,
+        "\\divide\\dimen0 by {}\\relax%\n\\edef\\eulerlabunit{{\\the\\dimen0}}%",
+        figure.width.round().max(1.0)
+    )
+    .ok();
+    out
+}
+
+/// The figure as a `tikzpicture` set `width` wide; `standalone` wraps it in a whole
+/// `standalone` document. The provenance goes at the top as TeX comments.
+pub fn tikz_picture(
+    figure: &Projected,
+    provenance: &Provenance,
+    standalone: bool,
+    width: TikzWidth,
+) -> String {
+    let namer = Namer::for_figure(figure);
     let mut out = String::new();
     writeln!(
         out,
@@ -248,18 +321,19 @@ pub fn tikz_picture(figure: &Projected, provenance: &Provenance, standalone: boo
         );
     }
     // Outside the picture each line ends in '%', so that \\input adds no spaces.
-    for hex in colors(figure) {
-        writeln!(out, "\\definecolor{{el{hex}}}{{HTML}}{{{hex}}}%").ok();
-    }
+    out.push_str(&color_definitions(figure, &namer));
     for fading in figure.shapes.iter().filter_map(sphere_fading) {
         out.push_str(&fading);
     }
-    // The box rounded down: TeX's rounding must not make the page a pixel wider.
-    let inside = |pixels: f64| super::decimal((pixels * CM_PER_PIXEL * 1e4).floor() / 1e4, 4);
-    let (w, h) = (inside(figure.width), inside(figure.height));
+    // A figure as wide as the column that starts a paragraph takes no indent (else it is
+    // \parindent too wide); inside a paragraph or a centred float \noindent does nothing.
+    // The group keeps \dimen0 and the unit to this figure.
+    out.push_str("\\noindent\\begingroup%\n");
+    out.push_str(&unit_definition(figure, width));
+    let (w, h) = (number(figure.width), number(figure.height));
     writeln!(
         out,
-        "\\begin{{tikzpicture}}[line join=round, line cap=round]"
+        "\\begin{{tikzpicture}}[x=\\eulerlabunit, y=\\eulerlabunit, line join=round, line cap=round]"
     )
     .ok();
     writeln!(
@@ -270,8 +344,8 @@ pub fn tikz_picture(figure: &Projected, provenance: &Provenance, standalone: boo
     if figure.background[3] > 0.0 {
         writeln!(
             out,
-            "\\fill[{}] (0,0) rectangle ({w},{h});",
-            color_name(figure.background)
+            "\\fill[fill={}] (0,0) rectangle ({w},{h});",
+            namer.plain(figure.background).xcolor()
         )
         .ok();
     }
@@ -287,15 +361,15 @@ pub fn tikz_picture(figure: &Projected, provenance: &Provenance, standalone: boo
             writeln!(out, "% {}{place}", shape.element.name()).ok();
             group = Some(id);
         }
-        writeln!(out, "{}", shape_command(figure, shape)).ok();
+        writeln!(out, "{}", shape_command(figure, &namer, shape)).ok();
     }
     if !figure.texts.is_empty() {
         writeln!(out, "% labels").ok();
     }
     for text in &figure.texts {
-        writeln!(out, "{}", text_command(figure, text)).ok();
+        writeln!(out, "{}", text_command(figure, &namer, text)).ok();
     }
-    out.push_str("\\end{tikzpicture}%\n");
+    out.push_str("\\end{tikzpicture}%\n\\endgroup%\n");
     if standalone {
         out.push_str("\\end{document}\n");
     }
@@ -320,26 +394,36 @@ mod tests {
     }
 
     #[test]
-    fn a_picture_defines_each_colour_once_and_is_in_cm() {
-        let tex = tikz_picture(
-            &crate::projected::lecture_example(),
-            &Provenance::for_tests("{\"θ\": 1}"),
-            false,
-        );
-        assert!(tex.contains("\\begin{tikzpicture}") && tex.ends_with("\\end{tikzpicture}%\n"));
+    fn a_picture_names_its_colours_once_and_fits_the_column() {
+        let picture = |width| {
+            tikz_picture(
+                &crate::projected::lecture_example(),
+                &Provenance::for_tests("{\"θ\": 1}"),
+                false,
+                width,
+            )
+        };
+        let tex = picture(TikzWidth::Column);
+        assert!(tex.contains("\\begin{tikzpicture}") && tex.ends_with("\\endgroup%\n"));
         let defined: Vec<&str> = tex
             .lines()
-            .filter(|l| l.starts_with("\\definecolor"))
+            .filter(|l| l.starts_with("\\providecolor"))
             .collect();
         let unique: BTreeSet<&&str> = defined.iter().collect();
         assert_eq!(defined.len(), unique.len());
-        assert!(tex.contains("\\definecolor{elD55E00}{HTML}{D55E00}"));
-        // 800 px at 96 to the inch is 21.17 cm.
         assert!(
-            tex.contains("rectangle (21.1666,15.875)"),
-            "{}",
-            &tex[..600]
+            !tex.contains("\\definecolor"),
+            "a document's own colours win"
         );
+        assert!(tex.contains("\\providecolor{eulerlab-x}{HTML}{D55E00}"));
+        assert!(tex.contains("draw=eulerlab-theta,"));
+        // The unit is a pixel of the column's width, or the width given.
+        assert!(tex.contains("\\dimen0=\\eulerlabwidth\\relax\\else\\dimen0=\\linewidth"));
+        assert!(tex.contains("\\divide\\dimen0 by 800"));
+        assert!(tex.contains("rectangle (800,600)"), "{}", &tex[..600]);
+        let width = crate::input::print_width::PrintWidth::parse("--width", "8cm").unwrap();
+        assert!(picture(TikzWidth::Fixed(width)).contains("\\dimen0=8cm\\relax"));
+        assert!(picture(TikzWidth::Natural).contains("\\dimen0=600bp\\relax"));
         assert!(tex.contains("{$\\theta = 45^\\circ$}"));
         assert!(!tex.contains("documentclass"));
         assert!(tex.is_ascii(), "pdflatex reads ASCII");

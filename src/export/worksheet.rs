@@ -3,8 +3,8 @@
 //! `tikz.rs` over `crate::projected`) or as one JSON object. The same seed and kinds give the
 //! same problems, in the same order, as the window's practice, and byte-identical files.
 
-use super::figure::{Provenance, software};
-use super::tikz::tikz_picture;
+use super::provenance::{Provenance, software};
+use super::tikz::{TikzWidth, tikz_picture};
 use crate::input::InputError;
 use crate::math::{AxisAngle, rows_of};
 use crate::practice::{Degenerate, Exercise, Kind, exercise};
@@ -662,7 +662,7 @@ pub fn target_figure(target: &DMat3, construction: Construction, number: u64, se
         })
         .to_string(),
     };
-    tikz_picture(&flat, &provenance, false)
+    tikz_picture(&flat, &provenance, false, TikzWidth::Natural)
 }
 
 const PREAMBLE: &str = r"\documentclass[11pt,a4paper]{article}

@@ -1,6 +1,7 @@
 //! The options of one figure, as `eulerlab render` flags or as a table of a scene file (the
 //! same names), and their validation into what the renderer takes. Pure; no GPU.
 
+use super::print_width::PrintWidth;
 use super::rotation::{AngleUnit, RotationArgs, parse_numbers};
 use super::{InputError, Origin, shown_number};
 use crate::figure_format::{
@@ -60,6 +61,9 @@ pub struct FigureOptions {
     /// The file format: png, svg, pdf, tikz or gif [default: from the output's extension: .png, .svg, .pdf, .tex, .gif]
     #[arg(long, value_name = "FORMAT")]
     pub format: Option<String>,
+    /// The printed width of an SVG, PDF or TikZ figure, e.g. 8cm, 80mm, 3.5in, 240pt (the height follows the aspect) [default: TikZ the document's \eulerlabwidth or \linewidth; SVG and PDF the size at 96 px/in]
+    #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
+    pub width: Option<String>,
     /// With TikZ: write a whole `standalone` LaTeX document, not just the tikzpicture
     #[arg(long, num_args = 0..=1, default_missing_value = "true", value_name = "BOOL")]
     pub tikz_standalone: Option<bool>,
@@ -112,6 +116,8 @@ pub struct FigureSpec {
     pub format: Option<OutputFormat>,
     /// TikZ as a whole `standalone` document.
     pub tikz_standalone: bool,
+    /// The printed width of a vector figure (`--width`).
+    pub print_width: Option<PrintWidth>,
     pub animation: Option<AnimationSpec>,
     pub warnings: Vec<String>,
 }
@@ -135,6 +141,17 @@ impl FigureSpec {
                 format!(
                     "an animation is written as PNG (APNG) or GIF, not {}",
                     format.name()
+                ),
+            ));
+        }
+        if self.print_width.is_some() && !format.is_vector() {
+            return Err(InputError::invalid(
+                origin.name("width"),
+                format!(
+                    "a {} has pixels, not a printed width: give {} or {}",
+                    format.name().to_uppercase(),
+                    origin.name("size"),
+                    origin.name("scale")
                 ),
             ));
         }
@@ -216,6 +233,7 @@ impl FigureOptions {
             construction: given(&self.construction, &defaults.construction),
             msaa: self.msaa.or(defaults.msaa),
             format: given(&self.format, &defaults.format),
+            width: given(&self.width, &defaults.width),
             tikz_standalone: self.tikz_standalone.or(defaults.tikz_standalone),
             animate: given(&self.animate, &defaults.animate),
             frames: self.frames.or(defaults.frames),
@@ -368,6 +386,11 @@ impl FigureOptions {
             msaa,
             format,
             tikz_standalone: self.tikz_standalone.unwrap_or(false),
+            print_width: self
+                .width
+                .as_deref()
+                .map(|text| PrintWidth::parse(&name("width"), text))
+                .transpose()?,
             animation: self.animation(origin)?,
             warnings,
         })

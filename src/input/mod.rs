@@ -3,6 +3,7 @@
 //! the flag, key or field at fault.
 
 pub mod figure_options;
+pub mod print_width;
 pub mod rotation;
 pub mod scene_file;
 

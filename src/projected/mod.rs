@@ -13,7 +13,8 @@
 pub mod font;
 pub mod layout;
 pub mod obstacles;
-mod split;
+pub mod rect;
+pub(crate) mod split;
 pub mod symbols;
 
 use crate::scene::camera::pixel_of;
@@ -115,6 +116,10 @@ pub struct ProjectedPoint {
     pub visible: bool,
 }
 
+/// A cone (an arrowhead) is its line's colour times this, in linear light, so its faces
+/// read as solid.
+pub const CONE_SHADE: f32 = 0.85;
+
 /// The figure as 2D primitives in painting order.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Projected {
@@ -198,7 +203,7 @@ pub fn project(
     for cone in &scene.cones {
         if let Some(points) = split::cone_silhouette(cone, |q| p.pixel(q)) {
             let middle = (cone.base + cone.apex) / 2.0;
-            let shade = 0.85;
+            let shade = CONE_SHADE;
             shapes.push(Shape {
                 element: cone.element,
                 behind_sphere: p.covered(middle),

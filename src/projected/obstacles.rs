@@ -2,7 +2,7 @@
 //! never cover, and the figure's strokes, which it had better not cross (the sphere's grid
 //! aside: it is everywhere, faint, and the halo lifts a label off it).
 
-use super::layout::Rect;
+use super::rect::Rect;
 use crate::scene::camera::pixel_of;
 use crate::scene::{Element, Scene};
 use glam::DVec3;

@@ -2,66 +2,9 @@
 //! arrowheads, the octagon the sphere is drawn on, and the uniforms. Pure, so tested without a GPU.
 
 use super::draw_order::{self, Drawn, Projection, SceneDraws};
+use super::gpu_data::{Globals, MeshVertex, SegmentInstance, SphereCorner};
 use crate::scene::{Cone, MARKER_LIFT, Scene};
-use bytemuck::{Pod, Zeroable};
 use glam::{DMat4, DVec3};
-
-/// One segment of a thick line (or a round marker, when `p0 == p1`); see `lines.wgsl`.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
-pub struct SegmentInstance {
-    pub p0: [f32; 3],
-    pub p1: [f32; 3],
-    pub color: [f32; 4],
-    /// Half width (pixels), dash length (world, 0 = solid), distance along the line at p0,
-    /// world length of the segment.
-    pub style: [f32; 4],
-    /// 1 where the segment ends its polyline (a round cap), 0 where the next one goes on.
-    pub caps: [f32; 2],
-    /// The polyline's point before `p0` and after `p1` (`p0` and `p1` themselves at its
-    /// ends): where it goes on, the quads of two segments meet on the line that halves
-    /// their bend, so that neither a gap nor an overlap is left between them.
-    pub before: [f32; 3],
-    pub after: [f32; 3],
-    /// Zero for a line. For an edge of a lit surface's outline (an arrowhead's): the
-    /// surface's normal there; the edge is then lit like the surface, and its coverage ramps
-    /// across the edge from outside the outline to half a pixel inside it, where the surface
-    /// itself takes over.
-    pub normal: [f32; 3],
-}
-
-/// A corner of the octagon the sphere is drawn on, and the centre of the circle it lies
-/// around; see `sphere.wgsl`.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
-pub struct SphereCorner {
-    pub position: [f32; 3],
-    pub centre: [f32; 3],
-}
-
-/// A vertex of a lit mesh; see `mesh.wgsl`.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
-pub struct MeshVertex {
-    pub position: [f32; 3],
-    pub normal: [f32; 3],
-    pub color: [f32; 4],
-}
-
-/// The uniforms every shader reads.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
-pub struct Globals {
-    pub clip_from_world: [[f32; 4]; 4],
-    pub eye: [f32; 4],
-    pub sphere_color: [f32; 4],
-    /// Width and height in pixels, pixels per point, unused.
-    pub viewport: [f32; 4],
-    /// Where the view starts in its framebuffer (pixels), unused, unused.
-    pub origin: [f32; 4],
-    /// The inverse of `clip_from_world`: a pixel's ray, for lines that lie on the sphere.
-    pub world_from_clip: [[f32; 4]; 4],
-}
 
 fn f32x3(v: DVec3) -> [f32; 3] {
     v.as_vec3().to_array()

@@ -4,7 +4,7 @@
 //! for the lecture's figure took 7 % of a dragged frame there). And the box on screen that
 //! all of it lies in, outside which the view holds only its background.
 
-use super::draw_data::{MeshVertex, SegmentInstance};
+use super::gpu_data::{MeshVertex, SegmentInstance};
 use glam::{DMat4, DVec2, DVec3};
 use std::ops::Range;
 

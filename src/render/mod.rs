@@ -8,6 +8,7 @@ pub mod egui_painter;
 pub mod figure;
 pub mod fonts;
 pub mod gpu;
+pub mod gpu_data;
 pub mod labels;
 pub mod offscreen;
 pub mod passes;

@@ -6,8 +6,9 @@
 //! behind the sphere is seen through it, dimmed.
 
 use super::DEPTH_FORMAT;
-use super::draw_data::{self, Globals, MeshVertex, SegmentInstance, SphereCorner, ViewRect};
+use super::draw_data::{self, ViewRect};
 use super::draw_order::DrawStep;
+use super::gpu_data::{Globals, MeshVertex, SegmentInstance, SphereCorner};
 use crate::scene::Scene;
 
 /// A vertex buffer that grows as needed and is rewritten only when its contents change.

@@ -8,14 +8,15 @@
 //! 4. the spin ψ about the axis through Q;
 //! 5. Euler's axis k and the arc a point sweeps turning by θ about it.
 
-use super::animation::AnimationKind;
+use super::animation_frame::AnimationKind;
 use super::builder::{
     ABOVE_GRID, AXIS_LENGTH, Builder, DASH, EULER_AXIS_LENGTH, FRAME_LENGTH, ON_SPHERE, Turn,
 };
+use super::construction::Construction;
 use super::elements::{Element, ElementSet};
 use super::geometry::{any_perpendicular, swept_arc, swept_arc_in_steps};
 use super::palette::{self, Theme};
-use super::params::{Background, Construction, Params};
+use super::params::{Background, Params};
 use super::{EULER_TURN, Scene};
 use crate::math::AxisAngle;
 use crate::math::lecture::{NORTH_POLE, meridian_point};

@@ -73,8 +73,8 @@ impl Element {
 impl Element {
     /// What the element shows under `construction`: the path and the spin follow the
     /// construction drawn (ZYX carries the tip of x to n, and spins about n).
-    pub fn description_in(self, construction: super::params::Construction) -> String {
-        use super::params::Construction;
+    pub fn description_in(self, construction: super::construction::Construction) -> String {
+        use super::construction::Construction;
         match (self, construction) {
             (Element::Path, Construction::Zyx) => {
                 "x's point on the sphere carried to n: θ about y along the x–z meridian, then φ about z along the latitude".into()

@@ -8,10 +8,10 @@
 //! inner ring's axis comes onto the outer ring's, and the two rings lie in one plane.
 
 use super::builder::Builder;
+use super::construction::Construction;
 use super::elements::Element;
 use super::geometry::{circle, swept_arc};
 use super::palette;
-use super::params::Construction;
 use crate::math::rotation::elementary;
 use crate::shown::degrees_label;
 use glam::{DMat3, DVec3};

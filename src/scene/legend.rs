@@ -1,9 +1,9 @@
 //! The `legend` element: what each colour and line style of the figure means, one coloured
 //! line per element shown, for the corner of the picture (PNG, vector figures, the window).
 
+use super::construction::Construction;
 use super::elements::{Element, ElementSet};
 use super::palette::{self, Theme};
-use super::params::Construction;
 use super::{EULER_TURN, LegendEntry};
 
 /// The legend's lines for the elements in `show` (none without `legend` or `labels`), in the

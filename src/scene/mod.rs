@@ -2,9 +2,11 @@
 //! `Scene`), with no GPU in sight, so that every figure can be checked without one.
 
 pub mod animation;
+pub mod animation_frame;
 pub mod build;
 mod builder;
 pub mod camera;
+pub mod construction;
 pub mod elements;
 pub mod geometry;
 pub mod gimbal;
@@ -13,11 +15,12 @@ mod legend;
 pub mod palette;
 pub mod params;
 
-pub use animation::{AnimationFrame, AnimationKind};
+pub use animation_frame::{AnimationFrame, AnimationKind};
 pub use build::{build_raster_scene, build_scene};
 pub use camera::{Camera, Projection};
+pub use construction::Construction;
 pub use elements::{Element, ElementSet};
-pub use params::{Background, Construction, Params};
+pub use params::{Background, Params};
 
 use glam::{DMat4, DVec3};
 
