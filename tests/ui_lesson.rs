@@ -230,3 +230,36 @@ fn presenter_mode_scales_up_goes_dark_and_tab_hides_the_panel() {
     assert_eq!(state.presenter.ui_scale, 1.0);
     assert_eq!(state.params.background, eulerlab::scene::Background::White);
 }
+
+#[test]
+fn matrices_in_the_lesson_are_grids_not_wrapped_text() {
+    // Step 4 (ZYZ) shows T, step 9 (Euler's theorem) shows C, each as a 3×3 grid of numbers
+    // as the free panel sets R.
+    for (index, name) in [(3, "T ="), (8, "C =")] {
+        let mut harness = harness(index);
+        harness.state_mut().animation = eulerlab::ui::AnimationState::default();
+        harness.run();
+        assert!(shows(&harness, name), "{name}");
+        assert!(
+            !shows(&harness, &format!("{} [", name)),
+            "{name}: not a line of text"
+        );
+        // Nine entries of four decimals, each a label of its own.
+        let entry = |label: &str| {
+            let label = label.trim();
+            label.chars().count() <= 8 && label.split('.').nth(1).is_some_and(|d| d.len() == 4)
+        };
+        let entries = harness
+            .query_all_by_label_contains(".")
+            .filter(|n| {
+                use egui_kittest::kittest::NodeT;
+                let node = n.accesskit_node();
+                [node.label(), node.value()]
+                    .into_iter()
+                    .flatten()
+                    .any(|l| entry(&l))
+            })
+            .count();
+        assert!(entries >= 9, "{name}: {entries} entries");
+    }
+}

@@ -272,10 +272,97 @@ fn matrix(m: &glam::DMat3) -> String {
 /// The lines for `key` (one of [`KEYS`]); an unknown key gives none (the lesson file is
 /// checked when it is read). Negative numbers carry a true minus sign, as the lesson's text.
 pub fn live_numbers(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
-    lines_for(key, on_screen, unit)
-        .into_iter()
-        .map(|line| crate::shown::true_minus(&line))
+    live_lines(key, on_screen, unit)
+        .iter()
+        .map(NumberLine::text)
         .collect()
+}
+
+/// One line of a step's live numbers: text, or a matrix set as a 3×3 grid.
+#[derive(Clone, Debug, PartialEq)]
+pub enum NumberLine {
+    Text(String),
+    Matrix { name: &'static str, matrix: DMat3 },
+}
+
+impl NumberLine {
+    /// The line as one line of text ("T = [0.500 −0.866 0.000; …]" for a matrix).
+    pub fn text(&self) -> String {
+        match self {
+            NumberLine::Text(text) => text.clone(),
+            NumberLine::Matrix { name, matrix: m } => {
+                crate::shown::true_minus(&format!("{name} = [{}]", matrix(m)))
+            }
+        }
+    }
+}
+
+/// The lines for `key` as the panel shows them: text, and matrices as grids.
+pub fn live_lines(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<NumberLine> {
+    matrix_lines(key, on_screen, unit).unwrap_or_else(|| {
+        lines_for(key, on_screen, unit)
+            .into_iter()
+            .map(|line| NumberLine::Text(crate::shown::true_minus(&line)))
+            .collect()
+    })
+}
+
+/// The keys whose numbers hold a matrix: T (isotropy), R (zyz), C (Euler's theorem).
+fn matrix_lines(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Option<Vec<NumberLine>> {
+    let readout = &on_screen.readout;
+    let a = |radians: f64| unit.show(radians, 2);
+    let text = |line: String| NumberLine::Text(crate::shown::true_minus(&line));
+    let [phi, theta, psi] = readout.zyz.angles;
+    Some(match key {
+        "isotropy" => {
+            let iso = &readout.isotropy;
+            vec![
+                text(format!("φ = {}, θ = {} from Q", a(iso.phi), a(iso.theta))),
+                NumberLine::Matrix {
+                    name: "T",
+                    matrix: iso.t,
+                },
+                text(format!(
+                    "T = Rz(ψ) with ψ = {} (off by {})",
+                    a(below_full_turn(iso.psi)),
+                    residual(iso.residual)
+                )),
+            ]
+        }
+        "zyz" => vec![
+            text(format!("φ = {}, θ = {}, ψ = {}", a(phi), a(theta), a(psi))),
+            NumberLine::Matrix {
+                name: "R",
+                matrix: readout.rotation,
+            },
+        ],
+        "euler-theorem" => {
+            let aa = readout.axis_angle;
+            if !aa.axis_defined {
+                return Some(vec![text("θₖ = 0: R = I, and every axis k works".into())]);
+            }
+            let c = frame_with_third_column(aa.axis);
+            vec![
+                text(format!(
+                    "θₖ = {} about k = {}",
+                    a(aa.angle),
+                    vector(aa.axis)
+                )),
+                NumberLine::Matrix {
+                    name: "C",
+                    matrix: c,
+                },
+                text(format!(
+                    "C Rz(θₖ) Cᵀ = X (that is R) to {}",
+                    residual(max_abs_difference(
+                        &(c * rz(aa.angle) * c.transpose()),
+                        &readout.rotation
+                    ))
+                )),
+            ]
+        }
+        _ => return None,
+    })
 }
 
 fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
@@ -298,22 +385,6 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
                 format!("Q = Rz(φ) Ry(θ) N = {}", vector(readout.north_pole_image)),
             ]
         }
-        "isotropy" => {
-            let iso = &readout.isotropy;
-            vec![
-                format!("φ = {}, θ = {} from Q", a(iso.phi), a(iso.theta)),
-                format!("T = [{}]", matrix(&iso.t)),
-                format!(
-                    "T = Rz(ψ) with ψ = {} (off by {})",
-                    a(below_full_turn(iso.psi)),
-                    residual(iso.residual)
-                ),
-            ]
-        }
-        "zyz" => vec![
-            format!("φ = {}, θ = {}, ψ = {}", a(phi), a(theta), a(psi)),
-            format!("R = [{}]", matrix(&readout.rotation)),
-        ],
         "columns" => {
             let r = readout.rotation;
             vec![
@@ -458,24 +529,6 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
                 ));
             }
             lines
-        }
-        "euler-theorem" => {
-            let aa = readout.axis_angle;
-            if !aa.axis_defined {
-                return vec!["θₖ = 0: R = I, and every axis k works".into()];
-            }
-            let c = frame_with_third_column(aa.axis);
-            vec![
-                format!("θₖ = {} about k = {}", a(aa.angle), vector(aa.axis)),
-                format!("C = [{}]", matrix(&c)),
-                format!(
-                    "C Rz(θₖ) Cᵀ = X (that is R) to {}",
-                    residual(max_abs_difference(
-                        &(c * rz(aa.angle) * c.transpose()),
-                        &readout.rotation
-                    ))
-                ),
-            ]
         }
         "rodrigues" => {
             let aa = readout.axis_angle;

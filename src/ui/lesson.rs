@@ -4,7 +4,7 @@
 
 use super::AnimationState;
 use super::rotation_editor::{InputMode, RotationEditor};
-use crate::lesson::numbers::{OnScreen, live_numbers};
+use crate::lesson::numbers::{NumberLine, OnScreen, live_lines};
 use crate::lesson::{Lesson, Step};
 use crate::scene::{Construction, Params};
 use egui::RichText;
@@ -198,8 +198,17 @@ pub fn lesson_ui(
     ui.add_space(4.0);
     // The numbers of the frame on screen: the animation's at this moment while it plays.
     let on_screen = OnScreen::of(params, animation.frame());
-    for line in live_numbers(&step.numbers, &on_screen, editor.unit) {
-        ui.add(egui::Label::new(RichText::new(line).monospace()).wrap());
+    for line in live_lines(&step.numbers, &on_screen, editor.unit) {
+        match line {
+            NumberLine::Text(text) => {
+                ui.add(egui::Label::new(RichText::new(text).monospace()).wrap());
+            }
+            // A matrix as the free panel sets it: a 3×3 grid, R's columns in n, o, a's colours.
+            NumberLine::Matrix { name, matrix } => {
+                ui.label(RichText::new(format!("{name} =")).monospace());
+                super::readouts::matrix_grid(ui, name, &matrix, name == "R");
+            }
+        }
     }
     ui.separator();
     ui.label("Change the rotation here; the numbers follow.");
