@@ -288,7 +288,7 @@ fn euler_theorem_s_section_draws_frame_c_while_it_is_open() {
     assert!(state.shown().show.contains(Element::FrameC), "C is drawn");
     let scene = eulerlab::scene::build_scene(&state.shown(), 1.0);
     assert!(
-        scene.labels.iter().any(|l| l.text == "C x"),
+        scene.labels.iter().any(|l| l.text == "x of C"),
         "C's axes are in the scene"
     );
     let command = eulerlab::ui::reproduce::render_command(&state.params, "800x600");

@@ -542,13 +542,13 @@ fn euler_axis(b: &mut Builder, axis_angle: &AxisAngle) {
 
 /// Euler's theorem's frame C, dashed: its first two axes, and its third on k unless the
 /// Euler axis is drawn already, so that X = C Rz(θ) Cᵀ is seen as the turn Rz(θ) about C's
-/// own z.
+/// own z. Its axes are labelled as a textbook says them ("x of C"), not "C x".
 fn euler_frame(b: &mut Builder, k: DVec3, with_third_axis: bool) {
     let c = crate::math::axis_angle::frame_with_third_column(k);
     let color = palette::with_alpha(b.theme.k, 0.7);
-    let mut axes = vec![("C x", c.x_axis), ("C y", c.y_axis)];
+    let mut axes = vec![("x of C", c.x_axis), ("y of C", c.y_axis)];
     if with_third_axis {
-        axes.push(("C z = k", c.z_axis));
+        axes.push(("z of C = k", c.z_axis));
     }
     for (name, column) in axes {
         b.arrow(
@@ -872,13 +872,13 @@ mod tests {
         params.show.set(Element::EulerAxis, false);
         let alone = build_scene(&params, 1.0);
         assert!(
-            alone.labels.iter().any(|l| l.text == "C z = k"),
+            alone.labels.iter().any(|l| l.text == "z of C = k"),
             "k drawn as C's z"
         );
         let k = AxisAngle::from_matrix(&params.rotation).axis;
         let c = crate::math::axis_angle::frame_with_third_column(k);
         assert!((c.z_axis - k).length() < 1e-15);
-        assert!(scene.labels.iter().any(|l| l.text == "C x"));
+        assert!(scene.labels.iter().any(|l| l.text == "x of C"));
     }
 
     #[test]
