@@ -52,7 +52,10 @@ fn each_format_is_what_it_claims() {
     run(&["render", "--zyx", "10,20,30", "-o", arg(&at("a.svg"))]);
     let svg = std::fs::read_to_string(at("a.svg")).unwrap();
     assert!(svg.starts_with("<svg") && svg.contains("xmlns=\"http://www.w3.org/2000/svg\""));
-    assert!(svg.contains("\"zyx\":\"10,20,30\""), "provenance in <desc>");
+    assert!(
+        svg.contains("\"zyx\":\"10,20,30\""),
+        "provenance in <metadata>"
+    );
     run(&["render", "-o", arg(&at("a.pdf")), "--scale", "2"]);
     let pdf = std::fs::read(at("a.pdf")).unwrap();
     assert!(pdf.starts_with(b"%PDF-"));

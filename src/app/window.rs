@@ -239,6 +239,7 @@ impl Running {
             provenance: Provenance {
                 software: software(),
                 params: params.to_string(),
+                description: None,
             },
             path: path.to_path_buf(),
             annotations: None,

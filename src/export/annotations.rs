@@ -1,5 +1,6 @@
 //! `--annotations`: the pixel position of every named point of a figure (from the same
-//! projection the vector figures are drawn with), for placing LaTeX labels over a figure.
+//! projection the vector figures are drawn with), for placing LaTeX labels over a figure,
+//! and the figure's description, for its alt text.
 
 use crate::projected::named_points;
 use crate::scene::{Camera, Scene};
@@ -22,6 +23,9 @@ pub struct Annotations {
     /// Row-major; maps world points (column vectors, w = 1) to clip space.
     pub clip_from_world: [[f64; 4]; 4],
     pub points: BTreeMap<String, AnnotatedPoint>,
+    /// The figure in words (`scene::describe`), for alt text; absent when not given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
 }
 
 impl Annotations {
@@ -46,6 +50,15 @@ impl Annotations {
             height,
             clip_from_world: rows,
             points,
+            description: None,
+        }
+    }
+
+    /// These annotations with the figure's description.
+    pub fn with_description(self, description: String) -> Annotations {
+        Annotations {
+            description: Some(description),
+            ..self
         }
     }
 

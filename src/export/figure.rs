@@ -15,6 +15,7 @@ use crate::math::rows_of;
 use crate::projected::project;
 use crate::render::view3d::vector_scene_for;
 use crate::render::{FigureRenderer, RenderError};
+use crate::scene::describe::describe;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -130,7 +131,8 @@ pub fn render_figure(
         to.annotations.map(|path| {
             (
                 path.to_path_buf(),
-                Annotations::new(scene, &camera, width, height),
+                Annotations::new(scene, &camera, width, height)
+                    .with_description(describe(&spec.params, scene).text),
             )
         })
     };
@@ -142,16 +144,17 @@ pub fn render_figure(
         annotations,
     };
     if to.format.is_vector() {
-        let provenance = Provenance {
-            software: software(),
-            params: provenance(options, spec, None),
-        };
         let scene = vector_scene_for(
             &spec.params,
             [width, height],
             spec.scale,
             spec.animation.is_none(),
         );
+        let provenance = Provenance {
+            software: software(),
+            params: provenance(options, spec, None),
+            description: Some(describe(&spec.params, &scene)),
+        };
         let flat = project(&scene, &camera, width, height, f64::from(spec.scale));
         let bytes = match to.format {
             OutputFormat::Svg => {
@@ -175,15 +178,17 @@ pub fn render_figure(
     let renderer = renderer.get()?;
     renderer.gpu.check_size(width, height)?;
     let samples = spec.msaa.unwrap_or(renderer.gpu.default_sample_count());
-    let provenance = Provenance {
+    let mut provenance = Provenance {
         software: software(),
         params: provenance(options, spec, Some(samples)),
+        description: None,
     };
     // The still figure: the whole figure, or an animation's last frame (rendered first, so
     // its annotations and a GIF's palette are known before the frames stream out).
     // A still figure leaves its captions room; an animation keeps one framing throughout.
     renderer.leave_room_for_captions(spec.animation.is_none());
     let still = renderer.render_sampled(&spec.params, width, height, spec.scale, samples)?;
+    provenance.description = Some(describe(&spec.params, &still.scene));
     let annotations = annotate(&still.scene);
     let colors = key_colors(&still.scene);
     let content = match spec.animation {
@@ -195,7 +200,7 @@ pub fn render_figure(
                     key_colors: colors,
                 },
                 _ => FrameFormat::Apng {
-                    text: provenance.text_chunks().to_vec(),
+                    text: provenance.text_chunks(),
                 },
             };
             let moments = (0..animation.frames.saturating_sub(1)).map(|index| {

@@ -6,6 +6,10 @@ use super::frame_diff::{changed_rect, crop};
 /// The tEXt chunk that holds the parameters.
 pub const PARAMS_KEY: &str = "eulerlab:params";
 
+/// The chunk that holds the figure's description (alt text), the PNG keyword for it; written
+/// as iTXt, since it is UTF-8 (φ, θ, ψ, true minus signs).
+pub const DESCRIPTION_KEY: &str = "Description";
+
 /// Why an image could not be encoded (or its chunks read back).
 #[derive(Debug, thiserror::Error)]
 pub enum EncodeError {
@@ -69,7 +73,11 @@ pub fn encode_frames<Frame: std::borrow::Borrow<image::RgbaImage>>(
         encoder.set_frame_delay(numerator, denominator)?;
     }
     for (key, value) in text {
-        encoder.add_text_chunk(key.to_string(), ascii_json(value))?;
+        if *key == DESCRIPTION_KEY {
+            encoder.add_itxt_chunk(key.to_string(), value.clone())?;
+        } else {
+            encoder.add_text_chunk(key.to_string(), ascii_json(value))?;
+        }
     }
     let mut writer = encoder.write_header()?;
     let mut written = 0;
@@ -98,16 +106,21 @@ pub fn encode_frames<Frame: std::borrow::Borrow<image::RgbaImage>>(
     Ok(writer.finish()?)
 }
 
-/// The tEXt chunks of a PNG file, for tests and for reading provenance back.
+/// The text chunks of a PNG file (the tEXt ones, then the iTXt ones), for tests and for
+/// reading provenance back.
 pub fn read_text_chunks(bytes: &[u8]) -> Result<Vec<(String, String)>, EncodeError> {
     let decoder = png::Decoder::new(std::io::Cursor::new(bytes));
     let reader = decoder.read_info()?;
-    Ok(reader
-        .info()
+    let info = reader.info();
+    let mut chunks: Vec<(String, String)> = info
         .uncompressed_latin1_text
         .iter()
         .map(|chunk| (chunk.keyword.clone(), chunk.text.clone()))
-        .collect())
+        .collect();
+    for chunk in &info.utf8_text {
+        chunks.push((chunk.keyword.clone(), chunk.get_text()?));
+    }
+    Ok(chunks)
 }
 
 #[cfg(test)]
@@ -122,6 +135,7 @@ mod tests {
             &[
                 ("Software", "eulerlab 0.1.0".into()),
                 (PARAMS_KEY, "{\"a\":\"φ\"}".into()),
+                (DESCRIPTION_KEY, "φ = −30°".into()),
             ],
         )
         .unwrap();
@@ -132,6 +146,11 @@ mod tests {
         );
         let json: serde_json::Value = serde_json::from_str(&chunks[1].1).unwrap();
         assert_eq!(json["a"], "φ");
+        assert_eq!(
+            chunks[2],
+            (DESCRIPTION_KEY.to_string(), "φ = −30°".to_string()),
+            "UTF-8 as it is, in iTXt"
+        );
         let back = image::load_from_memory(&bytes).unwrap().to_rgba8();
         assert_eq!(back, image);
     }

@@ -187,8 +187,14 @@ fn group_id(shape: &Shape) -> String {
     }
 }
 
-/// The figure as an SVG document, the program in its `<title>` and the parameters (JSON)
-/// in its `<desc>`; `width` (else its pixels) is its printed width, the viewBox its pixels.
+/// The ids of the SVG's `<title>` and `<desc>`, which the root's `aria-labelledby` names.
+pub const TITLE_ID: &str = "figure-title";
+pub const DESC_ID: &str = "figure-desc";
+
+/// The figure as an SVG document (`role="img"`): the figure's title and description first,
+/// as `<title>` and `<desc>` (the program's name as the title when it has none), then the
+/// program and the parameters (JSON) in `<metadata>`; `width` (else its pixels) is its
+/// printed width, the viewBox its pixels.
 pub fn svg_document(
     figure: &Projected,
     provenance: &Provenance,
@@ -203,8 +209,31 @@ pub fn svg_document(
         .set("width", print_w)
         .set("height", print_h)
         .set("viewBox", format!("0 0 {} {}", number(w), number(h)))
-        .add(Title::new(provenance.software.clone()))
-        .add(Description::new().add(svg::node::Text::new(provenance.params.clone())));
+        .set("role", "img");
+    match &provenance.description {
+        Some(description) => {
+            document = document
+                .set("aria-labelledby", format!("{TITLE_ID} {DESC_ID}"))
+                .add(Title::new(description.title.clone()).set("id", TITLE_ID))
+                .add(
+                    Description::new()
+                        .set("id", DESC_ID)
+                        .add(svg::node::Text::new(description.text.clone())),
+                );
+        }
+        None => {
+            document = document
+                .set("aria-labelledby", TITLE_ID)
+                .add(Title::new(provenance.software.clone()).set("id", TITLE_ID));
+        }
+    }
+    let mut metadata = svg::node::element::Element::new("metadata");
+    metadata.assign("id", "eulerlab-provenance");
+    metadata.append(svg::node::Text::new(format!(
+        "{}\n{}",
+        provenance.software, provenance.params
+    )));
+    document = document.add(metadata);
     let mut definitions = Definitions::new();
     for gradient in figure.shapes.iter().filter_map(gradient) {
         definitions = definitions.add(gradient);

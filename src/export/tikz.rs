@@ -299,7 +299,10 @@ fn unit_definition(figure: &Projected, width: TikzWidth) -> String {
 }
 
 /// The figure as a `tikzpicture` set `width` wide; `standalone` wraps it in a whole
-/// `standalone` document. The provenance goes at the top as TeX comments.
+/// `standalone` document. The provenance goes at the top as TeX comments, the figure's
+/// description (for `\includegraphics[alt={…}]` or the like) as one `% Description: `
+/// line: in UTF-8, the one line of the file that is not ASCII, which is safe since TeX drops a
+/// comment's bytes as it reads them, before any catcode or inputenc sees them.
 pub fn tikz_picture(
     figure: &Projected,
     provenance: &Provenance,
@@ -315,6 +318,14 @@ pub fn tikz_picture(
     )
     .ok();
     writeln!(out, "% {}", super::png::ascii_json(&provenance.params)).ok();
+    if let Some(description) = &provenance.description {
+        writeln!(
+            out,
+            "% Description: {}",
+            description.text.replace('\n', " ")
+        )
+        .ok();
+    }
     if standalone {
         out.push_str(
             "\\documentclass[tikz,border=0pt]{standalone}\n\\usepackage{amsmath}\n\\begin{document}\n",

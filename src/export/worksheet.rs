@@ -661,6 +661,7 @@ pub fn target_figure(target: &DMat3, construction: Construction, number: u64, se
             "show": params.show.names(),
         })
         .to_string(),
+        description: None,
     };
     tikz_picture(&flat, &provenance, false, TikzWidth::Natural)
 }

@@ -7,6 +7,7 @@ pub mod build;
 mod builder;
 pub mod camera;
 pub mod construction;
+pub mod describe;
 pub mod elements;
 pub mod geometry;
 pub mod gimbal;
