@@ -102,6 +102,9 @@ pub struct WindowArgs {
     /// Presenter mode for a projector: full screen, the interface scaled up, dark (P toggles it)
     #[arg(long)]
     pub presenter: bool,
+    /// No animation starts by itself (a lesson step's waits for Space); `,` and `.` step one
+    #[arg(long)]
+    pub reduced_motion: bool,
 }
 
 #[derive(Debug, Args)]
@@ -449,6 +452,9 @@ fn view(args: &ViewArgs) -> Result<(), Failure> {
 fn open_window(mut state: crate::ui::PanelState, args: &WindowArgs) -> Result<(), Failure> {
     if args.presenter {
         state.presenter.toggle(&mut state.params);
+    }
+    if args.reduced_motion {
+        state.animation.set_reduced_motion(true);
     }
     let size = match &args.window_size {
         Some(text) => crate::input::parse_size("--window-size", text).map_err(Failure::input)?,

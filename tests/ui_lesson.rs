@@ -263,3 +263,47 @@ fn matrices_in_the_lesson_are_grids_not_wrapped_text() {
         assert!(entries >= 9, "{name}: {entries} entries");
     }
 }
+
+#[test]
+fn with_reduced_motion_a_step_s_animation_waits_and_keys_step_it() {
+    let mut harness = harness(0);
+    assert!(
+        harness.state().animation.playing,
+        "step 1's construction plays by itself"
+    );
+    harness.state_mut().animation.set_reduced_motion(true);
+    harness.run();
+    assert!(
+        !harness.state().animation.playing,
+        "held once reduced motion is asked for"
+    );
+    // The next step with a story (step 5, the intrinsic reading) does not start it either.
+    for _ in 0..4 {
+        harness.key_press(egui::Key::PageDown);
+        harness.run();
+    }
+    let animation = &harness.state().animation;
+    assert_eq!(animation.kind, AnimationKind::Intrinsic);
+    assert!(
+        !animation.playing && !animation.active,
+        "waits for Space or a step"
+    );
+    harness.key_press(egui::Key::Period);
+    harness.run();
+    let animation = &harness.state().animation;
+    assert!(animation.active && !animation.playing);
+    assert!(
+        (animation.t - eulerlab::ui::animation::STEP).abs() < 1e-12,
+        "{}",
+        animation.t
+    );
+    harness.key_press(egui::Key::R);
+    harness.run();
+    assert!(
+        harness.state().animation.reduced_motion,
+        "reset keeps the setting"
+    );
+    harness.key_press(egui::Key::Space);
+    harness.run();
+    assert!(harness.state().animation.playing, "Space plays it");
+}

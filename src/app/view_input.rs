@@ -109,6 +109,13 @@ pub fn shortcuts(state: &mut PanelState, ctx: &egui::Context) -> KeyActions {
     if pressed(Key::Space) {
         state.animation.toggle();
     }
+    // The story stepped by hand, for reduced motion or a close look.
+    if pressed(Key::Period) {
+        state.animation.step(crate::ui::animation::STEP);
+    }
+    if pressed(Key::Comma) {
+        state.animation.step(-crate::ui::animation::STEP);
+    }
     if pressed(Key::R) {
         state.reset();
     }

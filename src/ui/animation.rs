@@ -16,6 +16,11 @@ pub struct AnimationState {
     pub next: Vec<AnimationKind>,
     /// Start over, for ever, when the last story ends (`--repeat`).
     pub repeat: bool,
+    /// The user asked for reduced motion (`--reduced-motion`, or the panel's setting): no
+    /// animation starts by itself; each can be played (Space) or stepped (`,` and `.`).
+    pub reduced_motion: bool,
+    /// The story playing was started by the program (a lesson step), not asked for.
+    pub autoplayed: bool,
 }
 
 impl Default for AnimationState {
@@ -28,9 +33,14 @@ impl Default for AnimationState {
             active: false,
             next: Vec::new(),
             repeat: false,
+            reduced_motion: false,
+            autoplayed: false,
         }
     }
 }
+
+/// How far one step by hand (`,` or `.`) moves a story: a twelfth of its run.
+pub const STEP: f64 = 1.0 / 12.0;
 
 /// Seconds one run takes at speed 1.
 pub const RUN_SECONDS: f64 = 6.0;
@@ -63,6 +73,39 @@ impl AnimationState {
         self.t = 0.0;
         self.playing = true;
         self.active = true;
+        self.autoplayed = false;
+    }
+
+    /// A story the program starts by itself (on entering a lesson step): played, unless the
+    /// user asked for reduced motion, when it waits, ready, for Space or a step.
+    pub fn autoplay(&mut self, kind: AnimationKind) {
+        if self.reduced_motion {
+            *self = AnimationState {
+                kind,
+                speed: self.speed,
+                reduced_motion: true,
+                ..AnimationState::default()
+            };
+            return;
+        }
+        self.play(&[kind], false);
+        self.autoplayed = true;
+    }
+
+    /// Asks for reduced motion, or not: a story the program started is held at its start.
+    pub fn set_reduced_motion(&mut self, reduced: bool) {
+        self.reduced_motion = reduced;
+        if reduced && self.autoplayed {
+            let kind = self.kind;
+            self.autoplay(kind);
+        }
+    }
+
+    /// One step of the story by hand (`,` back and `.` on): paused, shown, `by` of its run.
+    pub fn step(&mut self, by: f64) {
+        self.playing = false;
+        self.active = true;
+        self.t = (self.t + by).clamp(0.0, 1.0);
     }
 
     /// Moves time on by `dt` seconds; at the end of a story, the next one starts (again
@@ -129,12 +172,48 @@ impl AnimationState {
                 .logarithmic(true)
                 .text("speed"),
         );
+        let mut reduced = self.reduced_motion;
+        if ui
+            .checkbox(&mut reduced, "Reduced motion: nothing plays by itself")
+            .on_hover_text("Space plays the story; , and . step it by a twelfth")
+            .changed()
+        {
+            self.set_reduced_motion(reduced);
+        }
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn with_reduced_motion_nothing_starts_by_itself_and_keys_step_it() {
+        let mut a = AnimationState::default();
+        a.autoplay(AnimationKind::Intrinsic);
+        assert!(a.playing && a.autoplayed, "a lesson step's story plays");
+        a.set_reduced_motion(true);
+        assert!(
+            !a.playing && !a.active,
+            "held once reduced motion is asked for"
+        );
+        assert_eq!(a.kind, AnimationKind::Intrinsic, "ready to play");
+        a.autoplay(AnimationKind::GimbalLock);
+        assert!(!a.playing && !a.active && a.kind == AnimationKind::GimbalLock);
+        a.step(STEP);
+        assert!(a.active && !a.playing && (a.t - STEP).abs() < 1e-12);
+        a.step(-2.0 * STEP);
+        assert_eq!(a.t, 0.0, "not before the start");
+        a.toggle();
+        assert!(a.playing, "Space still plays it");
+        // What the user asks for plays whatever the setting.
+        let mut b = AnimationState {
+            reduced_motion: true,
+            ..AnimationState::default()
+        };
+        b.play(&[AnimationKind::Construction], false);
+        assert!(b.playing);
+    }
 
     #[test]
     fn plays_to_the_end_and_stops() {

@@ -86,8 +86,13 @@ impl LessonState {
         };
         editor.set_mode(mode, params);
         match step.animate {
-            Some(kind) => animation.play(&[kind], false),
-            None => *animation = AnimationState::default(),
+            Some(kind) => animation.autoplay(kind),
+            None => {
+                *animation = AnimationState {
+                    reduced_motion: animation.reduced_motion,
+                    ..AnimationState::default()
+                }
+            }
         }
     }
 

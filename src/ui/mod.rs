@@ -118,8 +118,11 @@ impl PanelState {
         let lesson = self.lesson.take();
         let presenter = self.presenter.clone();
         let background = self.params.background;
+        let reduced_motion = self.animation.reduced_motion;
         *self = PanelState::default();
         self.presenter = presenter;
+        // A setting the user chose, as presenter mode is.
+        self.animation.reduced_motion = reduced_motion;
         self.params.background = background;
         self.editor = RotationEditor::new(&self.params, unit);
         if let Some(practice) = practice {
