@@ -1,0 +1,99 @@
+//! What a screen reader is told of the panel: every control the panel draws, in the free
+//! mode, every lesson step and every kind of practice, has a role and a non-empty name
+//! (egui's AccessKit tree, read through egui_kittest), and the sliders carry their values with
+//! their units.
+
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::{By, NodeT, Queryable};
+use eulerlab::lesson::Lesson;
+use eulerlab::practice::Kind;
+use eulerlab::scene::Params;
+use eulerlab::ui::practice::PracticeState;
+use eulerlab::ui::{PanelState, panel};
+
+/// The roles of the controls a student operates.
+const CONTROLS: [Role; 7] = [
+    Role::Button,
+    Role::Slider,
+    Role::TextInput,
+    Role::CheckBox,
+    Role::ComboBox,
+    Role::SpinButton,
+    Role::RadioButton,
+];
+
+fn harness(state: PanelState) -> Harness<'static, PanelState> {
+    let mut harness = Harness::builder()
+        .with_context_setup(eulerlab::render::fonts::install)
+        .with_size(egui::vec2(520.0, 3000.0))
+        .build_ui_state(|ui, state: &mut PanelState| panel(state, ui), state);
+    harness.run();
+    harness
+}
+
+/// Every control's role and name, failing on a control without a name.
+fn controls(harness: &Harness<'_, PanelState>, place: &str) -> Vec<(Role, String, Option<String>)> {
+    let mut seen = Vec::new();
+    for role in CONTROLS {
+        for node in harness.query_all(By::new().role(role)) {
+            let node = node.accesskit_node();
+            let name = node.label().unwrap_or_default();
+            assert!(
+                !name.trim().is_empty(),
+                "{place}: a {role:?} without a name"
+            );
+            seen.push((role, name, node.value()));
+        }
+    }
+    seen
+}
+
+#[test]
+fn every_control_of_the_free_panel_has_a_name_and_the_sliders_their_values() {
+    let seen = controls(&harness(PanelState::default()), "free panel");
+    assert!(seen.len() >= 15, "{seen:?}");
+    for angle in ["φ", "θ", "ψ"] {
+        assert!(
+            seen.iter()
+                .any(|(role, name, value)| *role == Role::SpinButton
+                    && name == angle
+                    && value.as_deref().is_some_and(|v| v.ends_with('°'))),
+            "{angle} with its value in degrees: {seen:?}"
+        );
+    }
+}
+
+#[test]
+fn every_control_of_every_lesson_step_has_a_name() {
+    let lesson = Lesson::built_in();
+    for index in 0..lesson.len() {
+        let state = PanelState::in_lesson(lesson.clone(), index, Params::default());
+        let seen = controls(&harness(state), &format!("lesson step {}", index + 1));
+        for button in ["◀ Previous", "Next ▶"] {
+            assert!(
+                seen.iter().any(|(_, name, _)| name == button),
+                "step {}: {button}",
+                index + 1
+            );
+        }
+    }
+}
+
+#[test]
+fn every_control_of_every_kind_of_practice_has_a_name() {
+    for &kind in Kind::ALL {
+        let state = PanelState::practising(PracticeState::new(&[kind], 7));
+        let seen = controls(&harness(state), kind.name());
+        for button in ["Reveal", "Next"] {
+            assert!(
+                seen.iter().any(|(_, name, _)| name == button),
+                "{kind:?}: {button}"
+            );
+        }
+        assert!(
+            seen.iter().any(|(_, name, _)| name.starts_with("Hint")),
+            "{kind:?}: the hint button"
+        );
+    }
+}
