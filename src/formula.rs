@@ -2,7 +2,7 @@
 //! the same text with the exercise's numbers put in, and the value a student who follows it
 //! gets, so that a test can follow every hint the way its text says. Pure.
 
-use crate::shown::{degrees_label, fixed};
+use crate::shown::{degrees_label, fixed, true_minus};
 use glam::{DMat3, DVec3};
 
 /// A scalar expression in the entries of R and the exercise's given angles.
@@ -230,16 +230,61 @@ fn signed(term: String) -> String {
 
 /// A number as a hint shows it: three decimals, a true minus sign.
 pub fn shown(value: f64) -> String {
-    fixed(value, 3).replace('-', "−")
+    true_minus(&fixed(value, 3))
 }
 
 /// A whole number as written in a formula ("1", "2").
 fn plain(value: f64) -> String {
     if value.fract() == 0.0 && value.abs() < 1e6 {
-        format!("{}", value as i64).replace('-', "−")
+        true_minus(&format!("{}", value as i64))
     } else {
         shown(value)
     }
+}
+
+/// The three angles of a decomposition, each as the formula that gives it back from R.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AngleFormulas {
+    pub theta: Expr,
+    pub phi: Expr,
+    pub psi: Expr,
+}
+
+impl AngleFormulas {
+    /// θ, φ, ψ with their symbols, in the order they are read off.
+    pub fn named(self) -> [(&'static str, Expr); 3] {
+        [("θ", self.theta), ("φ", self.phi), ("ψ", self.psi)]
+    }
+}
+
+/// The lecture's ZYZ angles back from R with atan2: θ from the third column's length and
+/// height, φ from the third column, ψ from the third row. The lesson shows them and the hints
+/// give them; one definition for both.
+pub fn zyz_angles() -> AngleFormulas {
+    AngleFormulas {
+        theta: Expr::atan2(
+            entry(1, 3).squared().plus(entry(2, 3).squared()).sqrt(),
+            entry(3, 3),
+        ),
+        phi: Expr::atan2(entry(2, 3), entry(1, 3)),
+        psi: Expr::atan2(entry(3, 2), entry(3, 1).negative()),
+    }
+}
+
+/// The ZYX angles back from R: θ from R₃₁ = −sin θ, φ from the first column, ψ from the
+/// third row.
+pub fn zyx_angles() -> AngleFormulas {
+    AngleFormulas {
+        theta: entry(3, 1).negative().asin(),
+        phi: Expr::atan2(entry(2, 1), entry(1, 1)),
+        psi: Expr::atan2(entry(3, 2), entry(3, 3)),
+    }
+}
+
+/// At a lock, the one combination of φ and ψ the upper-left block fixes (φ + ψ at ZYZ θ = 0
+/// and ZYX θ = −90°, φ − ψ at ZYZ θ = 180° and ZYX θ = +90°).
+pub fn lock_combination() -> Expr {
+    Expr::atan2(entry(1, 2).negative(), entry(2, 2))
 }
 
 /// A vector of three formulas, written "(a, b, c)".

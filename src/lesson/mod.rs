@@ -483,7 +483,8 @@ mod tests {
             (350.0, 5.0, 300.0),
         ] {
             let r = Sequence::ZYZ.compose([deg(phi), deg(theta), deg(psi)]);
-            let got: Vec<f64> = numbers::zyz_formulas()
+            let got: Vec<f64> = crate::formula::zyz_angles()
+                .named()
                 .iter()
                 .map(|(_, f)| crate::math::wrap_full_turn(f.eval(&r)).to_degrees())
                 .collect();
@@ -493,7 +494,9 @@ mod tests {
         }
         for (phi, theta, psi) in [(30.0, -45.0, 60.0), (200.0, 80.0, 10.0)] {
             let r = Sequence::ZYX.compose([deg(phi), deg(theta), deg(psi)]);
-            let [t, p, s] = numbers::zyx_formulas().map(|(_, f)| f.eval(&r).to_degrees());
+            let [t, p, s] = crate::formula::zyx_angles()
+                .named()
+                .map(|(_, f)| f.eval(&r).to_degrees());
             assert!((t - theta).abs() < 1e-9);
             assert!((p.rem_euclid(360.0) - phi).abs() < 1e-9);
             assert!((s.rem_euclid(360.0) - psi).abs() < 1e-9);
@@ -506,7 +509,7 @@ mod tests {
         ] {
             let (phi, psi) = (100.0, 20.0);
             let r = sequence.compose([deg(phi), deg(theta), deg(psi)]);
-            let fixed = numbers::lock_formula().eval(&r).to_degrees();
+            let fixed = crate::formula::lock_combination().eval(&r).to_degrees();
             let want = phi + sign * psi;
             assert!(
                 ((fixed - want).rem_euclid(360.0)).min((want - fixed).rem_euclid(360.0)) < 1e-9,

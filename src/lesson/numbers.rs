@@ -1,7 +1,7 @@
 //! The live numbers of a lesson step: the step's formula with the rotation in hand put in,
 //! named in the lesson file by a key. Pure: lines of text from a `Readout`.
 
-use crate::formula::{Expr, entry};
+use crate::formula::Expr;
 use crate::math::axis_angle::{frame_with_third_column, rodrigues};
 use crate::math::max_abs_difference;
 use crate::math::rotation::{ry, rz};
@@ -85,38 +85,6 @@ fn formula_line(name: &str, formula: &Expr, r: &DMat3, unit: AngleUnit) -> Strin
     line
 }
 
-/// The lecture's ZYZ angles back from R with atan2 (θ from the third column's length and
-/// height, φ from the third column, ψ from the third row).
-pub fn zyz_formulas() -> [(&'static str, Expr); 3] {
-    [
-        (
-            "θ",
-            Expr::atan2(
-                entry(1, 3).squared().plus(entry(2, 3).squared()).sqrt(),
-                entry(3, 3),
-            ),
-        ),
-        ("φ", Expr::atan2(entry(2, 3), entry(1, 3))),
-        ("ψ", Expr::atan2(entry(3, 2), entry(3, 1).negative())),
-    ]
-}
-
-/// The ZYX angles back from R: θ from R₃₁ = −sin θ, φ from the first column, ψ from the
-/// third row.
-pub fn zyx_formulas() -> [(&'static str, Expr); 3] {
-    [
-        ("θ", entry(3, 1).negative().asin()),
-        ("φ", Expr::atan2(entry(2, 1), entry(1, 1))),
-        ("ψ", Expr::atan2(entry(3, 2), entry(3, 3))),
-    ]
-}
-
-/// At a lock, the one combination of φ and ψ the upper-left block fixes (φ + ψ at ZYZ θ = 0
-/// and ZYX θ = −90°, φ − ψ at ZYZ θ = 180° and ZYX θ = +90°).
-pub fn lock_formula() -> Expr {
-    Expr::atan2(entry(1, 2).negative(), entry(2, 2))
-}
-
 /// A vector whose entries may be tiny, in e-notation where three decimals would show 0.
 fn small_vector(v: DVec3) -> String {
     if v.abs().max_element() >= 1e-3 {
@@ -131,20 +99,27 @@ fn vector(v: DVec3) -> String {
     format!("({x}, {y}, {z})")
 }
 
+/// How many significant digits of `truth` an approximation gets right; none where it is
+/// exact.
+fn significant_digits(approximation: f64, truth: f64) -> Option<f64> {
+    let error = (approximation - truth).abs();
+    (error != 0.0).then(|| {
+        (truth.abs().max(f64::MIN_POSITIVE) / error)
+            .log10()
+            .floor()
+            .max(0.0)
+    })
+}
+
 /// How far acos of the trace and atan2 agree, in words: in how many significant digits.
 pub fn agreement(acos: f64, atan2: f64) -> String {
-    let difference = (acos - atan2).abs();
-    if difference == 0.0 {
-        return "acos and atan2 agree in every digit".into();
+    match significant_digits(acos, atan2) {
+        None => "acos and atan2 agree in every digit".into(),
+        Some(digits) => format!(
+            "acos and atan2 agree to {digits} significant digits (they differ by {:.1e}°)",
+            (acos - atan2).abs().to_degrees()
+        ),
     }
-    let digits = (atan2.abs().max(f64::MIN_POSITIVE) / difference)
-        .log10()
-        .floor()
-        .max(0.0);
-    format!(
-        "acos and atan2 agree to {digits} significant digits (they differ by {:.1e}°)",
-        difference.to_degrees()
-    )
 }
 
 /// Within this of 0° or 180° the recovery lines show the distance to that end, where acos
@@ -250,15 +225,10 @@ fn residual(value: f64) -> String {
 
 /// How many significant digits of `truth` an approximation gets right, in words.
 fn digits_right(approximation: f64, truth: f64) -> String {
-    let error = (approximation - truth).abs();
-    if error == 0.0 {
-        return "every digit right".into();
+    match significant_digits(approximation, truth) {
+        None => "every digit right".into(),
+        Some(digits) => format!("only {digits} significant digits right; atan2 keeps them all"),
     }
-    let digits = (truth.abs().max(f64::MIN_POSITIVE) / error)
-        .log10()
-        .floor()
-        .max(0.0);
-    format!("only {digits} significant digits right; atan2 keeps them all")
 }
 
 fn matrix(m: &glam::DMat3) -> String {
@@ -441,7 +411,8 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
             let r = readout.rotation;
             let mut lines = vec![format!("φ = {}, θ = {}, ψ = {}", a(phi), a(theta), a(psi))];
             lines.extend(
-                zyz_formulas()
+                crate::formula::zyz_angles()
+                    .named()
                     .iter()
                     .map(|(name, f)| formula_line(name, f, &r, unit)),
             );
@@ -450,7 +421,12 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
                 lines.push("R₁₃ = R₂₃ = 0, and atan2(0, 0) decides nothing".into());
                 let which = lock.combination.between("φ", "ψ");
                 lines.push(format!("only {which} is fixed:"));
-                lines.push(formula_line(&which, &lock_formula(), &r, unit));
+                lines.push(formula_line(
+                    &which,
+                    &crate::formula::lock_combination(),
+                    &r,
+                    unit,
+                ));
             } else {
                 let [phi, theta, psi] = readout.zyz.angles;
                 let pi = std::f64::consts::PI;
@@ -473,7 +449,8 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
                 a(psi)
             )];
             lines.extend(
-                zyx_formulas()
+                crate::formula::zyx_angles()
+                    .named()
                     .iter()
                     .map(|(name, f)| formula_line(name, f, &r, unit)),
             );
@@ -483,7 +460,12 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
                 lines.truncate(2);
                 let which = lock.combination.between("φ", "ψ");
                 lines.push(format!("locked at θ = ±90°: only {which} is fixed:"));
-                lines.push(formula_line(&which, &lock_formula(), &r, unit));
+                lines.push(formula_line(
+                    &which,
+                    &crate::formula::lock_combination(),
+                    &r,
+                    unit,
+                ));
             }
             lines.push(if theta < 0.0 {
                 "θ < 0: the lecture's range [0°, 180°] does not reach this rotation".into()

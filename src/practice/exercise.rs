@@ -1,10 +1,12 @@
 //! The three kinds of exercise, how each is made from a seed, checked and hinted. Pure: no
 //! egui, no wgpu.
 
-use crate::formula::{Expr, VectorExpr, entry, given, number, shown};
+use crate::formula::{
+    Expr, VectorExpr, entry, given, lock_combination, number, shown, zyx_angles, zyz_angles,
+};
+use crate::math::AxisAngle;
 use crate::math::euler::Combination;
 use crate::math::interpolation::angle_between;
-use crate::math::{AxisAngle, Readout};
 use crate::scene::Construction;
 use crate::shown::{degrees_label, fixed};
 use glam::{DMat3, DVec3};
@@ -337,8 +339,7 @@ impl Exercise {
         else {
             return None;
         };
-        let readout = Readout::of(target);
-        let e = readout.angles_in(construction.sequence());
+        let e = construction.sequence().decompose(target);
         let lock = e.gimbal_lock?;
         Some(format!(
             "The target is at gimbal lock (θ = {}): Rz(φ) and the last turn are about one axis, so only {} = {} is fixed, and every φ, ψ with that {} is right.",
@@ -376,18 +377,12 @@ impl Exercise {
                 if self.degenerate() == Some(Degenerate::GimbalLock) {
                     hints.push(self.lock_hint(&r));
                 } else {
-                    hints.push(Hint::angle(
-                        0,
-                        Expr::atan2(entry(2, 3), entry(1, 3)),
-                        &r,
-                        |f, v| format!("φ from the third column: φ = {f} = {v}{FULL_TURN}."),
-                    ));
-                    hints.push(Hint::angle(
-                        2,
-                        Expr::atan2(entry(3, 2), entry(3, 1).negative()),
-                        &r,
-                        |f, v| format!("ψ from the third row: ψ = {f} = {v}{FULL_TURN}."),
-                    ));
+                    hints.push(Hint::angle(0, zyz_angles().phi, &r, |f, v| {
+                        format!("φ from the third column: φ = {f} = {v}{FULL_TURN}.")
+                    }));
+                    hints.push(Hint::angle(2, zyz_angles().psi, &r, |f, v| {
+                        format!("ψ from the third row: ψ = {f} = {v}{FULL_TURN}.")
+                    }));
                 }
                 hints
             }
@@ -395,7 +390,7 @@ impl Exercise {
                 construction: Construction::Zyx,
                 ..
             } => {
-                let mut hints = vec![Hint::angle(1, entry(3, 1).negative().asin(), &r, |f, v| {
+                let mut hints = vec![Hint::angle(1, zyx_angles().theta, &r, |f, v| {
                     format!(
                         "In these hints R is the target, R = [n′ o′ a′] = Rz(φ) Ry(θ) Rx(ψ). Its bottom-left entry is R₃₁ = −sin θ: θ = {f} = {v}, in [−90°, 90°]. Set θ first."
                     )
@@ -403,18 +398,12 @@ impl Exercise {
                 if self.degenerate() == Some(Degenerate::GimbalLock) {
                     hints.push(self.lock_hint(&r));
                 } else {
-                    hints.push(Hint::angle(
-                        0,
-                        Expr::atan2(entry(2, 1), entry(1, 1)),
-                        &r,
-                        |f, v| format!("φ from the first column: φ = {f} = {v}{FULL_TURN}."),
-                    ));
-                    hints.push(Hint::angle(
-                        2,
-                        Expr::atan2(entry(3, 2), entry(3, 3)),
-                        &r,
-                        |f, v| format!("ψ from the third row: ψ = {f} = {v}{FULL_TURN}."),
-                    ));
+                    hints.push(Hint::angle(0, zyx_angles().phi, &r, |f, v| {
+                        format!("φ from the first column: φ = {f} = {v}{FULL_TURN}.")
+                    }));
+                    hints.push(Hint::angle(2, zyx_angles().psi, &r, |f, v| {
+                        format!("ψ from the third row: ψ = {f} = {v}{FULL_TURN}.")
+                    }));
                 }
                 hints
             }
@@ -485,12 +474,12 @@ impl Exercise {
     /// with the formula and sign right for this lock (atan2(−R₁₂, R₂₂) is φ + ψ at ZYZ θ = 0
     /// and ZYX θ = −90°, φ − ψ at ZYZ θ = 180° and ZYX θ = +90°).
     fn lock_hint(&self, r: &DMat3) -> Hint {
-        let e = Readout::of(r).angles_in(self.construction_sequence());
+        let e = self.construction_sequence().decompose(r);
         let lock = e
             .gimbal_lock
             .expect("a gimbal-lock exercise's target is at a lock");
         let which = lock.combination.between("φ", "ψ");
-        let formula = Expr::atan2(entry(1, 2).negative(), entry(2, 2));
+        let formula = lock_combination();
         let text = format!(
             "At θ = {} the first and last turns are about one axis, so only {which} is fixed: {which} = {} = {}{FULL_TURN}. Any φ and ψ with that {} are right; ψ = 0 is the simplest.",
             degrees_label(e.angles[1]),
