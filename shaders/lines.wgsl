@@ -27,6 +27,8 @@ struct Segment {
     @location(6) after: vec3<f32>,
     // The normal of the surface whose outline this edge is, or zero for a line.
     @location(7) normal: vec3<f32>,
+    // The side of the sphere the element lies on as a whole, or 0 (`depth_on_its_side`).
+    @location(8) sphere_side: f32,
 };
 
 struct VertexOutput {
@@ -45,6 +47,7 @@ struct VertexOutput {
     // corner that halves it (the sum of the two sides' directions); the pixels on this
     // side's side of that line are this side's. Zero at a joined end.
     @location(7) @interpolate(flat) corner_split: vec4<f32>,
+    @location(8) @interpolate(flat) sphere_side: f32,
 };
 
 struct Fragment {
@@ -52,9 +55,9 @@ struct Fragment {
     @builtin(frag_depth) depth: f32,
 };
 
-// Curves drawn on the sphere (both ends at one radius, just above it).
+// Curves drawn on the sphere (both ends at one radius, just above it, below
+// HIGHEST_ON_SPHERE of include/globals.wgsl).
 const LOWEST_ON_SPHERE: f32 = 1.0;
-const HIGHEST_ON_SPHERE: f32 = 1.02;
 // Their radius is taken to 1/1024 (the layers above the sphere lie 1/250 apart).
 const SPHERE_RADIUS_STEPS: f32 = 1024.0;
 
@@ -174,6 +177,7 @@ fn vs_main(@builtin(vertex_index) index: u32, segment: Segment) -> VertexOutput 
     out.b = b;
     out.style = segment.style;
     out.caps = segment.caps;
+    out.sphere_side = segment.sphere_side;
     let r0 = length(segment.p0);
     let r1 = length(segment.p1);
     out.on_sphere = 0.0;
@@ -193,16 +197,12 @@ fn vs_main(@builtin(vertex_index) index: u32, segment: Segment) -> VertexOutput 
 // the flat depth stays.
 fn depth_on_sphere(pixel: vec2<f32>, radius: f32, flat_depth: f32) -> f32 {
     let ray = pixel_ray(pixel);
-    let a = dot(ray.direction, ray.direction);
-    let b = 2.0 * dot(ray.origin, ray.direction);
-    let c = dot(ray.origin, ray.origin) - radius * radius;
-    let discriminant = b * b - 4.0 * a * c;
-    if discriminant < 0.0 {
+    let crossings = sphere_crossings(ray, radius);
+    if crossings.z == 0.0 {
         return flat_depth;
     }
-    let root = sqrt(discriminant);
-    let front = depth_along(ray, (-b - root) / (2.0 * a));
-    let back = depth_along(ray, (-b + root) / (2.0 * a));
+    let front = depth_along(ray, crossings.x);
+    let back = depth_along(ray, crossings.y);
     return select(back, front, abs(front - flat_depth) <= abs(back - flat_depth));
 }
 
@@ -252,7 +252,7 @@ fn fs_main(in: VertexOutput) -> Fragment {
         }
         var out: Fragment;
         out.color = vec4<f32>(in.color.rgb, in.color.a * min(coverage, 1.0));
-        out.depth = in.position.z;
+        out.depth = depth_on_its_side(p, in.position.z, in.sphere_side);
         return out;
     }
     let ab = in.b - in.a;
@@ -282,5 +282,6 @@ fn fs_main(in: VertexOutput) -> Fragment {
     if in.on_sphere > 0.0 {
         out.depth = depth_on_sphere(p, in.on_sphere, in.position.z);
     }
+    out.depth = depth_on_its_side(p, out.depth, in.sphere_side);
     return out;
 }

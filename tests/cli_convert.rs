@@ -1,30 +1,9 @@
-//! `eulerlab convert` run as a user runs it: the README's examples print what the README
-//! shows, `--json` prints one object with the documented fields, and every bad input gets
-//! one clear line and status 2.
+//! `eulerlab convert` run as a user runs it: `--json` prints one object with the documented
+//! fields, and every bad input gets one clear line and status 2. (The examples of the README
+//! and of the manual, `convert`'s among them, are run by `tests/docs.rs`.)
 
 mod common;
-use common::{assert_bad_input, eulerlab, readme_examples, stderr, stdout};
-
-#[test]
-fn readme_examples_print_what_the_readme_shows() {
-    let examples = readme_examples();
-    assert!(
-        examples.len() >= 5,
-        "README examples found: {}",
-        examples.len()
-    );
-    for (args, expected) in examples {
-        let args: Vec<&str> = args.iter().map(String::as_str).collect();
-        let out = eulerlab(&args);
-        if expected.starts_with("eulerlab: error:") {
-            assert_eq!(out.status.code(), Some(2), "{args:?}");
-            assert_eq!(stderr(&out), expected, "{args:?}");
-        } else {
-            assert!(out.status.success(), "{args:?}: {}", stderr(&out));
-            assert_eq!(stdout(&out), expected, "{args:?}");
-        }
-    }
-}
+use common::{assert_bad_input, eulerlab, stderr, stdout};
 
 fn json(args: &[&str]) -> serde_json::Value {
     let out = eulerlab(args);

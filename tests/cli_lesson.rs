@@ -1,6 +1,6 @@
 //! `eulerlab lesson --file` run as a teacher runs it: a bad lesson file is one line naming
-//! the file, its line, the step and the key, with status 2 and no window; and the README and
-//! the example lesson document the format the program reads.
+//! the file, its line, the step and the key, with status 2 and no window; and the manual
+//! (`docs/guide.md`) and the example lesson document the format the program reads.
 
 mod common;
 use common::{assert_bad_input, eulerlab_in, stderr};
@@ -162,23 +162,19 @@ fn step_counts_within_the_file() {
     }
 }
 
-/// The README's section on a teacher's own lesson.
-fn readme_section() -> &'static str {
-    let readme = include_str!("../README.md");
-    let start = readme
-        .find("## A teacher's own lesson")
-        .expect("README has the section");
-    let rest = &readme[start + 3..];
-    &readme[start..start + 3 + rest.find("\n## ").unwrap_or(rest.len())]
+/// The manual's section on a teacher's own lesson, the lesson file's format.
+fn guide_section() -> String {
+    let guide = common::doc("docs/guide.md");
+    common::section(&guide, "## A teacher's own lesson", "docs/guide.md").to_string()
 }
 
 #[test]
-fn the_readme_documents_every_key_and_its_example_reads() {
-    let section = readme_section();
+fn the_manual_documents_every_key_and_its_example_reads() {
+    let section = guide_section();
     for key in STEP_KEYS {
         assert!(
             section.contains(&format!("| `{key}` |")),
-            "README lacks `{key}`"
+            "docs/guide.md lacks `{key}`"
         );
     }
     // The list of `numbers` keys is exactly numbers::KEYS, in order.
@@ -190,7 +186,7 @@ fn the_readme_documents_every_key_and_its_example_reads() {
         .skip(1)
         .step_by(2)
         .collect();
-    assert_eq!(listed, numbers::KEYS, "README's numbers keys");
+    assert_eq!(listed, numbers::KEYS, "docs/guide.md's numbers keys");
     let example = section
         .split("```toml\n")
         .nth(1)

@@ -281,18 +281,20 @@ fn the_lecture_scene_file_renders() {
     }
 }
 
+/// The `eulerlab render …` lines of the README's and the manual's `sh` blocks (those of
+/// `console` blocks, `$ eulerlab render …`, are run by `tests/docs.rs`).
 #[test]
-fn readme_render_examples_work() {
-    let readme = include_str!("../README.md");
-    let commands: Vec<Vec<String>> = readme
+fn the_docs_render_examples_work() {
+    let docs = common::doc("README.md") + &common::doc("docs/guide.md");
+    let commands: Vec<Vec<String>> = docs
         .lines()
         .filter_map(|l| l.strip_prefix("eulerlab render "))
         .filter(|l| !l.contains('[')) // the synopsis, not an example
         .map(common::shell_words)
         .collect();
     assert!(
-        commands.len() >= 2,
-        "README render examples: {}",
+        commands.len() >= 8,
+        "render examples in README.md and docs/guide.md: {}",
         commands.len()
     );
     for args in commands {

@@ -116,7 +116,7 @@ fn q_lands_on_its_annotated_pixel_and_hiding_it_changes_only_its_neighbourhood()
         hidden.show.set(Element::Q, false);
         let without_q = renderer.render(&hidden, w, h, 1.0).unwrap();
 
-        let annotations = Annotations::new(&with_q.scene, &params.camera, w, h);
+        let annotations = Annotations::new(&with_q.scene, &params.camera, w, h, 1.0);
         let q = &annotations.points["Q"];
         // The row-major matrix of the annotations maps Q to its pixel.
         let m = glam::DMat4::from_cols_array_2d(&annotations.clip_from_world).transpose();

@@ -253,16 +253,12 @@ fn tikz_figures_compile_in_a_document_that_inputs_them() {
 }
 
 #[test]
-fn the_readmes_latex_documents_compile_with_the_figures_its_commands_make() {
+fn the_manuals_latex_documents_compile_with_the_figures_its_commands_make() {
     let Some(pdflatex) = outside_tool("pdflatex", "texlive-latex-base texlive-pictures") else {
         return;
     };
-    let readme = include_str!("../README.md");
-    let section = readme
-        .split("## Figures for LaTeX notes")
-        .nth(1)
-        .and_then(|rest| rest.split("\n## ").next())
-        .expect("the README has a section 'Figures for LaTeX notes'");
+    let guide = common::doc("docs/guide.md");
+    let section = common::section(&guide, "## Figures for LaTeX notes", "docs/guide.md");
     let dir = tempfile::tempdir().unwrap();
     for command in section
         .lines()
@@ -283,7 +279,7 @@ fn the_readmes_latex_documents_compile_with_the_figures_its_commands_make() {
         "one document for the TikZ figure, one for the PDF"
     );
     for (i, document) in documents.iter().enumerate() {
-        let name = format!("readme-{i}");
+        let name = format!("guide-{i}");
         std::fs::write(dir.path().join(format!("{name}.tex")), document).unwrap();
         let log = compile(pdflatex, dir.path(), &name);
         assert!(log.contains("Output written on"), "{name}");

@@ -2,6 +2,8 @@
 //! the panel and the view, saves the whole window and closes; without one it says so in one
 //! line, points to `eulerlab render`, and exits with status 1.
 
+mod common;
+
 use std::process::Command;
 
 fn eulerlab() -> Command {
@@ -112,40 +114,8 @@ fn tools_required() -> bool {
 fn open_the_window_on(backend: &str) -> image::RgbaImage {
     let png =
         std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("window-{backend}.png"));
-    let out = eulerlab()
-        .env("WGPU_BACKEND", backend)
-        .args([
-            "view",
-            "--zyz",
-            "30,45,60",
-            "--window-size",
-            "1024x640",
-            "--exit-after-frames",
-            "5",
-            "--screenshot",
-        ])
-        .arg(&png)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "the window on {backend} (DISPLAY={:?}): {}",
-        std::env::var("DISPLAY"),
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::window_screenshot(eulerlab(), backend, &[], (1024, 640), 5, &png);
     let bytes = std::fs::read(&png).unwrap();
-    let chunks = eulerlab::export::png::read_text_chunks(&bytes).unwrap();
-    let params = &chunks
-        .iter()
-        .find(|(k, _)| k == "eulerlab:params")
-        .unwrap()
-        .1;
-    let params: serde_json::Value = serde_json::from_str(params).unwrap();
-    let adapter = params["adapter"].as_str().unwrap().to_lowercase();
-    assert!(
-        adapter.ends_with(backend),
-        "asked for {backend}, drew on {adapter}"
-    );
     image::load_from_memory(&bytes).unwrap().to_rgba8()
 }
 

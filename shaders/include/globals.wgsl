@@ -58,6 +58,66 @@ fn depth_along(ray: PixelRay, t: f32) -> f32 {
     return z / ((1.0 - t) / ray.near_w + z);
 }
 
+// The ray parameters where a pixel's ray enters and leaves the sphere of `radius` about the
+// origin (x, y), with z 1; z 0 where it misses that sphere.
+fn sphere_crossings(ray: PixelRay, radius: f32) -> vec3<f32> {
+    let a = dot(ray.direction, ray.direction);
+    let b = 2.0 * dot(ray.origin, ray.direction);
+    let c = dot(ray.origin, ray.origin) - radius * radius;
+    let discriminant = b * b - 4.0 * a * c;
+    if discriminant < 0.0 {
+        return vec3<f32>(0.0);
+    }
+    let root = sqrt(discriminant);
+    return vec3<f32>((-b - root) / (2.0 * a), (-b + root) / (2.0 * a), 1.0);
+}
+
+// Curves drawn on the sphere lie between its surface and this radius (lines.wgsl).
+const HIGHEST_ON_SPHERE: f32 = 1.02;
+// How far (world units) an element covered by the sphere is kept behind its front surface.
+const COVERED_MARGIN: f32 = 1e-3;
+
+// The depth of a fragment of an element that lies on one side of the sphere as a whole
+// (`side`, as `sphere_side` and the SIDE_ constants in src/render/gpu_data.rs). An arrowhead
+// in front (1) is brought in front of the sphere and of the lines on it wherever its own
+// depth would leave it behind them (straddling the outline), so that it is drawn whole and
+// undimmed, as the vector path paints it; a covered one (-1) is kept behind the sphere's
+// front surface, so dimmed all over, and in front of the lines on its far side. A marker in
+// front (2) lies nearest of all (over every line through it, and over the sphere, which
+// rises towards the eye across the disc of a marker near its outline); a covered one (-2)
+// just behind the sphere's front surface. 0 keeps the fragment's own depth. `pixel` is in
+// the view's pixels.
+fn depth_on_its_side(pixel: vec2<f32>, depth: f32, side: f32) -> f32 {
+    if abs(side) < 0.5 {
+        return depth;
+    }
+    if side > 1.5 {
+        return 0.0;
+    }
+    let ray = pixel_ray(pixel);
+    if side < -1.5 {
+        let unit = sphere_crossings(ray, 1.0);
+        if unit.z > 0.0 {
+            return depth_along(ray, unit.x + COVERED_MARGIN / length(ray.direction));
+        }
+        return depth;
+    }
+    if side > 0.5 {
+        let top = sphere_crossings(ray, HIGHEST_ON_SPHERE);
+        if top.z > 0.0 {
+            return min(depth, depth_along(ray, top.x));
+        }
+        return depth;
+    }
+    let unit = sphere_crossings(ray, 1.0);
+    if unit.z > 0.0 {
+        let margin = COVERED_MARGIN / length(ray.direction);
+        let nearest = depth_along(ray, unit.x + margin);
+        return max(min(depth, depth_along(ray, unit.y - margin)), nearest);
+    }
+    return depth;
+}
+
 // The lights of the lit surfaces (arrowheads, sphere): a key light from the upper left of the
 // viewer, and a headlight.
 fn key_light(to_eye: vec3<f32>) -> vec3<f32> {

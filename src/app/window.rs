@@ -231,6 +231,8 @@ impl Running {
             "version": env!("CARGO_PKG_VERSION"),
             "window": [width, height],
             "adapter": gpu.describe(),
+            // The surface's format: plain where the device offers one (egui blends in it).
+            "format": format!("{:?}", self.config.format),
             "rotation": crate::math::rows_of(&self.studio.state.params.rotation),
         });
         FinishedFigure {

@@ -13,7 +13,7 @@ use crate::figure_format::OutputFormat;
 use crate::input::figure_options::{FigureOptions, FigureSpec};
 use crate::math::rows_of;
 use crate::projected::project;
-use crate::render::view3d::vector_scene_for;
+use crate::render::view3d::scene_for;
 use crate::render::{FigureRenderer, RenderError};
 use crate::scene::describe::describe;
 use std::path::{Path, PathBuf};
@@ -131,7 +131,7 @@ pub fn render_figure(
         to.annotations.map(|path| {
             (
                 path.to_path_buf(),
-                Annotations::new(scene, &camera, width, height)
+                Annotations::new(scene, &camera, width, height, f64::from(spec.scale))
                     .with_description(describe(&spec.params, scene).text),
             )
         })
@@ -144,7 +144,7 @@ pub fn render_figure(
         annotations,
     };
     if to.format.is_vector() {
-        let scene = vector_scene_for(
+        let scene = scene_for(
             &spec.params,
             [width, height],
             spec.scale,

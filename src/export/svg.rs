@@ -7,8 +7,8 @@ use super::provenance::Provenance;
 use crate::input::print_width::PrintWidth;
 use crate::projected::font::FONT_FAMILY;
 use crate::projected::{Projected, Shape, ShapeKind, Text};
-use crate::scene::Rgba;
 use crate::scene::palette::srgb_hex;
+use crate::scene::{Element, Rgba};
 use svg::node::element::path::Data;
 use svg::node::element::{
     Circle, Definitions, Description, Group, Path, Polygon, RadialGradient, Rectangle, Stop,
@@ -180,7 +180,10 @@ fn text_node(text: &Text) -> SvgText {
 
 /// The group id of a run of shapes.
 fn group_id(shape: &Shape) -> String {
-    if shape.behind_sphere {
+    if shape.element == Element::Labels {
+        // The labels' own group holds their texts: their leader lines get one of theirs.
+        "leader-lines".to_string()
+    } else if shape.behind_sphere {
         format!("{}-behind-sphere", shape.element.name())
     } else {
         shape.element.name().to_string()

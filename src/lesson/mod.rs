@@ -9,7 +9,7 @@ use crate::figure_format::parse_animation_kind;
 use crate::input::rotation::resolve_spec;
 use crate::input::scene_file::{line_at, syntax};
 use crate::input::{AngleUnit, InputError};
-use crate::scene::{AnimationKind, ElementSet};
+use crate::scene::{AnimationKind, Construction, ElementSet, Params};
 use glam::DMat3;
 use serde::Deserialize;
 use serde::de::DeserializeOwned;
@@ -36,6 +36,29 @@ pub struct Step {
     pub animate: Option<AnimationKind>,
     /// The rotation the step is about, where it has its own.
     pub rotation: Option<DMat3>,
+}
+
+impl Step {
+    /// The step's scene, still: its rotation (or `own`, the student's where it has none),
+    /// with `view`'s background and camera turned to the step's view, and its elements.
+    pub fn params(&self, own: Params, view: &Params) -> Params {
+        let mut params = match self.rotation {
+            Some(r) => {
+                let construction = if self.numbers == "zyx" {
+                    Construction::Zyx
+                } else {
+                    Construction::Zyz
+                };
+                Params::from_matrix(r).with_construction(construction)
+            }
+            None => own,
+        }
+        .keeping_view_of(view);
+        params.show = self.show;
+        params.camera.azimuth_deg = self.view.0;
+        params.camera.elevation_deg = self.view.1;
+        params
+    }
 }
 
 /// How many of [`STEP_KEYS`], from the first, every step has.

@@ -1,8 +1,8 @@
-//! Where labels go: each beside its anchor, moved aside where it would cover a label already
-//! placed, an arrowhead or a marker, or sit on a line. One rule for the PNG's label pass and the vector back ends, so both agree.
+//! The texts' measures and rules that `placement` builds on: the captions broken into lines
+//! that fit, the room they take, the legend's sizes, and the side a label beside a radius
+//! takes.
 
 use super::font::FontMetrics;
-pub use super::obstacles::Obstacles;
 pub use super::rect::Rect;
 use crate::scene::Scene;
 use crate::scene::camera::pixel_of;
@@ -12,7 +12,7 @@ pub const HALO_REACH: f64 = 1.0;
 
 /// The captions' text size, margin from the corner and line spacing, in points.
 pub const CAPTION_SIZE: f64 = 14.0;
-const CAPTION_MARGIN: [f64; 2] = [14.0, 12.0];
+pub(crate) const CAPTION_MARGIN: [f64; 2] = [14.0, 12.0];
 const CAPTION_LINE: f64 = 20.0;
 
 /// The captions (the scene's notes) as lines in the top-left corner, each fitting a picture
@@ -77,20 +77,7 @@ pub fn make_room_for_captions(scene: &mut Scene, pixels: [u32; 2], scale: f32) {
 
 /// The legend's text size and line spacing, in points.
 pub const LEGEND_SIZE: f64 = 12.0;
-const LEGEND_LINE: f64 = 16.0;
-
-/// The legend's `count` lines in the lower-left corner of a picture `height` points high,
-/// the last line at the bottom margin: each line's top-left corner, in points.
-pub fn legend_lines(count: usize, height: f64) -> Vec<[f64; 2]> {
-    (0..count)
-        .map(|i| {
-            let from_bottom = (count - i) as f64;
-            let top = height - CAPTION_MARGIN[1] - LEGEND_LINE * from_bottom
-                + (LEGEND_LINE - LEGEND_SIZE * 1.2);
-            [CAPTION_MARGIN[0], top]
-        })
-        .collect()
-}
+pub(crate) const LEGEND_LINE: f64 = 16.0;
 
 /// `text` cut after each ": ", "; " and ", " (the mark kept, the space dropped).
 fn clauses(text: &str) -> Vec<&str> {
@@ -112,64 +99,6 @@ fn join(line: &str, piece: &str) -> String {
     } else {
         format!("{line} {piece}")
     }
-}
-
-/// How much a label pays for each unit of stroke it would cover, against each unit it moves
-/// from where it belongs: a line through a whole label moves it a ring or two aside.
-const STROKE_COST: f64 = 2.0;
-/// What covering an arrowhead or a marker, or leaving the picture, costs: more than any move.
-const FORBIDDEN: f64 = 1e6;
-
-/// Where a label of `size` goes: centred on `center`, or the spot in rings around it that
-/// covers no label placed before it, no arrowhead or marker and as little stroke as it can
-/// while staying near (and inside the picture).
-pub fn free_spot(center: [f64; 2], size: [f64; 2], placed: &[Rect], keep_off: &Obstacles) -> Rect {
-    let step = size[1] * 0.8;
-    let rings = [(0.0, 0.0)].into_iter().chain((1..=3).flat_map(|ring| {
-        [
-            (0.0, -1.0),
-            (1.0, 0.0),
-            (0.0, 1.0),
-            (-1.0, 0.0),
-            (1.0, -1.0),
-            (1.0, 1.0),
-            (-1.0, 1.0),
-            (-1.0, -1.0),
-        ]
-        .map(|(x, y)| (x * f64::from(ring), y * f64::from(ring)))
-    }));
-    let candidates: Vec<Rect> = rings
-        .map(|(dx, dy)| {
-            Rect::from_center_size(
-                [
-                    center[0] + dx * (size[0] * 0.5 + step * 0.5),
-                    center[1] + dy * step,
-                ],
-                size,
-            )
-        })
-        .collect();
-    let Some(region) = Rect::around(candidates.iter().flat_map(|c| [c.min, c.max])) else {
-        return Rect::from_center_size(center, size);
-    };
-    let keep_off = keep_off.within(&region);
-    let cost = |rect: &Rect| {
-        let c = rect.center();
-        let moved = (c[0] - center[0]).hypot(c[1] - center[1]);
-        let outside = keep_off.area.is_some_and(|area| !area.contains(rect));
-        moved
-            + STROKE_COST * keep_off.stroke_length_in(rect)
-            + FORBIDDEN * (keep_off.boxes_covered(rect) + usize::from(outside)) as f64
-    };
-    // Each candidate's cost once (`min_by` would work it out again at every comparison);
-    // the first of equal costs wins, as with `min_by`.
-    candidates
-        .iter()
-        .filter(|rect| !placed.iter().any(|p| p.expand(1.0).intersects(rect)))
-        .map(|rect| (cost(rect), rect))
-        .min_by(|(a, _), (b, _)| a.total_cmp(b))
-        .map_or(&candidates[0], |(_, rect)| rect)
-        .to_owned()
 }
 
 /// An offset that moves a label of `size` off the radius through its anchor, to the side
@@ -203,18 +132,6 @@ pub fn beside_offset(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn labels_move_aside_rather_than_overlap() {
-        let size = [30.0, 16.0];
-        let none = Obstacles::default();
-        let first = free_spot([100.0, 100.0], size, &[], &none);
-        assert_eq!(first.center(), [100.0, 100.0]);
-        let second = free_spot([104.0, 102.0], size, &[first], &none);
-        assert!(!second.expand(1.0).intersects(&first));
-        let c = second.center();
-        assert!((c[0] - 104.0).hypot(c[1] - 102.0) < 40.0);
-    }
 
     #[test]
     fn captions_break_after_clauses_to_fit_the_picture() {

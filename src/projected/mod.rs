@@ -13,6 +13,7 @@
 pub mod font;
 pub mod layout;
 pub mod obstacles;
+pub mod placement;
 pub mod rect;
 pub(crate) mod split;
 pub mod symbols;
@@ -21,7 +22,8 @@ use crate::scene::camera::pixel_of;
 use crate::scene::{Camera, Element, HIDDEN_LABEL_ALPHA, MARKER_LIFT, Rgba, Scene};
 use font::FontMetrics;
 use glam::DVec3;
-use layout::{Rect, beside_offset, caption_lines, free_spot, legend_lines};
+use layout::Rect;
+use placement::Role;
 
 /// A point in the image, in pixels.
 pub type Point2 = [f64; 2];
@@ -248,13 +250,16 @@ pub fn project(
         shapes.push(sphere);
     }
     shapes.sort_by_key(paint_rank);
+    // Leader lines go over the figure, under the texts.
+    let (texts, leaders) = texts(&p, pixels_per_point);
+    shapes.extend(leaders);
     let points = named_points(scene, camera, width, height);
     Projected {
         width: p.width,
         height: p.height,
         background: scene.background,
         shapes,
-        texts: texts(&p, pixels_per_point),
+        texts,
         points,
     }
 }
@@ -321,103 +326,67 @@ fn strokes(p: &Projector, line: &crate::scene::Polyline, ppp: f64, out: &mut Vec
     }
 }
 
-/// The captions in the top-left corner, the legend in the lower-left one, then the labels,
-/// each placed where it covers no other (as the PNG's label pass places them).
-fn texts(p: &Projector, ppp: f64) -> Vec<Text> {
+/// The captions, the legend and the labels where `placement` puts them (as the PNG's label
+/// pass puts them), in pixels, with the leader lines of labels set far from their points.
+fn texts(p: &Projector, ppp: f64) -> (Vec<Text>, Vec<Shape>) {
     let metrics = FontMetrics::get();
     let halo = p.scene.halo_color();
-    let mut placed: Vec<Rect> = Vec::new();
-    let mut out = Vec::new();
-    let keep_off = obstacles::Obstacles::of(
-        p.scene,
-        obstacles::Frame2d {
-            origin: [0.0, 0.0],
-            size: [p.width, p.height],
-            units_per_point: ppp,
-        },
-    );
-    // A line of text in a corner (a caption, a legend line), its top-left at `corner` points.
-    let corner_text = |text: String, corner: [f64; 2], size: f64, color, element| {
-        let rect = Rect::from_min_size(
-            [corner[0] * ppp, corner[1] * ppp],
-            [metrics.width(&text, size), metrics.line_height(size)],
-        );
-        Text {
-            text,
+    let frame = obstacles::Frame2d {
+        origin: [0.0, 0.0],
+        size: [p.width, p.height],
+        units_per_point: ppp,
+    };
+    let mut texts = Vec::new();
+    let mut leaders = Vec::new();
+    for placed in placement::place_texts(p.scene, frame) {
+        let (element, color, alpha) = match placed.role {
+            Role::Caption => (Element::Labels, p.scene.text_color, 1.0),
+            Role::Legend => {
+                let entry = &p.scene.legend[placed.index];
+                (Element::Legend, entry.color, 1.0)
+            }
+            Role::Label => {
+                let label = &p.scene.labels[placed.index];
+                let alpha = if label.visible {
+                    1.0
+                } else {
+                    HIDDEN_LABEL_ALPHA
+                };
+                (label.element, label.color, alpha)
+            }
+        };
+        let color = [color[0], color[1], color[2], color[3] * alpha];
+        if let Some(ends) = placed.leader {
+            leaders.push(Shape {
+                element: Element::Labels,
+                behind_sphere: false,
+                color: [
+                    color[0],
+                    color[1],
+                    color[2],
+                    color[3] * placement::LEADER_OPACITY,
+                ],
+                kind: ShapeKind::Stroke {
+                    points: ends.to_vec(),
+                    width: placement::LEADER_WIDTH * ppp,
+                    dash: None,
+                },
+            });
+        }
+        let size = placed.size * ppp;
+        texts.push(Text {
+            text: placed.text,
             element,
-            caption: true,
-            rect,
-            baseline: rect.center()[1] + metrics.baseline_below_middle(size),
+            caption: placed.role != Role::Label,
+            rect: placed.rect,
+            baseline: placed.rect.center()[1] + metrics.baseline_below_middle(size),
             size,
             color,
-            halo: [halo[0], halo[1], halo[2], 0.85],
-            halo_width: 2.0 * layout::HALO_REACH * ppp,
-        }
-    };
-    let captions = caption_lines(&p.scene.notes, p.width / ppp)
-        .into_iter()
-        .map(|(line, corner)| {
-            let size = layout::CAPTION_SIZE * ppp;
-            corner_text(line, corner, size, p.scene.text_color, Element::Labels)
-        });
-    let corners = legend_lines(p.scene.legend.len(), p.height / ppp);
-    let legend = p.scene.legend.iter().zip(corners).map(|(entry, corner)| {
-        let size = layout::LEGEND_SIZE * ppp;
-        corner_text(
-            entry.text.clone(),
-            corner,
-            size,
-            entry.color,
-            Element::Legend,
-        )
-    });
-    for text in captions.chain(legend).collect::<Vec<_>>() {
-        placed.push(text.rect);
-        out.push(text);
-    }
-    for label in &p.scene.labels {
-        let Some(anchor) = p.pixel(label.anchor) else {
-            continue;
-        };
-        let alpha = if label.visible {
-            1.0
-        } else {
-            HIDDEN_LABEL_ALPHA
-        };
-        let size = f64::from(label.size) * ppp;
-        let extent = [metrics.width(&label.text, size), metrics.line_height(size)];
-        let mut center = anchor;
-        if label.beside_radius {
-            // The rule works in points, as the PNG's label pass does.
-            let [dx, dy] = beside_offset(
-                p.scene,
-                label.anchor,
-                p.width / ppp,
-                p.height / ppp,
-                [extent[0] / ppp, extent[1] / ppp],
-            );
-            center = [center[0] + dx * ppp, center[1] + dy * ppp];
-        }
-        let rect = free_spot(center, extent, &placed, &keep_off);
-        placed.push(rect);
-        out.push(Text {
-            text: label.text.clone(),
-            element: label.element,
-            caption: false,
-            rect,
-            baseline: rect.center()[1] + metrics.baseline_below_middle(size),
-            size,
-            color: [
-                label.color[0],
-                label.color[1],
-                label.color[2],
-                label.color[3] * alpha,
-            ],
             halo: [halo[0], halo[1], halo[2], 0.85 * alpha],
             halo_width: 2.0 * layout::HALO_REACH * ppp,
         });
     }
-    out
+    (texts, leaders)
 }
 
 /// The lecture's example at 800×600, for the back ends' tests.

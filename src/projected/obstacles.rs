@@ -1,19 +1,23 @@
 //! What a label must keep off: the boxes of the arrowheads and markers, which a label may
-//! never cover, and the figure's strokes, which it had better not cross (the sphere's grid
-//! aside: it is everywhere, faint, and the halo lifts a label off it).
+//! never cover, the figure's strokes (the equator among them), which it may cross only where
+//! no spot is free, and the faint grid lines, which it had better not sit on (they are
+//! everywhere on the sphere, and the halo lifts a label off them).
 
 use super::rect::Rect;
 use crate::scene::camera::pixel_of;
 use crate::scene::{Element, Scene};
 use glam::DVec3;
 
-/// A segment of a stroke in image coordinates, with how much it shows: its width in points
-/// times its opacity, over a solid 2.5-point line's (a faint dotted guide weighs little).
+/// A segment of a stroke in image coordinates, and how far its ink reaches either side of
+/// it (half its width).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Segment {
     pub ends: [[f64; 2]; 2],
-    pub weight: f64,
+    pub reach: f64,
 }
+
+/// The grid's faint lines are this wide (points); the equator, wider and darker, is a stroke.
+const FAINT_GRID_WIDTH: f32 = 1.0;
 
 /// The arrowheads', markers' and strokes' places in one picture, in its units (pixels for
 /// the vector back ends, points for the label pass).
@@ -21,6 +25,8 @@ pub struct Segment {
 pub struct Obstacles {
     pub boxes: Vec<Rect>,
     pub segments: Vec<Segment>,
+    /// The faint grid lines' segments.
+    pub faint: Vec<Segment>,
     /// The picture, which a label must not leave (`None`: no bound).
     pub area: Option<Rect>,
 }
@@ -54,24 +60,31 @@ impl Obstacles {
                 boxes.push(Rect::from_center_size(center, [2.0 * radius, 2.0 * radius]));
             }
         }
-        let segments = scene
-            .lines
-            .iter()
-            .filter(|line| !matches!(line.element, Element::Grid | Element::Sphere))
-            .flat_map(|line| {
-                let weight = f64::from(line.width) * f64::from(line.color[3]) / 2.5;
-                line.points.windows(2).map(move |pair| (pair, weight))
-            })
-            .filter_map(|(pair, weight)| {
-                Some(Segment {
-                    ends: [pixel(pair[0])?, pixel(pair[1])?],
-                    weight,
+        let segments_of = |faint: bool| {
+            scene
+                .lines
+                .iter()
+                .filter(move |line| match line.element {
+                    Element::Sphere => false,
+                    Element::Grid => (line.width <= FAINT_GRID_WIDTH) == faint,
+                    _ => !faint,
                 })
-            })
-            .collect();
+                .flat_map(|line| {
+                    let reach = f64::from(line.width) / 2.0 * frame.units_per_point;
+                    line.points.windows(2).map(move |pair| (pair, reach))
+                })
+                .filter_map(|(pair, reach)| {
+                    Some(Segment {
+                        ends: [pixel(pair[0])?, pixel(pair[1])?],
+                        reach,
+                    })
+                })
+                .collect()
+        };
         Obstacles {
             boxes,
-            segments,
+            segments: segments_of(false),
+            faint: segments_of(true),
             area: Some(Rect::from_min_size(frame.origin, frame.size)),
         }
     }
@@ -85,12 +98,8 @@ impl Obstacles {
                 .filter(|b| b.intersects(region))
                 .copied()
                 .collect(),
-            segments: self
-                .segments
-                .iter()
-                .filter(|s| Rect::around(s.ends).is_some_and(|b| b.intersects(region)))
-                .copied()
-                .collect(),
+            segments: near(&self.segments, region),
+            faint: near(&self.faint, region),
             area: self.area,
         }
     }
@@ -100,17 +109,36 @@ impl Obstacles {
         self.boxes.iter().filter(|b| b.intersects(rect)).count()
     }
 
-    /// The length of stroke that runs through `rect`, each segment by its weight.
+    /// The length of stroke whose ink runs through `rect`.
     pub fn stroke_length_in(&self, rect: &Rect) -> f64 {
-        self.segments
-            .iter()
-            .map(|segment| segment.weight * clipped_length(&segment.ends, rect))
-            .sum()
+        length_in(&self.segments, rect)
+    }
+
+    /// The length of faint grid line whose ink runs through `rect`.
+    pub fn faint_length_in(&self, rect: &Rect) -> f64 {
+        length_in(&self.faint, rect)
     }
 }
 
+/// The segments whose ink may reach into `region`.
+fn near(segments: &[Segment], region: &Rect) -> Vec<Segment> {
+    segments
+        .iter()
+        .filter(|s| Rect::around(s.ends).is_some_and(|b| b.expand(s.reach).intersects(region)))
+        .copied()
+        .collect()
+}
+
+/// How much of `segments` runs through `rect`, each widened by its ink's reach.
+fn length_in(segments: &[Segment], rect: &Rect) -> f64 {
+    segments
+        .iter()
+        .map(|segment| clipped_length(&segment.ends, &rect.expand(segment.reach)))
+        .sum()
+}
+
 /// The length of `segment` inside `rect` (Liang–Barsky clipping).
-fn clipped_length([a, b]: &[[f64; 2]; 2], rect: &Rect) -> f64 {
+pub(crate) fn clipped_length([a, b]: &[[f64; 2]; 2], rect: &Rect) -> f64 {
     let d = [b[0] - a[0], b[1] - a[1]];
     let (mut enter, mut leave) = (0.0_f64, 1.0_f64);
     for axis in 0..2 {
@@ -166,13 +194,22 @@ mod tests {
             obstacles.boxes.len(),
             scene.cones.len() + scene.markers.len()
         );
-        let grid_segments: usize = scene
-            .lines
-            .iter()
-            .filter(|l| l.element == Element::Grid)
-            .map(|l| l.points.len() - 1)
-            .sum();
-        let all_segments: usize = scene.lines.iter().map(|l| l.points.len() - 1).sum();
-        assert_eq!(obstacles.segments.len(), all_segments - grid_segments);
+        let segments = |keep: &dyn Fn(&crate::scene::Polyline) -> bool| -> usize {
+            scene
+                .lines
+                .iter()
+                .filter(|l| keep(l))
+                .map(|l| l.points.len() - 1)
+                .sum()
+        };
+        let faint = |l: &crate::scene::Polyline| l.element == Element::Grid && l.width <= 1.0;
+        let equator = |l: &crate::scene::Polyline| l.element == Element::Grid && l.width > 1.0;
+        let sphere = |l: &crate::scene::Polyline| l.element == Element::Sphere;
+        assert!(segments(&equator) > 0, "the equator counts as a stroke");
+        assert_eq!(obstacles.faint.len(), segments(&faint));
+        assert_eq!(
+            obstacles.segments.len(),
+            segments(&|l| !faint(l) && !sphere(l))
+        );
     }
 }

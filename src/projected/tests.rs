@@ -262,24 +262,26 @@ fn room_for_captions_shrinks_the_picture_towards_its_bottom_middle() {
 }
 
 #[test]
-fn a_label_steps_off_a_line_through_its_place() {
-    // A heavy line straight through where a label would sit moves it aside; a faint one
-    // (a dotted guide) does not, rather than send the label far from its point.
-    let size = [40.0, 16.0];
-    let line = |weight| obstacles::Obstacles {
-        segments: vec![obstacles::Segment {
-            ends: [[0.0, 100.0], [200.0, 100.0]],
-            weight,
-        }],
-        ..Default::default()
+fn a_label_steps_off_any_line_through_its_place() {
+    // A line straight through where a label would sit moves it aside, a faint dotted guide
+    // as much as a solid axis, and it stays near: a leader line only where it must go far.
+    let scene = build_scene(&Params::default(), 4.0 / 3.0);
+    let label = &scene.labels[0];
+    let frame = obstacles::Frame2d {
+        origin: [0.0, 0.0],
+        size: [800.0, 600.0],
+        units_per_point: 1.0,
     };
-    let moved = layout::free_spot([100.0, 100.0], size, &[], &line(1.0));
-    assert_eq!(line(1.0).stroke_length_in(&moved), 0.0, "{moved:?}");
-    let c = moved.center();
-    assert!(
-        (c[0] - 100.0).hypot(c[1] - 100.0) < 30.0,
-        "stays near: {c:?}"
-    );
-    let stayed = layout::free_spot([100.0, 100.0], size, &[], &line(0.1));
-    assert_eq!(stayed.center(), [100.0, 100.0]);
+    let placed = placement::place_texts(&scene, frame);
+    let keep_off = obstacles::Obstacles::of(&scene, frame);
+    for text in placed.iter().filter(|t| t.role == placement::Role::Label) {
+        assert_eq!(
+            keep_off.stroke_length_in(&text.rect),
+            0.0,
+            "'{}' at {:?}",
+            text.text,
+            text.rect
+        );
+    }
+    assert!(!label.text.is_empty());
 }

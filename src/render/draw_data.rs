@@ -2,8 +2,11 @@
 //! arrowheads, the octagon the sphere is drawn on, and the uniforms. Pure, so tested without a GPU.
 
 use super::draw_order::{self, Drawn, Projection, SceneDraws};
-use super::gpu_data::{Globals, MeshVertex, SegmentInstance, SphereCorner};
-use crate::scene::{Cone, MARKER_LIFT, Scene};
+use super::gpu_data::{
+    Globals, MeshVertex, SIDE_COVERED, SIDE_IN_FRONT, SIDE_MARKER_COVERED, SIDE_MARKER_IN_FRONT,
+    SIDE_OWN_DEPTH, SegmentInstance, SphereCorner,
+};
+use crate::scene::{Cone, MARKER_LIFT, Polyline, Scene};
 use glam::{DMat4, DVec3};
 
 fn f32x3(v: DVec3) -> [f32; 3] {
@@ -52,11 +55,29 @@ pub fn globals(scene: &Scene, view: ViewRect) -> Globals {
 /// straight after, then covers only the pixels more than half a pixel inside the outline,
 /// so its edge is anti-aliased by its coverage alone, with no multisampling. (An arrowhead
 /// may wait for the next one past lines that do not overlap it: `draw_order::assemble`.)
+///
+/// Where the picture would otherwise rest on a tie of depths, it rests on a fixed order: a
+/// line that lies on or ends on a line before it (a gimbal's bold arc on its ring, a spoke
+/// on the ring it ends at) is lifted toward the eye along its lines of sight (its picture
+/// unchanged) and so drawn over that line, as the vector path paints it after it. And each
+/// marker and arrowhead lies on one side of the sphere as a whole, decided as the vector
+/// path decides it (`covered_by_sphere`): in front, it is drawn whole over the sphere and
+/// the lines on it (a marker over every line), covered, it is dimmed all over
+/// (`depth_on_its_side` in the shaders).
 pub fn scene_draws(scene: &Scene, view: ViewRect) -> SceneDraws {
     let pixels_per_point = view.pixels_per_point;
     let eye = scene.eye;
     let mut drawn: Vec<(f64, Drawn)> = Vec::new();
-    for line in &scene.lines {
+    let levels = rider_levels(&scene.lines);
+    for (line, &level) in scene.lines.iter().zip(&levels) {
+        let lift = RIDER_LIFT * f64::from(level);
+        let lifted = |p: DVec3| {
+            if level == 0 {
+                p
+            } else {
+                p + scene.toward_eye_from(p) * lift
+            }
+        };
         let half_width = line.width * pixels_per_point / 2.0;
         let dash = line.dash.unwrap_or(0.0);
         let mut along = 0.0f32;
@@ -69,17 +90,18 @@ pub fn scene_draws(scene: &Scene, view: ViewRect) -> SceneDraws {
             let before = if i > 0 { line.points[i - 1] } else { pair[0] };
             let after = line.points.get(i + 2).copied().unwrap_or(pair[1]);
             let segment = SegmentInstance {
-                p0: f32x3(pair[0]),
-                p1: f32x3(pair[1]),
+                p0: f32x3(lifted(pair[0])),
+                p1: f32x3(lifted(pair[1])),
                 color: line.color,
                 style: [half_width, dash, along, length],
                 caps: [capped(i == 0), capped(i == last)],
-                before: f32x3(before),
-                after: f32x3(after),
+                before: f32x3(lifted(before)),
+                after: f32x3(lifted(after)),
                 normal: [0.0; 3],
+                sphere_side: SIDE_OWN_DEPTH,
             };
             along += length;
-            let middle = (pair[0] + pair[1]) / 2.0;
+            let middle = lifted((pair[0] + pair[1]) / 2.0);
             let distance = middle.distance_squared(eye);
             let side = on_sphere(pair[0], pair[1])
                 .then(|| middle.dot(scene.toward_eye_from(middle)) > 0.0);
@@ -101,15 +123,65 @@ pub fn scene_draws(scene: &Scene, view: ViewRect) -> SceneDraws {
     }
     for cone in &scene.cones {
         let middle = (cone.apex + cone.base) / 2.0;
-        drawn.push((
-            middle.distance_squared(eye),
-            Drawn::Cone(cone_outline(scene, cone), cone_triangles(cone)),
-        ));
+        let side = sphere_side(scene, middle);
+        // Lifted with its shaft or arc, whose end lies on its axis: else the line, lifted
+        // over a line it lies on, pokes through the arrowhead's narrow tip.
+        let level = scene
+            .lines
+            .iter()
+            .zip(&levels)
+            .filter(|(line, _)| {
+                line.points.last().is_some_and(|end| {
+                    distance_to_polyline(*end, &[cone.base, cone.apex]) < ON_LINE
+                })
+            })
+            .map(|(_, level)| *level)
+            .max()
+            .unwrap_or(0);
+        let lift = RIDER_LIFT * f64::from(level);
+        let lifted = |p: [f32; 3]| {
+            let p = DVec3::from(p.map(f64::from));
+            f32x3(p + scene.toward_eye_from(p) * lift)
+        };
+        let mut outline = cone_outline(scene, cone, side);
+        let mut fill = cone_triangles(cone, side);
+        if level > 0 {
+            for edge in &mut outline {
+                for p in [
+                    &mut edge.p0,
+                    &mut edge.p1,
+                    &mut edge.before,
+                    &mut edge.after,
+                ] {
+                    *p = lifted(*p);
+                }
+            }
+            for vertex in &mut fill {
+                vertex.position = lifted(vertex.position);
+            }
+        }
+        // Sorted at its nearer end, so drawn after the segments of its own line that run
+        // along it under it (an arc runs on to the tip): their fringes stay under it.
+        let nearer_end = cone
+            .apex
+            .distance_squared(eye)
+            .min(cone.base.distance_squared(eye));
+        drawn.push((nearer_end, Drawn::Cone(outline, fill)));
     }
     let outline = scene.halo_color();
     for marker in &scene.markers {
         let lifted = marker.position + scene.toward_eye_from(marker.position) * MARKER_LIFT;
         let p = f32x3(lifted);
+        let named = scene
+            .named_points
+            .iter()
+            .any(|n| n.world.distance(marker.position) < 1e-9);
+        let side = match (named, covered_by_sphere(scene, lifted)) {
+            (true, true) => SIDE_MARKER_COVERED,
+            (true, false) => SIDE_MARKER_IN_FRONT,
+            (false, true) => SIDE_COVERED,
+            (false, false) => SIDE_IN_FRONT,
+        };
         for (color, radius) in [
             (outline, marker.radius + 1.5),
             (marker.color, marker.radius),
@@ -125,6 +197,7 @@ pub fn scene_draws(scene: &Scene, view: ViewRect) -> SceneDraws {
                     before: p,
                     after: p,
                     normal: [0.0; 3],
+                    sphere_side: side,
                 }]),
             ));
         }
@@ -143,6 +216,96 @@ pub fn scene_draws(scene: &Scene, view: ViewRect) -> SceneDraws {
         draws.painted = draws.painted.union(&sphere);
     }
     draws
+}
+
+/// Whether the unit sphere's front surface lies between the eye and `p` (`p` inside the
+/// sphere, or the sphere in front of it), as the vector path decides it
+/// (`projected::split::behind_front_surface`); never without a sphere.
+pub fn covered_by_sphere(scene: &Scene, p: DVec3) -> bool {
+    if scene.sphere.is_none() {
+        return false;
+    }
+    if p.length() < 1.0 - 1e-9 {
+        return true;
+    }
+    // A point on `p`'s line of sight outside the sphere, on the eye's side: the eye, or in an
+    // orthographic view a point far enough along the line toward it.
+    let origin = if scene.is_orthographic() {
+        p + scene.toward_eye_from(p) * (p.length() + 2.0)
+    } else {
+        scene.eye
+    };
+    crate::scene::camera::sphere_between(origin, p)
+}
+
+/// The side of the sphere an element at `p` (a marker's lifted point, an arrowhead's
+/// middle) lies on as a whole.
+fn sphere_side(scene: &Scene, p: DVec3) -> f32 {
+    if covered_by_sphere(scene, p) {
+        SIDE_COVERED
+    } else {
+        SIDE_IN_FRONT
+    }
+}
+
+/// How far (world units) a line is lifted toward the eye over each line it lies on or ends
+/// on: far less than anything else in the figure lies apart in depth where it meets another
+/// line (markers are lifted 0.03, arrowheads' outlines 0.01).
+const RIDER_LIFT: f64 = 0.004;
+
+/// How near (world units) a point must be to a line to lie on it: well above the gap
+/// between a circle and the chords it is drawn with (2e-4 at the gimbal's rings), well below
+/// the lines' widths (about 0.01 at the sphere for a line of 2 points).
+const ON_LINE: f64 = 1e-3;
+
+/// For each line, how many lines it lies over: 0 for a line that lies on or ends on no line
+/// before it, else one more than the most of those. Lines on the sphere keep their radius
+/// (it gives their depth there: `lines.wgsl`), and take no part.
+fn rider_levels(lines: &[Polyline]) -> Vec<u32> {
+    let mut levels = vec![0u32; lines.len()];
+    let eligible: Vec<Option<(DVec3, DVec3)>> = lines
+        .iter()
+        .map(|line| {
+            let on = line.points.windows(2).any(|w| on_sphere(w[0], w[1]));
+            let first = *line.points.first()?;
+            let bounds = line
+                .points
+                .iter()
+                .fold((first, first), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
+            (!on).then_some(bounds)
+        })
+        .collect();
+    for (j, rider) in lines.iter().enumerate() {
+        if eligible[j].is_none() || rider.points.len() < 2 {
+            continue;
+        }
+        let ends = [rider.points[0], rider.points[rider.points.len() - 1]];
+        for (i, host) in lines[..j].iter().enumerate() {
+            let Some((lo, hi)) = eligible[i] else {
+                continue;
+            };
+            let near_box = |p: DVec3| p.cmpge(lo - ON_LINE).all() && p.cmple(hi + ON_LINE).all();
+            let touches = ends
+                .iter()
+                .any(|&p| near_box(p) && distance_to_polyline(p, &host.points) < ON_LINE);
+            if touches {
+                levels[j] = levels[j].max(levels[i] + 1);
+            }
+        }
+    }
+    levels
+}
+
+/// The distance from `p` to the nearest point of the polyline through `points`.
+fn distance_to_polyline(p: DVec3, points: &[DVec3]) -> f64 {
+    points
+        .windows(2)
+        .map(|w| {
+            let d = w[1] - w[0];
+            let t = ((p - w[0]).dot(d) / d.length_squared().max(1e-300)).clamp(0.0, 1.0);
+            p.distance(w[0] + d * t)
+        })
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// How far (pixels) `sphere.wgsl` moves each corner of the sphere's octagon outwards.
@@ -215,7 +378,7 @@ impl ConeShape<'_> {
 }
 
 /// Triangles of one arrowhead: the side, smooth-shaded, and the base disc.
-fn cone_triangles(cone: &Cone) -> Vec<MeshVertex> {
+fn cone_triangles(cone: &Cone, sphere_side: f32) -> Vec<MeshVertex> {
     let Some(shape) = ConeShape::of(cone) else {
         return Vec::new();
     };
@@ -224,6 +387,7 @@ fn cone_triangles(cone: &Cone) -> Vec<MeshVertex> {
         position: f32x3(p),
         normal: f32x3(n),
         color: cone.color,
+        sphere_side,
     };
     let mut out = Vec::with_capacity(CONE_SIDES * 6);
     for i in 0..CONE_SIDES {
@@ -245,7 +409,7 @@ fn cone_triangles(cone: &Cone) -> Vec<MeshVertex> {
 /// points as projected; each hull corner is one of those points, so the hull is drawn
 /// between them in the world, lifted toward the eye so that the cone's own surface does not
 /// hide it. Each edge is lit with the normal of the surface just inside it.
-fn cone_outline(scene: &Scene, cone: &Cone) -> Vec<SegmentInstance> {
+fn cone_outline(scene: &Scene, cone: &Cone, sphere_side: f32) -> Vec<SegmentInstance> {
     let Some(shape) = ConeShape::of(cone) else {
         return Vec::new();
     };
@@ -309,6 +473,7 @@ fn cone_outline(scene: &Scene, cone: &Cone) -> Vec<SegmentInstance> {
             before: lifted(at(k + n - 1)),
             after: lifted(at(k + 2)),
             normal: f32x3(edge_normal(at(k), at(k + 1))),
+            sphere_side,
         })
         .collect()
 }
@@ -403,7 +568,7 @@ mod tests {
         let outlines: usize = scene
             .cones
             .iter()
-            .map(|c| cone_outline(&scene, c).len())
+            .map(|c| cone_outline(&scene, c, SIDE_IN_FRONT).len())
             .sum();
         assert_eq!(segs.len(), total + outlines + 2 * scene.markers.len());
         let first = &scene.lines[0];
@@ -548,7 +713,7 @@ mod tests {
     #[test]
     fn cones_point_from_base_to_apex() {
         let scene = build_scene(&Params::default(), 1.0);
-        let tris = cone_triangles(&scene.cones[0]);
+        let tris = cone_triangles(&scene.cones[0], SIDE_IN_FRONT);
         assert_eq!(tris.len(), 24 * 6);
         let apex = scene.cones[0].apex.as_vec3();
         assert!(tris.iter().any(|v| glam::Vec3::from(v.position) == apex));
@@ -564,7 +729,7 @@ mod tests {
             params.camera.elevation_deg = view[1];
             let scene = build_scene(&params, 4.0 / 3.0);
             for cone in &scene.cones {
-                for edge in cone_outline(&scene, cone) {
+                for edge in cone_outline(&scene, cone, SIDE_IN_FRONT) {
                     let normal = DVec3::from(edge.normal.map(f64::from));
                     assert!((normal.length() - 1.0).abs() < 1e-5);
                     let toward_eye = scene.toward_eye_from(cone.base);
@@ -596,7 +761,7 @@ mod tests {
         // down its axis (apex toward the eye), the rim alone is the outline.
         let mut scene = build_scene(&Params::default(), 1.0);
         let cone = scene.cones[0].clone();
-        let side = cone_outline(&scene, &cone);
+        let side = cone_outline(&scene, &cone, SIDE_IN_FRONT);
         let apex = cone.apex.as_vec3();
         let touches_apex = |segs: &[SegmentInstance]| {
             segs.iter()
@@ -625,13 +790,151 @@ mod tests {
         let up = crate::scene::geometry::any_perpendicular(axis);
         scene.clip_from_world = DMat4::perspective_rh(0.5, 1.0, 0.1, 20.0)
             * DMat4::look_at_rh(scene.eye, cone.base, up);
-        let end_on = cone_outline(&scene, &cone);
+        let end_on = cone_outline(&scene, &cone, SIDE_IN_FRONT);
         assert_eq!(end_on.len(), CONE_SIDES, "end on: the whole rim");
         assert!(!touches_apex(&end_on));
         assert!(
             end_on.iter().all(|s| s.caps == [0.0, 0.0]),
             "a rim joined all round"
         );
+    }
+
+    #[test]
+    fn what_the_sphere_covers_is_decided_as_the_vector_path_decides_it() {
+        for ortho in [false, true] {
+            let mut params = Params::default();
+            if ortho {
+                params.camera.projection = crate::scene::Projection::Orthographic { fov_deg: 27.0 };
+            }
+            let scene = build_scene(&params, 4.0 / 3.0);
+            let mut covered = 0;
+            for i in 0..2000 {
+                // Points on a spiral through shells from inside the sphere to outside it.
+                let t = f64::from(i);
+                let radius = 0.9 + 0.4 * (t * 0.618).fract();
+                let z = 1.0 - 2.0 * (t + 0.5) / 2000.0;
+                let ring = (1.0 - z * z).sqrt();
+                let p = DVec3::new(ring * (t * 2.4).cos(), ring * (t * 2.4).sin(), z) * radius;
+                let expected = crate::projected::split::behind_front_surface(&params.camera, p);
+                assert_eq!(covered_by_sphere(&scene, p), expected, "ortho {ortho}: {p}");
+                covered += usize::from(expected);
+            }
+            assert!(covered > 500 && covered < 1500, "{covered}");
+            let mut bare = scene.clone();
+            bare.sphere = None;
+            assert!(
+                !covered_by_sphere(&bare, DVec3::ZERO),
+                "no sphere, nothing covered"
+            );
+        }
+    }
+
+    #[test]
+    fn markers_and_arrowheads_lie_on_the_side_of_the_sphere_the_vector_path_paints_them() {
+        use crate::render::draw_order::DrawStep;
+        let mut params = Params::default();
+        params.camera.azimuth_deg = -40.0;
+        params.camera.elevation_deg = 15.0;
+        params.rotation =
+            crate::math::axis_angle::rodrigues(DVec3::ONE.normalize(), std::f64::consts::PI);
+        let scene = build_scene(&params, 4.0 / 3.0);
+        let draws = scene_draws(&scene, ViewRect::whole(800, 600, 1.0));
+        let markers: Vec<_> = draws.segments.iter().filter(|s| s.p0 == s.p1).collect();
+        assert_eq!(markers.len(), 2 * scene.markers.len());
+        // N, Q, k+ and k- are named points; here N and k- are covered.
+        let mut sides: Vec<i32> = Vec::new();
+        for marker in &scene.markers {
+            let lifted = marker.position + scene.toward_eye_from(marker.position) * MARKER_LIFT;
+            let drawn = markers.iter().filter(|m| m.p0 == f32x3(lifted));
+            let named = scene
+                .named_points
+                .iter()
+                .any(|n| n.world == marker.position);
+            let expected = match (named, covered_by_sphere(&scene, lifted)) {
+                (true, true) => SIDE_MARKER_COVERED,
+                (true, false) => SIDE_MARKER_IN_FRONT,
+                (false, true) => SIDE_COVERED,
+                (false, false) => SIDE_IN_FRONT,
+            };
+            assert_eq!(drawn.clone().count(), 2, "its ring and its disc");
+            assert!(drawn.clone().all(|m| m.sphere_side == expected));
+            sides.push(expected as i32);
+        }
+        assert!(sides.contains(&-2) && sides.contains(&2), "{sides:?}");
+        let lines = draws
+            .segments
+            .iter()
+            .filter(|s| s.p0 != s.p1 && s.normal == [0.0; 3]);
+        assert!(lines.clone().all(|s| s.sphere_side == SIDE_OWN_DEPTH));
+        // Each arrowhead as a whole: its outline and its fill on the side of its middle, and
+        // here some on each side.
+        let mut sides = std::collections::BTreeSet::new();
+        for step in &draws.steps {
+            if let DrawStep::Cone { vertices, .. } = step {
+                for v in &draws.cone_vertices[vertices.start as usize..vertices.end as usize] {
+                    sides.insert(v.sphere_side as i32);
+                }
+            }
+        }
+        for cone in &scene.cones {
+            let side = sphere_side(&scene, (cone.apex + cone.base) / 2.0);
+            assert!(
+                cone_outline(&scene, cone, side)
+                    .iter()
+                    .all(|s| s.sphere_side == side)
+            );
+        }
+        assert_eq!(sides.into_iter().collect::<Vec<_>>(), [-1, 1]);
+    }
+
+    #[test]
+    fn a_gimbal_s_arcs_are_lifted_over_their_rings_and_keep_their_picture() {
+        let params = Params {
+            show: crate::scene::ElementSet::parse_list("sphere,axes,frame,gimbal,grid").unwrap(),
+            ..Params::default()
+        };
+        let scene = build_scene(&params, 4.0 / 3.0);
+        let levels = rider_levels(&scene.lines);
+        let gimbal: Vec<(usize, &Polyline)> = scene
+            .lines
+            .iter()
+            .enumerate()
+            .filter(|(_, l)| l.element == crate::scene::Element::Gimbal)
+            .collect();
+        // Ring, bold arc, two spokes, for each ring but the inner one (ring, arc). (A ring
+        // may start on a frame's arrow, where its mark is, and be lifted over it.)
+        let widths: Vec<f32> = gimbal.iter().map(|(_, l)| l.width).collect();
+        let ring = widths[0];
+        for (k, (i, line)) in gimbal.iter().enumerate() {
+            let level = levels[*i];
+            if line.width > ring + 2.0 {
+                assert!(level > levels[gimbal[k - 1].0], "an arc over its ring");
+            }
+        }
+        for (line, level) in scene.lines.iter().zip(&levels) {
+            if line.element == crate::scene::Element::Grid {
+                assert_eq!(*level, 0, "lines on the sphere keep their radius");
+            }
+        }
+        // The frame's arrows start on the axes' lines, at the origin: drawn over them.
+        let frame = scene
+            .lines
+            .iter()
+            .position(|l| l.element == crate::scene::Element::Frame);
+        assert!(levels[frame.unwrap()] > 0);
+        // A lifted point lands on the pixel the point lands on.
+        let draws = scene_draws(&scene, ViewRect::whole(800, 600, 1.0));
+        let (i, arc) = gimbal.iter().find(|(i, _)| levels[*i] > 0).unwrap();
+        let p = arc.points[1];
+        let lifted = p + scene.toward_eye_from(p) * RIDER_LIFT * f64::from(levels[*i]);
+        let drawn = draws
+            .segments
+            .iter()
+            .find(|s| DVec3::from(s.p0.map(f64::from)).distance(lifted) < 1e-6)
+            .expect("the arc's segment, lifted");
+        let pixel = |q: DVec3| scene.clip_from_world.project_point3(q).truncate();
+        let q = DVec3::from(drawn.p0.map(f64::from));
+        assert!((pixel(q) - pixel(p)).length() < 1e-6);
     }
 
     /// Points on the sphere's outline, seen from the scene's eye, project inside the octagon.

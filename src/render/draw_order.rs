@@ -264,6 +264,7 @@ mod tests {
             before: p0,
             after: p1,
             normal: [0.0; 3],
+            sphere_side: 0.0,
         }
     }
 
@@ -275,6 +276,7 @@ mod tests {
             position: at,
             normal: [0.0, 0.0, 1.0],
             color: [1.0; 4],
+            sphere_side: 0.0,
         };
         Drawn::Cone(vec![edge], vec![vertex; 3])
     }

@@ -96,13 +96,27 @@ impl FigureRenderer {
         scale: f32,
         sample_count: u32,
     ) -> Result<RenderedFigure, RenderError> {
+        let room = self.view.room_for_captions;
+        let scene = super::view3d::scene_for(params, [width, height], scale, room);
+        self.render_scene(scene, [width, height], scale, sample_count, true)
+    }
+
+    /// Renders `scene` as it is, with its texts (the label pass) or without: the same
+    /// picture under them, for checking what lies under each text.
+    pub fn render_scene(
+        &mut self,
+        scene: Scene,
+        [width, height]: [u32; 2],
+        scale: f32,
+        sample_count: u32,
+        with_texts: bool,
+    ) -> Result<RenderedFigure, RenderError> {
         let mut encoder = self.gpu.device.create_command_encoder(&Default::default());
-        self.view.draw(
+        self.view.draw_scene(
             &self.gpu,
             &mut encoder,
-            params,
-            width,
-            height,
+            scene,
+            [width, height],
             scale,
             sample_count,
         )?;
@@ -110,15 +124,17 @@ impl FigureRenderer {
         let scene = self.view.scene().expect("just drawn").clone();
         let target = self.view.target_mut().expect("just drawn");
         target.copy_for_labels(&mut encoder);
-        self.labels.draw(
-            device,
-            queue,
-            &mut encoder,
-            &target.labelled_view,
-            &scene,
-            [width, height],
-            scale,
-        );
+        if with_texts {
+            self.labels.draw(
+                device,
+                queue,
+                &mut encoder,
+                &target.labelled_view,
+                &scene,
+                [width, height],
+                scale,
+            );
+        }
         queue.submit([encoder.finish()]);
         let mut pixels = target.read_back(device, queue)?;
         if scene.background[3] < 1.0 {

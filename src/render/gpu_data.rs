@@ -26,7 +26,29 @@ pub struct SegmentInstance {
     /// across the edge from outside the outline to half a pixel inside it, where the surface
     /// itself takes over.
     pub normal: [f32; 3],
+    /// Which side of the sphere the element this belongs to lies on as a whole (`SIDE_*`):
+    /// a line's pixels are each as near as their own depth makes them.
+    pub sphere_side: f32,
 }
+
+/// Each pixel at its own depth: a line, whose parts are split by the depth test where it
+/// passes behind the sphere (as the vector path splits its strokes).
+pub const SIDE_OWN_DEPTH: f32 = 0.0;
+/// The whole element in front of the sphere and of every line lying on it (a marker, an
+/// arrowhead the sphere does not cover): undimmed, and whole over those lines, as the vector
+/// path paints it after them.
+pub const SIDE_IN_FRONT: f32 = 1.0;
+/// The whole element behind the sphere's front surface (covered by it: dimmed everywhere
+/// the sphere lies over it), but over the lines on the sphere's far side.
+pub const SIDE_COVERED: f32 = -1.0;
+/// A marker the sphere does not cover: over everything drawn before it and after it (but
+/// the markers after it), the sphere included, as the vector path paints the named points
+/// over every stroke: whole over the lines that end at it or pass through it.
+pub const SIDE_MARKER_IN_FRONT: f32 = 2.0;
+/// A marker the sphere covers: just behind the sphere's front surface, so dimmed all over,
+/// and over everything else the sphere covers (as the vector path paints it over the covered
+/// strokes), under everything in front of the sphere.
+pub const SIDE_MARKER_COVERED: f32 = -2.0;
 
 /// A corner of the octagon the sphere is drawn on, and the centre of the circle it lies
 /// around; see `sphere.wgsl`.
@@ -44,6 +66,8 @@ pub struct MeshVertex {
     pub position: [f32; 3],
     pub normal: [f32; 3],
     pub color: [f32; 4],
+    /// As `SegmentInstance::sphere_side`: the arrowhead's side of the sphere.
+    pub sphere_side: f32,
 }
 
 /// The uniforms every shader reads.

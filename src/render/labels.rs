@@ -3,12 +3,11 @@
 //! call `paint_labels`, so the window and the PNG share one text path.
 
 use super::egui_painter::{EguiPainter, Screen};
-use crate::projected::layout::{
-    CAPTION_SIZE, LEGEND_SIZE, Rect as Rect2, beside_offset, caption_lines, free_spot, legend_lines,
-};
-use crate::projected::obstacles::{Frame2d, Obstacles};
+use crate::projected::layout::Rect as Rect2;
+use crate::projected::obstacles::Frame2d;
+use crate::projected::placement::{LEADER_OPACITY, LEADER_WIDTH, PlacedText, Role, place_texts};
 use crate::projected::symbols::italic_runs;
-use crate::scene::{HIDDEN_LABEL_ALPHA, Rgba, Scene, camera::pixel_of};
+use crate::scene::{HIDDEN_LABEL_ALPHA, Rgba, Scene};
 use egui::{Color32, FontId, Pos2, Rect};
 use std::sync::Arc;
 
@@ -71,80 +70,56 @@ fn to_egui(rect: Rect2) -> Rect {
     )
 }
 
-fn from_egui(rect: Rect) -> Rect2 {
-    Rect2 {
-        min: [f64::from(rect.min.x), f64::from(rect.min.y)],
-        max: [f64::from(rect.max.x), f64::from(rect.max.y)],
-    }
+fn to_pos([x, y]: [f64; 2]) -> Pos2 {
+    Pos2::new(x as f32, y as f32)
 }
 
-/// Paints the scene's labels and notes into `rect` (points), where the 3D view lies.
+/// Paints the scene's captions, legend and labels into `rect` (points), where the 3D view
+/// lies, where `placement` puts them (as the vector formats put them): each galley centred
+/// in its box, leader lines first.
 pub fn paint_labels(painter: &egui::Painter, scene: &Scene, rect: Rect) {
     let background = scene.halo_color();
-    let ink = color32(scene.text_color);
     let halo = |alpha: f32| color32([background[0], background[1], background[2], 0.9 * alpha]);
-    let mut placed: Vec<Rect2> = Vec::new();
-    let size = CAPTION_SIZE as f32;
-    for (line, [x, y]) in caption_lines(&scene.notes, f64::from(rect.width())) {
-        let galley = set_text(painter, &line, size, true);
-        let at = rect.min + egui::vec2(x as f32, y as f32);
-        placed.push(from_egui(Rect::from_min_size(at, galley.size())));
-        haloed_galley(painter, at, galley, ink, halo(1.0));
-    }
-    let legend_size = LEGEND_SIZE as f32;
-    let corners = legend_lines(scene.legend.len(), f64::from(rect.height()));
-    for (entry, [x, y]) in scene.legend.iter().zip(corners) {
-        let color = color32(entry.color);
-        let galley = set_text(painter, &entry.text, legend_size, true);
-        let at = rect.min + egui::vec2(x as f32, y as f32);
-        placed.push(from_egui(Rect::from_min_size(at, galley.size())));
-        haloed_galley(painter, at, galley, color, halo(1.0));
-    }
-    let keep_off = Obstacles::of(
-        scene,
-        Frame2d {
-            origin: [f64::from(rect.min.x), f64::from(rect.min.y)],
-            size: [f64::from(rect.width()), f64::from(rect.height())],
-            units_per_point: 1.0,
-        },
-    );
-    for label in &scene.labels {
-        let Some([x, y]) = pixel_of(
-            &scene.clip_from_world,
-            label.anchor,
-            rect.width() as f64,
-            rect.height() as f64,
-        ) else {
-            continue;
-        };
-        let alpha = if label.visible {
-            1.0
-        } else {
-            HIDDEN_LABEL_ALPHA
-        };
-        let color = color32([
-            label.color[0],
-            label.color[1],
-            label.color[2],
-            label.color[3] * alpha,
-        ]);
-        let galley = set_text(painter, &label.text, label.size, false);
-        let size = [f64::from(galley.size().x), f64::from(galley.size().y)];
-        let mut center = [f64::from(rect.min.x) + x, f64::from(rect.min.y) + y];
-        if label.beside_radius {
-            let [dx, dy] = beside_offset(
-                scene,
-                label.anchor,
-                f64::from(rect.width()),
-                f64::from(rect.height()),
-                size,
-            );
-            center = [center[0] + dx, center[1] + dy];
+    let frame = Frame2d {
+        origin: [f64::from(rect.min.x), f64::from(rect.min.y)],
+        size: [f64::from(rect.width()), f64::from(rect.height())],
+        units_per_point: 1.0,
+    };
+    let placed = place_texts(scene, frame);
+    let looks = |text: &PlacedText| match text.role {
+        Role::Caption => (scene.text_color, 1.0, true),
+        Role::Legend => (scene.legend[text.index].color, 1.0, true),
+        Role::Label => {
+            let label = &scene.labels[text.index];
+            let alpha = if label.visible {
+                1.0
+            } else {
+                HIDDEN_LABEL_ALPHA
+            };
+            (label.color, alpha, false)
         }
-        let spot = free_spot(center, size, &placed, &keep_off);
-        placed.push(spot);
-        let spot = to_egui(spot);
-        haloed_galley(painter, spot.min, galley, color, halo(alpha));
+    };
+    for text in &placed {
+        let (color, alpha, _) = looks(text);
+        if let Some([a, b]) = text.leader {
+            let ink = [
+                color[0],
+                color[1],
+                color[2],
+                color[3] * alpha * LEADER_OPACITY,
+            ];
+            painter.line_segment(
+                [to_pos(a), to_pos(b)],
+                egui::Stroke::new(LEADER_WIDTH as f32, color32(ink)),
+            );
+        }
+    }
+    for text in &placed {
+        let (color, alpha, prose) = looks(text);
+        let galley = set_text(painter, &text.text, text.size as f32, prose);
+        let at = to_egui(text.rect).center() - galley.size() / 2.0;
+        let ink = color32([color[0], color[1], color[2], color[3] * alpha]);
+        haloed_galley(painter, at, galley, ink, halo(alpha));
     }
 }
 

@@ -3,7 +3,9 @@
 //!
 //! Draw order: the opaque arrowheads, then the lines and markers (blended, depth-tested,
 //! depth-writing), then the translucent sphere (depth-tested, not writing), so everything
-//! behind the sphere is seen through it, dimmed.
+//! behind the sphere is seen through it, dimmed. Markers and arrowheads lie on one side of
+//! the sphere as a whole (`gpu_data::SIDE_*`, `depth_on_its_side` in the shaders), as the
+//! vector path paints them.
 
 use super::DEPTH_FORMAT;
 use super::draw_data::{self, ViewRect};
@@ -253,10 +255,10 @@ impl Renderer {
         let segment_layout = wgpu::VertexBufferLayout {
             array_stride: std::mem::size_of::<SegmentInstance>() as u64,
             step_mode: wgpu::VertexStepMode::Instance,
-            attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32x4, 4 => Float32x2, 5 => Float32x3, 6 => Float32x3, 7 => Float32x3],
+            attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32x4, 4 => Float32x2, 5 => Float32x3, 6 => Float32x3, 7 => Float32x3, 8 => Float32],
         };
         let mesh_attributes =
-            wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4];
+            wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32];
         let mesh_layout = wgpu::VertexBufferLayout {
             array_stride: std::mem::size_of::<MeshVertex>() as u64,
             step_mode: wgpu::VertexStepMode::Vertex,

@@ -6,7 +6,7 @@ use super::draw_data::ViewRect;
 use super::offscreen::OffscreenTarget;
 use super::{GpuContext, RenderError, Renderer};
 use crate::projected::layout::make_room_for_captions;
-use crate::scene::{Params, Scene, build_raster_scene, build_scene};
+use crate::scene::{Params, Scene, build_scene};
 
 /// What `View3d::draw` did.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -26,22 +26,11 @@ pub struct View3d {
     pub room_for_captions: bool,
 }
 
-/// The scene a raster view of `size` pixels at `scale` pixels per point draws (its grid
-/// as fine as that size needs): with its captions given a band of their own at the top
-/// where `room_for_captions` (a still figure).
+/// The scene a figure of `size` pixels at `scale` pixels per point draws, raster or vector
+/// alike (so that both set their texts in the same places), its grid as fine as the largest
+/// raster's: with its captions given a band of their own at the top where
+/// `room_for_captions` (a still figure).
 pub fn scene_for(params: &Params, size: [u32; 2], scale: f32, room_for_captions: bool) -> Scene {
-    let points = size.map(|s| f64::from(s) / f64::from(scale));
-    let scene = build_raster_scene(params, points[0], points[1]);
-    with_room_for_captions(scene, size, scale, room_for_captions)
-}
-
-/// The same for a vector figure, which is zoomed: its grid as fine as the largest raster's.
-pub fn vector_scene_for(
-    params: &Params,
-    size: [u32; 2],
-    scale: f32,
-    room_for_captions: bool,
-) -> Scene {
     let scene = build_scene(params, f64::from(size[0]) / f64::from(size[1]));
     with_room_for_captions(scene, size, scale, room_for_captions)
 }
@@ -82,6 +71,22 @@ impl View3d {
         sample_count: u32,
     ) -> Result<Drawn, RenderError> {
         gpu.check_size(width, height)?;
+        let scene = scene_for(params, [width, height], scale, self.room_for_captions);
+        self.draw_scene(gpu, encoder, scene, [width, height], scale, sample_count)
+    }
+
+    /// Records the 3D pass of `scene` at `size` pixels into `encoder`, unless the same
+    /// picture is already in the target.
+    pub fn draw_scene(
+        &mut self,
+        gpu: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        scene: Scene,
+        [width, height]: [u32; 2],
+        scale: f32,
+        sample_count: u32,
+    ) -> Result<Drawn, RenderError> {
+        gpu.check_size(width, height)?;
         let GpuContext { device, queue, .. } = gpu;
         if self.renderer.sample_count != sample_count {
             self.renderer = Renderer::new(device, sample_count, super::COLOR_FORMAT);
@@ -101,7 +106,6 @@ impl View3d {
             ));
             self.last = None;
         }
-        let scene = scene_for(params, [width, height], scale, self.room_for_captions);
         if self
             .last
             .as_ref()

@@ -150,20 +150,25 @@ impl Camera {
             Projection::Perspective { .. } => self.eye(),
             Projection::Orthographic { .. } => point + self.eye_direction() * (self.distance + 2.0),
         };
-        // |origin + t (point − origin)|² = 1 for t in (0, 1 − ε) means the sphere is in between.
-        let d = point - origin;
-        let (a, b, c) = (
-            d.length_squared(),
-            2.0 * origin.dot(d),
-            origin.length_squared() - 1.0,
-        );
-        let discriminant = b * b - 4.0 * a * c;
-        if discriminant <= 0.0 {
-            return false;
-        }
-        let t_near = (-b - discriminant.sqrt()) / (2.0 * a);
-        t_near > 0.0 && t_near < 1.0 - 1e-6
+        sphere_between(origin, point)
     }
+}
+
+/// Whether the unit sphere lies between `origin` (outside it) and `point`:
+/// |origin + t (point − origin)|² = 1 for some t in (0, 1 − ε).
+pub fn sphere_between(origin: DVec3, point: DVec3) -> bool {
+    let d = point - origin;
+    let (a, b, c) = (
+        d.length_squared(),
+        2.0 * origin.dot(d),
+        origin.length_squared() - 1.0,
+    );
+    let discriminant = b * b - 4.0 * a * c;
+    if discriminant <= 0.0 {
+        return false;
+    }
+    let t_near = (-b - discriminant.sqrt()) / (2.0 * a);
+    t_near > 0.0 && t_near < 1.0 - 1e-6
 }
 
 /// Where a world point lands in an image of `width × height` pixels: x right, y down, from

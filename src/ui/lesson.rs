@@ -64,22 +64,7 @@ impl LessonState {
         animation: &mut AnimationState,
     ) {
         let step = self.step();
-        let view = *params;
-        *params = match step.rotation {
-            Some(r) => {
-                let construction = if step.numbers == "zyx" {
-                    Construction::Zyx
-                } else {
-                    Construction::Zyz
-                };
-                Params::from_matrix(r).with_construction(construction)
-            }
-            None => self.own,
-        }
-        .keeping_view_of(&view);
-        params.show = step.show;
-        params.camera.azimuth_deg = step.view.0;
-        params.camera.elevation_deg = step.view.1;
+        *params = step.params(self.own, params);
         let mode = match params.construction {
             Construction::Zyz => InputMode::Zyz,
             Construction::Zyx => InputMode::Zyx,

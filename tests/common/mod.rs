@@ -36,23 +36,82 @@ pub fn shell_words(line: &str) -> Vec<String> {
     shlex::split(line).unwrap_or_else(|| panic!("not a shell command line: {line}"))
 }
 
-/// The `$ eulerlab …` commands of the README's `console` blocks, with the output shown
-/// after each.
-pub fn readme_examples() -> Vec<(Vec<String>, String)> {
-    let readme = include_str!("../../README.md");
-    let mut examples = Vec::new();
+/// A documentation file of the crate (`README.md`, `docs/guide.md`), as it is now on disk.
+pub fn doc(path: &str) -> String {
+    let full = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path);
+    std::fs::read_to_string(&full).unwrap_or_else(|e| panic!("{}: {e}", full.display()))
+}
+
+/// The lines of a Markdown text that are not inside a fenced code block, with their numbers
+/// (from 1).
+pub fn prose_lines(text: &str) -> Vec<(usize, &str)> {
+    let mut in_code = false;
+    let mut lines = Vec::new();
+    for (i, line) in text.lines().enumerate() {
+        if line.starts_with("```") {
+            in_code = !in_code;
+        } else if !in_code {
+            lines.push((i + 1, line));
+        }
+    }
+    lines
+}
+
+/// The section of a Markdown text under the heading that begins with `heading` (`## Figures
+/// for LaTeX notes`), heading included, up to the next heading of its level or above
+/// (subsections are part of it). Panics, naming `path`, where there is no such heading.
+pub fn section<'a>(text: &'a str, heading: &str, path: &str) -> &'a str {
+    let level = heading.chars().take_while(|c| *c == '#').count();
+    let prose = prose_lines(text);
+    let (start_line, _) = *prose
+        .iter()
+        .find(|(_, l)| l.starts_with(heading))
+        .unwrap_or_else(|| panic!("{path} has no heading {heading:?}"));
+    let end_line = prose
+        .iter()
+        .filter(|(n, _)| *n > start_line)
+        .find(|(_, l)| {
+            let hashes = l.chars().take_while(|c| *c == '#').count();
+            (1..=level).contains(&hashes) && l[hashes..].starts_with(' ')
+        })
+        .map(|(n, _)| *n);
+    let offset = |line: usize| -> usize { text.lines().take(line - 1).map(|l| l.len() + 1).sum() };
+    let start = offset(start_line);
+    let end = end_line.map_or(text.len(), offset);
+    &text[start..end]
+}
+
+/// One `$ eulerlab …` command of a `console` block, with what the block shows after it
+/// (up to the next command or the block's end): what a terminal shows of the run.
+#[derive(Clone, Debug)]
+pub struct Example {
+    /// Where it is written: the file and the command's line.
+    pub place: String,
+    pub args: Vec<String>,
+    pub shown: String,
+}
+
+/// The `$ eulerlab …` commands of the `console` blocks of the documentation file at `path`
+/// (relative to the crate: `README.md`, `docs/guide.md`), with the output shown after each.
+pub fn console_examples(path: &str) -> Vec<Example> {
+    let text = doc(path);
+    let mut examples: Vec<Example> = Vec::new();
     let mut in_console = false;
-    for line in readme.lines() {
+    for (i, line) in text.lines().enumerate() {
         if line.starts_with("```console") {
             in_console = true;
         } else if line.starts_with("```") {
             in_console = false;
         } else if in_console {
             if let Some(command) = line.strip_prefix("$ eulerlab ") {
-                examples.push((shell_words(command), String::new()));
-            } else if let Some((_, expected)) = examples.last_mut() {
-                expected.push_str(line);
-                expected.push('\n');
+                examples.push(Example {
+                    place: format!("{path}:{}", i + 1),
+                    args: shell_words(command),
+                    shown: String::new(),
+                });
+            } else if let Some(example) = examples.last_mut() {
+                example.shown.push_str(line);
+                example.shown.push('\n');
             }
         }
     }
@@ -141,4 +200,40 @@ pub fn png_params(path: &std::path::Path) -> serde_json::Value {
         .find(|(k, _)| k == "eulerlab:params")
         .expect("an eulerlab:params chunk");
     serde_json::from_str(params).unwrap()
+}
+
+/// Opens the real window (`command` runs eulerlab, directly or under xvfb-run) on `backend`
+/// (as `WGPU_BACKEND` names it) at `size` with the `view` flags `args`, lets it draw `frames`
+/// frames and save its screenshot to `png`; checks that it drew on `backend`. The
+/// screenshot's `eulerlab:params`.
+pub fn window_screenshot(
+    mut command: Command,
+    backend: &str,
+    args: &[&str],
+    size: (u32, u32),
+    frames: u32,
+    png: &std::path::Path,
+) -> serde_json::Value {
+    let out = command
+        .env("WGPU_BACKEND", backend)
+        .args(["view", "--zyz", "30,45,60"])
+        .args(args)
+        .args(["--window-size", &format!("{}x{}", size.0, size.1)])
+        .args(["--exit-after-frames", &frames.to_string(), "--screenshot"])
+        .arg(png)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "the window on {backend} {args:?} (DISPLAY={:?}): {}",
+        std::env::var("DISPLAY"),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let params = png_params(png);
+    let adapter = params["adapter"].as_str().unwrap().to_lowercase();
+    assert!(
+        adapter.ends_with(backend),
+        "asked for {backend}, drew on {adapter}"
+    );
+    params
 }

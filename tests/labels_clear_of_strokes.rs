@@ -1,0 +1,182 @@
+//! No text of a figure is crossed by a stroke: every figure of the lecture's scene file, every
+//! lesson step's still figure, and the gimbal and interpolation figures, at 400×300, 800×600
+//! and 1600×1200, are rendered without their texts, and inside the box of each text (the
+//! annotations' `labels`) that picture holds no pixel of any stroke, arrowhead or marker: only
+//! the sphere and its faint grid may lie there (the equator counts as a stroke). Every box
+//! lies inside the picture. The five labels with the least room around them are printed and
+//! kept as crops in target/tmp/label-room/ for a look.
+
+use eulerlab::export::annotations::Annotations;
+use eulerlab::input::figure_options::FigureOptions;
+use eulerlab::input::scene_file::SceneFile;
+use eulerlab::lesson::Lesson;
+use eulerlab::render::FigureRenderer;
+use eulerlab::render::view3d::scene_for;
+use eulerlab::scene::{Element, Params, Scene};
+
+/// A pixel differs from the background picture by more than this in some channel: ink.
+const INK: u8 = 40;
+
+/// The figures to check, as parameters.
+fn figures() -> Vec<(String, Params)> {
+    let mut out = Vec::new();
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/scenes/lecture.toml");
+    let text = std::fs::read_to_string(path).unwrap();
+    for entry in SceneFile::parse(path, &text).unwrap().figures {
+        let spec = entry.options.unwrap().resolve().unwrap();
+        out.push((entry.name, spec.params));
+    }
+    let lesson = Lesson::built_in();
+    for (i, step) in lesson.steps.iter().enumerate() {
+        let params = step.params(Params::default(), &Params::default());
+        out.push((format!("lesson-step-{}", i + 1), params));
+    }
+    let options = |f: fn(&mut FigureOptions)| {
+        let mut o = FigureOptions::default();
+        f(&mut o);
+        o.resolve().unwrap().params
+    };
+    out.push((
+        "gimbal".into(),
+        options(|o| o.show = Some("sphere,axes,frame,gimbal,labels".into())),
+    ));
+    out.push((
+        "interpolation".into(),
+        options(|o| {
+            o.from = Some("ZYZ:10,20,30".into());
+            o.to = Some("ZYZ:200,120,300".into());
+        }),
+    ));
+    out
+}
+
+/// `scene` with only what may lie under a text: the sphere and its faint grid.
+fn background_of(scene: &Scene) -> Scene {
+    let mut bare = scene.clone();
+    bare.lines.retain(|l| match l.element {
+        Element::Sphere => true,
+        Element::Grid => l.width <= 1.0,
+        _ => false,
+    });
+    bare.cones.clear();
+    bare.markers.clear();
+    bare
+}
+
+struct Room {
+    figure: String,
+    text: String,
+    /// Pixels from the box to the nearest ink of a stroke (capped).
+    room: u32,
+    crop: image::RgbaImage,
+}
+
+#[test]
+fn no_text_is_crossed_by_a_stroke_at_three_sizes() {
+    let mut renderer = FigureRenderer::headless().expect("an adapter (llvmpipe or lavapipe)");
+    let samples = renderer.gpu.default_sample_count();
+    let mut failures = Vec::new();
+    let mut rooms: Vec<Room> = Vec::new();
+    let mut checked = 0;
+    for (size, scale) in [([400, 300], 1.0), ([800, 600], 1.0), ([1600, 1200], 1.0)] {
+        for (name, params) in figures() {
+            let figure = format!("{name} {}×{}", size[0], size[1]);
+            let scene = scene_for(&params, size, scale, true);
+            let bare = renderer
+                .render_scene(scene.clone(), size, scale, samples, false)
+                .unwrap()
+                .image;
+            let under = renderer
+                .render_scene(background_of(&scene), size, scale, samples, false)
+                .unwrap()
+                .image;
+            let labelled = renderer
+                .render_scene(scene.clone(), size, scale, samples, true)
+                .unwrap()
+                .image;
+            let annotations =
+                Annotations::new(&scene, &params.camera, size[0], size[1], f64::from(scale));
+            let ink = |x: u32, y: u32| {
+                let (a, b) = (bare.get_pixel(x, y), under.get_pixel(x, y));
+                a.0.iter().zip(b.0).any(|(p, q)| p.abs_diff(q) > INK)
+            };
+            // The check sees strokes: a box of a label's size on the origin, where the axes
+            // meet, holds their ink.
+            let origin = annotations.points["origin"].pixel;
+            let probe = (origin[1] as u32 - 6..origin[1] as u32 + 6)
+                .flat_map(|y| (origin[0] as u32 - 20..origin[0] as u32 + 20).map(move |x| (x, y)))
+                .filter(|&(x, y)| ink(x, y))
+                .count();
+            assert!(
+                probe > 20,
+                "{figure}: the axes' ink at the origin: {probe} pixels"
+            );
+            for label in &annotations.labels {
+                checked += 1;
+                let [x0, y0, x1, y1] = label.bounds;
+                let what = format!(
+                    "{figure}: {} '{}' at {:?}",
+                    label.kind, label.text, label.bounds
+                );
+                if x0 < 0.0 || y0 < 0.0 || x1 > f64::from(size[0]) || y1 > f64::from(size[1]) {
+                    failures.push(format!("{what} leaves the picture"));
+                    continue;
+                }
+                let (x0, y0) = (x0.floor() as u32, y0.floor() as u32);
+                let (x1, y1) = (
+                    (x1.ceil() as u32).min(size[0]),
+                    (y1.ceil() as u32).min(size[1]),
+                );
+                let crossed = (y0..y1)
+                    .flat_map(|y| (x0..x1).map(move |x| (x, y)))
+                    .filter(|&(x, y)| ink(x, y))
+                    .count();
+                if crossed > 0 {
+                    failures.push(format!("{what}: {crossed} pixels of stroke under it"));
+                }
+                let room = (0..12u32)
+                    .find(|&r| {
+                        let (a0, b0) = (x0.saturating_sub(r), y0.saturating_sub(r));
+                        let (a1, b1) = ((x1 + r).min(size[0]), (y1 + r).min(size[1]));
+                        (b0..b1).any(|y| (a0..a1).any(|x| ink(x, y)))
+                    })
+                    .unwrap_or(12);
+                if label.kind == "label" {
+                    let pad = 16;
+                    let (cx, cy) = (x0.saturating_sub(pad), y0.saturating_sub(pad));
+                    let cw = ((x1 + pad).min(size[0]) - cx).max(1);
+                    let ch = ((y1 + pad).min(size[1]) - cy).max(1);
+                    let crop = image::imageops::crop_imm(&labelled, cx, cy, cw, ch).to_image();
+                    rooms.push(Room {
+                        figure: figure.clone(),
+                        text: label.text.clone(),
+                        room,
+                        crop,
+                    });
+                }
+            }
+        }
+    }
+    rooms.sort_by_key(|r| r.room);
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/target/tmp/label-room");
+    std::fs::create_dir_all(dir).unwrap();
+    for (i, room) in rooms.iter().take(5).enumerate() {
+        eprintln!(
+            "least room {}: {} '{}': {} px to the nearest stroke",
+            i + 1,
+            room.figure,
+            room.text,
+            room.room
+        );
+        let scaled = image::imageops::resize(
+            &room.crop,
+            room.crop.width() * 3,
+            room.crop.height() * 3,
+            image::imageops::FilterType::Nearest,
+        );
+        scaled.save(format!("{dir}/{}.png", i + 1)).unwrap();
+    }
+    eprintln!("{checked} texts checked, {} crossed", failures.len());
+    assert!(checked > 300, "{checked}");
+    assert!(failures.is_empty(), "{failures:#?}");
+}
