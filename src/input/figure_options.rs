@@ -40,7 +40,7 @@ pub struct FigureOptions {
     /// Orthographic projection instead of perspective (--fov and --distance still set how much it frames)
     #[arg(long, num_args = 0..=1, default_missing_value = "true", value_name = "BOOL")]
     pub ortho: Option<bool>,
-    /// Show only these elements (comma-separated): sphere, grid, axes, frame, pole, q, path, spin, euler-axis, gimbal, interpolation, labels [default: all but gimbal and interpolation]
+    /// Show only these elements (comma-separated): sphere, grid, axes, frame, pole, q, path, spin, euler-axis, frame-c, gimbal, interpolation, legend, labels [default: all but frame-c, gimbal, interpolation and legend]
     #[arg(long, value_name = "LIST")]
     #[serde(default, deserialize_with = "list_or_string")]
     pub show: Option<String>,

@@ -22,7 +22,9 @@ pub use rotation::{Axis, MatrixError, ValidatedRotation};
 /// than about this much, so rebuilds stay at the level of rounding.
 pub const SINGULAR_TOLERANCE: f64 = 1e-15;
 
-/// Wraps an angle into `[0, 2π)`, never returning `2π` itself or `-0.0`.
+/// Wraps an angle into `[0, 2π)`, never returning `-0.0`, `2π` itself or an angle within
+/// rounding of it (a few units in the last place): those are 0, so that a φ of −1e−16 that
+/// rounding left in atan2 is printed as 0°, not 360.000000°.
 pub fn wrap_full_turn(angle: f64) -> f64 {
     use std::f64::consts::TAU;
     // Most angles are within a turn of the range: a branch, not a floating remainder.
@@ -31,7 +33,7 @@ pub fn wrap_full_turn(angle: f64) -> f64 {
         a if (-TAU..0.0).contains(&a) => a + TAU,
         a => a.rem_euclid(TAU),
     };
-    if wrapped >= std::f64::consts::TAU {
+    if wrapped >= std::f64::consts::TAU * (1.0 - 4.0 * f64::EPSILON) {
         0.0
     } else {
         wrapped + 0.0
@@ -73,6 +75,11 @@ mod tests {
         assert_eq!(wrap_full_turn(-0.0).to_bits(), 0.0f64.to_bits());
         assert!((wrap_full_turn(-1.0) - (TAU - 1.0)).abs() < 1e-15);
         assert_eq!(wrap_full_turn(TAU), 0.0);
+        // One unit in the last place below a turn (what atan2 leaves for −0 and a tiny
+        // negative entry) is a turn, that is 0.
+        assert_eq!(wrap_full_turn(TAU - TAU * f64::EPSILON), 0.0);
+        assert_eq!(wrap_full_turn(-1e-16), 0.0);
+        assert!(wrap_full_turn(-1e-9) > TAU - 2e-9);
         assert!((wrap_full_turn(7.0) - (7.0 - TAU)).abs() < 1e-15);
     }
 

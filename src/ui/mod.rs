@@ -9,6 +9,7 @@ pub mod presenter;
 pub mod readouts;
 pub mod reproduce;
 pub mod rotation_editor;
+pub mod view_words;
 
 pub use animation::AnimationState;
 pub use rotation_editor::{InputMode, RotationEditor};
@@ -292,8 +293,12 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
 }
 
 /// The keyboard shortcuts, for the help overlay.
-pub const SHORTCUTS: [(&str, &str); 14] = [
+pub const SHORTCUTS: [(&str, &str); 15] = [
     ("Space", "play / pause the animation"),
+    (
+        "Comma, Period",
+        "step the animation back / on by a twelfth of its run",
+    ),
     ("P", "presenter mode: full screen, larger, dark"),
     ("F11", "full screen"),
     ("Tab", "hide or show the panel"),
