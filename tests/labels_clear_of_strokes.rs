@@ -1,5 +1,5 @@
 //! No text of a figure is crossed by a stroke: every figure of the lecture's scene file, every
-//! lesson step's still figure, and the gimbal and interpolation figures, at 400×300, 800×600
+//! lesson step's still figure, the gimbal and interpolation figures and two with the legend, at 400×300, 800×600
 //! and 1600×1200, are rendered without their texts, and inside the box of each text (the
 //! annotations' `labels`) that picture holds no pixel of any stroke, arrowhead or marker: only
 //! the sphere and its faint grid may lie there (the equator counts as a stroke). Every box
@@ -39,6 +39,16 @@ fn figures() -> Vec<(String, Params)> {
     out.push((
         "gimbal".into(),
         options(|o| o.show = Some("sphere,axes,frame,gimbal,labels".into())),
+    ));
+    out.push((
+        "legend".into(),
+        options(|o| {
+            o.show = Some("sphere,grid,axes,frame,pole,q,path,spin,euler-axis,labels,legend".into())
+        }),
+    ));
+    out.push((
+        "gimbal-legend".into(),
+        options(|o| o.show = Some("sphere,axes,frame,gimbal,labels,legend".into())),
     ));
     out.push((
         "interpolation".into(),

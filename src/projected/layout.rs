@@ -15,39 +15,48 @@ pub const CAPTION_SIZE: f64 = 14.0;
 pub(crate) const CAPTION_MARGIN: [f64; 2] = [14.0, 12.0];
 const CAPTION_LINE: f64 = 20.0;
 
-/// The captions (the scene's notes) as lines in the top-left corner, each fitting a picture
-/// `width` points wide: broken after a clause (`:`, `;`, `,`) where one fits, so that
-/// formulas stay whole, else at spaces. Every line with its top-left corner, in points.
-pub fn caption_lines(notes: &[String], width: f64) -> Vec<(String, [f64; 2])> {
+/// `text` in lines that fit `room` points at `size`: broken after a clause (`:`, `;`, `,`)
+/// where one fits, so that formulas stay whole, else at spaces.
+fn broken(text: &str, size: f64, room: f64) -> Vec<String> {
     let metrics = FontMetrics::get();
-    let room = (width - 2.0 * CAPTION_MARGIN[0]).max(CAPTION_SIZE * 8.0);
-    let fits = |line: &str| metrics.width(line, CAPTION_SIZE) <= room;
+    let fits = |line: &str| metrics.width(line, size) <= room;
     let mut lines: Vec<String> = Vec::new();
-    for note in notes {
-        let mut line = String::new();
-        for clause in clauses(note) {
-            let longer = join(&line, clause);
-            if fits(&longer) {
+    let mut line = String::new();
+    for clause in clauses(text) {
+        let longer = join(&line, clause);
+        if fits(&longer) {
+            line = longer;
+            continue;
+        }
+        if !line.is_empty() {
+            lines.push(std::mem::take(&mut line));
+        }
+        // A clause too long for a line of its own is broken at spaces.
+        for word in clause.split(' ') {
+            let longer = join(&line, word);
+            if fits(&longer) || line.is_empty() {
                 line = longer;
-                continue;
-            }
-            if !line.is_empty() {
-                lines.push(std::mem::take(&mut line));
-            }
-            // A clause too long for a line of its own is broken at spaces.
-            for word in clause.split(' ') {
-                let longer = join(&line, word);
-                if fits(&longer) || line.is_empty() {
-                    line = longer;
-                } else {
-                    lines.push(std::mem::replace(&mut line, word.to_string()));
-                }
+            } else {
+                lines.push(std::mem::replace(&mut line, word.to_string()));
             }
         }
-        lines.push(line);
     }
+    lines.push(line);
     lines
-        .into_iter()
+}
+
+/// The room a line of text has across a picture `width` points wide, inside the margins.
+fn line_room(width: f64, size: f64) -> f64 {
+    (width - 2.0 * CAPTION_MARGIN[0]).max(size * 8.0)
+}
+
+/// The captions (the scene's notes) as lines in the top-left corner, each fitting a picture
+/// `width` points wide (`broken`). Every line with its top-left corner, in points.
+pub fn caption_lines(notes: &[String], width: f64) -> Vec<(String, [f64; 2])> {
+    let room = line_room(width, CAPTION_SIZE);
+    notes
+        .iter()
+        .flat_map(|note| broken(note, CAPTION_SIZE, room))
         .enumerate()
         .map(|(i, line)| {
             let top = CAPTION_MARGIN[1] + CAPTION_LINE * i as f64;
@@ -56,9 +65,29 @@ pub fn caption_lines(notes: &[String], width: f64) -> Vec<(String, [f64; 2])> {
         .collect()
 }
 
+/// The legend's entries as lines that fit a picture `width` points wide, each with the
+/// index of its entry (whose colour it takes).
+pub fn legend_lines(entries: &[&str], width: f64) -> Vec<(String, usize)> {
+    let room = line_room(width, LEGEND_SIZE);
+    entries
+        .iter()
+        .enumerate()
+        .flat_map(|(i, entry)| {
+            broken(entry, LEGEND_SIZE, room)
+                .into_iter()
+                .map(move |l| (l, i))
+        })
+        .collect()
+}
+
+/// The height of `lines` legend lines, in points.
+pub fn legend_height(lines: usize) -> f64 {
+    LEGEND_SIZE * 1.2 + LEGEND_LINE * lines.saturating_sub(1) as f64
+}
+
 /// How much of a picture `size` points large the captions of `notes` take from its top, as
 /// a fraction of its height: their lines, their margin and a gap below, so that a still
-/// figure can leave them room (`Scene::leave_room_above`). 0 without captions.
+/// figure can leave them room (`Scene::leave_room`). 0 without captions.
 pub fn caption_room(notes: &[String], size: [f64; 2]) -> f64 {
     let lines = caption_lines(notes, size[0]);
     let Some((_, [_, last_top])) = lines.last() else {
@@ -68,11 +97,53 @@ pub fn caption_room(notes: &[String], size: [f64; 2]) -> f64 {
     (last_top + CAPTION_SIZE * 1.25 + gap) / size[1]
 }
 
+/// How much the legend of `entries` takes from the bottom of a picture `size` points large,
+/// as a fraction of its height (its lines, its margin and a gap above). 0 without one.
+pub fn legend_room(entries: &[&str], size: [f64; 2]) -> f64 {
+    let lines = legend_lines(entries, size[0]).len();
+    if lines == 0 {
+        return 0.0;
+    }
+    (legend_height(lines) + 2.0 * CAPTION_MARGIN[1]) / size[1]
+}
+
 /// Shrinks a still figure of `pixels` at `scale` pixels per point so that its captions
-/// have the top band to themselves (the PNG and the vector formats call this alike).
+/// have the top band and its legend the bottom band to themselves (the PNG and the vector
+/// formats call this alike). The legend takes first what the figure leaves free below it.
 pub fn make_room_for_captions(scene: &mut Scene, pixels: [u32; 2], scale: f32) {
     let size = pixels.map(|side| f64::from(side) / f64::from(scale));
-    scene.leave_room_above(caption_room(&scene.notes, size));
+    scene.leave_room(caption_room(&scene.notes, size), 0.0);
+    let entries: Vec<&str> = scene.legend.iter().map(|e| e.text.as_str()).collect();
+    let legend = legend_room(&entries, size);
+    if legend > 0.0 {
+        let free = free_below(scene, size);
+        if legend > free {
+            scene.leave_room(0.0, (legend - free) / (1.0 - free));
+        }
+    }
+}
+
+/// A label's room below its anchor, in points, when working out what a figure leaves free.
+const LABEL_ROOM: f64 = 22.0;
+
+/// The fraction of a picture `size` points large that lies below everything `scene` draws
+/// (its labels given a line's room below their anchors).
+fn free_below(scene: &Scene, size: [f64; 2]) -> f64 {
+    let y = |p: glam::DVec3| pixel_of(&scene.clip_from_world, p, size[0], size[1]).map(|[_, y]| y);
+    let drawn = scene
+        .lines
+        .iter()
+        .flat_map(|l| l.points.iter().copied())
+        .chain(scene.cones.iter().flat_map(|c| [c.base, c.apex]))
+        .chain(scene.markers.iter().map(|m| m.position))
+        .filter_map(y);
+    let labels = scene
+        .labels
+        .iter()
+        .filter_map(|l| y(l.anchor))
+        .map(|y| y + LABEL_ROOM);
+    let lowest = drawn.chain(labels).fold(0.0, f64::max);
+    ((size[1] - lowest) / size[1]).clamp(0.0, 1.0)
 }
 
 /// The legend's text size and line spacing, in points.

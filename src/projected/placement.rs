@@ -68,18 +68,20 @@ pub fn place_texts(scene: &Scene, frame: Frame2d) -> Vec<PlacedText> {
         });
     }
     let captions: Vec<Rect> = out.iter().map(|t| t.rect).collect();
-    let texts: Vec<&str> = scene.legend.iter().map(|e| e.text.as_str()).collect();
-    for (index, corner) in legend_corners(&texts, frame, &obstacles, &captions)
-        .into_iter()
-        .enumerate()
+    let entries: Vec<&str> = scene.legend.iter().map(|e| e.text.as_str()).collect();
+    let lines = layout::legend_lines(&entries, size_points[0]);
+    let texts: Vec<&str> = lines.iter().map(|(line, _)| line.as_str()).collect();
+    for ((line, entry), corner) in lines
+        .iter()
+        .zip(legend_corners(&texts, frame, &obstacles, &captions))
     {
-        let extent = text_extent(texts[index], LEGEND_SIZE).map(|s| s * unit);
+        let extent = text_extent(line, LEGEND_SIZE).map(|s| s * unit);
         out.push(PlacedText {
             role: Role::Legend,
-            index,
+            index: *entry,
             rect: Rect::from_min_size(corner, extent),
             size: LEGEND_SIZE,
-            text: texts[index].to_string(),
+            text: line.clone(),
             leader: None,
         });
     }
@@ -269,7 +271,7 @@ fn legend_corners(
     }
     let unit = frame.units_per_point;
     let line = layout::LEGEND_LINE * unit;
-    let height = layout::LEGEND_SIZE * 1.2 * unit + line * (texts.len() - 1) as f64;
+    let height = layout::legend_height(texts.len()) * unit;
     let width = texts
         .iter()
         .map(|t| text_extent(t, LEGEND_SIZE)[0] * unit)

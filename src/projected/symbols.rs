@@ -17,6 +17,11 @@ fn is_word_letter(c: char) -> bool {
     c.is_alphabetic() && !('\u{1D2C}'..='\u{1D6A}').contains(&c) && !is_subscript_letter(c)
 }
 
+/// Words that never follow the article "a": a lone "a" or "A" before them is a symbol.
+const NOT_AFTER_AN_ARTICLE: [&str; 12] = [
+    "to", "and", "or", "is", "are", "then", "by", "of", "in", "with", "as", "on",
+];
+
 /// `text` cut into runs, each with whether it is set in italic. In `prose` (captions, the
 /// legend) an "a" or "A" before a word is the article, upright; elsewhere a lone letter is
 /// a symbol.
@@ -42,10 +47,19 @@ pub fn italic_runs(text: &str, prose: bool) -> Vec<(&str, bool)> {
         }
         let word: String = chars[start..i].iter().map(|(_, c)| *c).collect();
         let lone = i - start == 1;
+        // An article comes before its noun, never before a preposition or a verb: the "A"
+        // of "from A to B" is the point.
+        let next: String = chars
+            .iter()
+            .skip(i + 1)
+            .map(|(_, c)| *c)
+            .take_while(|c| c.is_alphabetic())
+            .collect();
         let article = prose
             && (word == "a" || word == "A")
             && chars.get(i).is_some_and(|(_, c)| *c == ' ')
-            && chars.get(i + 1).is_some_and(|(_, c)| c.is_alphabetic());
+            && !next.is_empty()
+            && !NOT_AFTER_AN_ARTICLE.contains(&next.as_str());
         if lone && !article {
             styles[start] = true;
             while i < chars.len() && is_subscript_letter(chars[i].1) {
@@ -106,6 +120,10 @@ mod tests {
             "the inner ring's axis, Euler’s <k>"
         );
         assert_eq!(italic("n′ and o'", false), "<n>′ and <o>'");
+        assert_eq!(
+            italic("From A to B, a slerp and a ZYX path", true),
+            "From <A> to <B>, a slerp and a ZYX path"
+        );
         assert_eq!(
             italic("x's point, C's axis", true),
             "<x>'s point, <C>'s axis"

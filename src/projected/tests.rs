@@ -243,7 +243,7 @@ fn room_for_captions_shrinks_the_picture_towards_its_bottom_middle() {
     let before: Vec<_> = [DVec3::Z, DVec3::X, DVec3::new(0.3, -0.5, 0.8)]
         .map(|p| pixel_of(&scene.clip_from_world, p, 800.0, 600.0).unwrap())
         .to_vec();
-    scene.leave_room_above(0.25);
+    scene.leave_room(0.25, 0.0);
     for (p, [x, y]) in [DVec3::Z, DVec3::X, DVec3::new(0.3, -0.5, 0.8)]
         .into_iter()
         .zip(before)

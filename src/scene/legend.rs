@@ -12,7 +12,12 @@ pub fn legend(show: ElementSet, construction: Construction, theme: &Theme) -> Ve
     if !show.contains(Element::Legend) || !show.contains(Element::Labels) {
         return Vec::new();
     }
-    let entry = |text: String, color| LegendEntry { text, color };
+    // In the tones labels take, which read on the background (the raw hues of θ and ψ do
+    // not, on white).
+    let entry = |text: String, color| LegendEntry {
+        text,
+        color: theme.text_tone(color),
+    };
     let mut out = Vec::new();
     if show.contains(Element::Axes) {
         out.push(entry("x, y, z: the fixed base frame".into(), theme.ink));

@@ -123,22 +123,23 @@ pub struct LegendEntry {
 }
 
 impl Scene {
-    /// Shrinks the picture about its bottom middle so that its top `fraction` of the height
-    /// (at most 0.4) is left free, for the captions. A transform after the projection, so
-    /// every format and every label (all placed through `clip_from_world`) moves with it.
-    pub fn leave_room_above(&mut self, fraction: f64) {
-        let b = fraction.clamp(0.0, 0.4);
-        if b == 0.0 {
+    /// Shrinks the picture so that its top `above` and its bottom `below` of the height (each
+    /// at most 0.4) are left free, for the captions and the legend. A transform after the
+    /// projection, so every format and every label (all placed through `clip_from_world`)
+    /// moves with it.
+    pub fn leave_room(&mut self, above: f64, below: f64) {
+        let (above, below) = (above.clamp(0.0, 0.4), below.clamp(0.0, 0.4));
+        if above + below == 0.0 {
             return;
         }
-        let s = 1.0 - b;
-        // Clip x and y shrink by s; y then moves down by b (in units of w), so the view's
-        // bottom edge stays and its top comes down to 1 - 2b.
+        let s = 1.0 - above - below;
+        // Clip x and y shrink by s; y then moves by (below − above) (in units of w), so the
+        // view's top edge comes down to 1 − 2·above and its bottom edge up to −1 + 2·below.
         let shrink = DMat4::from_cols(
             glam::DVec4::new(s, 0.0, 0.0, 0.0),
             glam::DVec4::new(0.0, s, 0.0, 0.0),
             glam::DVec4::new(0.0, 0.0, 1.0, 0.0),
-            glam::DVec4::new(0.0, -b, 0.0, 1.0),
+            glam::DVec4::new(0.0, below - above, 0.0, 1.0),
         );
         self.clip_from_world = shrink * self.clip_from_world;
     }

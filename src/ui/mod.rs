@@ -9,7 +9,6 @@ pub mod presenter;
 pub mod readouts;
 pub mod reproduce;
 pub mod rotation_editor;
-pub mod view_words;
 
 pub use animation::AnimationState;
 pub use rotation_editor::{InputMode, RotationEditor};
