@@ -3,6 +3,9 @@
 //! (egui's AccessKit tree, read through egui_kittest), and the sliders carry their values with
 //! their units.
 
+mod common;
+
+use common::CONTROLS;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{By, NodeT, Queryable};
@@ -11,17 +14,6 @@ use eulerlab::practice::Kind;
 use eulerlab::scene::Params;
 use eulerlab::ui::practice::PracticeState;
 use eulerlab::ui::{PanelState, panel};
-
-/// The roles of the controls a student operates.
-const CONTROLS: [Role; 7] = [
-    Role::Button,
-    Role::Slider,
-    Role::TextInput,
-    Role::CheckBox,
-    Role::ComboBox,
-    Role::SpinButton,
-    Role::RadioButton,
-];
 
 fn harness(state: PanelState) -> Harness<'static, PanelState> {
     let mut harness = Harness::builder()

@@ -1,18 +1,23 @@
 //! No text of a figure is crossed by a stroke: every figure of the lecture's scene file, every
-//! lesson step's still figure, the gimbal and interpolation figures and two with the legend, at 400×300, 800×600
+//! lesson step's still figure, the gimbal and interpolation figures and two with the legend and practice's ghost frame, at 400×300, 800×600
 //! and 1600×1200, are rendered without their texts, and inside the box of each text (the
 //! annotations' `labels`) that picture holds no pixel of any stroke, arrowhead or marker: only
 //! the sphere and its faint grid may lie there (the equator counts as a stroke). Every box
-//! lies inside the picture. The five labels with the least room around them are printed and
-//! kept as crops in target/tmp/label-room/ for a look.
+//! lies inside the picture, and every text keeps WCAG AA's 4.5:1 against what lies under it
+//! (its halo over the label-free picture), labels behind the sphere included. The five
+//! labels with the least room around them are printed and kept as crops in
+//! target/tmp/label-room/ for a look.
 
 use eulerlab::export::annotations::Annotations;
 use eulerlab::input::figure_options::FigureOptions;
 use eulerlab::input::scene_file::SceneFile;
 use eulerlab::lesson::Lesson;
+use eulerlab::projected::obstacles::Frame2d;
+use eulerlab::projected::placement::{Role, place_texts};
 use eulerlab::render::FigureRenderer;
 use eulerlab::render::view3d::scene_for;
-use eulerlab::scene::{Element, Params, Scene};
+use eulerlab::scene::palette::{contrast_ratio, over_srgb, srgb8};
+use eulerlab::scene::{Element, Params, Rgba, Scene};
 
 /// A pixel differs from the background picture by more than this in some channel: ink.
 const INK: u8 = 40;
@@ -50,6 +55,11 @@ fn figures() -> Vec<(String, Params)> {
         "gimbal-legend".into(),
         options(|o| o.show = Some("sphere,axes,frame,gimbal,labels,legend".into())),
     ));
+    let practice = Params {
+        ghost: Some(glam::DMat3::from_rotation_z(1.2) * glam::DMat3::from_rotation_x(0.7)),
+        ..Params::default()
+    };
+    out.push(("practice-ghost".into(), practice));
     out.push((
         "interpolation".into(),
         options(|o| {
@@ -73,6 +83,35 @@ fn background_of(scene: &Scene) -> Scene {
     bare
 }
 
+fn rgb(c: Rgba) -> [u8; 3] {
+    let [r, g, b, _] = srgb8(c);
+    [r, g, b]
+}
+
+/// The texts' colours and opacities, in `place_texts`' order (the annotations' order).
+fn text_looks(scene: &Scene, size: [u32; 2], scale: f32) -> Vec<([u8; 3], f32)> {
+    let frame = Frame2d {
+        origin: [0.0, 0.0],
+        size: size.map(f64::from),
+        units_per_point: f64::from(scale),
+    };
+    place_texts(scene, frame)
+        .iter()
+        .map(|t| match t.role {
+            Role::Caption => (rgb(scene.text_color), 1.0),
+            Role::Legend => (rgb(scene.legend[t.index].color), 1.0),
+            Role::Label => {
+                let label = &scene.labels[t.index];
+                (rgb(label.color), scene.label_alpha(label) * label.color[3])
+            }
+        })
+        .collect()
+}
+
+/// The halo's opacity under a text of opacity `alpha` (the PNG's 0.9, the vector
+/// formats' 0.85: the lesser).
+const HALO_OPACITY: f32 = 0.85;
+
 struct Room {
     figure: String,
     text: String,
@@ -88,6 +127,7 @@ fn no_text_is_crossed_by_a_stroke_at_three_sizes() {
     let mut failures = Vec::new();
     let mut rooms: Vec<Room> = Vec::new();
     let mut checked = 0;
+    let mut least_contrast = (f64::INFINITY, String::new());
     for (size, scale) in [([400, 300], 1.0), ([800, 600], 1.0), ([1600, 1200], 1.0)] {
         for (name, params) in figures() {
             let figure = format!("{name} {}×{}", size[0], size[1]);
@@ -106,6 +146,9 @@ fn no_text_is_crossed_by_a_stroke_at_three_sizes() {
                 .image;
             let annotations =
                 Annotations::new(&scene, &params.camera, size[0], size[1], f64::from(scale));
+            let looks = text_looks(&scene, size, scale);
+            assert_eq!(looks.len(), annotations.labels.len(), "{figure}");
+            let halo = rgb(scene.halo_color());
             let ink = |x: u32, y: u32| {
                 let (a, b) = (bare.get_pixel(x, y), under.get_pixel(x, y));
                 a.0.iter().zip(b.0).any(|(p, q)| p.abs_diff(q) > INK)
@@ -121,7 +164,7 @@ fn no_text_is_crossed_by_a_stroke_at_three_sizes() {
                 probe > 20,
                 "{figure}: the axes' ink at the origin: {probe} pixels"
             );
-            for label in &annotations.labels {
+            for (label, &(color, alpha)) in annotations.labels.iter().zip(&looks) {
                 checked += 1;
                 let [x0, y0, x1, y1] = label.bounds;
                 let what = format!(
@@ -143,6 +186,20 @@ fn no_text_is_crossed_by_a_stroke_at_three_sizes() {
                     .count();
                 if crossed > 0 {
                     failures.push(format!("{what}: {crossed} pixels of stroke under it"));
+                }
+                let contrast = (y0..y1)
+                    .flat_map(|y| (x0..x1).map(move |x| (x, y)))
+                    .map(|(x, y)| {
+                        let [r, g, b, _] = bare.get_pixel(x, y).0;
+                        let under = over_srgb(halo, HALO_OPACITY * alpha, [r, g, b]);
+                        contrast_ratio(over_srgb(color, alpha, under), under)
+                    })
+                    .fold(f64::INFINITY, f64::min);
+                if contrast < least_contrast.0 {
+                    least_contrast = (contrast, what.clone());
+                }
+                if contrast < 4.5 {
+                    failures.push(format!("{what}: contrast {contrast:.2}:1"));
                 }
                 let room = (0..12u32)
                     .find(|&r| {
@@ -186,7 +243,12 @@ fn no_text_is_crossed_by_a_stroke_at_three_sizes() {
         );
         scaled.save(format!("{dir}/{}.png", i + 1)).unwrap();
     }
-    eprintln!("{checked} texts checked, {} crossed", failures.len());
+    eprintln!(
+        "{checked} texts checked; the least contrast {:.2}:1 ({}); {} failures",
+        least_contrast.0,
+        least_contrast.1,
+        failures.len()
+    );
     assert!(checked > 300, "{checked}");
     assert!(failures.is_empty(), "{failures:#?}");
 }

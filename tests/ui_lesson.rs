@@ -171,7 +171,7 @@ fn the_rotation_changes_inside_a_step_and_comes_back_after_a_special_one() {
 }
 
 #[test]
-fn presenter_mode_scales_up_goes_dark_and_tab_hides_the_panel() {
+fn presenter_mode_scales_up_goes_dark_and_f9_hides_the_panel() {
     use eulerlab::ui::lesson::LESSON_TEXT_SIZE;
     let mut harness = harness(0);
     harness.key_press(egui::Key::P);
@@ -211,12 +211,9 @@ fn presenter_mode_scales_up_goes_dark_and_tab_hides_the_panel() {
     harness.key_press(egui::Key::PageDown);
     harness.run();
     assert_eq!(harness.state().presenter.ui_scale, presenter.ui_scale);
-    harness.key_press(egui::Key::Tab);
+    harness.key_press(egui::Key::F9);
     harness.run();
-    assert!(
-        harness.state().presenter.panel_hidden,
-        "Tab hides the panel"
-    );
+    assert!(harness.state().presenter.panel_hidden, "F9 hides the panel");
     harness.key_press(egui::Key::F11);
     harness.run();
     assert!(

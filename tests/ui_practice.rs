@@ -181,7 +181,7 @@ fn bad_typed_input_names_the_field_and_reveal_gives_the_answer() {
         "Q shown"
     );
     let mut harness = harness_read_matrix_bad();
-    assert!(shows(&harness, "θₖ: expected 1 numbers"));
+    assert!(shows(&harness, "θₖ: expected 1 number ("));
     harness.run();
 }
 

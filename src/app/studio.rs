@@ -1,6 +1,10 @@
 //! One frame of the window, independent of the window: the egui pass (panel, 3D view, help,
 //! shortcuts) and its painting onto any texture view. The window paints it onto its surface;
 //! the frame benchmark and the window screenshot onto offscreen textures.
+//!
+//! For a screen reader the studio keeps what the last change of the rotation did (a slider
+//! moved, a key pressed, an assistive technology's value set) in a polite live region, and
+//! the view describes itself (`ViewPane`).
 
 use super::view_input::{shortcuts, view_area_input};
 use super::view_pane::ViewPane;
@@ -9,6 +13,7 @@ use crate::figure_format::OutputFormat;
 use crate::input::figure_options::{FigureOptions, FigureSpec, parse_size};
 use crate::render::egui_painter::{EguiPainter, Screen};
 use crate::render::{FigureRenderer, GpuContext};
+use crate::ui::view_words::{announce, change_words};
 use crate::ui::{PanelState, help_window, panel};
 use std::path::PathBuf;
 
@@ -67,6 +72,47 @@ pub struct Studio {
     last_time: Option<f64>,
     /// Where the screenshot button writes (the current directory by default).
     pub screenshot_dir: PathBuf,
+    /// What the last change of the rotation did, in words ("θ = 46°; Q moves to (0.62, 0.36,
+    /// 0.69)"): the live region's text.
+    pub change: Option<String>,
+}
+
+/// The window's fonts and looks, light (the default) and dark (presenter mode's), on `ctx`:
+/// shared with the tests that measure what the panel paints.
+pub fn set_up_style(ctx: &egui::Context) {
+    crate::render::fonts::install(ctx);
+    ctx.set_theme(egui::Theme::Light);
+    // The interface scale is the presenter's (Ctrl+= and so on, in view_input).
+    ctx.options_mut(|o| o.zoom_with_keyboard = false);
+    for theme in [egui::Theme::Light, egui::Theme::Dark] {
+        ctx.style_mut_of(theme, |style| {
+            for font in style.text_styles.values_mut() {
+                font.size *= 1.1;
+            }
+        });
+    }
+    // Every text keeps WCAG AA's 4.5:1 (tests/contrast.rs): egui's weak grey (hints, the
+    // fields' examples) is 2.9:1 on its light panel, a disabled button's text (the first
+    // step's Previous, which says there is none before) 2.6:1, its error red 4.0:1 on light
+    // and 4.3:1 on dark, its warning orange (practice's "not yet") 2.8:1 on light.
+    for theme in [egui::Theme::Light, egui::Theme::Dark] {
+        ctx.style_mut_of(theme, |style| {
+            let visuals = &mut style.visuals;
+            visuals.disabled_alpha = 0.85;
+            if theme == egui::Theme::Light {
+                visuals.weak_text_color = Some(egui::Color32::from_gray(100));
+                visuals.error_fg_color = egui::Color32::from_rgb(190, 0, 0);
+                visuals.warn_fg_color = egui::Color32::from_rgb(165, 70, 0);
+            } else {
+                visuals.error_fg_color = egui::Color32::from_rgb(255, 120, 120);
+            }
+        });
+    }
+    // The dark theme is presenter mode's: near-white text, not egui's grey, for contrast
+    // on a projector.
+    ctx.style_mut_of(egui::Theme::Dark, |style| {
+        style.visuals.override_text_color = Some(egui::Color32::from_gray(236));
+    });
 }
 
 impl Studio {
@@ -76,22 +122,7 @@ impl Studio {
         let egui_painter = EguiPainter::new(&gpu.device, output_format);
         let pane = ViewPane::new(&gpu, output_format, gpu.default_sample_count());
         let ctx = egui::Context::default();
-        crate::render::fonts::install(&ctx);
-        ctx.set_theme(egui::Theme::Light);
-        // The interface scale is the presenter's (Ctrl+= and so on, in view_input).
-        ctx.options_mut(|o| o.zoom_with_keyboard = false);
-        for theme in [egui::Theme::Light, egui::Theme::Dark] {
-            ctx.style_mut_of(theme, |style| {
-                for font in style.text_styles.values_mut() {
-                    font.size *= 1.1;
-                }
-            });
-        }
-        // The dark theme is presenter mode's: near-white text, not egui's grey, for contrast
-        // on a projector.
-        ctx.style_mut_of(egui::Theme::Dark, |style| {
-            style.visuals.override_text_color = Some(egui::Color32::from_gray(236));
-        });
+        set_up_style(&ctx);
         Studio {
             state,
             ctx,
@@ -100,6 +131,7 @@ impl Studio {
             pane,
             last_time: None,
             screenshot_dir: PathBuf::from("."),
+            change: None,
         }
     }
 
@@ -123,9 +155,10 @@ impl Studio {
         if self.ctx.theme() != theme {
             self.ctx.set_theme(theme);
         }
-        let (state, pane) = (&mut self.state, &mut self.pane);
+        let (state, pane, change) = (&mut self.state, &mut self.pane, &mut self.change);
         let mut quit = false;
         let output = self.ctx.run_ui(raw_input, |ui| {
+            let before = state.params;
             if !state.presenter.panel_hidden {
                 // Presenter mode's panel has its own width, in its larger points: about two
                 // fifths of a 1280-pixel screen at the presenter's scale.
@@ -148,6 +181,13 @@ impl Studio {
             let ctx = ui.ctx().clone();
             help_window(&ctx, &mut state.show_help);
             quit |= shortcuts(state, &ctx).quit;
+            // After the keys, so that the region says this frame's change in this frame.
+            if let Some(words) = change_words(&before, &state.params) {
+                *change = Some(words);
+            }
+            if let Some(text) = change.as_deref() {
+                announce(&ctx, text);
+            }
         });
         if std::mem::take(&mut self.state.screenshot_requested) {
             self.state.status = Some(match self.screenshot() {
@@ -182,6 +222,11 @@ impl Studio {
             quit,
             fullscreen: self.state.presenter.fullscreen,
         }
+    }
+
+    /// The 3D view in words, as its accessible description says it (after a frame).
+    pub fn view_description(&self) -> Option<&crate::scene::describe::Description> {
+        self.pane.description()
     }
 
     /// Paints a frame onto `target` (a texture of the output format and the frame's size,

@@ -7,6 +7,22 @@ use crate::ui::PanelState;
 /// Degrees of orbit per point of drag.
 const ORBIT_DEG_PER_POINT: f64 = 0.4;
 
+/// Degrees the camera turns for each Shift+arrow press.
+pub const ORBIT_KEY_DEG: f64 = 5.0;
+
+/// Shift+Left / Right turns the camera about z, Shift+Up / Down raises and lowers it, by
+/// `ORBIT_KEY_DEG` a press: the view orbited without a mouse.
+fn orbit_keys(state: &mut PanelState, ctx: &egui::Context) {
+    use egui::Key;
+    let presses = |key| ctx.input(|i| i.num_presses(key)) as f32;
+    let points_per_press = (ORBIT_KEY_DEG / ORBIT_DEG_PER_POINT) as f32;
+    let across = presses(Key::ArrowLeft) - presses(Key::ArrowRight);
+    let up = presses(Key::ArrowUp) - presses(Key::ArrowDown);
+    if across != 0.0 || up != 0.0 {
+        orbit(state, egui::vec2(across, up) * points_per_press);
+    }
+}
+
 /// Orbits the camera by a drag of `delta` points. The elevation stops at the poles, so the
 /// camera never flips over them.
 pub fn orbit(state: &mut PanelState, delta: egui::Vec2) {
@@ -84,29 +100,32 @@ pub fn shortcuts(state: &mut PanelState, ctx: &egui::Context) -> KeyActions {
     if pressed(Key::F11) {
         state.presenter.fullscreen = !state.presenter.fullscreen;
     }
-    // Only a text field keeps the keys to itself; a focused button (Tab's focus moves, a
-    // click) does not turn the shortcuts off.
+    // Only a text field keeps the keys to itself. Tab and Shift+Tab move the focus through
+    // the panel's controls (egui's own); a control with the focus keeps the keys that
+    // operate it (Space and Enter press it, the arrows move a slider) and Esc lets it go.
     if ctx.text_edit_focused() {
         return KeyActions::default();
     }
+    let focused = ctx.memory(|m| m.focused());
     let mut actions = KeyActions::default();
     if pressed(Key::P) {
         state.presenter.toggle(&mut state.params);
     }
-    if pressed(Key::Tab) {
+    if pressed(Key::F9) {
         state.presenter.panel_hidden = !state.presenter.panel_hidden;
-        // Tab is the panel's key here, not egui's focus move: no widget keeps the focus it
-        // would have given, so the shortcuts keep working.
-        ctx.memory_mut(|m| {
-            if let Some(id) = m.focused() {
-                m.surrender_focus(id);
-            }
-        });
     }
-    if pressed(Key::Escape) {
+    if let Some(id) = focused {
+        if pressed(Key::Escape) {
+            ctx.memory_mut(|m| m.surrender_focus(id));
+        }
+    } else if pressed(Key::Escape) {
         actions.quit = true;
     }
-    if pressed(Key::Space) {
+    let shift = ctx.input(|i| i.modifiers.shift);
+    if shift {
+        orbit_keys(state, ctx);
+    }
+    if focused.is_none() && pressed(Key::Space) {
         state.animation.toggle();
     }
     // The story stepped by hand, for reduced motion or a close look.
@@ -133,12 +152,14 @@ pub fn shortcuts(state: &mut PanelState, ctx: &egui::Context) -> KeyActions {
             state.preset_view(i);
         }
     }
+    // The arrows belong to a focused control (a slider), and with Shift to the camera.
+    let arrows = focused.is_none() && !shift;
     if let Some(step) = state.step_index() {
         // A presentation clicker sends PageDown / PageUp.
         let last = state.lesson.as_ref().map_or(0, |l| l.lesson.len() - 1);
-        let target = if pressed(Key::PageDown) || pressed(Key::ArrowRight) {
+        let target = if pressed(Key::PageDown) || (arrows && pressed(Key::ArrowRight)) {
             Some((step + 1).min(last))
-        } else if pressed(Key::PageUp) || pressed(Key::ArrowLeft) {
+        } else if pressed(Key::PageUp) || (arrows && pressed(Key::ArrowLeft)) {
             Some(step.saturating_sub(1))
         } else if pressed(Key::Home) {
             Some(0)
@@ -150,6 +171,9 @@ pub fn shortcuts(state: &mut PanelState, ctx: &egui::Context) -> KeyActions {
         if let Some(target) = target.filter(|t| *t != step) {
             state.go_to_step(target);
         }
+        return actions;
+    }
+    if !arrows {
         return actions;
     }
     // Every press counts, however close together (two in one frame are two degrees).

@@ -11,6 +11,10 @@
 //! more with the adapter's samples per pixel (4× on a GPU, as `render` draws), and later
 //! frames (the panel redrawn for a hover, say) only blit it. On a software rasteriser the
 //! adapter's samples are 1 too, so the quick frame already is the still one and is kept.
+//!
+//! For a screen reader the view is an image in egui's AccessKit tree, named by the figure's
+//! title and described in the figures' own words (`scene::describe`), described again only
+//! when what it shows changes (not as the camera orbits).
 
 use crate::render::blit::{Blit, BlitSource};
 use crate::render::draw_data::ViewRect;
@@ -18,8 +22,10 @@ use crate::render::labels::paint_labels;
 use crate::render::offscreen::texture;
 use crate::render::passes::clearing_pass;
 use crate::render::{COLOR_FORMAT, DEPTH_FORMAT, GpuContext, PLAIN_FORMAT, Renderer};
+use crate::scene::describe::{Description, describe};
 use crate::scene::palette::srgb8;
 use crate::scene::{Params, Scene, build_raster_scene};
+use crate::ui::view_words;
 
 /// What the frame's 3D pass draws: recorded by the UI pass, drawn by `encode`.
 #[derive(Clone, Debug, PartialEq)]
@@ -56,6 +62,9 @@ pub struct ViewPane {
     picture: Option<Picture>,
     request: Option<ViewRequest>,
     last: Option<(Params, [u32; 4], f32)>,
+    /// The view in words, and what it was said for (the params without the camera and the
+    /// animation's moment, which the words do not tell).
+    words: Option<(Params, Description)>,
     /// The format the blit reads the picture in, where it is not the picture's own.
     plain_view: Option<wgpu::TextureFormat>,
     /// Whether the frames are sRGB (they take the background in linear light, as the
@@ -102,6 +111,7 @@ impl ViewPane {
             picture: None,
             request: None,
             last: None,
+            words: None,
             passes_drawn: 0,
             blit_whole: false,
         }
@@ -131,6 +141,17 @@ impl ViewPane {
         }
         let scene = build_raster_scene(params, f64::from(rect_px[2]), f64::from(rect_px[3]));
         paint_labels(ui.painter(), &scene, rect);
+        let told = Params {
+            camera: Default::default(),
+            animation: None,
+            ..*params
+        };
+        if self.words.as_ref().is_none_or(|(p, _)| *p != told) {
+            self.words = Some((told, describe(params, &scene)));
+        }
+        if let Some((_, description)) = &self.words {
+            view_words::describe_view(ui, rect, description);
+        }
         self.request = Some(ViewRequest {
             scene,
             rect: rect_px,
@@ -138,6 +159,11 @@ impl ViewPane {
             full: same,
         });
         self.last = Some((*params, rect_px, ppp));
+    }
+
+    /// The view in words, as its node in the AccessKit tree says it (after the first `show`).
+    pub fn description(&self) -> Option<&Description> {
+        self.words.as_ref().map(|(_, d)| d)
     }
 
     /// Records the 3D pass onto `target` (the whole frame, `size` pixels, a render

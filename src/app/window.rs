@@ -1,6 +1,13 @@
 //! The winit window: a wgpu surface, egui-winit input, and the `Studio` painted onto the
 //! surface each frame. Handles resizing, minimising, high-DPI scale factors and a lost or
 //! outdated surface; without a display it says so and points to `eulerlab render`.
+//!
+//! The window gives egui's AccessKit tree to the platform (AT-SPI on Linux, UI Automation on
+//! Windows, NSAccessibility on macOS) through egui-winit's AccessKit adapter: it is created
+//! before the window is first shown (the window opens invisible and is shown after), its
+//! events come back through the event loop as `UserEvent::AccessKit`, egui builds the tree
+//! only once an assistive technology asks for it, and a screen reader's actions (press a
+//! button, set a slider's value, focus a field) reach egui as input events.
 
 use super::studio::{Studio, UiFrame};
 use crate::export::figure::{Content, FinishedFigure};
@@ -13,7 +20,7 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use winit::application::ApplicationHandler;
 use winit::event::WindowEvent;
-use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
+use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop, EventLoopProxy};
 use winit::window::{Window, WindowId};
 
 /// How the window is opened.
@@ -62,8 +69,23 @@ struct Running {
     input: egui_winit::State,
 }
 
+/// What comes to the event loop from outside winit: AccessKit's requests (an assistive
+/// technology asked for the tree, asked for an action, or went away).
+#[derive(Debug)]
+pub enum UserEvent {
+    AccessKit(egui_winit::accesskit_winit::Event),
+}
+
+impl From<egui_winit::accesskit_winit::Event> for UserEvent {
+    fn from(event: egui_winit::accesskit_winit::Event) -> Self {
+        UserEvent::AccessKit(event)
+    }
+}
+
 struct WindowApp {
     options: ViewOptions,
+    /// For the AccessKit adapter, which sends its requests through it.
+    proxy: EventLoopProxy<UserEvent>,
     running: Option<Running>,
     error: Option<WindowError>,
     frames: u64,
@@ -78,8 +100,11 @@ pub fn run(options: ViewOptions) -> Result<(), WindowError> {
             "neither DISPLAY nor WAYLAND_DISPLAY is set".into(),
         ));
     }
-    let event_loop = EventLoop::new().map_err(display_error)?;
+    let event_loop = EventLoop::<UserEvent>::with_user_event()
+        .build()
+        .map_err(display_error)?;
     let mut app = WindowApp {
+        proxy: event_loop.create_proxy(),
         options,
         running: None,
         error: None,
@@ -93,8 +118,15 @@ pub fn run(options: ViewOptions) -> Result<(), WindowError> {
 }
 
 impl Running {
-    fn new(event_loop: &ActiveEventLoop, options: &ViewOptions) -> Result<Running, WindowError> {
+    fn new(
+        event_loop: &ActiveEventLoop,
+        options: &ViewOptions,
+        proxy: EventLoopProxy<UserEvent>,
+    ) -> Result<Running, WindowError> {
+        // Invisible until the AccessKit adapter is made: it must exist before the window is
+        // first shown.
         let attributes = Window::default_attributes()
+            .with_visible(false)
             .with_title("eulerlab — Euler angles and Euler's theorem (ME/SE 740, lecture 9)")
             .with_inner_size(winit::dpi::LogicalSize::new(options.size.0, options.size.1))
             .with_min_inner_size(winit::dpi::LogicalSize::new(640, 400));
@@ -146,7 +178,7 @@ impl Running {
         surface.configure(&gpu.device, &config);
         let max_side = gpu.max_side() as usize;
         let studio = Studio::new(gpu, format, options.state.clone());
-        let input = egui_winit::State::new(
+        let mut input = egui_winit::State::new(
             studio.ctx.clone(),
             egui::ViewportId::ROOT,
             &window,
@@ -154,6 +186,8 @@ impl Running {
             None,
             Some(max_side),
         );
+        input.init_accesskit(event_loop, &window, proxy);
+        window.set_visible(true);
         Ok(Running {
             window,
             surface,
@@ -251,12 +285,12 @@ impl Running {
     }
 }
 
-impl ApplicationHandler for WindowApp {
+impl ApplicationHandler<UserEvent> for WindowApp {
     fn resumed(&mut self, event_loop: &ActiveEventLoop) {
         if self.running.is_some() {
             return;
         }
-        match Running::new(event_loop, &self.options) {
+        match Running::new(event_loop, &self.options, self.proxy.clone()) {
             Ok(running) => {
                 running.window.request_redraw();
                 self.running = Some(running);
@@ -321,6 +355,25 @@ impl ApplicationHandler for WindowApp {
         if wants_redraw {
             running.window.request_redraw();
         }
+    }
+
+    fn user_event(&mut self, _event_loop: &ActiveEventLoop, event: UserEvent) {
+        let Some(running) = self.running.as_mut() else {
+            return;
+        };
+        let UserEvent::AccessKit(event) = event;
+        use egui_winit::accesskit_winit::WindowEvent as AccessKitEvent;
+        match event.window_event {
+            // An assistive technology is listening: egui builds the tree from the next frame
+            // on (a whole tree each frame, as the adapter wants after a proxied request).
+            AccessKitEvent::InitialTreeRequested => running.studio.ctx.enable_accesskit(),
+            // Pressing a button, setting a slider's value, focusing: egui takes them as input.
+            AccessKitEvent::ActionRequested(request) => {
+                running.input.on_accesskit_action_request(request)
+            }
+            AccessKitEvent::AccessibilityDeactivated => running.studio.ctx.disable_accesskit(),
+        }
+        running.window.request_redraw();
     }
 
     fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {

@@ -1,6 +1,10 @@
 //! PDF: the projected figure as a one-page PDF (krilla), the page the figure's size at
 //! 96 pixels to the inch (a pixel is 0.75 pt, as in CSS and SVG), text kept as text in an
-//! embedded subset of the bundled font so it can be searched and copied.
+//! embedded subset of the bundled font so it can be searched and copied. The file is tagged
+//! PDF/UA-1 (krilla's validator checks it as it writes): the drawing, labels included, is one
+//! `Figure` structure element whose alternate text is the figure's description, the
+//! background an artifact; the document's title is the description's title, its language
+//! English.
 
 use super::provenance::Provenance;
 use crate::input::print_width::PrintWidth;
@@ -8,19 +12,32 @@ use crate::projected::font::{FONT_BYTES, FontMetrics, ITALIC_FONT_BYTES};
 use crate::projected::{Projected, Shape, ShapeKind, Text};
 use crate::scene::Rgba;
 use crate::scene::palette::srgb8;
-use krilla::Document;
 use krilla::color::rgb;
+use krilla::configure::{Accessibility, ConfigurationBuilder};
+use krilla::destination::XyzDestination;
 use krilla::geom::{Path, PathBuilder, Point, Rect, Transform};
+use krilla::metadata::Metadata;
 use krilla::num::NormalizedF32;
+use krilla::outline::{Outline, OutlineNode};
 use krilla::page::PageSettings;
 use krilla::paint::{
     Fill, FillRule, LineCap, LineJoin, RadialGradient, SpreadMethod, Stop, Stroke, StrokeDash,
 };
 use krilla::surface::Surface;
+use krilla::tagging::{Artifact, ArtifactType, BBox, ContentTag, Tag, TagGroup, TagTree};
 use krilla::text::{Font, TextDirection};
+use krilla::{Document, SerializeSettings};
 
 /// Points per pixel: the figure's pixels at 96 to the inch.
 pub const POINTS_PER_PIXEL: f64 = 0.75;
+
+/// The document's language (the catalog's `/Lang` and the structure tree's): the
+/// descriptions and the labels are English.
+pub const LANGUAGE: &str = "en";
+
+/// The title and the alternate text of a figure that has no description (no lecture figure
+/// lacks one; a caller that has none still gets a conforming file).
+const UNDESCRIBED: (&str, &str) = ("eulerlab figure", "A figure drawn by eulerlab.");
 
 /// Why the PDF could not be made.
 #[derive(Debug, thiserror::Error)]
@@ -31,6 +48,8 @@ pub enum PdfError {
     Font,
     #[error("PDF writing failed: {0:?}")]
     Write(krilla::error::KrillaError),
+    #[error("the PDF/UA-1 configuration was refused: {0:?}")]
+    Configuration(krilla::configure::ConfigurationError),
 }
 
 fn color(c: Rgba) -> rgb::Color {
@@ -201,8 +220,26 @@ fn draw_run(surface: &mut Surface, font: &Font, text: &Text, run: &str, start: P
     surface.draw_text(start, font.clone(), size, run, false, TextDirection::Auto);
 }
 
-/// The figure as PDF bytes, the program as its creator and the parameters (JSON) as its
-/// subject.
+/// krilla's settings for a tagged PDF/UA-1 file (PDF 1.7, XMP metadata with
+/// `pdfuaid:part` 1): `Document::finish` refuses a document the validator finds wanting
+/// (no title, no language, a figure without alternate text, no outline, a glyph without
+/// its Unicode text, …).
+fn ua1_settings() -> Result<SerializeSettings, PdfError> {
+    let configuration = ConfigurationBuilder::new()
+        .with_accessibility_validator(Accessibility::UA1)
+        .finish()
+        .map_err(PdfError::Configuration)?;
+    Ok(SerializeSettings {
+        configuration,
+        enable_tagging: true,
+        ..SerializeSettings::default()
+    })
+}
+
+/// The figure as PDF bytes, tagged PDF/UA-1: the description's title as the document's
+/// title (shown in the viewer's title bar, and the outline's one entry), the description as
+/// the alternate text of the one `Figure` that holds everything drawn but the background,
+/// the program as its creator and the parameters (JSON) as its subject.
 pub fn pdf_document(
     figure: &Projected,
     provenance: &Provenance,
@@ -213,20 +250,28 @@ pub fn pdf_document(
     let (w, h) = (figure.width * k, figure.height * k);
     let settings = PageSettings::from_wh(w as f32, h as f32)
         .ok_or(PdfError::PageSize(figure.width, figure.height))?;
+    let page_rect = Rect::from_xywh(0.0, 0.0, w as f32, h as f32)
+        .ok_or(PdfError::PageSize(figure.width, figure.height))?;
     let faces = Faces {
         upright: Font::new(FONT_BYTES.into(), 0).ok_or(PdfError::Font)?,
         italic: Font::new(ITALIC_FONT_BYTES.into(), 0).ok_or(PdfError::Font)?,
     };
-    let mut document = Document::new();
+    let (title, alt_text) = match &provenance.description {
+        Some(d) => (d.title.clone(), d.text.clone()),
+        None => (UNDESCRIBED.0.to_string(), UNDESCRIBED.1.to_string()),
+    };
+    let mut document = Document::new_with(ua1_settings()?);
     document.set_metadata(
-        krilla::metadata::Metadata::new()
+        Metadata::new()
+            .title(title.clone())
+            .language(LANGUAGE.into())
             .creator(provenance.software.clone())
             .description(provenance.params.clone()),
     );
-    {
+    let figure_content = {
         let mut page = document.start_page_with(settings);
         let mut surface = page.surface();
-        surface.push_transform(&Transform::from_scale(k as f32, k as f32));
+        let scale = Transform::from_scale(k as f32, k as f32);
         if figure.background[3] > 0.0 {
             let rect = Rect::from_xywh(0.0, 0.0, figure.width as f32, figure.height as f32);
             if let Some(path) = rect.and_then(|r| {
@@ -234,10 +279,20 @@ pub fn pdf_document(
                 b.push_rect(r);
                 b.finish()
             }) {
+                // The page's background says nothing: an artifact, outside the structure.
+                let background = Artifact::new(ArtifactType::Background, Some(page_rect));
+                surface.start_tagged(ContentTag::Artifact(background));
+                surface.push_transform(&scale);
                 surface.set_fill(Some(fill(figure.background)));
                 surface.draw_path(&path);
+                surface.pop();
+                surface.end_tagged();
             }
         }
+        // Everything else, the labels too, is the figure: one unit whose alternate text
+        // says what it shows (the labels alone, read out of place, would not).
+        let content = surface.start_tagged(ContentTag::Other);
+        surface.push_transform(&scale);
         for shape in &figure.shapes {
             draw_shape(&mut surface, shape);
         }
@@ -245,9 +300,24 @@ pub fn pdf_document(
             draw_text(&mut surface, &faces, text);
         }
         surface.pop();
+        surface.end_tagged();
         surface.finish();
         page.finish();
-    }
+        content
+    };
+    let mut figure_tag =
+        TagGroup::new(Tag::Figure(Some(alt_text)).with_bbox(Some(BBox::new(0, page_rect))));
+    figure_tag.push(figure_content);
+    let mut tree = TagTree::new().with_lang(Some(LANGUAGE.into()));
+    tree.push(figure_tag);
+    document.set_tag_tree(tree);
+    // PDF/UA-1 wants an outline: one entry, the title, at the page's top.
+    let mut outline = Outline::new();
+    outline.push_child(OutlineNode::new(
+        title,
+        XyzDestination::new(0, Point::from_xy(0.0, 0.0)),
+    ));
+    document.set_outline(outline);
     document.finish().map_err(PdfError::Write)
 }
 
@@ -270,5 +340,86 @@ mod tests {
             "page is 800x600 px at 0.75 pt"
         );
         assert!(text.contains("FontFile2"), "the font is embedded");
+    }
+
+    #[test]
+    fn a_described_figure_is_tagged_pdf_ua_with_its_description_as_alt_text() {
+        let provenance = Provenance {
+            description: Some(crate::scene::describe::Description {
+                title: "ZYZ Euler angles φ = 30°".into(),
+                text: "The unit sphere, θ = 45°.".into(),
+            }),
+            ..Provenance::for_tests("{}")
+        };
+        let bytes = pdf_document(&crate::projected::lecture_example(), &provenance, None).unwrap();
+        let text = String::from_utf8_lossy(&bytes);
+        // Text strings outside ASCII are UTF-16BE with a byte order mark, in hex.
+        let utf16 = |s: &str| -> String {
+            let units = std::iter::once(0xFEFF).chain(s.encode_utf16());
+            units.map(|u| format!("{u:04X}")).collect()
+        };
+        let alt = format!("/Alt<{}>", utf16("The unit sphere, θ = 45°."));
+        let figure = text.find("/S/Figure").expect("a Figure structure element");
+        let end = figure + text[figure..].find("endobj").unwrap();
+        assert!(text[figure..end].contains(&alt), "{}", &text[figure..end]);
+        assert_eq!(
+            text.matches("/Type/StructElem").count(),
+            2,
+            "the Document and the Figure in it, no other element"
+        );
+        assert!(text.contains("/S/Document"));
+        assert!(text.contains("/MarkInfo<</Marked true"), "tagged");
+        assert!(text.contains("/Lang(en)"), "in English");
+        assert!(text.contains(&format!("/Title<{}>", utf16("ZYZ Euler angles φ = 30°"))));
+        assert!(
+            text.contains("<pdfuaid:part>1</pdfuaid:part>"),
+            "claims PDF/UA-1"
+        );
+        assert!(
+            text[figure..end].contains("/BBox[0 0 600 450]"),
+            "the Figure covers the page"
+        );
+    }
+
+    #[test]
+    fn an_undescribed_figure_still_conforms() {
+        let bytes = pdf_document(
+            &crate::projected::lecture_example(),
+            &Provenance::for_tests("{}"),
+            None,
+        )
+        .unwrap();
+        let text = String::from_utf8_lossy(&bytes);
+        assert!(
+            text.contains(&format!("/Alt({})", UNDESCRIBED.1)),
+            "a fallback"
+        );
+        assert!(text.contains(&format!("/Title({})", UNDESCRIBED.0)));
+    }
+
+    #[test]
+    fn the_settings_have_krilla_refuse_what_pdf_ua_forbids() {
+        // An untitled document with an undescribed figure: krilla's validator says no. (It
+        // does not check the language, which `pdf_document` sets itself.)
+        let mut document = Document::new_with(ua1_settings().unwrap());
+        let mut page = document.start_page();
+        let mut surface = page.surface();
+        let id = surface.start_tagged(ContentTag::Other);
+        surface.end_tagged();
+        surface.finish();
+        page.finish();
+        let mut figure = TagGroup::new(Tag::Figure(None));
+        figure.push(id);
+        let mut tree = TagTree::new();
+        tree.push(figure);
+        document.set_tag_tree(tree);
+        let Err(krilla::error::KrillaError::Validation(errors)) = document.finish() else {
+            panic!("a PDF/UA-1 document without title or alt text was written");
+        };
+        let errors: Vec<_> = errors.into_iter().map(|(e, _)| e).collect();
+        use krilla::configure::ValidationError as V;
+        assert!(errors.contains(&V::NoDocumentTitle), "{errors:?}");
+        assert!(errors.contains(&V::MissingAltText(None)), "{errors:?}");
+        assert!(errors.contains(&V::MissingDocumentOutline), "{errors:?}");
     }
 }

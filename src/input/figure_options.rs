@@ -192,6 +192,21 @@ pub fn parse_size(label: &str, text: &str) -> Result<(u32, u32), InputError> {
     Ok((w, h))
 }
 
+/// The camera of a figure whose view was not given: the textbook view, but where the
+/// gimbal is drawn (shown, or brought in by the gimbal-lock animation) the view nearest it
+/// from which every ring is seen open (`view_choice::gimbal_view`): from the textbook
+/// view the middle ring of the lecture's example is edge-on.
+pub fn default_camera(params: &Params, animation: Option<crate::scene::AnimationKind>) -> Camera {
+    let animation = animation.filter(|kind| *kind != crate::scene::AnimationKind::Interpolation);
+    let gimbal_drawn = params.show.contains(crate::scene::Element::Gimbal)
+        || animation == Some(crate::scene::AnimationKind::GimbalLock);
+    if !gimbal_drawn {
+        return params.camera;
+    }
+    let (azimuth, elevation) = crate::scene::view_choice::gimbal_view(params, animation);
+    params.camera.looking_from(azimuth, elevation)
+}
+
 fn check_range(
     label: String,
     value: f64,
@@ -344,16 +359,21 @@ impl FigureOptions {
         let list = |key: &str, text: &str| {
             ElementSet::parse_list(text).map_err(|e| InputError::invalid(name(key), e.to_string()))
         };
-        let shown = match &self.show {
+        let interpolating = from.is_some() || to.is_some();
+        let mut shown = match &self.show {
             Some(text) => list("show", text)?,
+            // The paths from A to B, alone on the sphere with the axes: the construction's
+            // path, spin and k would take their colours and crowd A and B (asked for, they
+            // are drawn).
+            None if interpolating => ElementSet::parse_list("sphere,grid,axes,labels")
+                .expect("the interpolation's elements are known"),
             None => ElementSet::standard(),
         };
         let hidden = match &self.hide {
             Some(text) => list("hide", text)?,
             None => ElementSet::none(),
         };
-        let mut shown = shown;
-        if from.is_some() || to.is_some() {
+        if interpolating {
             shown.set(crate::scene::Element::Interpolation, true);
         }
         params.show = shown.without(hidden);
@@ -378,7 +398,7 @@ impl FigureOptions {
                     .map_err(|e| InputError::invalid(name("format"), e))
             })
             .transpose()?;
-        Ok(FigureSpec {
+        let mut spec = FigureSpec {
             params,
             width,
             height,
@@ -393,7 +413,11 @@ impl FigureOptions {
                 .transpose()?,
             animation: self.animation(origin)?,
             warnings,
-        })
+        };
+        if self.view.is_none() {
+            spec.params.camera = default_camera(&spec.params, spec.animation.map(|a| a.kind));
+        }
+        Ok(spec)
     }
 
     /// `--animate`, `--frames` and `--fps`, checked.

@@ -42,7 +42,10 @@ pub enum InputError {
     NotANumber { label: String, token: String },
     #[error("{label}: '{token}' is not finite")]
     NotFinite { label: String, token: String },
-    #[error("{label}: expected {expected} numbers ({names}), found {found}")]
+    #[error(
+        "{label}: expected {expected} {} ({names}), found {found}",
+        if *expected == 1 { "number" } else { "numbers" }
+    )]
     Count {
         label: String,
         expected: usize,

@@ -19,7 +19,7 @@ pub(crate) mod split;
 pub mod symbols;
 
 use crate::scene::camera::pixel_of;
-use crate::scene::{Camera, Element, HIDDEN_LABEL_ALPHA, MARKER_LIFT, Rgba, Scene};
+use crate::scene::{Camera, Element, MARKER_LIFT, Rgba, Scene};
 use font::FontMetrics;
 use glam::DVec3;
 use layout::Rect;
@@ -347,12 +347,7 @@ fn texts(p: &Projector, ppp: f64) -> (Vec<Text>, Vec<Shape>) {
             }
             Role::Label => {
                 let label = &p.scene.labels[placed.index];
-                let alpha = if label.visible {
-                    1.0
-                } else {
-                    HIDDEN_LABEL_ALPHA
-                };
-                (label.element, label.color, alpha)
+                (label.element, label.color, p.scene.label_alpha(label))
             }
         };
         let color = [color[0], color[1], color[2], color[3] * alpha];

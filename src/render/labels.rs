@@ -7,7 +7,7 @@ use crate::projected::layout::Rect as Rect2;
 use crate::projected::obstacles::Frame2d;
 use crate::projected::placement::{LEADER_OPACITY, LEADER_WIDTH, PlacedText, Role, place_texts};
 use crate::projected::symbols::italic_runs;
-use crate::scene::{HIDDEN_LABEL_ALPHA, Rgba, Scene};
+use crate::scene::{Rgba, Scene};
 use egui::{Color32, FontId, Pos2, Rect};
 use std::sync::Arc;
 
@@ -91,12 +91,7 @@ pub fn paint_labels(painter: &egui::Painter, scene: &Scene, rect: Rect) {
         Role::Legend => (scene.legend[text.index].color, 1.0, true),
         Role::Label => {
             let label = &scene.labels[text.index];
-            let alpha = if label.visible {
-                1.0
-            } else {
-                HIDDEN_LABEL_ALPHA
-            };
-            (label.color, alpha, false)
+            (label.color, scene.label_alpha(label), false)
         }
     };
     for text in &placed {

@@ -95,12 +95,21 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
     if show.contains(Element::Grid) {
         grid(&mut b);
     }
+    let axis_labels = AxisLabels::of(
+        show.contains(Element::Axes),
+        show.contains(Element::Frame),
+        r,
+        (show.contains(Element::EulerAxis) && axis_angle.axis_defined).then_some(axis_angle.axis),
+    );
     if show.contains(Element::Axes) {
-        for (name, axis, hex) in [
-            ("x", DVec3::X, palette::X),
-            ("y", DVec3::Y, palette::Y),
-            ("z", DVec3::Z, palette::Z),
-        ] {
+        for (i, (axis, hex)) in [
+            (DVec3::X, palette::X),
+            (DVec3::Y, palette::Y),
+            (DVec3::Z, palette::Z),
+        ]
+        .into_iter()
+        .enumerate()
+        {
             let color = b.theme.hue(hex);
             b.arrow(
                 Element::Axes,
@@ -110,31 +119,49 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
                 2.0,
                 None,
             );
-            b.label(Element::Axes, axis * (AXIS_LENGTH + 0.1), name, color, 18.0);
+            if let Some(text) = &axis_labels.texts[i] {
+                b.label(Element::Axes, axis * (AXIS_LENGTH + 0.1), text, color, 18.0);
+            }
         }
     }
     if show.contains(Element::Frame) {
-        for (name, column, hex) in [
-            ("n", r.x_axis, palette::X),
-            ("o", r.y_axis, palette::Y),
-            ("a", r.z_axis, palette::Z),
-        ] {
+        for (i, (column, hex)) in [
+            (r.x_axis, palette::X),
+            (r.y_axis, palette::Y),
+            (r.z_axis, palette::Z),
+        ]
+        .into_iter()
+        .enumerate()
+        {
             let color = b.theme.hue(hex);
-            b.arrow(
-                Element::Frame,
-                DVec3::ZERO,
-                column * FRAME_LENGTH,
-                color,
-                3.0,
-                Some(DASH),
-            );
-            b.label(
-                Element::Frame,
-                column * (FRAME_LENGTH + 0.1),
-                name,
-                color,
-                18.0,
-            );
+            if axis_labels.frame_heads[i] {
+                b.arrow(
+                    Element::Frame,
+                    DVec3::ZERO,
+                    column * FRAME_LENGTH,
+                    color,
+                    3.0,
+                    Some(DASH),
+                );
+            } else {
+                // On its base axis, whose arrowhead lies just beyond: one arrow, not two.
+                b.line(
+                    Element::Frame,
+                    vec![DVec3::ZERO, column * FRAME_LENGTH],
+                    color,
+                    3.0,
+                    Some(DASH),
+                );
+            }
+            if let Some(text) = &axis_labels.texts[3 + i] {
+                b.label(
+                    Element::Frame,
+                    column * (FRAME_LENGTH + 0.1),
+                    text,
+                    color,
+                    18.0,
+                );
+            }
         }
     }
     if let Some(animated) = &animated {
@@ -163,7 +190,7 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
         spin(&mut b, construction, phi, theta, psi);
     }
     if show.contains(Element::EulerAxis) {
-        euler_axis(&mut b, &axis_angle);
+        euler_axis(&mut b, &axis_angle, axis_labels.texts[6].as_deref());
     }
     if show.contains(Element::FrameC) && axis_angle.axis_defined {
         euler_frame(&mut b, axis_angle.axis, !show.contains(Element::EulerAxis));
@@ -203,6 +230,73 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
     }
     b.scene.legend = super::legend::legend(show, params.construction, &b.theme);
     b.scene
+}
+
+/// The labels of the arrows from the origin (base x, y, z, frame n, o, a, Euler's k) where
+/// some are one arrow in space (the cosine between them within `EQUAL_IN_SPACE` of 1, as
+/// `view_choice::same_direction` says): a = z at gimbal lock, n = y after a quarter turn
+/// about z, k = z for a turn about z. Each
+/// such group is labelled once, its names joined, the frame's first, then the base axis's,
+/// then k: "a = z", "a = z = k". The label goes on the group's base axis (else its frame
+/// axis), and a frame axis on a base axis is drawn without its arrowhead, which would sit
+/// on the base axis's shaft just short of its own: one arrow, one label.
+struct AxisLabels {
+    /// x, y, z, n, o, a, k: each one's label, `None` where another carries it.
+    texts: [Option<String>; 7],
+    /// Whether n, o and a are drawn with their arrowheads.
+    frame_heads: [bool; 3],
+}
+
+impl AxisLabels {
+    fn of(base: bool, frame: bool, r: glam::DMat3, k: Option<DVec3>) -> AxisLabels {
+        const NAMES: [&str; 7] = ["x", "y", "z", "n", "o", "a", "k"];
+        // Where each is named in a shared label: the frame's axes first.
+        const TEXT_ORDER: [usize; 7] = [3, 4, 5, 0, 1, 2, 6];
+        let directions = [
+            DVec3::X,
+            DVec3::Y,
+            DVec3::Z,
+            r.x_axis,
+            r.y_axis,
+            r.z_axis,
+            k.unwrap_or(DVec3::ZERO),
+        ];
+        let drawn = [base, base, base, frame, frame, frame, k.is_some()];
+        let mut labels = AxisLabels {
+            texts: NAMES.map(|name| Some(name.to_string())),
+            frame_heads: [true; 3],
+        };
+        let mut taken = [false; 7];
+        // The base axes carry a group's label first, then the frame's, then k.
+        for carrier in 0..7 {
+            if !drawn[carrier] || taken[carrier] {
+                continue;
+            }
+            let group: Vec<usize> = (carrier..7)
+                .filter(|&j| {
+                    drawn[j]
+                        && !taken[j]
+                        && super::view_choice::same_direction(directions[carrier], directions[j])
+                })
+                .collect();
+            for &j in &group {
+                taken[j] = true;
+                if j != carrier {
+                    labels.texts[j] = None;
+                }
+                if carrier < 3 && (3..6).contains(&j) {
+                    labels.frame_heads[j - 3] = false;
+                }
+            }
+            if group.len() > 1 {
+                let mut names = group.clone();
+                names.sort_by_key(|&j| TEXT_ORDER[j]);
+                let text = names.iter().map(|&j| NAMES[j]).collect::<Vec<_>>();
+                labels.texts[carrier] = Some(text.join(" = "));
+            }
+        }
+        labels
+    }
 }
 
 /// During an animation some elements would tell another story: the composition readings
@@ -278,11 +372,12 @@ fn ghost_frame(b: &mut Builder, target: &glam::DMat3) {
             2.0,
             Some(DASH * 0.4),
         );
+        // The label whole (WCAG AA's contrast): the primes, not faintness, tell it apart.
         b.label(
             Element::Frame,
             column * (FRAME_LENGTH + 0.1),
             name,
-            faint,
+            b.theme.hue(hex),
             16.0,
         );
     }
@@ -492,7 +587,7 @@ fn spin(b: &mut Builder, construction: Construction, phi: f64, theta: f64, psi: 
 /// 5. Euler's axis k through the sphere (an arrowhead on +k), and the great-circle arc that
 ///    a point perpendicular to k sweeps turning by θ about it, centred on the side that
 ///    faces the viewer.
-fn euler_axis(b: &mut Builder, axis_angle: &AxisAngle) {
+fn euler_axis(b: &mut Builder, axis_angle: &AxisAngle, label: Option<&str>) {
     if !axis_angle.axis_defined {
         return;
     }
@@ -514,13 +609,15 @@ fn euler_axis(b: &mut Builder, axis_angle: &AxisAngle) {
     );
     b.marker(Element::EulerAxis, k, color, 3.5);
     b.marker(Element::EulerAxis, -k, color, 3.5);
-    b.label(
-        Element::EulerAxis,
-        k * (EULER_AXIS_LENGTH + 0.14),
-        "k",
-        color,
-        18.0,
-    );
+    if let Some(text) = label {
+        b.label(
+            Element::EulerAxis,
+            k * (EULER_AXIS_LENGTH + 0.14),
+            text,
+            color,
+            18.0,
+        );
+    }
 
     let toward_eye = b.camera.eye_direction();
     let facing = (toward_eye - k * toward_eye.dot(k))

@@ -139,6 +139,30 @@ impl Camera {
         self.clip_from_view(aspect) * self.view_from_world()
     }
 
+    /// Where `world` lands on screen, x right and y up, in units of the view's depth (the
+    /// perspective divide, none in the orthographic view): the picture up to one scale
+    /// that depends on the field of view and the viewport only, so directions and angles
+    /// on screen are those of every viewport. `None` at or behind the eye.
+    pub fn on_screen(&self, world: DVec3) -> Option<glam::DVec2> {
+        let view = self.view_from_world().transform_point3(world);
+        match self.projection {
+            Projection::Perspective { .. } => {
+                (view.z < 0.0).then(|| glam::DVec2::new(view.x, view.y) / -view.z)
+            }
+            Projection::Orthographic { .. } => Some(glam::DVec2::new(view.x, view.y)),
+        }
+    }
+
+    /// The camera looking from azimuth `azimuth_deg` and elevation `elevation_deg`, all else
+    /// as this one.
+    pub fn looking_from(self, azimuth_deg: f64, elevation_deg: f64) -> Camera {
+        Camera {
+            azimuth_deg,
+            elevation_deg,
+            ..self
+        }
+    }
+
     /// Whether the unit sphere hides `point` from the eye (the point itself on or outside
     /// the sphere). Points on the near hemisphere, and the sphere's silhouette, are visible.
     pub fn sphere_hides(&self, point: DVec3) -> bool {

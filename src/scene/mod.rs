@@ -15,6 +15,7 @@ pub mod interpolation_paths;
 mod legend;
 pub mod palette;
 pub mod params;
+pub mod view_choice;
 
 pub use animation_frame::{AnimationFrame, AnimationKind};
 pub use build::{build_raster_scene, build_scene};
@@ -90,7 +91,8 @@ pub const MARKER_LIFT: f64 = 0.03;
 /// The symbol of Euler's turn angle about k in a figure, θ with a subscript k: the ZYZ and
 /// ZYX middle angle is θ too, and both can be in one picture (the lecture writes both θ).
 pub const EULER_TURN: &str = "θₖ";
-/// Opacity of a label whose point the sphere hides.
+/// The most a label whose point the sphere hides is dimmed: to this opacity, where its text
+/// keeps `palette::TEXT_CONTRAST` against the background that way.
 pub const HIDDEN_LABEL_ALPHA: f32 = 0.4;
 
 /// Everything a frame draws, in world space, for one aspect ratio.
@@ -158,6 +160,28 @@ impl Scene {
         } else {
             (self.eye - point).normalize_or_zero()
         }
+    }
+
+    /// The opacity `label` is drawn with: whole where its point is seen; where the sphere
+    /// hides it, dimmed (to say so) only as far as its text keeps WCAG AA's contrast
+    /// (`palette::TEXT_CONTRAST`) against the background.
+    pub fn label_alpha(&self, label: &Label) -> f32 {
+        if label.visible {
+            return 1.0;
+        }
+        let rgb = |c: Rgba| {
+            let [r, g, b, _] = palette::srgb8(c);
+            [r, g, b]
+        };
+        let (ink, background) = (rgb(label.color), rgb(self.halo_color()));
+        let readable = |alpha: f32| {
+            let shown = palette::over_srgb(ink, alpha, background);
+            palette::contrast_ratio(shown, background) >= palette::TEXT_CONTRAST
+        };
+        (0..=30)
+            .map(|step| HIDDEN_LABEL_ALPHA + (1.0 - HIDDEN_LABEL_ALPHA) * step as f32 / 30.0)
+            .find(|alpha| readable(*alpha))
+            .unwrap_or(1.0)
     }
 
     /// The colour of the ring under each marker and of the labels' halo: the background's,

@@ -46,6 +46,36 @@ pub fn srgb_hex(c: Rgba) -> String {
     format!("{r:02X}{g:02X}{b:02X}")
 }
 
+/// WCAG 2.1's relative luminance of an 8-bit sRGB colour.
+pub fn relative_luminance([r, g, b]: [u8; 3]) -> f64 {
+    let channel = |c: u8| f64::from(srgb_to_linear(f32::from(c) / 255.0));
+    0.2126 * channel(r) + 0.7152 * channel(g) + 0.0722 * channel(b)
+}
+
+/// WCAG 2.1's contrast ratio of two 8-bit sRGB colours, from 1 to 21.
+pub fn contrast_ratio(a: [u8; 3], b: [u8; 3]) -> f64 {
+    let (la, lb) = (relative_luminance(a), relative_luminance(b));
+    (la.max(lb) + 0.05) / (la.min(lb) + 0.05)
+}
+
+/// `top` at opacity `alpha` over `under`, blended in sRGB as egui and SVG viewers blend.
+pub fn over_srgb(top: [u8; 3], alpha: f32, under: [u8; 3]) -> [u8; 3] {
+    let mix = |t: u8, u: u8| (f32::from(t) * alpha + f32::from(u) * (1.0 - alpha) + 0.5) as u8;
+    [
+        mix(top[0], under[0]),
+        mix(top[1], under[1]),
+        mix(top[2], under[2]),
+    ]
+}
+
+/// The least contrast a figure's text keeps against its background: WCAG 2.1 AA for text
+/// under 24 px, with a margin for the blending's rounding.
+pub const TEXT_CONTRAST: f64 = 4.8;
+
+/// The contrast a text tone takes against the background, above `TEXT_CONTRAST` so that the
+/// sphere's shading under a label's halo leaves it readable.
+pub const TONE_CONTRAST: f64 = 5.0;
+
 /// The same colour with another opacity.
 pub fn with_alpha(color: Rgba, alpha: f32) -> Rgba {
     [color[0], color[1], color[2], alpha]
@@ -97,17 +127,37 @@ impl Theme {
     }
 
     /// A hue as text: darker on a light background, lighter on a dark one, so thin glyphs
-    /// keep the contrast of the thicker lines they label.
+    /// keep the contrast of the thicker lines they label, and at least as far as the text
+    /// keeps `TONE_CONTRAST` against the background (WCAG AA's 4.5:1 with room for the
+    /// sphere's shading under a label): θ's orange and ψ's sky blue needed more than the
+    /// 0.55 that suits the rest.
     pub fn text_tone(&self, color: Rgba) -> Rgba {
-        let dark_background = self.background[3] > 0.0 && self.background[0] < 0.2;
-        let tone = |c: f32| {
-            if dark_background {
-                c + (1.0 - c) * 0.35
-            } else {
-                c * 0.55
-            }
+        let dark_background = self.is_dark();
+        let background = if self.background[3] > 0.0 {
+            self.background
+        } else {
+            [1.0; 4]
         };
-        [tone(color[0]), tone(color[1]), tone(color[2]), color[3]]
+        let toned = |strength: f32| {
+            let tone = |c: f32| {
+                if dark_background {
+                    c + (1.0 - c) * strength
+                } else {
+                    c * (1.0 - strength)
+                }
+            };
+            [tone(color[0]), tone(color[1]), tone(color[2]), color[3]]
+        };
+        let rgb = |c: Rgba| {
+            let [r, g, b, _] = srgb8(c);
+            [r, g, b]
+        };
+        let first = if dark_background { 0.35 } else { 0.45 };
+        (0..=20)
+            .map(|step| first + (0.95 - first) * step as f32 / 20.0)
+            .map(toned)
+            .find(|tone| contrast_ratio(rgb(*tone), rgb(background)) >= TONE_CONTRAST)
+            .unwrap_or_else(|| toned(0.95))
     }
 
     pub fn light(transparent: bool) -> Theme {

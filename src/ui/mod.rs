@@ -9,6 +9,7 @@ pub mod presenter;
 pub mod readouts;
 pub mod reproduce;
 pub mod rotation_editor;
+pub mod view_words;
 
 pub use animation::AnimationState;
 pub use rotation_editor::{InputMode, RotationEditor};
@@ -292,7 +293,7 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
 }
 
 /// The keyboard shortcuts, for the help overlay.
-pub const SHORTCUTS: [(&str, &str); 15] = [
+pub const SHORTCUTS: [(&str, &str); 18] = [
     ("Space", "play / pause the animation"),
     (
         "Comma, Period",
@@ -300,7 +301,13 @@ pub const SHORTCUTS: [(&str, &str); 15] = [
     ),
     ("P", "presenter mode: full screen, larger, dark"),
     ("F11", "full screen"),
-    ("Tab", "hide or show the panel"),
+    ("F9", "hide or show the panel"),
+    (
+        "Tab, Shift+Tab",
+        "move the focus through the panel's controls (Esc lets it go)",
+    ),
+    ("Shift+Left, Shift+Right", "orbit the view about z by 5°"),
+    ("Shift+Up, Shift+Down", "raise or lower the view by 5°"),
     (
         "Ctrl+= / Ctrl+− / Ctrl+0",
         "larger / smaller / the mode's size",
@@ -312,7 +319,10 @@ pub const SHORTCUTS: [(&str, &str); 15] = [
     ("Home, End", "the lesson's first / last step"),
     ("R", "reset to the lecture's example"),
     ("1 – 4", "textbook, top, front, side view"),
-    ("Left, Right", "nudge the selected angle by 1°"),
+    (
+        "Left, Right",
+        "nudge the selected angle by 1° (a focused slider: move it)",
+    ),
     ("Up, Down", "select φ, θ or ψ"),
     ("S", "screenshot (PNG, the size in the panel)"),
     ("H", "this help"),

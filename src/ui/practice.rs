@@ -170,7 +170,10 @@ pub fn practice_ui(
         ui.colored_label(ui.visuals().error_fg_color, error);
     }
     if let Some(feedback) = &practice.session.feedback {
-        let color = if feedback.solved {
+        // A green that keeps 4.5:1 on either theme's panel.
+        let color = if feedback.solved && ui.visuals().dark_mode {
+            egui::Color32::from_rgb(110, 220, 160)
+        } else if feedback.solved {
             egui::Color32::from_rgb(0, 120, 80)
         } else {
             ui.visuals().warn_fg_color

@@ -16,7 +16,7 @@ pub struct Presenter {
     pub on: bool,
     /// egui's zoom factor: every text and widget, and the 3D labels, are this much larger.
     pub ui_scale: f32,
-    /// Tab: the 3D view fills the window.
+    /// F9: the 3D view fills the window.
     pub panel_hidden: bool,
     /// F11 (and presenter mode): what the window should be.
     pub fullscreen: bool,

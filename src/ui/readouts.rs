@@ -9,8 +9,15 @@ use crate::scene::palette;
 use crate::shown::{AngleUnit, fixed, true_minus};
 use egui::{Color32, RichText};
 
-fn color(hex: u32) -> Color32 {
-    let [r, g, b, a] = palette::srgb8(palette::srgb(hex));
+/// A palette hue as text on the panel: in the tone the figures' labels take on the panel's
+/// background, so that it keeps WCAG AA's contrast (the raw green and blue do not on white).
+fn color(ui: &egui::Ui, hex: u32) -> Color32 {
+    let theme = if ui.visuals().dark_mode {
+        palette::Theme::dark()
+    } else {
+        palette::Theme::light(false)
+    };
+    let [r, g, b, a] = palette::srgb8(theme.text_tone(theme.hue(hex)));
     Color32::from_rgba_unmultiplied(r, g, b, a)
 }
 
@@ -34,7 +41,7 @@ fn mono(text: impl Into<String>) -> RichText {
 
 /// A 3×3 matrix as a grid, its columns in the colours of n, o, a when `coloured`.
 pub fn matrix_grid(ui: &mut egui::Ui, id: &str, m: &glam::DMat3, coloured: bool) {
-    let columns = [palette::X, palette::Y, palette::Z].map(color);
+    let columns = [palette::X, palette::Y, palette::Z].map(|hex| color(ui, hex));
     egui::Grid::new(id).spacing([10.0, 2.0]).show(ui, |ui| {
         for row in rows_of(m) {
             for (value, c) in row.iter().zip(columns) {
@@ -99,7 +106,7 @@ pub fn readouts(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
     ui.horizontal(|ui| {
         ui.label("R = [");
         for (name, hex) in [("n", palette::X), ("o", palette::Y), ("a", palette::Z)] {
-            ui.label(RichText::new(name).strong().color(color(hex)));
+            ui.label(RichText::new(name).strong().color(color(ui, hex)));
         }
         ui.label("]");
     });

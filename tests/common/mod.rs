@@ -237,3 +237,15 @@ pub fn window_screenshot(
     );
     params
 }
+
+/// The roles of the controls a student operates, for the tests that walk the panel's
+/// AccessKit tree (names, Tab, the presenter's panel).
+pub const CONTROLS: [egui::accesskit::Role; 7] = [
+    egui::accesskit::Role::Button,
+    egui::accesskit::Role::Slider,
+    egui::accesskit::Role::TextInput,
+    egui::accesskit::Role::CheckBox,
+    egui::accesskit::Role::ComboBox,
+    egui::accesskit::Role::SpinButton,
+    egui::accesskit::Role::RadioButton,
+];

@@ -1,0 +1,278 @@
+//! The views of the figures: in every figure of the lecture's scene file and every lesson
+//! step, no two drawn axes (x, y, z, n, o, a, k) that differ in space lie within
+//! `SEPARATION_DEG` of each other on screen; the gimbal's default view sees every ring open
+//! (its picture at least a third as wide as it is long); axes that are one arrow in space are
+//! labelled once, as a pair ("a = z"); and where a user's own view makes two nearly
+//! coincide, each keeps its own label beside its own arrowhead. Each number is printed
+//! (`cargo test --test views -- --nocapture`), with the view a search would choose where a
+//! figure's own falls short.
+
+use eulerlab::input::figure_options::FigureOptions;
+use eulerlab::input::scene_file::SceneFile;
+use eulerlab::lesson::Lesson;
+use eulerlab::projected::obstacles::Frame2d;
+use eulerlab::projected::placement::{Role, place_texts};
+use eulerlab::scene::camera::pixel_of;
+use eulerlab::scene::view_choice::{
+    self, RING_OPENNESS, SEPARATION_DEG, Wanted, closest_pair, ring_openness,
+};
+use eulerlab::scene::{AnimationKind, Element, Params, build_scene};
+
+/// The lecture's figures and the lesson's steps, still, with the animation each plays.
+fn figures() -> Vec<(String, Params, Option<AnimationKind>)> {
+    let mut out = Vec::new();
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/scenes/lecture.toml");
+    let text = std::fs::read_to_string(path).unwrap();
+    for entry in SceneFile::parse(path, &text).unwrap().figures {
+        let spec = entry.options.unwrap().resolve().unwrap();
+        out.push((entry.name, spec.params, spec.animation.map(|a| a.kind)));
+    }
+    for (i, step) in Lesson::built_in().steps.iter().enumerate() {
+        let params = step.params(Params::default(), &Params::default());
+        out.push((
+            format!("lesson step {} ({})", i + 1, step.title),
+            params,
+            step.animate,
+        ));
+    }
+    out
+}
+
+fn resolved(f: impl FnOnce(&mut FigureOptions)) -> eulerlab::input::figure_options::FigureSpec {
+    let mut o = FigureOptions::default();
+    f(&mut o);
+    o.resolve().unwrap()
+}
+
+#[test]
+fn no_two_axes_nearly_coincide_on_screen_in_any_lecture_figure_or_lesson_step() {
+    let mut short = Vec::new();
+    for (name, params, _) in figures() {
+        let view = (params.camera.azimuth_deg, params.camera.elevation_deg);
+        let Some(closest) = closest_pair(&params) else {
+            println!("{name:<50} view {view:?}: fewer than two axes");
+            continue;
+        };
+        println!(
+            "{name:<50} view {:>4},{:<3} closest {} and {}: {:5.1}°, nearest the line of sight {:4.1}°",
+            view.0,
+            view.1,
+            closest.first,
+            closest.second,
+            closest.angle_deg,
+            view_choice::nearest_to_line_of_sight_deg(&params),
+        );
+        if closest.angle_deg < SEPARATION_DEG {
+            let suggested = view_choice::view_near(&params, view, &Wanted::axes_apart());
+            short.push(format!(
+                "{name}: {} and {} {:.1}° apart on screen from {view:?} (a search suggests {suggested:?})",
+                closest.first, closest.second, closest.angle_deg
+            ));
+        }
+    }
+    assert!(short.is_empty(), "{short:#?}");
+}
+
+#[test]
+fn the_gimbal_s_default_view_sees_every_ring_open() {
+    type Case = (&'static str, fn(&mut FigureOptions));
+    let cases: [Case; 4] = [
+        ("the lecture's example", |o| {
+            o.show = Some("sphere,axes,frame,gimbal,labels".into())
+        }),
+        ("at gimbal lock, ZYZ 30,0,60", |o| {
+            o.rotation.zyz = Some("30,0,60".into());
+            o.show = Some("sphere,axes,frame,gimbal,labels".into());
+        }),
+        ("ZYX 30,-90,60 (locked)", |o| {
+            o.rotation.zyx = Some("30,-90,60".into());
+            o.show = Some("sphere,axes,frame,gimbal,labels".into());
+        }),
+        ("--animate gimbal-lock", |o| {
+            o.animate = Some("gimbal-lock".into());
+            o.show = Some("sphere,axes,frame,labels".into());
+        }),
+    ];
+    for (name, f) in cases {
+        let spec = resolved(f);
+        let params = spec.params;
+        let camera = params.camera;
+        let animation = spec.animation.map(|a| a.kind);
+        let worst = view_choice::gimbal_angles(&params, animation)
+            .into_iter()
+            .map(|angles| ring_openness(&params, angles, &camera))
+            .fold([1.0f64; 3], |w, o| [0, 1, 2].map(|i| w[i].min(o[i])));
+        let still = ring_openness(&params, params.angles, &camera);
+        let axes = closest_pair(&params).unwrap();
+        println!(
+            "{name:<30} default view {},{}: rings (outer, middle, inner) open {:.3} {:.3} {:.3} (least over the animation {:.3} {:.3} {:.3}); axes {} and {} {:.1}° apart",
+            camera.azimuth_deg,
+            camera.elevation_deg,
+            still[0],
+            still[1],
+            still[2],
+            worst[0],
+            worst[1],
+            worst[2],
+            axes.first,
+            axes.second,
+            axes.angle_deg
+        );
+        assert!(
+            worst.iter().all(|&o| o >= RING_OPENNESS),
+            "{name}: {worst:?}"
+        );
+        assert!(axes.angle_deg >= SEPARATION_DEG, "{name}: {axes:?}");
+    }
+    // From the textbook view the middle ring of the lecture's example is nearly edge-on.
+    let mut textbook = resolved(|o| o.show = Some("sphere,axes,frame,gimbal,labels".into())).params;
+    textbook.camera = textbook.camera.looking_from(25.0, 20.0);
+    let open = ring_openness(&textbook, textbook.angles, &textbook.camera);
+    println!("the textbook view 25,20: rings open {open:.3?}");
+    assert!(open[1] < 0.1);
+    // A view given is kept.
+    let given = resolved(|o| {
+        o.show = Some("sphere,axes,frame,gimbal,labels".into());
+        o.view = Some("25,20".into());
+    });
+    assert_eq!(given.params.camera.azimuth_deg, 25.0);
+    // Without the gimbal the default view is the textbook's.
+    assert_eq!(
+        resolved(|_| {}).params.camera,
+        eulerlab::scene::Camera::default()
+    );
+}
+
+#[test]
+fn the_lesson_s_gimbal_step_sees_every_ring_open_all_along() {
+    let lesson = Lesson::built_in();
+    let mut found = false;
+    for (i, step) in lesson.steps.iter().enumerate() {
+        let drawn =
+            step.show.contains(Element::Gimbal) || step.animate == Some(AnimationKind::GimbalLock);
+        if !drawn {
+            continue;
+        }
+        found = true;
+        let params = step.params(Params::default(), &Params::default());
+        let worst = view_choice::gimbal_angles(&params, step.animate)
+            .into_iter()
+            .flat_map(|angles| ring_openness(&params, angles, &params.camera))
+            .fold(1.0f64, f64::min);
+        println!(
+            "lesson step {} ({}), view {:?}: the least open ring {worst:.3}",
+            i + 1,
+            step.title,
+            step.view
+        );
+        assert!(worst >= RING_OPENNESS, "step {}", i + 1);
+    }
+    assert!(found, "a step shows the gimbal");
+}
+
+fn label_texts(params: &Params) -> Vec<String> {
+    build_scene(params, 4.0 / 3.0)
+        .labels
+        .into_iter()
+        .map(|l| l.text)
+        .collect()
+}
+
+#[test]
+fn axes_that_are_one_arrow_in_space_are_labelled_once_as_a_pair() {
+    // ZYZ 30,0,60 is Rz(90°): a = z, n = y, and o = −x (opposite, not one arrow).
+    let locked = resolved(|o| {
+        o.rotation.zyz = Some("30,0,60".into());
+        o.hide = Some("euler-axis".into());
+    })
+    .params;
+    let texts = label_texts(&locked);
+    println!("at gimbal lock: {texts:?}");
+    for pair in ["a = z", "n = y", "o", "x"] {
+        assert_eq!(texts.iter().filter(|t| *t == pair).count(), 1, "{pair}");
+    }
+    for alone in ["a", "z", "n", "y"] {
+        assert!(
+            !texts.iter().any(|t| t == alone),
+            "{alone} alone: {texts:?}"
+        );
+    }
+    // One arrowhead on z, not a's just short of it.
+    let scene = build_scene(&locked, 4.0 / 3.0);
+    let frame_heads = scene
+        .cones
+        .iter()
+        .filter(|c| c.element == Element::Frame)
+        .count();
+    assert_eq!(frame_heads, 1, "only o's");
+    // With Euler's axis, k = z too.
+    let with_k = resolved(|o| o.rotation.zyz = Some("30,0,60".into())).params;
+    let texts = label_texts(&with_k);
+    println!("with k: {texts:?}");
+    assert!(texts.iter().any(|t| t == "a = z = k"), "{texts:?}");
+    assert!(!texts.iter().any(|t| t == "k"), "{texts:?}");
+    // Without the frame the base axes keep their own names; off the lock, every axis too.
+    let mut no_frame = locked;
+    no_frame.show.set(Element::Frame, false);
+    assert!(label_texts(&no_frame).iter().any(|t| t == "z"));
+    let texts = label_texts(&Params::default());
+    for name in ["x", "y", "z", "n", "o", "a", "k"] {
+        assert!(texts.iter().any(|t| t == name), "{name}: {texts:?}");
+    }
+}
+
+#[test]
+fn where_a_user_s_view_makes_two_axes_nearly_coincide_each_keeps_its_own_label() {
+    // The lecture's example with k from the textbook view: o lies within 0.7° of k.
+    let params = resolved(|o| {
+        o.show = Some("sphere,grid,axes,frame,pole,q,euler-axis,labels".into());
+        o.view = Some("25,20".into());
+    })
+    .params;
+    let closest = closest_pair(&params).unwrap();
+    assert!(closest.angle_deg < 1.0, "{closest:?}");
+    let (w, h) = (800.0, 600.0);
+    let scene = build_scene(&params, w / h);
+    let placed = place_texts(
+        &scene,
+        Frame2d {
+            origin: [0.0, 0.0],
+            size: [w, h],
+            units_per_point: 1.0,
+        },
+    );
+    let label = |text: &str| {
+        let (index, l) = scene
+            .labels
+            .iter()
+            .enumerate()
+            .find(|(_, l)| l.text == text)
+            .unwrap();
+        let box_ = placed
+            .iter()
+            .find(|p| p.role == Role::Label && p.index == index)
+            .unwrap()
+            .rect;
+        let anchor = pixel_of(&scene.clip_from_world, l.anchor, w, h).unwrap();
+        (box_, anchor)
+    };
+    let ((o_box, o_at), (k_box, k_at)) = (label("o"), label("k"));
+    let apart = o_box.max[0] <= k_box.min[0]
+        || k_box.max[0] <= o_box.min[0]
+        || o_box.max[1] <= k_box.min[1]
+        || k_box.max[1] <= o_box.min[1];
+    assert!(apart, "o {o_box:?} and k {k_box:?} overlap");
+    let distance = |b: &eulerlab::projected::rect::Rect, p: [f64; 2]| {
+        let c = b.center();
+        (c[0] - p[0]).hypot(c[1] - p[1])
+    };
+    println!(
+        "o's label {:.0} px from o's point, {:.0} from k's; k's {:.0} from k's, {:.0} from o's",
+        distance(&o_box, o_at),
+        distance(&o_box, k_at),
+        distance(&k_box, k_at),
+        distance(&k_box, o_at)
+    );
+    assert!(distance(&o_box, o_at) < distance(&o_box, k_at));
+    assert!(distance(&k_box, k_at) < distance(&k_box, o_at));
+}
