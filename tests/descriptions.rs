@@ -199,3 +199,43 @@ fn the_tikz_file_carries_it_as_a_comment() {
         );
     }
 }
+
+#[test]
+fn an_animation_says_what_it_plays_then_describes_its_last_frame() {
+    let dir = tempfile::tempdir().unwrap();
+    let (png, json) = (dir.path().join("a.png"), dir.path().join("a.json"));
+    let out = eulerlab(&[
+        "render",
+        "--zyx",
+        "30,45,60",
+        "--animate",
+        "intrinsic",
+        "--frames",
+        "4",
+        "-o",
+        png.to_str().unwrap(),
+        "--annotations",
+        json.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let params = eulerlab::scene::Params::from_angles(
+        eulerlab::scene::Construction::Zyx,
+        [30f64, 45.0, 60.0].map(f64::to_radians).into(),
+    );
+    let json: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    let text = json["description"].as_str().unwrap();
+    assert!(
+        text.starts_with(
+            "An animation of 4 frames at 20 per second (Intrinsic: z, new y, new x). Its last frame: "
+        ),
+        "{text}"
+    );
+    let still = describe(&params, &build_scene(&params, 4.0 / 3.0));
+    assert!(
+        text.ends_with(&still.text),
+        "{text}\n  ends with\n{}",
+        still.text
+    );
+    let chunks = eulerlab::export::png::read_text_chunks(&std::fs::read(&png).unwrap()).unwrap();
+    assert!(chunks.iter().any(|(k, v)| k == "Description" && v == text));
+}

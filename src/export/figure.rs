@@ -127,12 +127,12 @@ pub fn render_figure(
 ) -> Result<FinishedFigure, ExportError> {
     let (width, height) = (spec.width, spec.height);
     let camera = spec.params.camera;
-    let annotate = |scene: &crate::scene::Scene| {
+    let annotate = |scene: &crate::scene::Scene, description: &str| {
         to.annotations.map(|path| {
             (
                 path.to_path_buf(),
                 Annotations::new(scene, &camera, width, height, f64::from(spec.scale))
-                    .with_description(describe(&spec.params, scene).text),
+                    .with_description(description.to_string()),
             )
         })
     };
@@ -150,10 +150,12 @@ pub fn render_figure(
             spec.scale,
             spec.animation.is_none(),
         );
+        let description = describe(&spec.params, &scene);
+        let annotations = annotate(&scene, &description.text);
         let provenance = Provenance {
             software: software(),
             params: provenance(options, spec, None),
-            description: Some(describe(&spec.params, &scene)),
+            description: Some(description),
         };
         let flat = project(&scene, &camera, width, height, f64::from(spec.scale));
         let bytes = match to.format {
@@ -169,11 +171,7 @@ pub fn render_figure(
             )
             .into_bytes(),
         };
-        return Ok(finished(
-            Content::Bytes(bytes),
-            provenance,
-            annotate(&scene),
-        ));
+        return Ok(finished(Content::Bytes(bytes), provenance, annotations));
     }
     let renderer = renderer.get()?;
     renderer.gpu.check_size(width, height)?;
@@ -188,8 +186,19 @@ pub fn render_figure(
     // A still figure leaves its captions room; an animation keeps one framing throughout.
     renderer.leave_room_for_captions(spec.animation.is_none());
     let still = renderer.render_sampled(&spec.params, width, height, spec.scale, samples)?;
-    provenance.description = Some(describe(&spec.params, &still.scene));
-    let annotations = annotate(&still.scene);
+    let mut description = describe(&spec.params, &still.scene);
+    if let Some(animation) = spec.animation {
+        // An animation's words: what it plays, then its last frame (the still above).
+        description.text = format!(
+            "An animation of {} frames at {} per second ({}). Its last frame: {}",
+            animation.frames,
+            animation.fps,
+            animation.kind.title(spec.params.construction),
+            description.text
+        );
+    }
+    let annotations = annotate(&still.scene, &description.text);
+    provenance.description = Some(description);
     let colors = key_colors(&still.scene);
     let content = match spec.animation {
         None => Content::Still(still.image, colors),
