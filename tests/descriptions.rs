@@ -220,7 +220,7 @@ fn an_animation_says_what_it_plays_then_describes_its_last_frame() {
     assert!(out.status.success(), "{}", stderr(&out));
     let params = eulerlab::scene::Params::from_angles(
         eulerlab::scene::Construction::Zyx,
-        [30f64, 45.0, 60.0].map(f64::to_radians).into(),
+        [30f64, 45.0, 60.0].map(f64::to_radians),
     );
     let json: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
     let text = json["description"].as_str().unwrap();
