@@ -3,16 +3,14 @@
 //! Left, Home / End; past the last step it stays there), a rotation changed inside a step,
 //! and the student's own rotation coming back after a step with its own.
 
+mod common;
+use common::shows;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use eulerlab::lesson::Lesson;
 use eulerlab::scene::{AnimationKind, Element, Params};
 use eulerlab::ui::PanelState;
-
-fn shows(harness: &Harness<'_, PanelState>, text: &str) -> bool {
-    harness.query_all_by_label_contains(text).next().is_some()
-}
 
 /// The panel and the window's key handling, as the window runs them.
 fn harness(index: usize) -> Harness<'static, PanelState> {

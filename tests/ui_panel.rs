@@ -2,16 +2,14 @@
 //! slider changes the rotation and the readouts, a bad matrix shows its message and keeps
 //! the rotation, switching modes keeps the rotation, and gimbal lock is announced at θ = 0.
 
+mod common;
+use common::shows;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use eulerlab::math::max_abs_difference;
 use eulerlab::ui::{InputMode, PanelState, panel};
 
 /// Whether some widget shows text containing `text` (a label and its text run may both).
-fn shows(harness: &Harness<'_, PanelState>, text: &str) -> bool {
-    harness.query_all_by_label_contains(text).next().is_some()
-}
-
 fn harness() -> Harness<'static, PanelState> {
     Harness::builder()
         .with_context_setup(eulerlab::render::fonts::install)

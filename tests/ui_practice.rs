@@ -2,16 +2,14 @@
 //! the sliders, a wrong answer and its feedback, hints one at a time, a gimbal-lock target
 //! accepted along its family, bad typed input, Reveal, and the score.
 
+mod common;
+use common::shows;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use eulerlab::practice::{Exercise, Kind};
 use eulerlab::ui::practice::PracticeState;
 use eulerlab::ui::{PanelState, panel};
-
-fn shows(harness: &Harness<'_, PanelState>, text: &str) -> bool {
-    harness.query_all_by_label_contains(text).next().is_some()
-}
 
 fn harness(kind: Kind, seed: u64) -> Harness<'static, PanelState> {
     Harness::builder()

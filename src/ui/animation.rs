@@ -137,13 +137,18 @@ impl AnimationState {
     /// The story's controls; the titles name the points of `construction`.
     pub fn ui(&mut self, ui: &mut egui::Ui, construction: crate::scene::Construction) {
         let mut kind = self.kind;
-        egui::ComboBox::from_label("story")
+        // Its name above it: beside a box as wide as its longest story, the panel squeezed
+        // "story" into "stor y". The box is named by it for a screen reader.
+        let name = ui.label("story");
+        egui::ComboBox::from_id_salt("story")
             .selected_text(kind.title(construction))
             .show_ui(ui, |ui| {
                 for k in AnimationKind::ALL {
                     ui.selectable_value(&mut kind, k, k.title(construction));
                 }
-            });
+            })
+            .response
+            .labelled_by(name.id);
         if kind != self.kind {
             self.kind = kind;
             self.t = 0.0;

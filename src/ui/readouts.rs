@@ -34,9 +34,24 @@ fn vector(v: glam::DVec3) -> String {
     format!("({x}, {y}, {z})")
 }
 
-/// A readout line: monospace, negative numbers with a true minus sign.
+/// A readout line: monospace, negative numbers with a true minus sign, breakable only
+/// between its parts (`whole_parts`).
 fn mono(text: impl Into<String>) -> RichText {
-    RichText::new(true_minus(&text.into())).monospace()
+    RichText::new(whole_parts(&true_minus(&text.into()))).monospace()
+}
+
+/// `text` with every space made non-breaking but those after a ",", ":" or ";": a narrow
+/// panel breaks "q = (w 0.6533, x 0.0990, …)" after a part, never inside "w 0.6533" or
+/// "max |T − Rz(ψ)|".
+fn whole_parts(text: &str) -> String {
+    let mut previous = ' ';
+    text.chars()
+        .map(|c| {
+            let breakable = c != ' ' || matches!(previous, ',' | ':' | ';');
+            previous = c;
+            if breakable { c } else { '\u{a0}' }
+        })
+        .collect()
 }
 
 /// A 3×3 matrix as a grid, its columns in the colours of n, o, a when `coloured`.
@@ -229,4 +244,22 @@ pub fn euler_theorem_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit
         "max |C Rz(θₖ) Cᵀ − X| = {:.1e}",
         rec.c_residual
     )));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn readout_lines_break_only_between_their_parts() {
+        let nb = '\u{a0}';
+        assert_eq!(
+            whole_parts("q = (w 0.65, x 0.10)"),
+            format!("q{nb}={nb}(w{nb}0.65, x{nb}0.10)")
+        );
+        assert_eq!(
+            whole_parts("ψ = 60.00°, max |T − R| = 1e−16"),
+            format!("ψ{nb}={nb}60.00°, max{nb}|T{nb}−{nb}R|{nb}={nb}1e−16")
+        );
+    }
 }

@@ -249,3 +249,19 @@ pub const CONTROLS: [egui::accesskit::Role; 7] = [
     egui::accesskit::Role::SpinButton,
     egui::accesskit::Role::RadioButton,
 ];
+
+/// Whether the panel shows a text containing `text`, read as a screen reader reads it (the
+/// readouts' non-breaking spaces, which keep their parts whole, as spaces).
+pub fn shows<State>(harness: &egui_kittest::Harness<'_, State>, text: &str) -> bool {
+    use egui_kittest::kittest::{NodeT, Queryable};
+    harness.query_all_by_label_contains("").any(|node| {
+        let node = node.accesskit_node();
+        // A label keeps its text in its value (AccessKit's way), other widgets in the label.
+        let words = if node.role() == egui::accesskit::Role::Label {
+            node.value()
+        } else {
+            node.label()
+        };
+        words.is_some_and(|words| words.replace('\u{a0}', " ").contains(text))
+    })
+}
