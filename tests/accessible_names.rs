@@ -56,12 +56,22 @@ fn every_control_of_the_free_panel_has_a_name_and_the_sliders_their_values() {
     }
 }
 
+fn state_at(lesson: &Lesson, index: usize) -> PanelState {
+    PanelState::in_lesson(lesson.clone(), index, Params::default())
+}
+
 #[test]
 fn every_control_of_every_lesson_step_has_a_name() {
     let lesson = Lesson::built_in();
     for index in 0..lesson.len() {
         let state = PanelState::in_lesson(lesson.clone(), index, Params::default());
         let seen = controls(&harness(state), &format!("lesson step {}", index + 1));
+        let title = &lesson.steps[index].title;
+        let said = format!("step {} of {}: {title}", index + 1, lesson.len());
+        assert!(
+            common::shows(&harness(state_at(&lesson, index)), &said),
+            "the step read out as '{said}'"
+        );
         for button in ["◀ Previous", "Next ▶"] {
             assert!(
                 seen.iter().any(|(_, name, _)| name == button),

@@ -165,7 +165,16 @@ pub fn lesson_ui(
         {
             lesson.previous(params, editor, animation);
         }
-        ui.strong(lesson.position());
+        // Read out as a screen reader should say it: "step 3 of 11: ZYZ Euler angles".
+        let said = format!(
+            "step {} of {}: {}",
+            lesson.index + 1,
+            lesson.lesson.len(),
+            lesson.step().title
+        );
+        ui.strong(lesson.position()).widget_info(|| {
+            egui::WidgetInfo::labeled(egui::WidgetType::Label, true, said.clone())
+        });
         let more = lesson.index + 1 < lesson.lesson.len();
         if ui.add_enabled(more, egui::Button::new("Next ▶")).clicked() {
             lesson.next(params, editor, animation);
