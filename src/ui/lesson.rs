@@ -172,9 +172,8 @@ pub fn lesson_ui(
             lesson.lesson.len(),
             lesson.step().title
         );
-        ui.strong(lesson.position()).widget_info(|| {
-            egui::WidgetInfo::labeled(egui::WidgetType::Label, true, said.clone())
-        });
+        ui.strong(lesson.position())
+            .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, said.clone()));
         let more = lesson.index + 1 < lesson.lesson.len();
         if ui.add_enabled(more, egui::Button::new("Next ▶")).clicked() {
             lesson.next(params, editor, animation);
