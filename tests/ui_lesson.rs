@@ -33,7 +33,7 @@ fn every_step_shows_its_content_and_sets_its_scene() {
     for (i, step) in lesson.steps.iter().enumerate() {
         let harness = harness(i);
         assert!(
-            shows(&harness, &format!("{} / {}", i + 1, lesson.len())),
+            shows(&harness, &format!("step {} of {}: ", i + 1, lesson.len())),
             "step {}",
             i + 1
         );
@@ -45,7 +45,12 @@ fn every_step_shows_its_content_and_sets_its_scene() {
         let first_words: String = step.text.chars().take(30).collect();
         assert!(shows(&harness, &first_words), "{first_words}");
         let state = harness.state();
-        assert_eq!(state.params.show, step.show, "{}", step.title);
+        // The step's elements, and its body where it has one.
+        let mut shown = step.show;
+        if step.body.is_some() {
+            shown.set(eulerlab::scene::Element::Body, true);
+        }
+        assert_eq!(state.params.show, shown, "{}", step.title);
         assert_eq!(state.params.camera.azimuth_deg, step.view.0);
         assert_eq!(state.params.camera.elevation_deg, step.view.1);
         match step.animate {
@@ -132,7 +137,7 @@ fn clicker_keys_and_buttons_walk_the_steps_and_stop_at_the_ends() {
     harness.key_press(egui::Key::PageDown);
     harness.run();
     assert_eq!(step(&harness), last, "past the last step it stays");
-    assert!(shows(&harness, &format!("{0} / {0}", last + 1)));
+    assert!(shows(&harness, &format!("step {0} of {0}: ", last + 1)));
     harness.key_press(egui::Key::Home);
     harness.run();
     assert_eq!(step(&harness), 0);
@@ -146,15 +151,15 @@ fn clicker_keys_and_buttons_walk_the_steps_and_stop_at_the_ends() {
 
 #[test]
 fn the_rotation_changes_inside_a_step_and_comes_back_after_a_special_one() {
-    // Step 6 (getting the angles back) shows the student's own rotation.
-    let mut harness = harness(5);
+    // Step 7 (getting the angles back) shows the student's own rotation.
+    let mut harness = harness(6);
     harness
         .get_by_role_and_label(Role::Slider, "θ")
         .set_value_accesskit(70.0);
     harness.run();
     assert!(shows(&harness, "θ = 70.00°"), "the live numbers follow");
     let own = harness.state().params.rotation;
-    // Steps 7 and 8 have their own rotations (the lecture's example, Ry(−30°)); step 9 has
+    // Steps 8 and 9 have their own rotations (the lecture's example, Ry(−30°)); step 10 has
     // none, so the student's comes back.
     harness.key_press(egui::Key::PageDown);
     harness.run();
@@ -164,7 +169,7 @@ fn the_rotation_changes_inside_a_step_and_comes_back_after_a_special_one() {
     assert!(eulerlab::math::max_abs_difference(&harness.state().params.rotation, &own) > 0.1);
     harness.key_press(egui::Key::PageDown);
     harness.run();
-    assert_eq!(harness.state().step_index(), Some(8));
+    assert_eq!(harness.state().step_index(), Some(9));
     assert!(eulerlab::math::max_abs_difference(&harness.state().params.rotation, &own) < 1e-12);
 }
 
@@ -228,9 +233,9 @@ fn presenter_mode_scales_up_goes_dark_and_f9_hides_the_panel() {
 
 #[test]
 fn matrices_in_the_lesson_are_grids_not_wrapped_text() {
-    // Step 4 (ZYZ) shows T, step 9 (Euler's theorem) shows C, each as a 3×3 grid of numbers
+    // Step 4 (ZYZ) shows T, step 10 (Euler's theorem) shows C, each as a 3×3 grid of numbers
     // as the free panel sets R.
-    for (index, name) in [(3, "T ="), (8, "C =")] {
+    for (index, name) in [(3, "T ="), (9, "C =")] {
         let mut harness = harness(index);
         harness.state_mut().animation = eulerlab::ui::AnimationState::default();
         harness.run();
@@ -272,8 +277,8 @@ fn with_reduced_motion_a_step_s_animation_waits_and_keys_step_it() {
         !harness.state().animation.playing,
         "held once reduced motion is asked for"
     );
-    // The next step with a story (step 5, the intrinsic reading) does not start it either.
-    for _ in 0..4 {
+    // The next step with a story (step 6, the intrinsic reading) does not start it either.
+    for _ in 0..5 {
         harness.key_press(egui::Key::PageDown);
         harness.run();
     }

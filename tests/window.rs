@@ -141,11 +141,16 @@ fn assert_panel_and_view(image: &image::RgbaImage) {
         dark_in_panel > 500,
         "panel text: {dark_in_panel} dark pixels"
     );
-    // The sphere: its translucent blue-grey tint in the middle of the view, not the background.
-    let view_centre = image.get_pixel(700, 330).0;
+    // The sphere: its translucent blue-grey tint in the middle of the view, not the
+    // background; at its centre or, where a body sits there, around it.
+    let around = [(700, 330), (700, 230), (600, 330), (800, 330), (700, 430)];
+    let tinted: Vec<[u8; 4]> = around
+        .iter()
+        .map(|&(x, y)| image.get_pixel(x, y).0)
+        .collect();
     assert!(
-        view_centre[2] >= view_centre[0] + 3,
-        "sphere tint (blue over red) at the view's centre: {view_centre:?}"
+        tinted.iter().filter(|p| p[2] >= p[0] + 3).count() >= 2,
+        "sphere tint (blue over red) in the view's middle: {tinted:?}"
     );
 }
 
@@ -350,11 +355,11 @@ fn bad_lesson_flags_are_input_errors() {
     assert_input_errors(&[
         (
             &["lesson", "--step", "0"][..],
-            "--step: '0' is not a step: give 1 to 11",
+            "--step: '0' is not a step: give 1 to 12",
         ),
         (
             &["lesson", "--step", "99"][..],
-            "--step: '99' is not a step: give 1 to 11",
+            "--step: '99' is not a step: give 1 to 12",
         ),
         (
             &["lesson", "--step", "two"][..],

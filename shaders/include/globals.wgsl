@@ -91,6 +91,10 @@ fn depth_on_its_side(pixel: vec2<f32>, depth: f32, side: f32) -> f32 {
     if abs(side) < 0.5 {
         return depth;
     }
+    // Under everything (the body, 3): at the far plane, drawn first in painting order.
+    if side > 2.5 {
+        return 1.0;
+    }
     if side > 1.5 {
         return 0.0;
     }

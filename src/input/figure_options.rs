@@ -40,7 +40,7 @@ pub struct FigureOptions {
     /// Orthographic projection instead of perspective (--fov and --distance still set how much it frames)
     #[arg(long, num_args = 0..=1, default_missing_value = "true", value_name = "BOOL")]
     pub ortho: Option<bool>,
-    /// Show only these elements (comma-separated): sphere, grid, axes, frame, pole, q, path, spin, euler-axis, frame-c, gimbal, interpolation, legend, labels [default: all but frame-c, gimbal, interpolation and legend]
+    /// Show only these elements (comma-separated): sphere, grid, axes, frame, pole, q, path, spin, euler-axis, frame-c, gimbal, body, interpolation, legend, labels [default: all but frame-c, gimbal, body, interpolation and legend]
     #[arg(long, value_name = "LIST")]
     #[serde(default, deserialize_with = "list_or_string")]
     pub show: Option<String>,
@@ -82,6 +82,15 @@ pub struct FigureOptions {
     /// Where they end, written as --from; shows the interpolation, and is the figure's rotation when no other is given [default: the figure's rotation]
     #[arg(long, value_name = "SPEC", allow_hyphen_values = true)]
     pub to: Option<String>,
+    /// Order matters: a first rotation A, written as --from; with --then B the figure draws B·A ("A then B" about the fixed axes x, y, z) as n, o, a and A·B ("B then A" about the fixed axes, which is "A then B" about the moving axes) as n′, o′, a′, both products' axis and angle in the captions
+    #[arg(long, value_name = "SPEC", allow_hyphen_values = true)]
+    pub compose: Option<String>,
+    /// The second rotation B of --compose, written as --from
+    #[arg(long, value_name = "SPEC", allow_hyphen_values = true)]
+    pub then: Option<String>,
+    /// A solid carried by the rotated frame: aircraft (nose n, right wing o, belly a) or gripper (fingers along a, sliding along o); shows the body element
+    #[arg(long, value_name = "MODEL")]
+    pub body: Option<String>,
     /// Keys of a scene-file table that are none of the above (an error there).
     #[arg(skip)]
     #[serde(flatten, skip_serializing)]
@@ -255,6 +264,9 @@ impl FigureOptions {
             fps: self.fps.or(defaults.fps),
             from: given(&self.from, &defaults.from),
             to: given(&self.to, &defaults.to),
+            body: given(&self.body, &defaults.body),
+            compose: given(&self.compose, &defaults.compose),
+            then: given(&self.then, &defaults.then),
             unknown: Default::default(),
         }
     }
@@ -288,6 +300,11 @@ impl FigureOptions {
         let (from, to) = (spec("from", &self.from)?, spec("to", &self.to)?);
         if let (Some(to), None) = (to, self.rotation.text(origin)?) {
             params = Params::from_matrix(to);
+        }
+        let order = self.order(origin, unit, to.is_some())?;
+        if let Some(order) = order {
+            params = Params::from_matrix(order.ba());
+            params.compose = Some(order);
         }
         if let Some(from) = from {
             params.interpolation_from = from;
@@ -362,6 +379,9 @@ impl FigureOptions {
         let interpolating = from.is_some() || to.is_some();
         let mut shown = match &self.show {
             Some(text) => list("show", text)?,
+            // The two products' frames (and k, when asked for), with the axes to read them.
+            None if order.is_some() => ElementSet::parse_list("sphere,grid,axes,frame,labels")
+                .expect("the order figure's elements are known"),
             // The paths from A to B, alone on the sphere with the axes: the construction's
             // path, spin and k would take their colours and crowd A and B (asked for, they
             // are drawn).
@@ -375,6 +395,12 @@ impl FigureOptions {
         };
         if interpolating {
             shown.set(crate::scene::Element::Interpolation, true);
+        }
+        if let Some(text) = &self.body {
+            params.body = text
+                .parse::<crate::scene::BodyModel>()
+                .map_err(|e| InputError::invalid(name("body"), e))?;
+            shown.set(crate::scene::Element::Body, true);
         }
         params.show = shown.without(hidden);
         params.background = match &self.background {
@@ -418,6 +444,54 @@ impl FigureOptions {
             spec.params.camera = default_camera(&spec.params, spec.animation.map(|a| a.kind));
         }
         Ok(spec)
+    }
+
+    /// `--compose A` and `--then B`, both or neither, as the two rotations; they give the
+    /// figure's rotation, so no rotation flag (nor `--to`) goes with them.
+    fn order(
+        &self,
+        origin: Origin,
+        unit: AngleUnit,
+        to_given: bool,
+    ) -> Result<Option<crate::scene::order::Order>, InputError> {
+        let name = |key: &str| origin.name(key);
+        let (a, b) = match (&self.compose, &self.then) {
+            (None, None) => return Ok(None),
+            (Some(a), Some(b)) => (a, b),
+            (Some(_), None) => {
+                return Err(InputError::invalid(
+                    name("compose"),
+                    format!("goes with {} SPEC, the second rotation", name("then")),
+                ));
+            }
+            (None, Some(_)) => {
+                return Err(InputError::invalid(
+                    name("then"),
+                    format!("goes with {} SPEC, the first rotation", name("compose")),
+                ));
+            }
+        };
+        if let Some(text) = self.rotation.text(origin)? {
+            return Err(InputError::invalid(
+                name("compose"),
+                format!(
+                    "gives the figure's rotation (B·A): leave out {}",
+                    name(text.key())
+                ),
+            ));
+        }
+        if to_given {
+            return Err(InputError::invalid(
+                name("compose"),
+                format!(
+                    "gives the figure's rotation (B·A): leave out {}",
+                    name("to")
+                ),
+            ));
+        }
+        let a = super::rotation::resolve_spec(&name("compose"), a, unit)?;
+        let b = super::rotation::resolve_spec(&name("then"), b, unit)?;
+        Ok(Some(crate::scene::order::Order { a, b }))
     }
 
     /// `--animate`, `--frames` and `--fps`, checked.

@@ -36,13 +36,19 @@ pub struct Step {
     pub animate: Option<AnimationKind>,
     /// The rotation the step is about, where it has its own.
     pub rotation: Option<DMat3>,
+    /// A solid carried by the frame (`body`), shown with the step's elements.
+    pub body: Option<crate::scene::BodyModel>,
+    /// Two rotations A and B composed both ways (`compose = [A, B]`, as `render --compose A
+    /// --then B`): the step's rotation is then B·A, and A·B is drawn as a ghost frame.
+    pub compose: Option<crate::scene::order::Order>,
 }
 
 impl Step {
     /// The step's scene, still: its rotation (or `own`, the student's where it has none),
     /// with `view`'s background and camera turned to the step's view, and its elements.
     pub fn params(&self, own: Params, view: &Params) -> Params {
-        let mut params = match self.rotation {
+        let rotation = self.compose.map(|order| order.ba()).or(self.rotation);
+        let mut params = match rotation {
             Some(r) => {
                 let construction = if self.numbers == "zyx" {
                     Construction::Zyx
@@ -55,6 +61,11 @@ impl Step {
         }
         .keeping_view_of(view);
         params.show = self.show;
+        params.compose = self.compose;
+        if let Some(model) = self.body {
+            params.body = model;
+            params.show.set(crate::scene::Element::Body, true);
+        }
         params.camera.azimuth_deg = self.view.0;
         params.camera.elevation_deg = self.view.1;
         params
@@ -65,8 +76,9 @@ impl Step {
 pub const REQUIRED_KEYS: usize = 6;
 
 /// The keys of a `[[step]]`, the required ones first.
-pub const STEP_KEYS: [&str; 9] = [
+pub const STEP_KEYS: [&str; 11] = [
     "title", "text", "formula", "numbers", "show", "view", "animate", "rotation", "details",
+    "body", "compose",
 ];
 
 /// A step's keys as written, each value with where it starts.
@@ -317,9 +329,36 @@ impl Step {
             .optional::<String>("rotation")?
             .map(|entry| entry.check(|spec, label| resolve_spec(label, &spec, AngleUnit::Degrees)))
             .transpose()?;
+        let compose = fields
+            .optional::<[String; 2]>("compose")?
+            .map(|entry| {
+                let given_rotation = rotation.is_some();
+                entry.check(|[a, b], label| {
+                    if given_rotation {
+                        return Err(InputError::invalid(
+                            label,
+                            "gives the step's rotation (B·A): leave out rotation",
+                        ));
+                    }
+                    Ok(crate::scene::order::Order {
+                        a: resolve_spec(label, &a, AngleUnit::Degrees)?,
+                        b: resolve_spec(label, &b, AngleUnit::Degrees)?,
+                    })
+                })
+            })
+            .transpose()?;
         let details = fields
             .optional::<String>("details")?
             .map(|entry| entry.value);
+        let body = fields
+            .optional::<String>("body")?
+            .map(|entry| {
+                entry.check(|name, label| {
+                    name.parse::<crate::scene::BodyModel>()
+                        .map_err(|e| InputError::invalid(label, e))
+                })
+            })
+            .transpose()?;
         Ok(Step {
             title,
             text,
@@ -330,6 +369,8 @@ impl Step {
             view,
             animate,
             rotation,
+            body,
+            compose,
         })
     }
 }
@@ -351,6 +392,7 @@ mod tests {
                 "The frame n, o, a: the columns of R",
                 "The isotropy subgroup of N",
                 "ZYZ Euler angles",
+                "Order matters",
                 "Three orders, one matrix",
                 "Getting the angles back",
                 "Gimbal lock",
@@ -399,6 +441,17 @@ mod tests {
         };
         assert!(all("Rotations").contains("ERRATA 1"));
         assert!(all("The isotropy").contains("ERRATA 2"));
+        // The order step states the left action as ERRATA 2 corrects it, and draws both
+        // products: its rotation is BA, the ghost AB.
+        let order = step("Order matters");
+        assert!(order.text.contains("g₁∘(g₂∘m) = (g₁g₂)∘m"));
+        let compose = order
+            .compose
+            .expect("the order step composes two rotations");
+        let params = order.params(Params::default(), &Params::default());
+        assert_eq!(params.compose, Some(compose));
+        assert!(crate::math::max_abs_difference(&params.rotation, &compose.ba()) < 1e-15);
+        assert!(!compose.commutes());
         assert!(all("The isotropy").contains("stabilizer"));
         assert!(
             all("The isotropy").contains("det g = 1"),
@@ -556,6 +609,18 @@ mod tests {
             e.starts_with("step 1: animate: unknown animation 'spin'"),
             "{e}"
         );
+        let e = Lesson::parse(&step("body = \"boat\""))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("step 1: body: unknown body 'boat' (known: aircraft, gripper)"),
+            "{e}"
+        );
+        let with_body = Lesson::parse(&step("body = \"gripper\"")).unwrap();
+        assert_eq!(
+            with_body.steps[0].body,
+            Some(crate::scene::BodyModel::Gripper)
+        );
         let e = Lesson::parse(&step("rotation = \"ZYZ:1,2\""))
             .unwrap_err()
             .to_string();
@@ -581,7 +646,7 @@ mod tests {
         assert_eq!(lesson.step_index("3").unwrap(), 2);
         for bad in ["0", "99", "two", "-1"] {
             let e = lesson.step_index(bad).unwrap_err().to_string();
-            assert!(e.contains("is not a step: give 1 to 11"), "{bad}: {e}");
+            assert!(e.contains("is not a step: give 1 to 12"), "{bad}: {e}");
         }
     }
 

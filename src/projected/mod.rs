@@ -135,7 +135,8 @@ pub struct Projected {
 }
 
 /// The elements in the order their shapes are painted within a layer.
-const PAINT_ORDER: [Element; 9] = [
+const PAINT_ORDER: [Element; 10] = [
+    Element::Body,
     Element::Grid,
     Element::Axes,
     Element::Frame,
@@ -199,6 +200,7 @@ pub fn project(
         height: f64::from(height),
     };
     let mut shapes = Vec::new();
+    body_faces(&p, &mut shapes);
     for line in &scene.lines {
         strokes(&p, line, pixels_per_point, &mut shapes);
     }
@@ -262,6 +264,35 @@ pub fn project(
         texts,
         points,
     }
+}
+
+/// The body's faces that face the eye, farthest first (its solids are convex, so this
+/// painting order hides what each hides of itself), flat-shaded as `mesh.wgsl` lights them.
+/// They are painted under every line: the body does not hide the frame, Q, the path or k.
+fn body_faces(p: &Projector, out: &mut Vec<Shape>) {
+    let scene = p.scene;
+    let mut faces: Vec<(f64, Shape)> = crate::scene::body::faces(&scene.facets)
+        .iter()
+        .filter_map(|facet| {
+            let centroid = facet.centroid();
+            let toward_eye = scene.toward_eye_from(centroid);
+            if facet.normal.dot(toward_eye) <= 0.0 {
+                return None;
+            }
+            let points: Option<Vec<Point2>> = facet.points.iter().map(|q| p.pixel(*q)).collect();
+            Some((
+                centroid.distance_squared(scene.eye),
+                Shape {
+                    element: facet.element,
+                    behind_sphere: p.covered(centroid),
+                    color: crate::scene::body::lit(facet.color, facet.normal, toward_eye),
+                    kind: ShapeKind::Polygon { points: points? },
+                },
+            ))
+        })
+        .collect();
+    faces.sort_by(|a, b| b.0.total_cmp(&a.0));
+    out.extend(faces.into_iter().map(|(_, shape)| shape));
 }
 
 /// The scene's named points in an image of `width × height` (those behind the eye left out).

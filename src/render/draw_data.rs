@@ -4,7 +4,7 @@
 use super::draw_order::{self, Drawn, Projection, SceneDraws};
 use super::gpu_data::{
     Globals, MeshVertex, SIDE_COVERED, SIDE_IN_FRONT, SIDE_MARKER_COVERED, SIDE_MARKER_IN_FRONT,
-    SIDE_OWN_DEPTH, SegmentInstance, SphereCorner,
+    SIDE_OWN_DEPTH, SIDE_UNDER_ALL, SegmentInstance, SphereCorner,
 };
 use crate::scene::{Cone, MARKER_LIFT, Polyline, Scene};
 use glam::{DMat4, DVec3};
@@ -168,6 +168,10 @@ pub fn scene_draws(scene: &Scene, view: ViewRect) -> SceneDraws {
             .min(cone.base.distance_squared(eye));
         drawn.push((nearer_end, Drawn::Cone(outline, fill)));
     }
+    if let Some(body) = body_triangles(scene) {
+        // Drawn first, under everything: as the vector path paints it.
+        drawn.push((f64::INFINITY, body));
+    }
     let outline = scene.halo_color();
     for marker in &scene.markers {
         let lifted = marker.position + scene.toward_eye_from(marker.position) * MARKER_LIFT;
@@ -216,6 +220,36 @@ pub fn scene_draws(scene: &Scene, view: ViewRect) -> SceneDraws {
         draws.painted = draws.painted.union(&sphere);
     }
     draws
+}
+
+/// The body's triangles that face the eye, farthest first, each lit flat with its face's
+/// normal, all at the far plane's depth (`SIDE_UNDER_ALL`): each covers those drawn before
+/// it (its solids are convex, so this is its own depth order), and every line, marker and
+/// the sphere is drawn over it, as the vector path paints them over its faces. No outline
+/// (its edges are not anti-aliased but where the sphere's rim lies over them).
+fn body_triangles(scene: &Scene) -> Option<Drawn> {
+    if scene.facets.is_empty() {
+        return None;
+    }
+    let mut seen: Vec<(f64, &crate::scene::Facet)> = scene
+        .facets
+        .iter()
+        .filter(|f| f.normal.dot(scene.toward_eye_from(f.centroid())) > 0.0)
+        .map(|f| (f.centroid().distance_squared(scene.eye), f))
+        .collect();
+    seen.sort_by(|a, b| b.0.total_cmp(&a.0));
+    let fill = seen
+        .into_iter()
+        .flat_map(|(_, f)| {
+            f.points.map(|p| MeshVertex {
+                position: f32x3(p),
+                normal: f32x3(f.normal),
+                color: f.color,
+                sphere_side: SIDE_UNDER_ALL,
+            })
+        })
+        .collect();
+    Some(Drawn::Cone(Vec::new(), fill))
 }
 
 /// Whether the unit sphere's front surface lies between the eye and `p` (`p` inside the

@@ -50,6 +50,10 @@ pub const SIDE_MARKER_IN_FRONT: f32 = 2.0;
 /// strokes), under everything in front of the sphere.
 pub const SIDE_MARKER_COVERED: f32 = -2.0;
 
+/// Under everything (the body's faces): at the far plane's depth, so every line, marker and
+/// the sphere drawn after it lies over it; its faces come in painting order.
+pub const SIDE_UNDER_ALL: f32 = 3.0;
+
 /// A corner of the octagon the sphere is drawn on, and the centre of the circle it lies
 /// around; see `sphere.wgsl`.
 #[repr(C)]

@@ -59,6 +59,7 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
             lines: Vec::new(),
             markers: Vec::new(),
             cones: Vec::new(),
+            facets: Vec::new(),
             labels: Vec::new(),
             notes: Vec::new(),
             named_points: Vec::new(),
@@ -92,6 +93,12 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
         b.name_point(name, column * FRAME_LENGTH);
     }
 
+    if show.contains(Element::Body) {
+        // Carried by the frame as it is now: each animation frame carries it too.
+        let model = params.body;
+        b.name_point(model.point_name(), r * model.point());
+        b.scene.facets = super::body::carried(model, r, &b.theme);
+    }
     if show.contains(Element::Grid) {
         grid(&mut b);
     }
@@ -209,6 +216,32 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
     if let Some(target) = params.ghost {
         ghost_frame(&mut b, &target);
     }
+    // Order matters: A·B beside B·A (the frame), and both products' axis and angle; only
+    // while the rotation is B·A (a student who turns the frame has left the comparison).
+    let compared = params
+        .compose
+        .filter(|order| crate::math::max_abs_difference(&order.ba(), &params.rotation) <= 1e-9);
+    if let Some(order) = &compared {
+        let ab = order.ab();
+        for (name, column) in [("n′", ab.x_axis), ("o′", ab.y_axis), ("a′", ab.z_axis)] {
+            b.name_point(name, column * FRAME_LENGTH);
+        }
+        if show.contains(Element::Frame) {
+            ghost_frame(&mut b, &order.ab());
+            // Its labels whole and in the text tone of their hue, even where the sphere hides
+            // their points: dimmed over the sphere's tint they fell short of WCAG AA's
+            // contrast; the primes, not faintness, tell them apart.
+            let count = b.scene.labels.len();
+            for label in &mut b.scene.labels[count - 3..] {
+                label.color = b.theme.text_tone(label.color);
+                label.visible = true;
+            }
+        }
+        if show.contains(Element::EulerAxis) {
+            ghost_euler_axis(&mut b, &AxisAngle::from_matrix(&order.ab()));
+        }
+        b.scene.notes.extend(order.captions());
+    }
     if show.contains(Element::Pole) {
         b.marker(Element::Pole, NORTH_POLE, b.theme.ink, 5.0);
         b.label(Element::Pole, NORTH_POLE * 1.09, "N", b.theme.ink, 18.0);
@@ -218,17 +251,24 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
         b.label(Element::Q, q * 1.08, "Q", b.theme.ink, 18.0);
         b.scene.labels.last_mut().expect("just added").beside_radius = true;
     }
-    notes(
-        &mut b,
-        &readout,
-        params.construction.sequence(),
-        show.contains(Element::EulerAxis),
-    );
+    // The order figure's captions say both products' axis and angle; a gimbal lock of the
+    // decomposition is news only where its path or spin is drawn.
+    if compared.is_none() || show.contains(Element::Path) || show.contains(Element::Spin) {
+        notes(
+            &mut b,
+            &readout,
+            params.construction.sequence(),
+            show.contains(Element::EulerAxis),
+        );
+    }
     if !show.contains(Element::Labels) {
         b.scene.labels.clear();
         b.scene.notes.clear();
     }
     b.scene.legend = super::legend::legend(show, params.construction, &b.theme);
+    if show.contains(Element::Body) && !b.scene.legend.is_empty() {
+        super::legend::body_legend(&mut b.scene.legend, params.body, &b.theme);
+    }
     b.scene
 }
 
@@ -383,17 +423,45 @@ fn ghost_frame(b: &mut Builder, target: &glam::DMat3) {
     }
 }
 
+/// The Euler axis k′ of the order figure's other product A·B: faint and finely dashed like
+/// its frame, and labelled with a prime.
+fn ghost_euler_axis(b: &mut Builder, axis_angle: &AxisAngle) {
+    if !axis_angle.axis_defined {
+        return;
+    }
+    let k = axis_angle.axis;
+    let color = palette::with_alpha(b.theme.k, 0.5);
+    b.line(
+        Element::EulerAxis,
+        vec![-k * EULER_AXIS_LENGTH, k * EULER_AXIS_LENGTH],
+        color,
+        2.0,
+        Some(DASH * 0.4),
+    );
+    b.label(
+        Element::EulerAxis,
+        k * (EULER_AXIS_LENGTH + 0.14),
+        "k′",
+        b.theme.k,
+        16.0,
+    );
+}
+
+/// The width (points) of the pale rod along the axis a reading of the product turns about.
+const TURNING_ROD_WIDTH: f32 = 5.0;
+
 /// The turn a reading of the product is making: its axis marked, bold and pale, in the
 /// colour of its angle, and the arc turned so far with the angle's name and value.
 fn turn_in_progress(b: &mut Builder, turning: &super::animation::Turning) {
     let hex = [palette::PHI, palette::THETA, palette::PSI][turning.angle_index];
     let name = ["φ", "θ", "ψ"][turning.angle_index];
     let color = b.theme.hue(hex);
+    // Short of the axes' tips (1.45) and their labels: at 1.5 the rod ran up into "z".
     b.line(
         Element::Frame,
-        vec![-turning.axis * 1.5, turning.axis * 1.5],
+        vec![-turning.axis * 1.15, turning.axis * 1.15],
         palette::with_alpha(color, 0.45),
-        6.0,
+        TURNING_ROD_WIDTH,
         None,
     );
     let turn = Turn {
@@ -995,7 +1063,7 @@ mod tests {
             let marked = scene
                 .lines
                 .iter()
-                .find(|l| l.width == 6.0)
+                .find(|l| l.width == TURNING_ROD_WIDTH)
                 .expect("the axis marked");
             let direction = (marked.points[1] - marked.points[0]).normalize();
             assert!((direction - turning.axis).length() < 1e-12, "{kind:?}");

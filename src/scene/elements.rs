@@ -29,6 +29,7 @@ pub enum Element {
     EulerAxis,
     FrameC,
     Gimbal,
+    Body,
     Interpolation,
     Legend,
     Labels,
@@ -60,6 +61,9 @@ impl Element {
             }
             Element::Gimbal => {
                 "three nested rings, one per angle, the frame fixed to the inner one"
+            }
+            Element::Body => {
+                "a solid fixed to the frame (--body aircraft or gripper), its vertices R times the model's"
             }
             Element::Interpolation => {
                 "the frame's path from --from to --to by slerp and by linear ZYZ and ZYX angles"
@@ -132,6 +136,7 @@ impl ElementSet {
     pub const ON_REQUEST: &'static [Element] = &[
         Element::FrameC,
         Element::Gimbal,
+        Element::Body,
         Element::Interpolation,
         Element::Legend,
     ];
@@ -216,9 +221,9 @@ mod tests {
             ElementSet::parse_list("sphere,bogus")
                 .unwrap_err()
                 .to_string(),
-            "unknown element 'bogus' (known: sphere, grid, axes, frame, pole, q, path, spin, euler-axis, frame-c, gimbal, interpolation, legend, labels)"
+            "unknown element 'bogus' (known: sphere, grid, axes, frame, pole, q, path, spin, euler-axis, frame-c, gimbal, body, interpolation, legend, labels)"
         );
-        assert_eq!(ElementSet::all().names().split(',').count(), 14);
+        assert_eq!(ElementSet::all().names().split(',').count(), 15);
         assert!(!ElementSet::default().contains(Element::Gimbal));
         assert!(ElementSet::default().contains(Element::Labels));
     }

@@ -62,6 +62,16 @@ pub fn legend(show: ElementSet, construction: Construction, theme: &Theme) -> Ve
     out
 }
 
+/// The body's lines, after the others: which of its axes is which.
+pub fn body_legend(out: &mut Vec<LegendEntry>, body: super::BodyModel, theme: &Theme) {
+    for text in body.legend() {
+        out.push(LegendEntry {
+            text: (*text).into(),
+            color: theme.ink,
+        });
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use crate::scene::{Element, Params, build_scene};

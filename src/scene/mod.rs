@@ -3,6 +3,7 @@
 
 pub mod animation;
 pub mod animation_frame;
+pub mod body;
 pub mod build;
 mod builder;
 pub mod camera;
@@ -13,11 +14,13 @@ pub mod geometry;
 pub mod gimbal;
 pub mod interpolation_paths;
 mod legend;
+pub mod order;
 pub mod palette;
 pub mod params;
 pub mod view_choice;
 
 pub use animation_frame::{AnimationFrame, AnimationKind};
+pub use body::{BodyModel, Facet};
 pub use build::{build_raster_scene, build_scene};
 pub use camera::{Camera, Projection};
 pub use construction::Construction;
@@ -106,6 +109,8 @@ pub struct Scene {
     pub lines: Vec<Polyline>,
     pub markers: Vec<Marker>,
     pub cones: Vec<Cone>,
+    /// The `body` element's flat triangles, drawn under every line (`scene::body`).
+    pub facets: Vec<Facet>,
     pub labels: Vec<Label>,
     /// Captions for the corner of the figure: what the lecture's formulas cannot say here
     /// (gimbal lock, an undefined axis).

@@ -56,6 +56,11 @@ pub struct Params {
     pub interpolation_to: Option<DMat3>,
     /// A target orientation drawn as a faint ghost frame (an exercise's).
     pub ghost: Option<DMat3>,
+    /// The model the `body` element shows (`--body`).
+    pub body: super::body::BodyModel,
+    /// Two rotations composed both ways (`--compose A --then B`): the rotation is then B·A,
+    /// and A·B is drawn beside it as a primed ghost frame.
+    pub compose: Option<super::order::Order>,
 }
 
 impl Default for Params {
@@ -78,6 +83,8 @@ impl Params {
             interpolation_from: DMat3::IDENTITY,
             interpolation_to: None,
             ghost: None,
+            body: super::body::BodyModel::Aircraft,
+            compose: None,
         }
     }
 

@@ -4,6 +4,7 @@
 pub mod animation;
 pub mod interpolation;
 pub mod lesson;
+pub mod order;
 pub mod practice;
 pub mod presenter;
 pub mod readouts;
@@ -52,6 +53,8 @@ pub struct PanelState {
     pub presenter: presenter::Presenter,
     /// Whether the Euler's theorem section was open (the view draws C while it is).
     pub euler_theorem_open: bool,
+    /// The "Order matters" section's two rotations, as typed.
+    pub order: order::OrderState,
 }
 
 impl Default for PanelState {
@@ -75,6 +78,7 @@ impl PanelState {
             lesson: None,
             presenter: presenter::Presenter::default(),
             euler_theorem_open: false,
+            order: order::OrderState::default(),
         }
     }
 
@@ -163,6 +167,27 @@ impl PanelState {
     }
 }
 
+/// The `body` element's model, or none: a solid carried by the frame.
+fn body_choice(ui: &mut egui::Ui, params: &mut Params) {
+    use crate::scene::BodyModel;
+    let mut chosen = params.show.contains(Element::Body).then_some(params.body);
+    let name = |m: Option<BodyModel>| m.map_or("none", BodyModel::name);
+    egui::ComboBox::from_label("body")
+        .selected_text(name(chosen))
+        .show_ui(ui, |ui| {
+            ui.selectable_value(&mut chosen, None, "none");
+            for &model in BodyModel::ALL {
+                ui.selectable_value(&mut chosen, Some(model), model.name());
+            }
+        })
+        .response
+        .on_hover_text(Element::Body.description());
+    params.show.set(Element::Body, chosen.is_some());
+    if let Some(model) = chosen {
+        params.body = model;
+    }
+}
+
 /// The whole panel.
 pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
     // The slider's row also holds its number box and its name (about 135 points): a slider
@@ -211,6 +236,12 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                         state.euler_theorem_open = open;
                         state.params.show.set(Element::FrameC, open);
                     }
+                    order::order_section(
+                        ui,
+                        &mut state.order,
+                        &mut state.params,
+                        &mut state.editor,
+                    );
                 }
             }
             ui.separator();
@@ -237,6 +268,7 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                             state.params.show.set(element, shown);
                         }
                     }
+                    body_choice(ui, &mut state.params);
                 });
             egui::CollapsingHeader::new("View")
                 .default_open(false)

@@ -73,6 +73,9 @@ pub fn render_command(params: &Params, size: &str) -> String {
             }
         ));
     }
+    if params.show.contains(crate::scene::Element::Body) {
+        words.push(format!("--body {}", params.body.name()));
+    }
     match params.background {
         Background::White => {}
         Background::Transparent => words.push("--background transparent".into()),
