@@ -3,8 +3,9 @@
 //! frame's axes mean for a thing that turns. Built in code: a few dozen flat triangles.
 //!
 //! The models, in their own frame (x, y, z become n, o, a under R), about the origin:
-//! - aircraft: the aerospace body axes, nose along x, right wing along y, belly along z (so
-//!   the fin stands up along −z); with ZYX φ, θ, ψ read as yaw, pitch and roll;
+//! - aircraft: the aerospace body axes, nose along x, right wing along y, belly along z (the
+//!   fin along −z: up in a world with z down, hanging down in these z-up figures); in a
+//!   world with z down too, ZYX φ, θ, ψ are its yaw, pitch and roll;
 //! - gripper: the lecture's hand, the approach a (z) between the two fingers, which point
 //!   along it and slide along o (y); n = o × a.
 
@@ -55,7 +56,8 @@ impl BodyModel {
         match self {
             BodyModel::Aircraft => &[
                 "aircraft: nose along n (x), right wing along o (y), belly along a (z)",
-                "aerospace books put z down: ZYX φ, θ, ψ are yaw, pitch, roll",
+                "z down in aerospace books, up here: the aircraft is seen upside down",
+                "with z down, ZYX φ, θ, ψ are yaw, pitch, roll (books: ψ, θ, φ)",
             ],
             BodyModel::Gripper => {
                 &["gripper: fingers along the approach a, sliding along o, n = o × a"]

@@ -63,7 +63,11 @@ fn order_ui(
         "A then B about the fixed axes x, y, z is BA: the left action, B∘(A∘m) = (BA)∘m. \
          A then B about the moving axes is AB.",
     );
-    ui.label("Write each as SEQ:A,B,C (ZYZ:30,45,60), axis-angle:…, quaternion:… or matrix:….");
+    ui.label(
+        "Write each as SEQ:a,b,c (ZYZ:30,45,60; lower case about the fixed axes), \
+         axis-angle:…, quaternion:… or matrix:…, angles in the editor's unit (degrees or \
+         radians).",
+    );
     let mut parsed = [None, None];
     for (i, (name, text)) in [("A", &mut state.a), ("B", &mut state.b)]
         .into_iter()
@@ -110,7 +114,7 @@ fn order_ui(
     let toggled = ui
         .checkbox(
             &mut drawn,
-            "draw both in the view (BA as n, o, a; AB as n′, o′, a′)",
+            "draw both in the view (BA as n, o, a, in place of the rotation; AB as n′, o′, a′)",
         )
         .changed();
     // While drawn, the view follows the fields as they are typed.
