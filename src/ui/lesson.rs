@@ -199,6 +199,8 @@ pub fn lesson_ui(
     for line in live_lines(&step.numbers, &on_screen, editor.unit) {
         match line {
             NumberLine::Text(text) => {
+                // Broken only between its parts, as the free panel's readouts are.
+                let text = super::readouts::whole_parts(&text);
                 ui.add(egui::Label::new(RichText::new(text).monospace()).wrap());
             }
             // A matrix as the free panel sets it: a 3×3 grid, R's columns in n, o, a's colours.

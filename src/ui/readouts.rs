@@ -43,7 +43,7 @@ fn mono(text: impl Into<String>) -> RichText {
 /// `text` with every space made non-breaking but those after a ",", ":" or ";": a narrow
 /// panel breaks "q = (w 0.6533, x 0.0990, …)" after a part, never inside "w 0.6533" or
 /// "max |T − Rz(ψ)|".
-fn whole_parts(text: &str) -> String {
+pub fn whole_parts(text: &str) -> String {
     let mut previous = ' ';
     text.chars()
         .map(|c| {
