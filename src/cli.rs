@@ -184,7 +184,7 @@ pub struct ViewArgs {
     pub figure: FigureOptions,
     #[command(flatten)]
     pub window: WindowArgs,
-    /// Play an animation on opening: construction, intrinsic, extrinsic, euler-turn, gimbal-lock, interpolation, or all (in turn)
+    /// Play an animation on opening: construction, intrinsic, extrinsic, euler-turn, gimbal-lock, interpolation, compose (with --compose and --then), or all (in turn)
     #[arg(long, value_name = "KIND")]
     pub play: Option<String>,
     /// With --play: start over when it ends, for ever (a display stand; the soak benchmark)
@@ -429,7 +429,13 @@ fn view(args: &ViewArgs) -> Result<(), Failure> {
     state.warnings.iter().for_each(|w| warn(w));
     if let Some(name) = &args.play {
         let stories = match name.trim() {
-            "all" => crate::scene::AnimationKind::ALL.to_vec(),
+            // "Order matters" plays only where --compose and --then give its two rotations.
+            "all" => crate::scene::AnimationKind::ALL
+                .into_iter()
+                .filter(|k| {
+                    *k != crate::scene::AnimationKind::Compose || state.params.compose.is_some()
+                })
+                .collect(),
             one => vec![
                 crate::figure_format::parse_animation_kind(one).map_err(|_| {
                     Failure::input(crate::input::InputError::invalid(
@@ -443,6 +449,13 @@ fn view(args: &ViewArgs) -> Result<(), Failure> {
                 })?,
             ],
         };
+        if stories.contains(&crate::scene::AnimationKind::Compose) && state.params.compose.is_none()
+        {
+            return Err(Failure::input(crate::input::InputError::invalid(
+                "--play",
+                "compose plays the two orders of --compose A --then B: give both",
+            )));
+        }
         state.animation.play(&stories, args.repeat);
     }
     open_window(state, &args.window)

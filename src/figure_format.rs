@@ -98,7 +98,7 @@ impl std::str::FromStr for OutputFormat {
 
 /// The names `--animate` and `--play` take.
 pub const KNOWN_ANIMATIONS: &str =
-    "construction, intrinsic, extrinsic, euler-turn, gimbal-lock, interpolation";
+    "construction, intrinsic, extrinsic, euler-turn, gimbal-lock, interpolation, compose";
 
 /// The animations `--animate` names.
 pub fn parse_animation_kind(name: &str) -> Result<AnimationKind, String> {
@@ -109,6 +109,7 @@ pub fn parse_animation_kind(name: &str) -> Result<AnimationKind, String> {
         "euler-turn" => Ok(AnimationKind::EulerTheorem),
         "gimbal-lock" => Ok(AnimationKind::GimbalLock),
         "interpolation" => Ok(AnimationKind::Interpolation),
+        "compose" => Ok(AnimationKind::Compose),
         other => Err(format!(
             "unknown animation '{}' (known: {KNOWN_ANIMATIONS})",
             crate::shown::shown_text(other)
@@ -125,6 +126,7 @@ pub fn animation_name(kind: AnimationKind) -> &'static str {
         AnimationKind::EulerTheorem => "euler-turn",
         AnimationKind::GimbalLock => "gimbal-lock",
         AnimationKind::Interpolation => "interpolation",
+        AnimationKind::Compose => "compose",
     }
 }
 

@@ -191,6 +191,93 @@ fn the_quarter_turns_do_not_commute() {
 }
 
 #[test]
+fn the_description_names_both_products_with_the_captions_numbers() {
+    let figure = render("axis-angle:0,0,1,90", "axis-angle:0,1,0,90");
+    let description = figure.annotations["description"]
+        .as_str()
+        .expect("the annotations' description");
+    let text = captions(&figure);
+    for (name, frame) in [("BA", "n, o, a"), ("AB", "n′, o′, a′")] {
+        // The caption's axis and angle, "BA (n, o, a): θₖ = 120° about k = (…)".
+        let start = format!("{name} ({frame}): ");
+        let said = text
+            .split(&start)
+            .nth(1)
+            .and_then(|rest| rest.split(';').next())
+            .map(|s| s.split(" AB (").next().unwrap().trim())
+            .unwrap_or_else(|| panic!("{start:?} in {text}"));
+        assert!(
+            description.contains(&format!("{frame}: {said}")),
+            "{name}: {said:?} in {description}"
+        );
+    }
+    for part in [
+        "BA (A then B about the fixed axes) is the frame n, o, a",
+        "AB (A then B about the moving axes) is the primed frame n′, o′, a′",
+        "θₖ = 120° about k = (0.577, 0.577, 0.577)",
+        "θₖ = 120° about k = (−0.577, 0.577, 0.577)",
+        "AB ≠ BA",
+    ] {
+        assert!(description.contains(part), "{part:?} in {description}");
+    }
+}
+
+#[test]
+fn animate_compose_plays_both_orders_and_needs_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let (png, json) = (dir.path().join("x.png"), dir.path().join("x.json"));
+    let out = eulerlab(&[
+        "render",
+        "--compose",
+        "axis-angle:0,0,1,90",
+        "--then",
+        "axis-angle:0,1,0,90",
+        "--animate",
+        "compose",
+        "--frames",
+        "8",
+        "--size",
+        "320x240",
+        "-o",
+        png.to_str().unwrap(),
+        "--annotations",
+        json.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let bytes = std::fs::read(&png).unwrap();
+    let decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+    let reader = decoder.read_info().unwrap();
+    let frames = reader
+        .info()
+        .animation_control()
+        .expect("an APNG")
+        .num_frames;
+    assert_eq!(frames, 8);
+    let params = common::png_params(&png);
+    assert_eq!(params["animation"]["kind"], "compose", "{params}");
+    let annotations: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    let description = annotations["description"].as_str().unwrap();
+    assert!(
+        description.contains("Order matters: A then B, then B then A"),
+        "{description}"
+    );
+    let png = png.to_str().unwrap();
+    assert_bad_input(
+        &[
+            "render",
+            "--zyz",
+            "30,45,60",
+            "--animate",
+            "compose",
+            "-o",
+            png,
+        ],
+        "--animate: compose plays the two orders of --compose A --then B",
+    );
+}
+
+#[test]
 fn a_scene_file_takes_compose_and_then() {
     let run = common::render_scene(
         "[[figure]]\nname = \"order\"\ncompose = \"axis-angle:0,0,1,90\"\nthen = \"axis-angle:0,1,0,90\"\nsize = \"320x240\"\n",

@@ -9,7 +9,7 @@ use eulerlab::cli::{Cli, Command, view_state};
 use eulerlab::math::max_abs_difference;
 use eulerlab::scene::{Background, Construction, Element, Params};
 use eulerlab::ui::PanelState;
-use eulerlab::ui::reproduce::render_command;
+use eulerlab::ui::reproduce::{render_command, render_command_as_typed};
 
 /// Views found in class: odd angles from the sliders, another camera, elements hidden.
 fn views() -> Vec<(Params, &'static str)> {
@@ -117,4 +117,97 @@ fn view_refuses_the_flags_that_only_render_has() {
             "{flag:?}: {e}"
         );
     }
+}
+
+/// The comparison "Order matters" draws: BA as the rotation, A and B kept.
+fn compared(a: glam::DMat3, b: glam::DMat3) -> Params {
+    let order = eulerlab::scene::order::Order { a, b };
+    let mut params = Params::from_matrix(order.ba());
+    params.compose = Some(order);
+    params.show = eulerlab::scene::ElementSet::parse_list("sphere,grid,axes,frame,labels").unwrap();
+    params
+}
+
+fn resolved(command: &str) -> Params {
+    let Some(Command::Render(args)) = Cli::try_parse_from(words(command)).unwrap().command else {
+        panic!("{command}")
+    };
+    args.figure.resolve().unwrap().params
+}
+
+#[test]
+fn a_comparison_is_written_compose_then_with_the_specs_as_typed() {
+    use eulerlab::input::AngleUnit;
+    use eulerlab::math::rotation::{ry, rz};
+    let quarter = std::f64::consts::FRAC_PI_2;
+    let params = compared(rz(quarter), ry(quarter));
+    let typed = ("axis-angle:0,0,1,90", "ZYZ:0, 90, 0");
+    let command = render_command_as_typed(&params, "800x600", typed, AngleUnit::Degrees);
+    assert!(
+        command.starts_with(
+            "eulerlab render --compose axis-angle:0,0,1,90 --then 'ZYZ:0, 90, 0' --view"
+        ),
+        "{command}"
+    );
+    assert!(
+        !command.contains("--matrix") && !command.contains("--zyz"),
+        "{command}"
+    );
+    assert!(
+        !command.contains("--show"),
+        "the order figure's elements are its default: {command}"
+    );
+    let spec = resolved(&command);
+    assert_same_view(&params, &spec, &command);
+    let (order, typed_order) = (spec.compose.expect("a comparison"), params.compose.unwrap());
+    assert!(
+        max_abs_difference(&order.a, &typed_order.a) < 1e-12
+            && max_abs_difference(&order.b, &typed_order.b) < 1e-12,
+        "{command}"
+    );
+
+    // In radians, with --radians.
+    let typed = (
+        "axis-angle:0,0,1,1.5707963267948966",
+        "axis-angle:0,1,0,1.5707963267948966",
+    );
+    let command = render_command_as_typed(&params, "800x600", typed, AngleUnit::Radians);
+    assert!(
+        command.contains("--radians --compose axis-angle:0,0,1,1.5707963267948966 --then"),
+        "{command}"
+    );
+    assert_same_view(&params, &resolved(&command), &command);
+
+    // Fields typed on since (or the command without the panel) give A and B as matrices.
+    for command in [
+        render_command_as_typed(
+            &params,
+            "800x600",
+            ("ZYZ:1,2,3", typed.1),
+            AngleUnit::Degrees,
+        ),
+        render_command(&params, "800x600"),
+    ] {
+        assert!(command.contains("--compose \"matrix:"), "{command}");
+        let spec = resolved(&command);
+        assert_same_view(&params, &spec, &command);
+        assert!(spec.compose.is_some(), "{command}");
+    }
+
+    // Elements other than the order figure's are written; a rotation turned away from BA
+    // leaves the comparison, and the command writes the rotation.
+    let mut more = params;
+    more.show.set(Element::EulerAxis, true);
+    let command = render_command_as_typed(
+        &more,
+        "800x600",
+        ("axis-angle:0,0,1,90", "axis-angle:0,1,0,90"),
+        AngleUnit::Degrees,
+    );
+    assert!(command.contains("--show "), "{command}");
+    assert_same_view(&more, &resolved(&command), &command);
+    let mut left = params;
+    left.rotation = glam::DMat3::IDENTITY;
+    let command = render_command_as_typed(&left, "800x600", typed, AngleUnit::Degrees);
+    assert!(!command.contains("--compose"), "{command}");
 }

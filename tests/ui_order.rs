@@ -74,3 +74,30 @@ fn both_products_are_shown_and_drawn() {
     harness.run();
     assert_eq!(harness.state().params.compose, None);
 }
+
+#[test]
+fn the_notes_command_writes_the_comparison_as_typed() {
+    let mut harness = harness();
+    harness
+        .get_by_label_contains("draw both in the view")
+        .click();
+    harness.run();
+    harness
+        .get_by_label("For the notes: the render command")
+        .click();
+    harness.run();
+    let state = harness.state();
+    let command = eulerlab::ui::reproduce::render_command_as_typed(
+        &state.params,
+        &state.screenshot_size,
+        (&state.order.a, &state.order.b),
+        state.editor.unit,
+    );
+    assert!(
+        command.starts_with(
+            "eulerlab render --compose axis-angle:0,0,1,90 --then axis-angle:0,1,0,90 --view"
+        ),
+        "{command}"
+    );
+    assert!(shows(&harness, &command), "the panel shows {command}");
+}

@@ -67,7 +67,7 @@ pub struct FigureOptions {
     /// With TikZ: write a whole `standalone` LaTeX document, not just the tikzpicture
     #[arg(long, num_args = 0..=1, default_missing_value = "true", value_name = "BOOL")]
     pub tikz_standalone: Option<bool>,
-    /// Write an animation (APNG for .png, or GIF): construction, intrinsic, extrinsic, euler-turn, gimbal-lock or interpolation
+    /// Write an animation (APNG for .png, or GIF): construction, intrinsic, extrinsic, euler-turn, gimbal-lock, interpolation or compose (with --compose A --then B: A then B, then B then A, from the identity)
     #[arg(long, value_name = "KIND")]
     pub animate: Option<String>,
     /// Frames of the animation, 1 to 1000; the last is the still figure [default: 60]
@@ -380,7 +380,7 @@ impl FigureOptions {
         let mut shown = match &self.show {
             Some(text) => list("show", text)?,
             // The two products' frames (and k, when asked for), with the axes to read them.
-            None if order.is_some() => ElementSet::parse_list("sphere,grid,axes,frame,labels")
+            None if order.is_some() => ElementSet::parse_list(crate::scene::order::ORDER_ELEMENTS)
                 .expect("the order figure's elements are known"),
             // The paths from A to B, alone on the sphere with the axes: the construction's
             // path, spin and k would take their colours and crowd A and B (asked for, they
@@ -440,6 +440,18 @@ impl FigureOptions {
             animation: self.animation(origin)?,
             warnings,
         };
+        if spec.animation.map(|a| a.kind) == Some(crate::scene::AnimationKind::Compose)
+            && spec.params.compose.is_none()
+        {
+            return Err(InputError::invalid(
+                name("animate"),
+                format!(
+                    "compose plays the two orders of {} A {} B: give both",
+                    name("compose"),
+                    name("then")
+                ),
+            ));
+        }
         if self.view.is_none() {
             spec.params.camera = default_camera(&spec.params, spec.animation.map(|a| a.kind));
         }

@@ -30,6 +30,7 @@ impl AnimationKind {
             AnimationKind::EulerTheorem => "Euler's theorem: one turn about k",
             AnimationKind::GimbalLock => "Gimbal lock: θ to the lock and back",
             AnimationKind::Interpolation => "From A to B: slerp, linear ZYZ, linear ZYX",
+            AnimationKind::Compose => "Order matters: A then B, then B then A",
         }
     }
 }
@@ -195,6 +196,7 @@ impl AnimationFrame {
                 }
             }
             AnimationKind::GimbalLock => gimbal_lock(params, [s0, s1, s2], step),
+            AnimationKind::Compose => compose(params, self.t),
             AnimationKind::Interpolation => {
                 let (from, to) = params.interpolation_ends();
                 let t = self.t.clamp(0.0, 1.0);
@@ -211,6 +213,90 @@ impl AnimationFrame {
                 }
             }
         }
+    }
+}
+
+/// A turn of the "Order matters" story as its caption names it: "Rz(90°)" about "z" for a
+/// turn about a base axis, else its angle about its axis; the identity as "I".
+fn turn_words(m: &DMat3) -> (String, String) {
+    let aa = AxisAngle::from_matrix(m);
+    if !aa.axis_defined {
+        return ("I".into(), "no axis".into());
+    }
+    let deg = crate::shown::degrees_label;
+    for axis in crate::math::Axis::ALL {
+        let along = aa.axis.dot(axis.unit());
+        if (along.abs() - 1.0).abs() < 1e-12 {
+            let letter = axis.letter();
+            let angle = aa.angle * along.signum();
+            return (format!("R{letter}({})", deg(angle)), letter.to_string());
+        }
+    }
+    (
+        deg(aa.angle),
+        format!("k = {}", super::order::vector_text(aa.axis)),
+    )
+}
+
+/// Order matters, from the identity each time: in the first half A then B about the fixed
+/// axes (A about its axis, then B about its axis fixed in space: B·A); in the second B then
+/// A (A·B, the ghost n′, o′, a′). Each half's end is its product, exactly; the first half's
+/// result stays, faint, through the second. Without a comparison (`params.compose`), A is
+/// the rotation and B the identity.
+fn compose(params: &Params, t: f64) -> Animated {
+    let order = params.compose.unwrap_or(super::order::Order {
+        a: params.rotation,
+        b: DMat3::IDENTITY,
+    });
+    let t = t.clamp(0.0, 1.0);
+    let second_half = t > 0.5;
+    let (first, second, names) = if second_half {
+        (order.b, order.a, ["B", "A", "AB (n′, o′, a′)"])
+    } else {
+        (order.a, order.b, ["A", "B", "BA"])
+    };
+    // The half's two steps, each a quarter of the run.
+    let u = if second_half { t * 2.0 - 1.0 } else { t * 2.0 };
+    let (s0, s1) = ((u * 2.0).min(1.0), (u * 2.0 - 1.0).clamp(0.0, 1.0));
+    let part = |m: &DMat3, s: f64| {
+        if s >= 1.0 {
+            *m
+        } else {
+            let aa = AxisAngle::from_matrix(m);
+            rodrigues(aa.axis, aa.angle * s)
+        }
+    };
+    // A turn about a fixed axis acts on the left.
+    let rotation = part(&second, s1) * part(&first, s0);
+    let mut steps_done = Vec::new();
+    if second_half {
+        steps_done.push(order.ba());
+    }
+    let step = usize::from(s0 >= 1.0 && s1 > 0.0);
+    if step == 1 {
+        steps_done.push(first);
+    }
+    let (first_turn, first_axis) = turn_words(&first);
+    let (second_turn, second_axis) = turn_words(&second);
+    let deg = crate::shown::degrees_label;
+    let now = [&first, &second][step];
+    let total = AxisAngle::from_matrix(now).angle;
+    let so_far = total * [s0, s1][step];
+    let caption = format!(
+        "{} then {}: {first_turn} about {first_axis}, then {second_turn} about the fixed {second_axis}, ending on {}; now {}: {} of {}",
+        names[0],
+        names[1],
+        names[2],
+        names[step],
+        deg(so_far),
+        deg(total)
+    );
+    Animated {
+        rotation,
+        angles: params.angles,
+        steps_done,
+        caption,
+        turning: None,
     }
 }
 
@@ -371,6 +457,75 @@ mod tests {
             assert!(max_abs_difference(&frame(1.0).rotation, &params.rotation) < 1e-14);
             assert!(max_abs_difference(&frame(0.0).rotation, &params.rotation) < 1e-14);
         }
+    }
+
+    #[test]
+    fn compose_ends_its_halves_on_ba_and_ab() {
+        use crate::math::rotation::{ry, rz};
+        use crate::scene::order::Order;
+        let quarter = std::f64::consts::FRAC_PI_2;
+        for order in [
+            Order {
+                a: rz(quarter),
+                b: ry(quarter),
+            },
+            Order {
+                a: Construction::Zyz.sequence().compose([0.3, 1.1, -0.7]),
+                b: rodrigues(glam::DVec3::new(1.0, -2.0, 0.5).normalize(), -2.4),
+            },
+        ] {
+            let mut params = Params::from_matrix(order.ba());
+            params.compose = Some(order);
+            let at = |t: f64| {
+                AnimationFrame {
+                    kind: AnimationKind::Compose,
+                    t,
+                }
+                .evaluate(&params)
+            };
+            assert!(max_abs_difference(&at(0.0).rotation, &DMat3::IDENTITY) < 1e-15);
+            assert!(max_abs_difference(&at(0.25).rotation, &order.a) < 1e-12);
+            assert!(max_abs_difference(&at(0.5).rotation, &order.ba()) < 1e-12);
+            assert!(max_abs_difference(&at(0.75).rotation, &order.b) < 1e-12);
+            assert!(max_abs_difference(&at(1.0).rotation, &order.ab()) < 1e-12);
+            // The second half starts over from the identity, the first's result kept faint.
+            let restart = at(0.5 + 1e-9);
+            assert!(max_abs_difference(&restart.rotation, &DMat3::IDENTITY) < 1e-6);
+            assert!(max_abs_difference(&restart.steps_done[0], &order.ba()) < 1e-12);
+        }
+        let params = {
+            let order = Order {
+                a: rz(quarter),
+                b: ry(quarter),
+            };
+            let mut params = Params::from_matrix(order.ba());
+            params.compose = Some(order);
+            params
+        };
+        let caption = |t: f64| {
+            AnimationFrame {
+                kind: AnimationKind::Compose,
+                t,
+            }
+            .evaluate(&params)
+            .caption
+        };
+        assert_eq!(
+            caption(0.125),
+            "A then B: Rz(90°) about z, then Ry(90°) about the fixed y, ending on BA; now A: 45° of 90°"
+        );
+        assert!(
+            caption(0.375).ends_with("now B: 45° of 90°"),
+            "{}",
+            caption(0.375)
+        );
+        assert!(
+            caption(0.875).starts_with(
+                "B then A: Ry(90°) about y, then Rz(90°) about the fixed z, ending on AB (n′, o′, a′); now A"
+            ),
+            "{}",
+            caption(0.875)
+        );
     }
 
     #[test]

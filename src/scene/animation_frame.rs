@@ -20,16 +20,20 @@ pub enum AnimationKind {
     GimbalLock,
     /// The three ways from A to B at once: slerp, linear ZYZ and linear ZYX angles.
     Interpolation,
+    /// Order matters (`--compose A --then B`): from the identity, A then B about the fixed
+    /// axes, ending on B·A; then from the identity again B then A, ending on A·B.
+    Compose,
 }
 
 impl AnimationKind {
-    pub const ALL: [AnimationKind; 6] = [
+    pub const ALL: [AnimationKind; 7] = [
         AnimationKind::Construction,
         AnimationKind::Intrinsic,
         AnimationKind::Extrinsic,
         AnimationKind::EulerTheorem,
         AnimationKind::GimbalLock,
         AnimationKind::Interpolation,
+        AnimationKind::Compose,
     ];
 }
 

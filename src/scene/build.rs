@@ -240,7 +240,13 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
         if show.contains(Element::EulerAxis) {
             ghost_euler_axis(&mut b, &AxisAngle::from_matrix(&order.ab()));
         }
-        b.scene.notes.extend(order.captions());
+        // While the two orders play, their caption says what turns (the still says both).
+        if params
+            .animation
+            .is_none_or(|a| a.kind != AnimationKind::Compose)
+        {
+            b.scene.notes.extend(order.captions());
+        }
     }
     if show.contains(Element::Pole) {
         b.marker(Element::Pole, NORTH_POLE, b.theme.ink, 5.0);
@@ -351,6 +357,7 @@ fn shown_while_animating(params: &Params) -> ElementSet {
             }
             AnimationKind::EulerTheorem => &[Element::Path, Element::Spin],
             AnimationKind::GimbalLock => &[Element::Path, Element::Spin, Element::EulerAxis],
+            AnimationKind::Compose => &[Element::Path, Element::Spin, Element::EulerAxis],
             AnimationKind::Interpolation => &[
                 Element::Frame,
                 Element::Path,
@@ -383,6 +390,14 @@ fn steps_done(b: &mut Builder, frames: &[glam::DMat3]) {
             (frame.y_axis, palette::Y),
             (frame.z_axis, palette::Z),
         ] {
+            // An axis left on a base axis (a on z after a turn about z) is that axis: drawn
+            // faint and dashed over it, it made the solid base axis look dotted.
+            if [DVec3::X, DVec3::Y, DVec3::Z]
+                .iter()
+                .any(|base| column.dot(*base) > 1.0 - 1e-9)
+            {
+                continue;
+            }
             let faint = palette::with_alpha(b.theme.hue(hex), 0.45);
             b.line(
                 Element::Frame,
@@ -979,13 +994,13 @@ mod tests {
             .unwrap();
         let direction = (n_arrow.points[1] - n_arrow.points[0]).normalize();
         assert!((direction - now.x_axis).length() < 1e-12);
-        // One finished step: its frame drawn faintly.
+        // One finished step: its frame drawn faintly, but for its a, left on z.
         assert_eq!(
             lines_of(&scene, Element::Frame)
                 .iter()
                 .filter(|l| l.width == 1.5)
                 .count(),
-            3
+            2
         );
     }
 
@@ -1044,6 +1059,34 @@ mod tests {
         let c = crate::math::axis_angle::frame_with_third_column(k);
         assert!((c.z_axis - k).length() < 1e-15);
         assert!(scene.labels.iter().any(|l| l.text == "x of C"));
+    }
+
+    #[test]
+    fn a_finished_step_s_axis_left_on_a_base_axis_is_not_drawn_over_it() {
+        use crate::scene::{AnimationFrame, AnimationKind};
+        // Intrinsic, in its second step: the first (about z) left a on z.
+        let params = Params {
+            animation: Some(AnimationFrame {
+                kind: AnimationKind::Intrinsic,
+                t: 0.5,
+            }),
+            ..Params::default()
+        };
+        let now = params.animation.unwrap().evaluate(&params);
+        assert!(
+            now.steps_done
+                .iter()
+                .any(|f| f.z_axis.dot(DVec3::Z) > 1.0 - 1e-9),
+            "a finished step with a on z"
+        );
+        let scene = build_scene(&params, 1.0);
+        let on_z = scene.lines.iter().filter(|l| {
+            l.element == Element::Frame
+                && l.dash.is_some()
+                && l.points.len() == 2
+                && l.points[1].normalize_or_zero().dot(DVec3::Z) > 1.0 - 1e-9
+        });
+        assert_eq!(on_z.count(), 0, "no faint dashed a over the solid z");
     }
 
     #[test]

@@ -4,10 +4,11 @@
 
 use super::construction::Construction;
 use super::elements::Element;
+use super::order::{Order, axis_angle_text};
 use super::params::Params;
 use super::{EULER_TURN, Scene};
 use crate::math::rotation::{ry, rz};
-use crate::math::{Caveat, Readout};
+use crate::math::{AxisAngle, Caveat, Readout};
 use crate::shown::{degrees_label, fixed, true_minus};
 use glam::DVec3;
 
@@ -144,12 +145,44 @@ pub fn describe(params: &Params, scene: &Scene) -> Description {
             "The paths the tips of the frame's axes trace from A to B under slerp, linear ZYZ angles and linear ZYX angles".into(),
         );
     }
+    // Order matters: both products, in the captions' words and numbers, while the figure's
+    // rotation is B·A (as the scene draws the ghost A·B only then).
+    if let Some(order) = params
+        .compose
+        .filter(|order| crate::math::max_abs_difference(&order.ba(), &params.rotation) <= 1e-9)
+    {
+        sentences.push(compose_sentence(&order, show(Element::Frame)));
+    }
     if !scene.legend.is_empty() {
         sentences.push("A legend says what each colour and line style means".into());
     }
     Description {
         title: angles,
         text: sentences.join(". ") + ".",
+    }
+}
+
+/// The order figure's sentence: B·A ("A then B" about the fixed axes) as the frame n, o, a and
+/// A·B (about the moving axes) as the primed frame n′, o′, a′, each with its axis and angle as
+/// the captions say them, and whether they agree.
+fn compose_sentence(order: &Order, frame_drawn: bool) -> String {
+    let (ba, ab) = (
+        axis_angle_text(&AxisAngle::from_matrix(&order.ba())),
+        axis_angle_text(&AxisAngle::from_matrix(&order.ab())),
+    );
+    let verdict = if order.commutes() {
+        "A and B commute, AB = BA"
+    } else {
+        "AB ≠ BA"
+    };
+    if frame_drawn {
+        format!(
+            "BA (A then B about the fixed axes) is the frame n, o, a: {ba}; AB (A then B about the moving axes) is the primed frame n′, o′, a′: {ab}; {verdict}"
+        )
+    } else {
+        format!(
+            "BA (A then B about the fixed axes): {ba}; AB (A then B about the moving axes): {ab}; {verdict}"
+        )
     }
 }
 
@@ -185,6 +218,7 @@ fn capitalized(text: &str) -> String {
 mod tests {
     use super::*;
     use crate::scene::{ElementSet, build_scene};
+    use glam::DMat3;
 
     fn described(params: &Params) -> String {
         describe(params, &build_scene(params, 4.0 / 3.0)).text
@@ -272,6 +306,27 @@ mod tests {
         );
         let still = Params::from_matrix(glam::DMat3::IDENTITY);
         assert!(described(&still).contains("No turn (θₖ = 0°)"));
+    }
+
+    #[test]
+    fn the_order_figure_names_both_products_as_its_captions_do() {
+        let order = Order {
+            a: rz(90f64.to_radians()),
+            b: ry(90f64.to_radians()),
+        };
+        let mut params = Params::from_matrix(order.ba());
+        params.compose = Some(order);
+        params.show = ElementSet::parse_list("sphere,grid,axes,frame,labels").unwrap();
+        let t = described(&params);
+        assert!(
+            t.contains(
+                "BA (A then B about the fixed axes) is the frame n, o, a: θₖ = 120° about k = (0.577, 0.577, 0.577); AB (A then B about the moving axes) is the primed frame n′, o′, a′: θₖ = 120° about k = (−0.577, 0.577, 0.577); AB ≠ BA."
+            ),
+            "{t}"
+        );
+        // Turned away from B·A, the figure no longer compares, and neither do its words.
+        params.rotation = DMat3::IDENTITY;
+        assert!(!described(&params).contains("AB"));
     }
 
     #[test]

@@ -20,6 +20,10 @@ pub struct Order {
     pub b: DMat3,
 }
 
+/// The elements the order figure draws unless told otherwise: the two products' frames and
+/// the axes to read them.
+pub const ORDER_ELEMENTS: &str = "sphere,grid,axes,frame,labels";
+
 /// How far apart (largest entry) the two products may be and still be called equal.
 pub const COMMUTE_TOLERANCE: f64 = 1e-9;
 

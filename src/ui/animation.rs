@@ -134,8 +134,14 @@ impl AnimationState {
         }
     }
 
-    /// The story's controls; the titles name the points of `construction`.
-    pub fn ui(&mut self, ui: &mut egui::Ui, construction: crate::scene::Construction) {
+    /// The story's controls; the titles name the points of `construction`. "Order matters"
+    /// is among the stories only while the view draws a comparison (`comparing`).
+    pub fn ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        construction: crate::scene::Construction,
+        comparing: bool,
+    ) {
         let mut kind = self.kind;
         // Its name above it: beside a box as wide as its longest story, the panel squeezed
         // "story" into "stor y". The box is named by it for a screen reader.
@@ -144,6 +150,9 @@ impl AnimationState {
             .selected_text(kind.title(construction))
             .show_ui(ui, |ui| {
                 for k in AnimationKind::ALL {
+                    if k == AnimationKind::Compose && !comparing {
+                        continue;
+                    }
                     ui.selectable_value(&mut kind, k, k.title(construction));
                 }
             })

@@ -248,7 +248,8 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
             egui::CollapsingHeader::new("Animation")
                 .default_open(true)
                 .show(ui, |ui| {
-                    state.animation.ui(ui, state.params.construction);
+                    let comparing = state.params.compose.is_some();
+                    state.animation.ui(ui, state.params.construction, comparing);
                 });
             egui::CollapsingHeader::new("From A to B: slerp and Euler angles")
                 .default_open(false)
@@ -294,7 +295,12 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
             egui::CollapsingHeader::new("For the notes: the render command")
                 .default_open(false)
                 .show(ui, |ui| {
-                    let command = reproduce::render_command(&state.params, &state.screenshot_size);
+                    let command = reproduce::render_command_as_typed(
+                        &state.params,
+                        &state.screenshot_size,
+                        (&state.order.a, &state.order.b),
+                        state.editor.unit,
+                    );
                     ui.label(egui::RichText::new(&command).monospace());
                     if ui.button("Copy").clicked() {
                         ui.ctx().copy_text(command);

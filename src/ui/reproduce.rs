@@ -1,7 +1,10 @@
 //! The `eulerlab render …` command that draws what the window shows now (rotation, camera,
 //! elements, background, size), for the notes; `eulerlab view` takes the same flags.
 
+use crate::input::AngleUnit;
+use crate::input::rotation::resolve_spec;
 use crate::scene::camera::{DEFAULT_DISTANCE, DEFAULT_FOV_DEG};
+use crate::scene::order::{ORDER_ELEMENTS, Order};
 use crate::scene::{Background, Construction, ElementSet, Params, Projection};
 use glam::DMat3;
 
@@ -40,9 +43,76 @@ fn matrix_text(m: &DMat3) -> String {
         .join("; ")
 }
 
-/// The whole command, with `-o figure.png`; flags at their defaults are left out.
+/// A word as the shell reads it back: as it is where it holds only plain characters, else in
+/// single quotes.
+fn shell_word(text: &str) -> String {
+    let plain = |c: char| c.is_ascii_alphanumeric() || ":,.+-_=/".contains(c);
+    if !text.is_empty() && text.chars().all(plain) {
+        text.to_string()
+    } else {
+        format!("'{}'", text.replace('\'', "'\\''"))
+    }
+}
+
+/// The comparison the view draws ("Order matters"), if any: `params.compose` while the
+/// rotation is its BA, as the scene draws it.
+fn compared(params: &Params) -> Option<Order> {
+    params
+        .compose
+        .filter(|order| crate::math::max_abs_difference(&order.ba(), &params.rotation) <= 1e-9)
+}
+
+/// The whole command, with `-o figure.png`; flags at their defaults are left out. A
+/// comparison drawn in the view is written `--compose A --then B` with A and B as matrix
+/// SPECs; the panel writes them as typed ([`render_command_as_typed`]).
 pub fn render_command(params: &Params, size: &str) -> String {
-    let mut words = vec!["eulerlab render".to_string(), rotation_flag(params)];
+    command(params, size, None)
+}
+
+/// The panel's command: as [`render_command`], but a comparison drawn in the view is written
+/// `--compose A --then B` with the "Order matters" section's SPECs as typed (`typed`, in the
+/// editor's `unit`, with `--radians` where that is radians), where they still give the
+/// comparison's A and B (else as matrix SPECs).
+pub fn render_command_as_typed(
+    params: &Params,
+    size: &str,
+    typed: (&str, &str),
+    unit: AngleUnit,
+) -> String {
+    command(params, size, Some((typed, unit)))
+}
+
+fn command(params: &Params, size: &str, typed: Option<((&str, &str), AngleUnit)>) -> String {
+    let order = compared(params);
+    let mut words = vec!["eulerlab render".to_string()];
+    match order {
+        None => words.push(rotation_flag(params)),
+        Some(order) => {
+            let same = |name: &str, text: &str, m: &DMat3, unit: AngleUnit| {
+                resolve_spec(name, text, unit)
+                    .is_ok_and(|r| crate::math::max_abs_difference(&r, m) <= 1e-12)
+            };
+            match typed {
+                Some(((a, b), unit))
+                    if same("A", a, &order.a, unit) && same("B", b, &order.b, unit) =>
+                {
+                    if unit == AngleUnit::Radians {
+                        words.push("--radians".into());
+                    }
+                    words.push(format!(
+                        "--compose {} --then {}",
+                        shell_word(a),
+                        shell_word(b)
+                    ));
+                }
+                _ => words.push(format!(
+                    "--compose \"matrix:{}\" --then \"matrix:{}\"",
+                    matrix_text(&order.a),
+                    matrix_text(&order.b)
+                )),
+            }
+        }
+    }
     let camera = &params.camera;
     words.push(format!(
         "--view {},{}",
@@ -62,7 +132,12 @@ pub fn render_command(params: &Params, size: &str) -> String {
     if ortho {
         words.push("--ortho".into());
     }
-    if params.show != ElementSet::standard() {
+    // The comparison's figure shows its own elements unless told.
+    let default_show = match order {
+        Some(_) => ElementSet::parse_list(ORDER_ELEMENTS).expect("the order figure's elements"),
+        None => ElementSet::standard(),
+    };
+    if params.show != default_show {
         let names = params.show.names();
         words.push(format!(
             "--show {}",
