@@ -317,14 +317,6 @@ impl Step {
                     .map_err(|e| InputError::invalid(label, e.to_string()))
             })?;
         let view = fields.required("view")?.check(finite_view)?;
-        let animate = fields
-            .optional::<String>("animate")?
-            .map(|entry| {
-                entry.check(|name, label| {
-                    parse_animation_kind(&name).map_err(|e| InputError::invalid(label, e))
-                })
-            })
-            .transpose()?;
         let rotation = fields
             .optional::<String>("rotation")?
             .map(|entry| entry.check(|spec, label| resolve_spec(label, &spec, AngleUnit::Degrees)))
@@ -344,6 +336,23 @@ impl Step {
                         a: resolve_spec(label, &a, AngleUnit::Degrees)?,
                         b: resolve_spec(label, &b, AngleUnit::Degrees)?,
                     })
+                })
+            })
+            .transpose()?;
+        let has_compose = compose.is_some();
+        let animate = fields
+            .optional::<String>("animate")?
+            .map(|entry| {
+                entry.check(|name, label| {
+                    let kind =
+                        parse_animation_kind(&name).map_err(|e| InputError::invalid(label, e))?;
+                    if kind == AnimationKind::Compose && !has_compose {
+                        return Err(InputError::invalid(
+                            label,
+                            "compose plays the two orders of the step's compose = [A, B]: give it",
+                        ));
+                    }
+                    Ok(kind)
                 })
             })
             .transpose()?;
@@ -614,6 +623,13 @@ mod tests {
             .to_string();
         assert!(
             e.starts_with("step 1: body: unknown body 'boat' (known: aircraft, gripper)"),
+            "{e}"
+        );
+        let e = Lesson::parse(&step("animate = \"compose\""))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("step 1: animate: compose plays the two orders of the step's compose"),
             "{e}"
         );
         let with_body = Lesson::parse(&step("body = \"gripper\"")).unwrap();
