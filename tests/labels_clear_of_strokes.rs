@@ -13,7 +13,7 @@ use eulerlab::input::figure_options::FigureOptions;
 use eulerlab::input::scene_file::SceneFile;
 use eulerlab::lesson::Lesson;
 use eulerlab::projected::obstacles::Frame2d;
-use eulerlab::projected::placement::{Role, place_texts};
+use eulerlab::projected::placement::place_texts;
 use eulerlab::render::FigureRenderer;
 use eulerlab::render::view3d::scene_for;
 use eulerlab::scene::palette::{contrast_ratio, over_srgb, srgb8};
@@ -97,13 +97,9 @@ fn text_looks(scene: &Scene, size: [u32; 2], scale: f32) -> Vec<([u8; 3], f32)> 
     };
     place_texts(scene, frame)
         .iter()
-        .map(|t| match t.role {
-            Role::Caption => (rgb(scene.text_color), 1.0),
-            Role::Legend => (rgb(scene.legend[t.index].color), 1.0),
-            Role::Label => {
-                let label = &scene.labels[t.index];
-                (rgb(label.color), scene.label_alpha(label) * label.color[3])
-            }
+        .map(|t| {
+            let look = t.look(scene);
+            (rgb(look.color), look.color[3])
         })
         .collect()
 }

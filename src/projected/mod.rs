@@ -23,7 +23,6 @@ use crate::scene::{Camera, Element, MARKER_LIFT, Rgba, Scene};
 use font::FontMetrics;
 use glam::DVec3;
 use layout::Rect;
-use placement::Role;
 
 /// A point in the image, in pixels.
 pub type Point2 = [f64; 2];
@@ -370,18 +369,12 @@ fn texts(p: &Projector, ppp: f64) -> (Vec<Text>, Vec<Shape>) {
     let mut texts = Vec::new();
     let mut leaders = Vec::new();
     for placed in placement::place_texts(p.scene, frame) {
-        let (element, color, alpha) = match placed.role {
-            Role::Caption => (Element::Labels, p.scene.text_color, 1.0),
-            Role::Legend => {
-                let entry = &p.scene.legend[placed.index];
-                (Element::Legend, entry.color, 1.0)
-            }
-            Role::Label => {
-                let label = &p.scene.labels[placed.index];
-                (label.element, label.color, p.scene.label_alpha(label))
-            }
-        };
-        let color = [color[0], color[1], color[2], color[3] * alpha];
+        let placement::Look {
+            element,
+            color,
+            alpha,
+        } = placed.look(p.scene);
+        let caption = placed.is_prose();
         if let Some(ends) = placed.leader {
             leaders.push(Shape {
                 element: Element::Labels,
@@ -403,7 +396,7 @@ fn texts(p: &Projector, ppp: f64) -> (Vec<Text>, Vec<Shape>) {
         texts.push(Text {
             text: placed.text,
             element,
-            caption: placed.role != Role::Label,
+            caption,
             rect: placed.rect,
             baseline: placed.rect.center()[1] + metrics.baseline_below_middle(size),
             size,

@@ -8,8 +8,8 @@ use super::font::FontMetrics;
 use super::layout::{self, CAPTION_SIZE, HALO_REACH, LEGEND_SIZE, beside_offset};
 use super::obstacles::{Frame2d, Obstacles, Segment};
 use super::rect::Rect;
-use crate::scene::Scene;
 use crate::scene::camera::pixel_of;
+use crate::scene::{Element, Rgba, Scene};
 
 /// What a placed text is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -37,6 +37,42 @@ pub struct PlacedText {
     /// A thin line from near the box to near the label's point, where the label sits far
     /// from it.
     pub leader: Option<[[f64; 2]; 2]>,
+}
+
+/// How a placed text is drawn, the same in every format.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Look {
+    /// The element it belongs to (captions belong to `labels`).
+    pub element: Element,
+    /// Its colour, its opacity included (straight alpha).
+    pub color: Rgba,
+    /// How far it is dimmed (a label whose point the sphere hides, `Scene::label_alpha`):
+    /// its halo takes this too.
+    pub alpha: f32,
+}
+
+impl PlacedText {
+    /// Its look in `scene`, the scene it was placed for.
+    pub fn look(&self, scene: &Scene) -> Look {
+        let (element, color, alpha) = match self.role {
+            Role::Caption => (Element::Labels, scene.text_color, 1.0),
+            Role::Legend => (Element::Legend, scene.legend[self.index].color, 1.0),
+            Role::Label => {
+                let label = &scene.labels[self.index];
+                (label.element, label.color, scene.label_alpha(label))
+            }
+        };
+        Look {
+            element,
+            color: [color[0], color[1], color[2], color[3] * alpha],
+            alpha,
+        }
+    }
+
+    /// Whether it is prose (a caption, a legend line), where "a" is the article.
+    pub fn is_prose(&self) -> bool {
+        self.role != Role::Label
+    }
 }
 
 /// The box of `text` set at `size`, in points.

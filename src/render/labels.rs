@@ -5,7 +5,7 @@
 use super::egui_painter::{EguiPainter, Screen};
 use crate::projected::layout::Rect as Rect2;
 use crate::projected::obstacles::Frame2d;
-use crate::projected::placement::{LEADER_OPACITY, LEADER_WIDTH, PlacedText, Role, place_texts};
+use crate::projected::placement::{LEADER_OPACITY, LEADER_WIDTH, place_texts};
 use crate::projected::symbols::italic_runs;
 use crate::scene::{Rgba, Scene};
 use egui::{Color32, FontId, Pos2, Rect};
@@ -86,23 +86,11 @@ pub fn paint_labels(painter: &egui::Painter, scene: &Scene, rect: Rect) {
         units_per_point: 1.0,
     };
     let placed = place_texts(scene, frame);
-    let looks = |text: &PlacedText| match text.role {
-        Role::Caption => (scene.text_color, 1.0, true),
-        Role::Legend => (scene.legend[text.index].color, 1.0, true),
-        Role::Label => {
-            let label = &scene.labels[text.index];
-            (label.color, scene.label_alpha(label), false)
-        }
-    };
     for text in &placed {
-        let (color, alpha, _) = looks(text);
+        let look = text.look(scene);
         if let Some([a, b]) = text.leader {
-            let ink = [
-                color[0],
-                color[1],
-                color[2],
-                color[3] * alpha * LEADER_OPACITY,
-            ];
+            let mut ink = look.color;
+            ink[3] *= LEADER_OPACITY;
             painter.line_segment(
                 [to_pos(a), to_pos(b)],
                 egui::Stroke::new(LEADER_WIDTH as f32, color32(ink)),
@@ -110,11 +98,10 @@ pub fn paint_labels(painter: &egui::Painter, scene: &Scene, rect: Rect) {
         }
     }
     for text in &placed {
-        let (color, alpha, prose) = looks(text);
-        let galley = set_text(painter, &text.text, text.size as f32, prose);
+        let look = text.look(scene);
+        let galley = set_text(painter, &text.text, text.size as f32, text.is_prose());
         let at = to_egui(text.rect).center() - galley.size() / 2.0;
-        let ink = color32([color[0], color[1], color[2], color[3] * alpha]);
-        haloed_galley(painter, at, galley, ink, halo(alpha));
+        haloed_galley(painter, at, galley, color32(look.color), halo(look.alpha));
     }
 }
 
