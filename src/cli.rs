@@ -1,4 +1,5 @@
 //! The command line: clap definitions, and the dispatch of each subcommand to the library.
+#![cfg_attr(target_arch = "wasm32", allow(dead_code, unused_imports))]
 
 use crate::convert::ConvertReport;
 use crate::export::atomic::check_writable;
@@ -225,6 +226,7 @@ pub struct ConvertArgs {
     pub sequences: Vec<Sequence>,
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 /// Runs the parsed command line.
 pub fn run(cli: Cli) -> Result<(), Failure> {
     match cli.command {
@@ -297,6 +299,7 @@ fn interpolate(args: &InterpolateArgs) -> Result<(), Failure> {
     Ok(())
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 fn render_one(args: &RenderArgs) -> Result<(), Failure> {
     let spec = args.figure.resolve().map_err(Failure::input)?;
     spec.warnings.iter().for_each(|w| warn(w));
@@ -339,6 +342,7 @@ fn render_one(args: &RenderArgs) -> Result<(), Failure> {
     })
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 /// A progress bar on stderr (drawn only on a terminal) for `length` steps.
 fn progress_bar(length: u64, unit: &str) -> indicatif::ProgressBar {
     let bar = indicatif::ProgressBar::new(length);
@@ -351,6 +355,7 @@ fn progress_bar(length: u64, unit: &str) -> indicatif::ProgressBar {
     bar
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 fn render_scene_file(args: &RenderArgs, path: &std::path::Path) -> Result<(), Failure> {
     let shown = crate::shown::shown_path(path);
     let text = std::fs::read_to_string(path)
@@ -424,9 +429,11 @@ pub fn view_state(
     Ok(state)
 }
 
-fn view(args: &ViewArgs) -> Result<(), Failure> {
-    let mut state = view_state(&args.figure).map_err(Failure::input)?;
-    state.warnings.iter().for_each(|w| warn(w));
+/// The panel's state for all of `view`'s own flags: `view_state`'s figure, and the animation
+/// `--play` starts (the browser's page reads its link into the same flags).
+pub fn view_args_state(args: &ViewArgs) -> Result<crate::ui::PanelState, crate::input::InputError> {
+    use crate::input::InputError;
+    let mut state = view_state(&args.figure)?;
     if let Some(name) = &args.play {
         let stories = match name.trim() {
             // "Order matters" plays only where --compose and --then give its two rotations.
@@ -438,37 +445,62 @@ fn view(args: &ViewArgs) -> Result<(), Failure> {
                 .collect(),
             one => vec![
                 crate::figure_format::parse_animation_kind(one).map_err(|_| {
-                    Failure::input(crate::input::InputError::invalid(
+                    InputError::invalid(
                         "--play",
                         format!(
                             "unknown animation '{}' (known: {}, all)",
                             crate::shown::shown_text(one),
                             crate::figure_format::KNOWN_ANIMATIONS
                         ),
-                    ))
+                    )
                 })?,
             ],
         };
         if stories.contains(&crate::scene::AnimationKind::Compose) && state.params.compose.is_none()
         {
-            return Err(Failure::input(crate::input::InputError::invalid(
+            return Err(InputError::invalid(
                 "--play",
                 "compose plays the two orders of --compose A --then B: give both",
-            )));
+            ));
         }
         state.animation.play(&stories, args.repeat);
     }
-    open_window(state, &args.window)
+    Ok(state)
 }
 
-/// Opens the window on `state`, with its screenshot and size options checked first.
-fn open_window(mut state: crate::ui::PanelState, args: &WindowArgs) -> Result<(), Failure> {
+/// What the window's flags change in the panel's state: presenter mode, reduced motion.
+pub fn apply_window_flags(state: &mut crate::ui::PanelState, args: &WindowArgs) {
     if args.presenter {
         state.presenter.toggle(&mut state.params);
     }
     if args.reduced_motion {
         state.animation.set_reduced_motion(true);
     }
+}
+
+/// clap's message for a command line it refused, without its usage block, on one line
+/// (for stderr, and for the web page's note on a link it could not read).
+pub fn one_line(e: &clap::Error) -> String {
+    let text = e.to_string();
+    let message: Vec<&str> = text
+        .lines()
+        .take_while(|l| !l.trim().is_empty() && !l.starts_with("Usage:"))
+        .map(str::trim)
+        .collect();
+    message.join(" ").trim_start_matches("error: ").to_string()
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn view(args: &ViewArgs) -> Result<(), Failure> {
+    let state = view_args_state(args).map_err(Failure::input)?;
+    state.warnings.iter().for_each(|w| warn(w));
+    open_window(state, &args.window)
+}
+
+/// Opens the window on `state`, with its screenshot and size options checked first.
+#[cfg(not(target_arch = "wasm32"))]
+fn open_window(mut state: crate::ui::PanelState, args: &WindowArgs) -> Result<(), Failure> {
+    apply_window_flags(&mut state, args);
     let size = match &args.window_size {
         Some(text) => crate::input::parse_size("--window-size", text).map_err(Failure::input)?,
         None => (1280, 800),
@@ -550,11 +582,13 @@ pub fn lesson_state(args: &LessonArgs) -> Result<crate::ui::PanelState, crate::i
     Ok(crate::ui::PanelState::in_lesson(lesson, index, own))
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 fn lesson(args: &LessonArgs) -> Result<(), Failure> {
     let state = lesson_state(args).map_err(Failure::input)?;
     open_window(state, &args.window)
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 fn practice(args: &PracticeArgs) -> Result<(), Failure> {
     let (kinds, seed) = practice_set(args).map_err(Failure::input)?;
     if let Some(out) = &args.worksheet {

@@ -7,10 +7,12 @@ pub mod convert;
 pub mod export;
 pub mod figure_format;
 pub mod formula;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod huge_pages;
 pub mod input;
 pub mod interpolate;
 pub mod lesson;
+pub mod link;
 pub mod math;
 pub mod practice;
 pub mod probe;
@@ -18,4 +20,5 @@ pub mod projected;
 pub mod render;
 pub mod scene;
 pub mod shown;
+pub mod side_by_side;
 pub mod ui;

@@ -24,15 +24,7 @@ fn main() -> ExitCode {
                     ExitCode::SUCCESS
                 }
                 _ => {
-                    // clap's message, without its usage block, on one line.
-                    let text = e.to_string();
-                    let message: Vec<&str> = text
-                        .lines()
-                        .take_while(|l| !l.trim().is_empty() && !l.starts_with("Usage:"))
-                        .map(str::trim)
-                        .collect();
-                    let line = message.join(" ");
-                    eprintln!("eulerlab: error: {}", line.trim_start_matches("error: "));
+                    eprintln!("eulerlab: error: {}", eulerlab::cli::one_line(&e));
                     ExitCode::from(2)
                 }
             };

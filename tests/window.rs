@@ -126,32 +126,7 @@ fn assert_panel_and_view(image: &image::RgbaImage) {
         (1024, 640),
         "physical size at scale 1"
     );
-    let distinct: std::collections::HashSet<[u8; 4]> = image.pixels().map(|p| p.0).collect();
-    assert!(
-        distinct.len() > 200,
-        "not blank: {} colours",
-        distinct.len()
-    );
-    // The panel: light, with dark text, on the left.
-    let dark_in_panel = (0..300)
-        .flat_map(|x| (0..640).map(move |y| (x, y)))
-        .filter(|&(x, y)| image.get_pixel(x, y).0[0] < 90)
-        .count();
-    assert!(
-        dark_in_panel > 500,
-        "panel text: {dark_in_panel} dark pixels"
-    );
-    // The sphere: its translucent blue-grey tint in the middle of the view, not the
-    // background; at its centre or, where a body sits there, around it.
-    let around = [(700, 330), (700, 230), (600, 330), (800, 330), (700, 430)];
-    let tinted: Vec<[u8; 4]> = around
-        .iter()
-        .map(|&(x, y)| image.get_pixel(x, y).0)
-        .collect();
-    assert!(
-        tinted.iter().filter(|p| p[2] >= p[0] + 3).count() >= 2,
-        "sphere tint (blue over red) in the view's middle: {tinted:?}"
-    );
+    common::assert_panel_and_sphere(image, 300, (700, 330));
 }
 
 /// Under a display the window opens on GL and on Vulkan (each backend wgpu offers here) and

@@ -4,7 +4,9 @@
 pub mod studio;
 pub mod view_input;
 pub mod view_pane;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod window;
 
 pub use studio::Studio;
+#[cfg(not(target_arch = "wasm32"))]
 pub use window::{ViewOptions, run};

@@ -49,6 +49,19 @@ pub enum ScreenshotError {
     Figure(#[from] crate::export::ExportError),
 }
 
+impl ScreenshotError {
+    /// Whether the figure is only still on its way back from the GPU (a renderer that does
+    /// not wait, the web page's): asked for again at a later frame, it comes.
+    pub fn still_coming(&self) -> bool {
+        matches!(
+            self,
+            ScreenshotError::Figure(crate::export::ExportError::Render(
+                crate::render::RenderError::NotYetRead
+            ))
+        )
+    }
+}
+
 /// The egui pass of one frame, ready to paint.
 pub struct UiFrame {
     jobs: Vec<egui::ClippedPrimitive>,
@@ -115,6 +128,78 @@ pub fn set_up_style(ctx: &egui::Context) {
     });
 }
 
+/// Before a frame's egui pass, on the window and on the web page alike: the animation
+/// moved on to `now` (seconds; `last_time` keeps the frame before's), the interface's
+/// scale and its theme set (presenter mode's dark one).
+pub fn before_frame(
+    state: &mut PanelState,
+    ctx: &egui::Context,
+    last_time: &mut Option<f64>,
+    now: Option<f64>,
+) {
+    if let (Some(now), Some(before)) = (now, *last_time) {
+        state.animation.advance((now - before).clamp(0.0, 0.25));
+    }
+    *last_time = now;
+    if ctx.zoom_factor() != state.presenter.ui_scale {
+        ctx.set_zoom_factor(state.presenter.ui_scale);
+    }
+    // In presenter mode the panel goes dark with the view, for contrast on a projector.
+    let theme = if state.presenter.on {
+        egui::Theme::Dark
+    } else {
+        egui::Theme::Light
+    };
+    if ctx.theme() != theme {
+        ctx.set_theme(theme);
+    }
+}
+
+/// A frame's egui content, on the window and on the web page alike: the panel, the 3D view
+/// (`under_view` paints first in its rectangle: the web page's picture of it), the help,
+/// the shortcuts, and the live region saying what the last change did. Returns whether the
+/// user asked to quit.
+pub fn studio_ui(
+    state: &mut PanelState,
+    pane: &mut ViewPane,
+    change: &mut Option<String>,
+    ui: &mut egui::Ui,
+    under_view: impl FnOnce(&egui::Painter, egui::Rect),
+) -> bool {
+    let before = state.params;
+    if !state.presenter.panel_hidden {
+        // Presenter mode's panel has its own width, in its larger points: about two
+        // fifths of a 1280-pixel screen at the presenter's scale.
+        let (id, width) = if state.presenter.on {
+            ("panel (presenter)", 290.0)
+        } else {
+            ("panel", 400.0)
+        };
+        egui::Panel::left(id)
+            .resizable(true)
+            .default_size(width)
+            .size_range(200.0..=width.max(600.0))
+            .show(ui, |ui| panel(state, ui));
+    }
+    egui::CentralPanel::no_frame().show(ui, |ui| {
+        let rect = ui.max_rect();
+        under_view(ui.painter(), rect);
+        view_area_input(state, ui, rect);
+        pane.show(ui, rect, &state.shown());
+    });
+    let ctx = ui.ctx().clone();
+    help_window(&ctx, &mut state.show_help);
+    let quit = shortcuts(state, &ctx).quit;
+    // After the keys, so that the region says this frame's change in this frame.
+    if let Some(words) = change_words(&before, &state.params) {
+        *change = Some(words);
+    }
+    if let Some(text) = change.as_deref() {
+        announce(&ctx, text);
+    }
+    quit
+}
+
 impl Studio {
     /// A studio on `gpu`, painting onto textures of `output_format`: best a plain one, in
     /// which egui blends as it is designed to (the 3D view is encoded into either).
@@ -137,57 +222,16 @@ impl Studio {
 
     /// Runs the UI for one frame of `size_in_pixels`.
     pub fn run_ui(&mut self, raw_input: egui::RawInput, size_in_pixels: [u32; 2]) -> UiFrame {
-        if let (Some(now), Some(before)) = (raw_input.time, self.last_time) {
-            self.state
-                .animation
-                .advance((now - before).clamp(0.0, 0.25));
-        }
-        self.last_time = raw_input.time;
-        if self.ctx.zoom_factor() != self.state.presenter.ui_scale {
-            self.ctx.set_zoom_factor(self.state.presenter.ui_scale);
-        }
-        // In presenter mode the panel goes dark with the view, for contrast on a projector.
-        let theme = if self.state.presenter.on {
-            egui::Theme::Dark
-        } else {
-            egui::Theme::Light
-        };
-        if self.ctx.theme() != theme {
-            self.ctx.set_theme(theme);
-        }
+        before_frame(
+            &mut self.state,
+            &self.ctx,
+            &mut self.last_time,
+            raw_input.time,
+        );
         let (state, pane, change) = (&mut self.state, &mut self.pane, &mut self.change);
         let mut quit = false;
         let output = self.ctx.run_ui(raw_input, |ui| {
-            let before = state.params;
-            if !state.presenter.panel_hidden {
-                // Presenter mode's panel has its own width, in its larger points: about two
-                // fifths of a 1280-pixel screen at the presenter's scale.
-                let (id, width) = if state.presenter.on {
-                    ("panel (presenter)", 290.0)
-                } else {
-                    ("panel", 400.0)
-                };
-                egui::Panel::left(id)
-                    .resizable(true)
-                    .default_size(width)
-                    .size_range(200.0..=width.max(600.0))
-                    .show(ui, |ui| panel(state, ui));
-            }
-            egui::CentralPanel::no_frame().show(ui, |ui| {
-                let rect = ui.max_rect();
-                view_area_input(state, ui, rect);
-                pane.show(ui, rect, &state.shown());
-            });
-            let ctx = ui.ctx().clone();
-            help_window(&ctx, &mut state.show_help);
-            quit |= shortcuts(state, &ctx).quit;
-            // After the keys, so that the region says this frame's change in this frame.
-            if let Some(words) = change_words(&before, &state.params) {
-                *change = Some(words);
-            }
-            if let Some(text) = change.as_deref() {
-                announce(&ctx, text);
-            }
+            quit = studio_ui(state, pane, change, ui, |_, _| {});
         });
         if std::mem::take(&mut self.state.screenshot_requested) {
             self.state.status = Some(match self.screenshot() {
@@ -255,19 +299,6 @@ impl Studio {
     /// Writes the current view as a PNG through the headless path (`render`'s own, with its
     /// provenance), at the panel's size; returns the file written.
     pub fn screenshot(&mut self) -> Result<PathBuf, ScreenshotError> {
-        let (width, height) = parse_size("screenshot size", &self.state.screenshot_size)?;
-        let spec = FigureSpec {
-            params: self.state.shown(),
-            width,
-            height,
-            scale: 1.0,
-            msaa: None,
-            format: None,
-            tikz_standalone: false,
-            print_width: None,
-            animation: None,
-            warnings: Vec::new(),
-        };
         let path = (1..)
             .map(|n| {
                 self.screenshot_dir
@@ -275,19 +306,43 @@ impl Studio {
             })
             .find(|p| !p.exists())
             .expect("a free name");
-        let to = Destination {
-            path: &path,
-            format: OutputFormat::Png,
-            annotations: None,
-        };
-        render_figure(
-            &mut self.figures,
-            &FigureOptions::default(),
-            &spec,
-            &to,
-            &mut || {},
-        )?
-        .write()?;
+        view_figure(&self.state, &mut self.figures, OutputFormat::Png, &path)?.write()?;
         Ok(path)
     }
+}
+
+/// The figure of the view in use, as `render` draws it (with its provenance) in `format` at
+/// the panel's size, to be written at `path`: the window's screenshot, the web page's
+/// downloads.
+pub fn view_figure(
+    state: &PanelState,
+    figures: &mut impl crate::export::figure::RendererSource,
+    format: OutputFormat,
+    path: &std::path::Path,
+) -> Result<crate::export::figure::FinishedFigure, ScreenshotError> {
+    let (width, height) = parse_size("screenshot size", &state.screenshot_size)?;
+    let spec = FigureSpec {
+        params: state.shown(),
+        width,
+        height,
+        scale: 1.0,
+        msaa: None,
+        format: None,
+        tikz_standalone: false,
+        print_width: None,
+        animation: None,
+        warnings: Vec::new(),
+    };
+    let to = Destination {
+        path,
+        format,
+        annotations: None,
+    };
+    Ok(render_figure(
+        figures,
+        &FigureOptions::default(),
+        &spec,
+        &to,
+        &mut || {},
+    )?)
 }

@@ -74,6 +74,8 @@ pub struct ViewPane {
     passes_drawn: u64,
     /// Blits all of the picture, not only where it was drawn (to test that the two agree).
     blit_whole: bool,
+    /// How many picture textures it has made (a new one for each new size).
+    pictures_made: u64,
 }
 
 fn attachment(
@@ -114,6 +116,7 @@ impl ViewPane {
             words: None,
             passes_drawn: 0,
             blit_whole: false,
+            pictures_made: 0,
         }
     }
 
@@ -161,6 +164,11 @@ impl ViewPane {
         self.last = Some((*params, rect_px, ppp));
     }
 
+    /// The view's picture (sRGB, its whole area drawn), once `draw_picture` has drawn it.
+    pub fn picture(&self) -> Option<&wgpu::TextureView> {
+        self.picture.as_ref().map(|p| &p.view)
+    }
+
     /// The view in words, as its node in the AccessKit tree says it (after the first `show`).
     pub fn description(&self) -> Option<&Description> {
         self.words.as_ref().map(|(_, d)| d)
@@ -175,24 +183,52 @@ impl ViewPane {
         target: &wgpu::Texture,
         size: [u32; 2],
     ) {
-        let GpuContext { device, queue, .. } = gpu;
         let target_view = target.create_view(&Default::default());
         let background = self
             .request
             .as_ref()
             .map_or([1.0; 4], |r| r.scene.background);
-        let Some(request) = &self.request else {
+        let frame_background = if self.srgb_frame {
+            background
+        } else {
+            srgb8(background).map(|byte| f32::from(byte) / 255.0)
+        };
+        let blit_whole = self.blit_whole;
+        let Some(drawn) = self.draw_picture(gpu, encoder, size) else {
             clearing_pass(encoder, &target_view, None, None, background);
             return;
         };
+        let mut pass = clearing_pass(encoder, &target_view, None, None, frame_background);
+        let only = if blit_whole {
+            [0, 0, drawn.size[0], drawn.size[1]]
+        } else {
+            drawn.painted
+        };
+        let source = &self.picture.as_ref().expect("drawn").source;
+        self.blit
+            .draw(&mut pass, source, drawn.at, drawn.size, only);
+    }
+
+    /// Records the 3D pass of this frame's view into its picture (a texture the size of the
+    /// view, drawn again only where it changed or gains samples), for a frame of `size`
+    /// pixels; `None` where no view is shown. The window blits the picture into its frame;
+    /// the web page shows it as an egui image.
+    pub fn draw_picture(
+        &mut self,
+        gpu: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        size: [u32; 2],
+    ) -> Option<DrawnPicture> {
+        let GpuContext { device, queue, .. } = gpu;
+        let request = self.request.as_ref()?;
+        let background = request.scene.background;
         let [x, y, w, h] = request.rect;
         let (w, h) = (
             w.min(size[0].saturating_sub(x)),
             h.min(size[1].saturating_sub(y)),
         );
         if w == 0 || h == 0 {
-            clearing_pass(encoder, &target_view, None, None, background);
-            return;
+            return None;
         }
         let samples = self.still.sample_count;
         if self.picture.as_ref().is_none_or(|c| c.size != [w, h]) {
@@ -210,6 +246,7 @@ impl ViewPane {
                 format: self.plain_view,
                 ..Default::default()
             });
+            self.pictures_made += 1;
             self.picture = Some(Picture {
                 source: self.blit.source(device, &read),
                 view,
@@ -258,20 +295,26 @@ impl ViewPane {
             picture.painted = self.still.painted();
             picture.holds = Some(request.clone());
         }
-        let frame_background = if self.srgb_frame {
-            background
-        } else {
-            srgb8(background).map(|byte| f32::from(byte) / 255.0)
-        };
-        let mut pass = clearing_pass(encoder, &target_view, None, None, frame_background);
-        let only = if self.blit_whole {
-            [0, 0, w, h]
-        } else {
-            picture.painted
-        };
-        self.blit
-            .draw(&mut pass, &picture.source, [x, y], [w, h], only);
+        Some(DrawnPicture {
+            at: [x, y],
+            size: [w, h],
+            painted: picture.painted,
+            generation: self.pictures_made,
+        })
     }
+}
+
+/// Where the view's picture goes in the frame after `draw_picture`, and which texture
+/// holds it (`ViewPane::picture`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DrawnPicture {
+    /// Its top-left corner in the frame, in pixels.
+    pub at: [u32; 2],
+    pub size: [u32; 2],
+    /// Where its last 3D pass drew; the rest is background.
+    painted: [u32; 4],
+    /// Counts the textures the pane has made: a new number is a new texture.
+    pub generation: u64,
 }
 
 #[cfg(test)]

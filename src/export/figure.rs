@@ -284,21 +284,22 @@ fn key_colors(scene: &crate::scene::Scene) -> Vec<[u8; 3]> {
 }
 
 impl FinishedFigure {
-    /// Encodes the figure and writes it (and the annotations) atomically.
-    pub fn write(&self) -> Result<(), ExportError> {
-        let encoded;
-        let bytes = match (&self.content, self.format) {
-            (Content::Bytes(bytes), _) => bytes,
+    /// The file's bytes, encoded (what `write` writes; the web page's download).
+    pub fn encoded(&self) -> Result<std::borrow::Cow<'_, [u8]>, ExportError> {
+        Ok(match (&self.content, self.format) {
+            (Content::Bytes(bytes), _) => bytes.into(),
             (Content::Still(image, colors), OutputFormat::Gif) => {
-                encoded = encode_gif(std::slice::from_ref(image), 1, colors)?;
-                &encoded
+                encode_gif(std::slice::from_ref(image), 1, colors)?.into()
             }
             (Content::Still(image, _), _) => {
-                encoded = encode_png(image, &self.provenance.text_chunks())?;
-                &encoded
+                encode_png(image, &self.provenance.text_chunks())?.into()
             }
-        };
-        write_atomically(&self.path, bytes)?;
+        })
+    }
+
+    /// Encodes the figure and writes it (and the annotations) atomically.
+    pub fn write(&self) -> Result<(), ExportError> {
+        write_atomically(&self.path, &self.encoded()?)?;
         if let Some((path, annotations)) = &self.annotations {
             write_atomically(path, annotations.to_json().as_bytes())?;
         }

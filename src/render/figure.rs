@@ -18,6 +18,21 @@ pub struct FigureRenderer {
     pub gpu: GpuContext,
     view: View3d,
     labels: LabelOverlay,
+    /// Whether a figure waits for its pixels (natively) or, where nothing may wait (a web
+    /// page), returns `RenderError::NotYetRead` and is asked for again.
+    waits: bool,
+    /// The figure whose pixels are on their way back, where it does not wait.
+    pending: Option<(FigureRequest, super::offscreen::Readback)>,
+}
+
+/// What `render_scene` was asked for, to know the same figure asked for again.
+#[derive(Clone, Debug, PartialEq)]
+struct FigureRequest {
+    scene: Scene,
+    size: [u32; 2],
+    scale: f32,
+    sample_count: u32,
+    with_texts: bool,
 }
 
 impl FigureRenderer {
@@ -27,15 +42,24 @@ impl FigureRenderer {
 
     fn with_text(gpu: GpuContext, text: LabelText) -> FigureRenderer {
         // The label pass's pipeline is compiled on another thread beside the 3D pass's.
-        let (view, labels) = std::thread::scope(|scope| {
-            let labels = scope.spawn(|| LabelOverlay::new(&gpu.device, super::PLAIN_FORMAT, text));
-            let view = View3d::new(&gpu.device, gpu.default_sample_count());
-            let labels = labels
-                .join()
-                .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
-            (view, labels)
-        });
-        FigureRenderer { gpu, view, labels }
+        let (labels, view) = crate::side_by_side::join(
+            || LabelOverlay::new(&gpu.device, super::PLAIN_FORMAT, text),
+            || View3d::new(&gpu.device, gpu.default_sample_count()),
+        );
+        FigureRenderer {
+            gpu,
+            view,
+            labels,
+            waits: true,
+            pending: None,
+        }
+    }
+
+    /// A renderer that never waits for the GPU (a web page's): a figure is asked for again,
+    /// at a later frame, until its pixels have come (`RenderError::NotYetRead` until then).
+    pub fn answering_later(mut self) -> FigureRenderer {
+        self.waits = false;
+        self
     }
 
     /// A renderer on the machine's default adapter.
@@ -52,18 +76,14 @@ impl FigureRenderer {
         scale: f32,
         room_for_captions: bool,
     ) -> Result<FigureRenderer, RenderError> {
-        let (gpu, text) = std::thread::scope(|scope| {
-            let device = scope.spawn(GpuContext::headless);
+        let (gpu, text) = crate::side_by_side::join(GpuContext::headless, || {
             let mut text = LabelText::default();
             text.warm_up(
                 &scene_for(params, size, scale, room_for_captions),
                 size,
                 scale,
             );
-            let gpu = device
-                .join()
-                .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
-            (gpu, text)
+            text
         });
         Ok(FigureRenderer::with_text(gpu?, text))
     }
@@ -111,6 +131,23 @@ impl FigureRenderer {
         sample_count: u32,
         with_texts: bool,
     ) -> Result<RenderedFigure, RenderError> {
+        let request = FigureRequest {
+            scene: scene.clone(),
+            size: [width, height],
+            scale,
+            sample_count,
+            with_texts,
+        };
+        if let Some((asked, readback)) = &self.pending
+            && *asked == request
+        {
+            let Some(pixels) = readback.try_finish(&self.gpu.device)? else {
+                return Err(RenderError::NotYetRead);
+            };
+            self.pending = None;
+            let scene = self.view.scene().expect("drawn").clone();
+            return figure_of(pixels, scene, [width, height]);
+        }
         let mut encoder = self.gpu.device.create_command_encoder(&Default::default());
         self.view.draw_scene(
             &self.gpu,
@@ -136,13 +173,27 @@ impl FigureRenderer {
             );
         }
         queue.submit([encoder.finish()]);
-        let mut pixels = target.read_back(device, queue)?;
-        if scene.background[3] < 1.0 {
-            unpremultiply_srgb(&mut pixels);
+        if !self.waits {
+            let readback = target.start_read_back(device, queue);
+            self.pending = Some((request, readback));
+            return Err(RenderError::NotYetRead);
         }
-        let got = pixels.len();
-        let image = image::RgbaImage::from_raw(width, height, pixels)
-            .ok_or(RenderError::ShortImage { got, width, height })?;
-        Ok(RenderedFigure { image, scene })
+        let pixels = target.read_back(device, queue)?;
+        figure_of(pixels, scene, [width, height])
     }
+}
+
+/// The figure of the pixels read back for `scene`.
+fn figure_of(
+    mut pixels: Vec<u8>,
+    scene: Scene,
+    [width, height]: [u32; 2],
+) -> Result<RenderedFigure, RenderError> {
+    if scene.background[3] < 1.0 {
+        unpremultiply_srgb(&mut pixels);
+    }
+    let got = pixels.len();
+    let image = image::RgbaImage::from_raw(width, height, pixels)
+        .ok_or(RenderError::ShortImage { got, width, height })?;
+    Ok(RenderedFigure { image, scene })
 }

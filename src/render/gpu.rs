@@ -21,8 +21,8 @@ pub enum RenderError {
     Map(#[from] wgpu::BufferAsyncError),
     #[error("reading the image back from the GPU failed: {0}")]
     MapRange(#[from] wgpu::MapRangeError),
-    #[error("reading the image back from the GPU failed: the mapping was never answered")]
-    MapLost(#[from] std::sync::mpsc::RecvError),
+    #[error("the image is still on its way back from the GPU")]
+    NotYetRead,
     #[error("reading the image back from the GPU failed: {got} bytes for a {width}x{height} image")]
     ShortImage { got: usize, width: u32, height: u32 },
 }
@@ -49,9 +49,25 @@ fn headless_backend_order() -> Vec<wgpu::Backends> {
     vec![wgpu::Backends::PRIMARY, wgpu::Backends::GL]
 }
 
+/// The device this program asks an adapter for, natively and in the web page: no features,
+/// WebGL2's limits (what every adapter has), with the adapter's own texture sizes.
+pub fn device_descriptor(adapter: &wgpu::Adapter) -> wgpu::DeviceDescriptor<'static> {
+    wgpu::DeviceDescriptor {
+        label: Some("eulerlab"),
+        required_features: wgpu::Features::empty(),
+        required_limits: wgpu::Limits::downlevel_webgl2_defaults()
+            .using_resolution(adapter.limits()),
+        experimental_features: wgpu::ExperimentalFeatures::disabled(),
+        memory_hints: wgpu::MemoryHints::Performance,
+        trace: wgpu::Trace::Off,
+    }
+}
+
 /// An adapter, its device and queue.
 pub struct GpuContext {
-    pub instance: wgpu::Instance,
+    /// The instance it came from, where this program made one (the web page's device is
+    /// eframe's, made from its own).
+    pub instance: Option<wgpu::Instance>,
     pub adapter: wgpu::Adapter,
     pub device: wgpu::Device,
     pub queue: wgpu::Queue,
@@ -91,21 +107,28 @@ impl GpuContext {
         adapter: wgpu::Adapter,
     ) -> Result<GpuContext, RenderError> {
         let (device, queue) =
-            pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
-                label: Some("eulerlab"),
-                required_features: wgpu::Features::empty(),
-                required_limits:
-                    wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits()),
-                experimental_features: wgpu::ExperimentalFeatures::disabled(),
-                memory_hints: wgpu::MemoryHints::Performance,
-                trace: wgpu::Trace::Off,
-            }))?;
+            pollster::block_on(adapter.request_device(&device_descriptor(&adapter)))?;
         Ok(GpuContext {
-            instance,
+            instance: Some(instance),
             adapter,
             device,
             queue,
         })
+    }
+
+    /// A context on a device made elsewhere (the web page's, by eframe), with limits at least
+    /// WebGL2's, as `with_adapter` asks for.
+    pub fn from_device(
+        adapter: wgpu::Adapter,
+        device: wgpu::Device,
+        queue: wgpu::Queue,
+    ) -> GpuContext {
+        GpuContext {
+            instance: None,
+            adapter,
+            device,
+            queue,
+        }
     }
 
     /// The largest side of a texture this device takes.

@@ -161,7 +161,13 @@ impl OffscreenTarget {
         device: &wgpu::Device,
         queue: &wgpu::Queue,
     ) -> Result<Vec<u8>, RenderError> {
-        read_texture(
+        self.start_read_back(device, queue).finish(device)
+    }
+
+    /// Begins `read_back`: the copy is submitted and the buffer asked for; `Readback`
+    /// gives the pixels once the GPU has answered.
+    pub fn start_read_back(&mut self, device: &wgpu::Device, queue: &wgpu::Queue) -> Readback {
+        start_read(
             device,
             queue,
             self.labelled.as_ref().unwrap_or(&self.resolved),
@@ -182,6 +188,29 @@ pub fn read_texture(
     height: u32,
     cache: &mut Option<wgpu::Buffer>,
 ) -> Result<Vec<u8>, RenderError> {
+    start_read(device, queue, texture, width, height, cache).finish(device)
+}
+
+/// A texture's copy on its way back from the GPU.
+pub struct Readback {
+    buffer: wgpu::Buffer,
+    unpadded: usize,
+    padded: usize,
+    height: u32,
+    /// The mapping's answer, once it has come.
+    answer: std::sync::Arc<std::sync::Mutex<Option<Result<(), wgpu::BufferAsyncError>>>>,
+}
+
+/// Submits the copy of `texture` into the buffer in `cache` (made on first use) and asks
+/// for the buffer's mapping.
+fn start_read(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+    width: u32,
+    height: u32,
+    cache: &mut Option<wgpu::Buffer>,
+) -> Readback {
     let unpadded = width as usize * 4;
     let padded = unpadded.div_ceil(256) * 256;
     let size = (padded * height as usize) as u64;
@@ -218,19 +247,49 @@ pub fn read_texture(
         },
     );
     queue.submit([encoder.finish()]);
-    let slice = buffer.slice(..);
-    let (sender, receiver) = std::sync::mpsc::channel();
-    slice.map_async(wgpu::MapMode::Read, move |result| {
-        let _ = sender.send(result);
-    });
-    device.poll(wgpu::PollType::wait_indefinitely())?;
-    receiver.recv()??;
-    let mapped = slice.get_mapped_range()?;
-    let mut pixels = vec![0u8; unpadded * height as usize];
-    copy_rows(&mapped, padded, &mut pixels, unpadded);
-    drop(mapped);
-    buffer.unmap();
-    Ok(pixels)
+    let answer = std::sync::Arc::new(std::sync::Mutex::new(None));
+    let told = answer.clone();
+    buffer
+        .slice(..)
+        .map_async(wgpu::MapMode::Read, move |result| {
+            if let Ok(mut answer) = told.lock() {
+                *answer = Some(result);
+            }
+        });
+    Readback {
+        buffer,
+        unpadded,
+        padded,
+        height,
+        answer,
+    }
+}
+
+impl Readback {
+    /// Waits for the GPU and returns the pixels.
+    pub fn finish(self, device: &wgpu::Device) -> Result<Vec<u8>, RenderError> {
+        device.poll(wgpu::PollType::wait_indefinitely())?;
+        self.try_finish(device)?.ok_or(RenderError::NotYetRead)
+    }
+
+    /// The pixels if the GPU has answered, else `None` without waiting (a web page cannot
+    /// wait: WebGL tells a copy finished only between the page's tasks, so the page asks again
+    /// at its next frame).
+    pub fn try_finish(&self, device: &wgpu::Device) -> Result<Option<Vec<u8>>, RenderError> {
+        device.poll(wgpu::PollType::Poll)?;
+        let answer = self.answer.lock().map_or(None, |mut a| a.take());
+        let Some(answer) = answer else {
+            return Ok(None);
+        };
+        answer?;
+        let slice = self.buffer.slice(..);
+        let mapped = slice.get_mapped_range()?;
+        let mut pixels = vec![0u8; self.unpadded * self.height as usize];
+        copy_rows(&mapped, self.padded, &mut pixels, self.unpadded);
+        drop(mapped);
+        self.buffer.unmap();
+        Ok(Some(pixels))
+    }
 }
 
 /// Copies rows `padded` bytes apart in `from` into rows `unpadded` apart in `to`, the two
@@ -249,10 +308,7 @@ fn copy_rows(from: &[u8], padded: usize, to: &mut [u8], unpadded: usize) {
     let half = rows / 2;
     let (top, bottom) = to.split_at_mut(half * unpadded);
     let (from_top, from_bottom) = from.split_at(half * padded);
-    std::thread::scope(|scope| {
-        scope.spawn(|| copy(from_top, top));
-        copy(from_bottom, bottom);
-    });
+    crate::side_by_side::join(|| copy(from_top, top), || copy(from_bottom, bottom));
 }
 
 /// On a transparent background the blended colours are premultiplied by their coverage;

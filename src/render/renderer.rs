@@ -266,8 +266,8 @@ impl Renderer {
         };
         // The line pipeline, the largest, is compiled on a second thread beside the other
         // two (a software rasteriser compiles each with LLVM).
-        let (lines, cones, sphere) = std::thread::scope(|scope| {
-            let lines = scope.spawn(|| {
+        let (lines, (cones, sphere)) = crate::side_by_side::join(
+            || {
                 let lines_module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
                     label: Some("lines.wgsl"),
                     source: wgpu::ShaderSource::Wgsl(LINES_WGSL.into()),
@@ -288,48 +288,47 @@ impl Renderer {
                         format,
                     },
                 )
-            });
-            let cones = pipeline(
-                device,
-                &layout,
-                PipelineSpec {
-                    label: "cones",
-                    module: &mesh_module,
-                    buffer: mesh_layout,
-                    topology: wgpu::PrimitiveTopology::TriangleList,
-                    cull_mode: None,
-                    depth_write: true,
-                    blend: None,
-                    stencil: unmarked_stencil(),
-                    sample_count,
-                    format,
-                },
-            );
-            let sphere = pipeline(
-                device,
-                &layout,
-                PipelineSpec {
-                    label: "sphere",
-                    module: &sphere_module,
-                    topology: wgpu::PrimitiveTopology::TriangleList,
-                    buffer: wgpu::VertexBufferLayout {
-                        array_stride: std::mem::size_of::<SphereCorner>() as u64,
-                        step_mode: wgpu::VertexStepMode::Vertex,
-                        attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3],
+            },
+            || {
+                let cones = pipeline(
+                    device,
+                    &layout,
+                    PipelineSpec {
+                        label: "cones",
+                        module: &mesh_module,
+                        buffer: mesh_layout,
+                        topology: wgpu::PrimitiveTopology::TriangleList,
+                        cull_mode: None,
+                        depth_write: true,
+                        blend: None,
+                        stencil: unmarked_stencil(),
+                        sample_count,
+                        format,
                     },
-                    cull_mode: None,
-                    depth_write: false,
-                    blend: Some(blend()),
-                    stencil: wgpu::StencilState::default(),
-                    sample_count,
-                    format,
-                },
-            );
-            let lines = lines
-                .join()
-                .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
-            (lines, cones, sphere)
-        });
+                );
+                let sphere = pipeline(
+                    device,
+                    &layout,
+                    PipelineSpec {
+                        label: "sphere",
+                        module: &sphere_module,
+                        topology: wgpu::PrimitiveTopology::TriangleList,
+                        buffer: wgpu::VertexBufferLayout {
+                            array_stride: std::mem::size_of::<SphereCorner>() as u64,
+                            step_mode: wgpu::VertexStepMode::Vertex,
+                            attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3],
+                        },
+                        cull_mode: None,
+                        depth_write: false,
+                        blend: Some(blend()),
+                        stencil: wgpu::StencilState::default(),
+                        sample_count,
+                        format,
+                    },
+                );
+                (cones, sphere)
+            },
+        );
         Renderer {
             lines,
             cones,

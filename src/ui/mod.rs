@@ -5,6 +5,7 @@ pub mod animation;
 pub mod interpolation;
 pub mod lesson;
 pub mod order;
+pub mod page;
 pub mod practice;
 pub mod presenter;
 pub mod readouts;
@@ -55,6 +56,8 @@ pub struct PanelState {
     pub euler_theorem_open: bool,
     /// The "Order matters" section's two rotations, as typed.
     pub order: order::OrderState,
+    /// In a web page: its address and the download asked for (`None` in the window).
+    pub page: Option<page::Page>,
 }
 
 impl Default for PanelState {
@@ -79,6 +82,7 @@ impl PanelState {
             presenter: presenter::Presenter::default(),
             euler_theorem_open: false,
             order: order::OrderState::default(),
+            page: None,
         }
     }
 
@@ -306,6 +310,9 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                         ui.ctx().copy_text(command);
                         state.status = Some("render command copied".into());
                     }
+                    if let Some(page) = state.page.clone() {
+                        page::link_row(state, &page, ui);
+                    }
                 });
             ui.separator();
             ui.horizontal(|ui| {
@@ -316,14 +323,20 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                     state.show_help = !state.show_help;
                 }
             });
-            ui.horizontal(|ui| {
-                if ui.button("Screenshot (S)").clicked() {
-                    state.screenshot_requested = true;
-                }
-                let label = ui.label("size");
-                ui.add(egui::TextEdit::singleline(&mut state.screenshot_size).desired_width(110.0))
+            if state.page.is_some() {
+                page::download_row(state, ui);
+            } else {
+                ui.horizontal(|ui| {
+                    if ui.button("Screenshot (S)").clicked() {
+                        state.screenshot_requested = true;
+                    }
+                    let label = ui.label("size");
+                    ui.add(
+                        egui::TextEdit::singleline(&mut state.screenshot_size).desired_width(110.0),
+                    )
                     .labelled_by(label.id);
-            });
+                });
+            }
             if let Some(status) = &state.status {
                 ui.label(status);
             }

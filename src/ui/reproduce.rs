@@ -20,18 +20,18 @@ fn short(value: f64, decimals: usize) -> String {
 
 /// The rotation as a flag: the construction's angles in degrees where they build it, else
 /// the matrix at full precision.
-fn rotation_flag(params: &Params) -> String {
+fn rotation_flag(params: &Params) -> Flag {
     let sequence = params.construction.sequence();
     let rebuilt = sequence.compose(params.angles);
     if crate::math::max_abs_difference(&rebuilt, &params.rotation) < 1e-12 {
         let flag = match params.construction {
-            Construction::Zyz => "--zyz",
-            Construction::Zyx => "--zyx",
+            Construction::Zyz => "zyz",
+            Construction::Zyx => "zyx",
         };
         let angles = params.angles.map(|a| short(a.to_degrees(), 9)).join(",");
-        format!("{flag} {angles}")
+        Flag::new(flag, angles)
     } else {
-        format!("--matrix \"{}\"", matrix_text(&params.rotation))
+        Flag::quoted("matrix", matrix_text(&params.rotation))
     }
 }
 
@@ -82,11 +82,69 @@ pub fn render_command_as_typed(
     command(params, size, Some((typed, unit)))
 }
 
+/// One flag of the command: its name (without the dashes) and its value, as it is and as
+/// the shell reads it back (`None`: a flag alone, as `--ortho`).
+struct Flag {
+    name: &'static str,
+    value: Option<(String, String)>,
+}
+
+impl Flag {
+    fn new(name: &'static str, raw: impl Into<String>) -> Flag {
+        let raw = raw.into();
+        let shell = shell_word(&raw);
+        Flag {
+            name,
+            value: Some((raw, shell)),
+        }
+    }
+
+    /// A value the shell reads back in double quotes (a matrix's spaces and semicolons).
+    fn quoted(name: &'static str, raw: String) -> Flag {
+        let shell = format!("\"{raw}\"");
+        Flag {
+            name,
+            value: Some((raw, shell)),
+        }
+    }
+
+    fn alone(name: &'static str) -> Flag {
+        Flag { name, value: None }
+    }
+}
+
 fn command(params: &Params, size: &str, typed: Option<((&str, &str), AngleUnit)>) -> String {
-    let order = compared(params);
     let mut words = vec!["eulerlab render".to_string()];
+    for flag in flags(params, typed) {
+        match flag.value {
+            Some((_, shell)) => words.push(format!("--{} {shell}", flag.name)),
+            None => words.push(format!("--{}", flag.name)),
+        }
+    }
+    words.push(format!("--size {size} -o figure.png"));
+    words.join(" ")
+}
+
+/// The view's link for the web page: the query string (`zyz=30,45,60&view=25,20`, no `?`)
+/// with the flags of [`render_command`] under the same names, values percent-encoded, a flag
+/// alone written `=1`; the page reads it back into those flags (`crate::link`).
+pub fn link_query(params: &Params) -> String {
+    flags(params, None)
+        .into_iter()
+        .map(|flag| match flag.value {
+            Some((raw, _)) => format!("{}={}", flag.name, crate::link::percent_encode(&raw)),
+            None => format!("{}=1", flag.name),
+        })
+        .collect::<Vec<_>>()
+        .join("&")
+}
+
+/// The flags that draw `params` again, at their defaults left out.
+fn flags(params: &Params, typed: Option<((&str, &str), AngleUnit)>) -> Vec<Flag> {
+    let order = compared(params);
+    let mut flags = Vec::new();
     match order {
-        None => words.push(rotation_flag(params)),
+        None => flags.push(rotation_flag(params)),
         Some(order) => {
             let same = |name: &str, text: &str, m: &DMat3, unit: AngleUnit| {
                 resolve_spec(name, text, unit)
@@ -97,40 +155,40 @@ fn command(params: &Params, size: &str, typed: Option<((&str, &str), AngleUnit)>
                     if same("A", a, &order.a, unit) && same("B", b, &order.b, unit) =>
                 {
                     if unit == AngleUnit::Radians {
-                        words.push("--radians".into());
+                        flags.push(Flag::alone("radians"));
                     }
-                    words.push(format!(
-                        "--compose {} --then {}",
-                        shell_word(a),
-                        shell_word(b)
-                    ));
+                    flags.push(Flag::new("compose", a));
+                    flags.push(Flag::new("then", b));
                 }
-                _ => words.push(format!(
-                    "--compose \"matrix:{}\" --then \"matrix:{}\"",
-                    matrix_text(&order.a),
-                    matrix_text(&order.b)
-                )),
+                _ => {
+                    let spec = |m: &DMat3| format!("matrix:{}", matrix_text(m));
+                    flags.push(Flag::quoted("compose", spec(&order.a)));
+                    flags.push(Flag::quoted("then", spec(&order.b)));
+                }
             }
         }
     }
     let camera = &params.camera;
-    words.push(format!(
-        "--view {},{}",
-        short(camera.azimuth_deg, 4),
-        short(camera.elevation_deg, 4)
+    flags.push(Flag::new(
+        "view",
+        format!(
+            "{},{}",
+            short(camera.azimuth_deg, 4),
+            short(camera.elevation_deg, 4)
+        ),
     ));
     if (camera.distance - DEFAULT_DISTANCE).abs() > 1e-9 {
-        words.push(format!("--distance {}", short(camera.distance, 4)));
+        flags.push(Flag::new("distance", short(camera.distance, 4)));
     }
     let (fov, ortho) = match camera.projection {
         Projection::Perspective { fov_deg } => (fov_deg, false),
         Projection::Orthographic { fov_deg } => (fov_deg, true),
     };
     if (fov - DEFAULT_FOV_DEG).abs() > 1e-9 {
-        words.push(format!("--fov {}", short(fov, 4)));
+        flags.push(Flag::new("fov", short(fov, 4)));
     }
     if ortho {
-        words.push("--ortho".into());
+        flags.push(Flag::alone("ortho"));
     }
     // The comparison's figure shows its own elements unless told.
     let default_show = match order {
@@ -138,32 +196,23 @@ fn command(params: &Params, size: &str, typed: Option<((&str, &str), AngleUnit)>
         None => ElementSet::standard(),
     };
     if params.show != default_show {
-        let names = params.show.names();
-        words.push(format!(
-            "--show {}",
-            if names.is_empty() {
-                "\"\"".into()
-            } else {
-                names
-            }
-        ));
+        flags.push(Flag::new("show", params.show.names()));
     }
     if params.show.contains(crate::scene::Element::Body) {
-        words.push(format!("--body {}", params.body.name()));
+        flags.push(Flag::new("body", params.body.name()));
     }
     match params.background {
         Background::White => {}
-        Background::Transparent => words.push("--background transparent".into()),
-        Background::Dark => words.push("--background dark".into()),
+        Background::Transparent => flags.push(Flag::new("background", "transparent")),
+        Background::Dark => flags.push(Flag::new("background", "dark")),
     }
     if params.show.contains(crate::scene::Element::Interpolation)
         && params.interpolation_from != DMat3::IDENTITY
     {
-        words.push(format!(
-            "--from \"matrix:{}\"",
-            matrix_text(&params.interpolation_from)
+        flags.push(Flag::quoted(
+            "from",
+            format!("matrix:{}", matrix_text(&params.interpolation_from)),
         ));
     }
-    words.push(format!("--size {size} -o figure.png"));
-    words.join(" ")
+    flags
 }

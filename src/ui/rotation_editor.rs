@@ -54,6 +54,16 @@ pub struct RotationEditor {
     pub selected: usize,
 }
 
+fn slider_rail_id(index: usize) -> egui::Id {
+    egui::Id::unique(("angle slider rail", index))
+}
+
+/// Where angle `index`'s slider rail (0 to 2: φ, θ, ψ) was last drawn, in points: the web
+/// page tells its browser tests, which drag it as a student would.
+pub fn slider_rail(ctx: &egui::Context, index: usize) -> Option<egui::Rect> {
+    ctx.data(|d| d.get_temp(slider_rail_id(index)))
+}
+
 /// A matrix as the panel writes it: rows split by ';', four decimals.
 pub fn matrix_text(rows: [[f64; 3]; 3]) -> String {
     rows.iter()
@@ -239,6 +249,12 @@ impl RotationEditor {
                     .ok()
             });
         let response = ui.add(slider);
+        let rail = egui::Rect::from_min_size(
+            response.rect.min,
+            egui::vec2(ui.spacing().slider_width, response.rect.height()),
+        );
+        ui.ctx()
+            .data_mut(|d| d.insert_temp(slider_rail_id(index), rail));
         if response.has_focus() || response.dragged() {
             self.selected = index;
         }

@@ -265,3 +265,41 @@ pub fn shows<State>(harness: &egui_kittest::Harness<'_, State>, text: &str) -> b
         words.is_some_and(|words| words.replace('\u{a0}', " ").contains(text))
     })
 }
+
+/// What a picture of the window or the web page must show: not blank, the panel's dark text
+/// in its first `panel_width` columns, and the sphere's translucent blue-grey tint around
+/// `centre` (the view's middle), not the background: at the centre or, where a body sits
+/// there, around it.
+pub fn assert_panel_and_sphere(image: &image::RgbaImage, panel_width: u32, centre: (u32, u32)) {
+    let distinct: std::collections::HashSet<[u8; 4]> = image.pixels().map(|p| p.0).collect();
+    assert!(
+        distinct.len() > 200,
+        "not blank: {} colours",
+        distinct.len()
+    );
+    let height = image.height();
+    let dark_in_panel = (0..panel_width)
+        .flat_map(|x| (0..height).map(move |y| (x, y)))
+        .filter(|&(x, y)| image.get_pixel(x, y).0[0] < 90)
+        .count();
+    assert!(
+        dark_in_panel > 500,
+        "panel text: {dark_in_panel} dark pixels"
+    );
+    let (x, y) = centre;
+    let around = [
+        (x, y),
+        (x, y - 100),
+        (x - 100, y),
+        (x + 100, y),
+        (x, y + 100),
+    ];
+    let tinted: Vec<[u8; 4]> = around
+        .iter()
+        .map(|&(x, y)| image.get_pixel(x, y).0)
+        .collect();
+    assert!(
+        tinted.iter().filter(|p| p[2] >= p[0] + 3).count() >= 2,
+        "sphere tint (blue over red) in the view's middle: {tinted:?}"
+    );
+}

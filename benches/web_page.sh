@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The web page against the native window, in one run on one machine:
+# - the first frame: from navigation to the first frame that shows the 3D view, in headless
+#   Chromium on software WebGL2 (5 loads), against `eulerlab view --exit-after-frames 1` on
+#   GL under Xvfb, from the process's start to its exit after its first frame (5 runs);
+# - a dragged frame: the page's frames while the mouse drags the camera for 200 moves,
+#   against the window's frame while θ drags (`cargo bench --bench frame`, on GL).
+# Medians; the ratios are what to compare, absolute times drift on shared machines.
+# Needs what tests/web.rs needs (chromium, chromium-driver, Selenium, the built page) and Xvfb.
+# Usage: benches/web_page.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cargo build --release --quiet
+[ -f target/web/index.html ] || bash web/build.sh
+mkdir -p target/tmp/web-bench
+python3 tests/data/web_probe.py target/web target/tmp/web-bench --bench > target/tmp/web-bench/page.json
+native=()
+for _ in 1 2 3 4 5; do
+  start=$(date +%s%N)
+  WGPU_BACKEND=gl xvfb-run -a -s "-screen 0 1600x1000x24" target/release/eulerlab view --exit-after-frames 1 >/dev/null
+  native+=($(( ($(date +%s%N) - start) / 1000000 )))
+done
+# xvfb-run's own start (the server, its authority file), measured alone and taken off.
+xvfb=()
+for _ in 1 2 3; do
+  start=$(date +%s%N)
+  xvfb-run -a -s "-screen 0 1600x1000x24" true
+  xvfb+=($(( ($(date +%s%N) - start) / 1000000 )))
+done
+frame=$(WGPU_BACKEND=gl cargo bench --quiet --bench frame 2>/dev/null | grep "dragging θ")
+python3 - "$frame" "${native[*]}" "${xvfb[*]}" <<'PY'
+import json, statistics, sys
+page = json.load(open("target/tmp/web-bench/page.json"))
+frame_line, native, xvfb = sys.argv[1], [int(v) for v in sys.argv[2].split()], [int(v) for v in sys.argv[3].split()]
+page_first = statistics.median(page["first_frame_ms"])
+native_first = statistics.median(native) - statistics.median(xvfb)
+page_drag = page["drag_seconds"] * 1000 / max(page["drag_frames"], 1)
+native_drag = float(frame_line.split("ms/frame")[0].split()[-1])
+print(f"page on {page['backend']}: first frame {page_first:.0f} ms after navigation (loads: {page['first_frame_ms']})")
+print(f"window on GL: first frame {native_first:.0f} ms after its start (runs {native} ms, less xvfb-run's {statistics.median(xvfb):.0f} ms)")
+print(f"first frame: the page takes {page_first / native_first:.2f}x the window's time (goal <= 2x)")
+print(f"dragged frame: the page {page_drag:.1f} ms ({page['drag_frames']} frames in {page['drag_seconds']:.2f} s), the window {native_drag:.1f} ms: {page_drag / native_drag:.2f}x")
+PY

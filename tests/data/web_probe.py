@@ -1,0 +1,268 @@
+"""Drives eulerlab's web page (target/web/) in Debian's headless Chromium, as a student would,
+and prints what it saw as one JSON object: the page's state after each step (its own
+`page_state()`), the console's errors, the note line, the downloads, and the screenshots it
+wrote. tests/web.rs runs it and judges; benches/web_page.sh runs it with --bench for timings.
+
+Usage: web_probe.py SITE_DIR OUT_DIR [--bench]
+"""
+
+import functools
+import http.server
+import json
+import os
+import sys
+import tempfile
+import threading
+import time
+
+from selenium import webdriver
+from selenium.webdriver.common.action_chains import ActionChains
+from selenium.webdriver.common.actions.action_builder import ActionBuilder
+from selenium.webdriver.common.by import By
+from selenium.webdriver.common.keys import Keys
+from selenium.webdriver.chrome.service import Service
+
+SIZE = (1280, 800)
+
+
+def serve(site):
+    """A static server on a free port of 127.0.0.1, as any host would serve the folder."""
+    handler = functools.partial(QuietHandler, directory=site)
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    return server
+
+
+class QuietHandler(http.server.SimpleHTTPRequestHandler):
+    extensions_map = {**http.server.SimpleHTTPRequestHandler.extensions_map,
+                      ".wasm": "application/wasm", ".js": "text/javascript"}
+
+    def log_message(self, *args):
+        pass
+
+
+def browser(downloads, extra_flags=()):
+    options = webdriver.ChromeOptions()
+    options.binary_location = "/usr/bin/chromium"
+    for flag in ["--headless=new", "--no-sandbox", "--enable-unsafe-swiftshader",
+                 "--use-angle=swiftshader", "--disable-background-networking",
+                 "--disable-component-update", "--disable-sync", "--no-first-run",
+                 "--disable-quic", "--disable-dev-shm-usage", "--force-device-scale-factor=1",
+                 f"--window-size={SIZE[0]},{SIZE[1]}",
+                 f"--user-data-dir={tempfile.mkdtemp(prefix='eulerlab-chromium-')}",
+                 *extra_flags]:
+        options.add_argument(flag)
+    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    options.add_experimental_option("prefs", {
+        "download.default_directory": downloads,
+        "download.prompt_for_download": False,
+    })
+    driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=options)
+    # The page's own size, whatever the browser's frame around it takes.
+    driver.execute_cdp_cmd("Emulation.setDeviceMetricsOverride",
+                           {"width": SIZE[0], "height": SIZE[1], "deviceScaleFactor": 1,
+                            "mobile": False})
+    driver.execute_cdp_cmd("Page.setDownloadBehavior",
+                           {"behavior": "allow", "downloadPath": downloads})
+    return driver
+
+
+def state(driver):
+    text = driver.execute_script(
+        "return window.eulerlab && window.eulerlab.page_state ? window.eulerlab.page_state() : null")
+    return json.loads(text) if text else None
+
+
+def note(driver):
+    return driver.execute_script(
+        "const n = document.getElementById('note'); return n.className === 'shown' ? n.textContent : ''")
+
+
+def wait_for(driver, test, seconds=60):
+    """Polls the page's state until `test` holds; returns the state (or the last one seen)."""
+    end = time.time() + seconds
+    seen = None
+    while time.time() < end:
+        seen = state(driver)
+        if seen is not None and test(seen):
+            return seen
+        if note(driver) and seen is None:
+            return None
+        time.sleep(0.1)
+    return seen
+
+
+def frames_after(driver, count, seconds=60):
+    """Waits until `count` more frames are drawn (the page has caught up with its input)."""
+    start = (state(driver) or {}).get("frames", 0)
+    return wait_for(driver, lambda s: s.get("frames", 0) >= start + count, seconds)
+
+
+def errors(driver):
+    return [entry["message"] for entry in driver.get_log("browser")
+            if entry["level"] == "SEVERE"]
+
+
+def canvas(driver):
+    return driver.find_element(By.ID, "view")
+
+
+def open_page(driver, base, query=""):
+    started = time.time()
+    driver.get(base + ("?" + query if query else ""))
+    seen = wait_for(driver, lambda s: s.get("first_frame_ms") is not None and s.get("frames", 0) >= 3)
+    return seen, time.time() - started
+
+
+def press(driver, *keys):
+    for key in keys:
+        ActionChains(driver).send_keys(key).perform()
+        frames_after(driver, 1)
+
+
+def drag(driver, start, by, steps=10):
+    """Drags with the mouse from `start` (page pixels) by `by`, in `steps` moves."""
+    actions = ActionBuilder(driver, duration=0)
+    pointer = actions.pointer_action
+    pointer.move_to_location(int(start[0]), int(start[1]))
+    pointer.pointer_down()
+    for i in range(1, steps + 1):
+        pointer.move_to_location(int(start[0] + by[0] * i / steps), int(start[1] + by[1] * i / steps))
+        pointer.pause(0.05)
+    pointer.pointer_up()
+    actions.perform()
+    return frames_after(driver, 2)
+
+
+def downloaded(folder, name, seconds=30):
+    path = os.path.join(folder, name)
+    end = time.time() + seconds
+    while time.time() < end:
+        if os.path.exists(path) and not os.path.exists(path + ".crdownload"):
+            return path
+        time.sleep(0.1)
+    return None
+
+
+def probe(site, out):
+    report = {}
+    downloads = tempfile.mkdtemp(prefix="eulerlab-downloads-")
+    server = serve(site)
+    base = f"http://127.0.0.1:{server.server_address[1]}/"
+    driver = browser(downloads)
+    try:
+        # The page as a student first sees it.
+        seen, _ = open_page(driver, base)
+        report["default"] = {"state": seen, "note": note(driver), "errors": errors(driver)}
+        driver.save_screenshot(os.path.join(out, "web-default.png"))
+
+        # Keys: the view's arrows move the selected angle (θ, as the panel says), a degree a press.
+        ActionChains(driver).move_to_element_with_offset(canvas(driver), 300, 0).click().perform()
+        frames_after(driver, 2)
+        press(driver, *[Keys.ARROW_RIGHT] * 5)
+        report["keys"] = {"state": frames_after(driver, 2), "errors": errors(driver)}
+        driver.save_screenshot(os.path.join(out, "web-keys.png"))
+
+        # A slider dragged: θ's rail, from its handle, 30 pixels to the right.
+        now = state(driver)
+        rail = now["slider_rails"][1]
+        ppp = now["pixels_per_point"]
+        theta = now["angles_deg"][1]
+        left, top, right, bottom = [v * ppp for v in rail]
+        radius = (bottom - top) / 2.5
+        handle = left + radius + (right - left - 2 * radius) * theta / 180.0
+        report["drag"] = {"before": now,
+                          "state": drag(driver, (handle, (top + bottom) / 2), (30, 0)),
+                          "errors": errors(driver)}
+        driver.save_screenshot(os.path.join(out, "web-slider-dragged.png"))
+
+        # The PNG download (S), and the SVG one, of the view in use: the lecture's default
+        # view, opened afresh.
+        seen, _ = open_page(driver, base)
+        driver.execute_script("window.eulerlab.download('svg')")
+        frames_after(driver, 2)
+        svg = downloaded(downloads, "figure.svg")
+        ActionChains(driver).move_to_element_with_offset(canvas(driver), 300, 0).click().perform()
+        frames_after(driver, 2)
+        ActionChains(driver).send_keys("s").perform()
+        png = downloaded(downloads, "figure.png", 60)
+        report["downloads"] = {"svg": svg, "png": png, "state": frames_after(driver, 2),
+                               "errors": errors(driver)}
+
+        # Links: a lesson step in presenter mode, gimbal lock, a bad value.
+        seen, _ = open_page(driver, base, "lesson=5&presenter=1")
+        seen = frames_after(driver, 5)
+        report["lesson"] = {"state": seen, "note": note(driver), "errors": errors(driver)}
+        driver.save_screenshot(os.path.join(out, "web-lesson-5-presenter.png"))
+        seen, _ = open_page(driver, base, "zyz=30,0,60")
+        report["gimbal_lock"] = {"state": seen, "note": note(driver), "errors": errors(driver)}
+        driver.save_screenshot(os.path.join(out, "web-gimbal-lock.png"))
+        seen, _ = open_page(driver, base, "zyz=30,abc,60&view=25,20")
+        report["bad_link"] = {"state": frames_after(driver, 3), "note": note(driver),
+                              "errors": errors(driver)}
+        press(driver, Keys.ARROW_RIGHT)
+        report["bad_link"]["after_a_key"] = state(driver)
+        driver.save_screenshot(os.path.join(out, "web-bad-link.png"))
+    finally:
+        driver.quit()
+
+    # A browser without WebGL (nor WebGPU): the page says so.
+    driver = browser(downloads, ["--disable-webgl", "--disable-webgpu", "--disable-3d-apis"])
+    try:
+        driver.get(base)
+        end = time.time() + 60
+        while time.time() < end and not note(driver):
+            time.sleep(0.1)
+        report["no_webgl"] = {"note": note(driver), "state": state(driver),
+                              "canvas_shown": driver.execute_script(
+                                  "return getComputedStyle(document.getElementById('view')).display !== 'none'")}
+        driver.save_screenshot(os.path.join(out, "web-no-webgl.png"))
+    finally:
+        driver.quit()
+        server.shutdown()
+    return report
+
+
+def bench(site, out, runs):
+    """Navigation to the first frame showing the view, and a dragged frame's time."""
+    downloads = tempfile.mkdtemp(prefix="eulerlab-downloads-")
+    server = serve(site)
+    base = f"http://127.0.0.1:{server.server_address[1]}/"
+    first = []
+    driver = browser(downloads)
+    try:
+        for _ in range(runs):
+            driver.get("about:blank")
+            seen, _ = open_page(driver, base)
+            first.append(seen["first_frame_ms"])
+        # The camera dragged across the view for 200 moves, as fast as the page takes them.
+        ActionChains(driver).move_to_element_with_offset(canvas(driver), 300, 0).click().perform()
+        frames_after(driver, 3)
+        before = state(driver)["frames"]
+        started = time.time()
+        actions = ActionBuilder(driver, duration=0)
+        pointer = actions.pointer_action
+        pointer.move_to_location(900, 400)
+        pointer.pointer_down()
+        for i in range(200):
+            pointer.move_to_location(900 + (i % 40) * 4 - 80, 400)
+            pointer.pause(0.005)
+        pointer.pointer_up()
+        actions.perform()
+        elapsed = time.time() - started
+        frames = state(driver)["frames"] - before
+        backend = state(driver)["backend"]
+    finally:
+        driver.quit()
+        server.shutdown()
+    return {"first_frame_ms": first, "drag_frames": frames, "drag_seconds": elapsed,
+            "backend": backend}
+
+
+if __name__ == "__main__":
+    site_dir, out_dir = sys.argv[1], sys.argv[2]
+    os.makedirs(out_dir, exist_ok=True)
+    if "--bench" in sys.argv:
+        print(json.dumps(bench(site_dir, out_dir, 5)))
+    else:
+        print(json.dumps(probe(site_dir, out_dir)))

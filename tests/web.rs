@@ -1,0 +1,241 @@
+//! The web page (`web/build.sh` writes it to target/web/) in a real headless Chromium, on
+//! software WebGL2: it loads with no console error and shows the panel and the sphere; keys
+//! and a dragged slider change the rotation; a link opens a lesson step in presenter mode,
+//! gimbal lock, or reports a bad value in one line while the page goes on working; the SVG
+//! download is what `render` writes for the same view, and rsvg-convert draws it; the PNG
+//! download is a PNG of the view; a browser with no WebGL gets a sentence, not a blank canvas.
+//!
+//! tests/data/web_probe.py drives the browser (Selenium, chromium-driver) and reports; this
+//! file judges. Without Chromium, Selenium or the built page the test says why and skips
+//! (and fails under EULERLAB_REQUIRE_TOOLS=1). The screenshots are kept as
+//! target/figures/web-*.png.
+
+mod common;
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Why the browser test cannot run here, if it cannot.
+fn missing() -> Option<String> {
+    common::outside_tool("chromium", "chromium")?;
+    common::outside_tool("chromedriver", "chromium-driver")?;
+    let selenium = std::process::Command::new("python3")
+        .args(["-c", "import selenium"])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !selenium {
+        return Some("Selenium is missing (pip install selenium)".into());
+    }
+    let site = root().join("target/web");
+    if !site.join("index.html").exists() || !site.join("eulerlab_web_bg.wasm").exists() {
+        return Some("the page is not built (bash web/build.sh writes target/web/)".into());
+    }
+    None
+}
+
+fn skip_or_fail(why: &str) {
+    let required = std::env::var("EULERLAB_REQUIRE_TOOLS").is_ok_and(|v| v == "1");
+    assert!(!required, "{why}, and EULERLAB_REQUIRE_TOOLS=1");
+    println!("skipped: {why}");
+}
+
+fn image(path: &Path) -> image::RgbaImage {
+    image::open(path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+        .to_rgba8()
+}
+
+/// What the page must show, as the window test checks the window: the panel's dark text
+/// on the left, the sphere's blue-grey tint in the middle of the view.
+fn assert_panel_and_view(path: &Path) {
+    let image = image(path);
+    assert_eq!(
+        (image.width(), image.height()),
+        (1280, 800),
+        "{}",
+        path.display()
+    );
+    common::assert_panel_and_sphere(&image, 380, (840, 400));
+}
+
+fn no_errors(report: &Value, step: &str) {
+    let errors = report[step]["errors"].as_array().expect("errors listed");
+    assert!(errors.is_empty(), "{step}: console errors {errors:?}");
+}
+
+fn angles(state: &Value) -> [f64; 3] {
+    let a = state["angles_deg"].as_array().expect("angles");
+    [0, 1, 2].map(|i| a[i].as_f64().unwrap())
+}
+
+fn q(state: &Value) -> [f64; 3] {
+    let a = state["q"].as_array().expect("Q");
+    [0, 1, 2].map(|i| a[i].as_f64().unwrap())
+}
+
+fn near(a: [f64; 3], b: [f64; 3], tolerance: f64) -> bool {
+    a.iter().zip(&b).all(|(x, y)| (x - y).abs() <= tolerance)
+}
+
+#[test]
+fn the_page_works_in_headless_chromium() {
+    if let Some(why) = missing() {
+        skip_or_fail(&why);
+        return;
+    }
+    let figures = root().join("target/figures");
+    std::fs::create_dir_all(&figures).unwrap();
+    let out = std::process::Command::new("python3")
+        .arg(root().join("tests/data/web_probe.py"))
+        .arg(root().join("target/web"))
+        .arg(&figures)
+        .output()
+        .expect("python3 runs");
+    assert!(
+        out.status.success(),
+        "the probe failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let report: Value = serde_json::from_slice(&out.stdout).expect("the probe's report");
+
+    // Opened with no link: the lecture's example, drawn on WebGL2, the panel and the sphere.
+    let first = &report["default"]["state"];
+    no_errors(&report, "default");
+    assert_eq!(report["default"]["note"], "", "no note on a plain visit");
+    assert!(near(angles(first), [30.0, 45.0, 60.0], 1e-9), "{first}");
+    assert_eq!(
+        first["backend"], "Gl",
+        "headless Chromium gives no WebGPU adapter: {first}"
+    );
+    assert!(first["first_frame_ms"].as_f64().is_some(), "{first}");
+    assert!(
+        first["description"]
+            .as_str()
+            .is_some_and(|d| d.contains("θ = 45°")),
+        "the view's words: {first}"
+    );
+    assert_panel_and_view(&figures.join("web-default.png"));
+
+    // Five presses of Right turn θ (the angle the arrows move first) 45° → 50°, and Q moves.
+    let keyed = &report["keys"]["state"];
+    no_errors(&report, "keys");
+    assert!(near(angles(keyed), [30.0, 50.0, 60.0], 1e-9), "{keyed}");
+    assert!(!near(q(keyed), q(first), 1e-3), "Q moves: {keyed}");
+    assert!(
+        keyed["description"]
+            .as_str()
+            .is_some_and(|d| d.contains("θ = 50°")),
+        "{keyed}"
+    );
+
+    // θ's slider dragged to the right: θ grows, Q moves again, φ and ψ stay.
+    let before = &report["drag"]["before"];
+    let dragged = &report["drag"]["state"];
+    no_errors(&report, "drag");
+    let (a, b) = (angles(before), angles(dragged));
+    assert!(b[1] > a[1] + 5.0, "θ from {} to {}", a[1], b[1]);
+    assert!(
+        near([a[0], a[2], 0.0], [b[0], b[2], 0.0], 1e-9),
+        "{before} → {dragged}"
+    );
+    assert!(!near(q(dragged), q(before), 1e-3), "Q moves: {dragged}");
+
+    // A link: step 5 in presenter mode (its dark view), gimbal lock, a bad value.
+    let lesson = &report["lesson"]["state"];
+    no_errors(&report, "lesson");
+    assert_eq!(lesson["step"], 5, "{lesson}");
+    assert_eq!(lesson["presenter"], true, "{lesson}");
+    let presenter = image(&figures.join("web-lesson-5-presenter.png"));
+    let dark = presenter
+        .pixels()
+        .filter(|p| p.0[0] < 60 && p.0[1] < 60)
+        .count();
+    assert!(
+        dark > presenter.pixels().len() / 2,
+        "presenter mode is dark: {dark} dark pixels"
+    );
+    let locked = &report["gimbal_lock"]["state"];
+    no_errors(&report, "gimbal_lock");
+    assert!(near(angles(locked), [30.0, 0.0, 60.0], 1e-9), "{locked}");
+    assert!(
+        locked["description"]
+            .as_str()
+            .is_some_and(|d| d.contains("gimbal lock")),
+        "the gimbal lock caption: {locked}"
+    );
+    let bad = &report["bad_link"];
+    let said = bad["note"].as_str().unwrap();
+    assert!(
+        said.contains("abc") && !said.contains('\n'),
+        "one line naming the value: {said:?}"
+    );
+    assert!(
+        near(angles(&bad["state"]), [30.0, 45.0, 60.0], 1e-9),
+        "{bad}"
+    );
+    let after = angles(&bad["after_a_key"]);
+    assert!(
+        (after[0] - 31.0).abs() < 1e-9,
+        "the page still works: {after:?}"
+    );
+
+    // The SVG download is what `render` writes for the same view and size.
+    let downloads = &report["downloads"];
+    no_errors(&report, "downloads");
+    let svg = PathBuf::from(downloads["svg"].as_str().expect("the SVG was downloaded"));
+    let dir = tempfile::tempdir().unwrap();
+    let native = dir.path().join("figure.svg");
+    let rendered = common::eulerlab(&[
+        "render",
+        "--size",
+        "1600x1200",
+        "-o",
+        native.to_str().unwrap(),
+    ]);
+    assert!(rendered.status.success(), "{}", common::stderr(&rendered));
+    let (page_svg, render_svg) = (
+        std::fs::read_to_string(&svg).unwrap(),
+        std::fs::read_to_string(&native).unwrap(),
+    );
+    assert_eq!(
+        without_provenance(&page_svg),
+        without_provenance(&render_svg),
+        "the page's SVG and render's differ"
+    );
+    if let Some(rsvg) = common::outside_tool("rsvg-convert", "librsvg2-bin") {
+        let png = dir.path().join("svg.png");
+        common::run_tool(
+            rsvg,
+            &[svg.to_str().unwrap(), "-o", png.to_str().unwrap()],
+            dir.path(),
+        );
+        let drawn = image(&png);
+        assert_eq!((drawn.width(), drawn.height()), (1600, 1200));
+    }
+    // The PNG download (S): the view at the panel's size, with its provenance.
+    let png = PathBuf::from(downloads["png"].as_str().expect("the PNG was downloaded"));
+    let picture = image(&png);
+    assert_eq!((picture.width(), picture.height()), (1600, 1200));
+    let colours: std::collections::HashSet<[u8; 4]> = picture.pixels().map(|p| p.0).collect();
+    assert!(colours.len() > 100, "not blank: {} colours", colours.len());
+
+    // No WebGL, no WebGPU: a sentence where the canvas would be.
+    let none = &report["no_webgl"];
+    let sentence = none["note"].as_str().unwrap();
+    assert!(sentence.contains("WebGPU or WebGL2"), "{none}");
+    assert_eq!(none["canvas_shown"], false, "{none}");
+}
+
+/// An SVG without its provenance (the software line and the flags it was made with), which
+/// the page and the command line write each in their own words.
+fn without_provenance(svg: &str) -> String {
+    svg.lines()
+        .filter(|l| {
+            !l.contains("eulerlab:") && !l.contains("<metadata") && !l.contains("provenance")
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}

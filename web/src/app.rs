@@ -1,0 +1,284 @@
+//! The page's app: the window's studio UI (`eulerlab::app::studio::studio_ui`, the same
+//! panel, keys and view), its 3D view drawn by the same `ViewPane` and renderer into a
+//! picture that egui shows as an image, and what only a page does: downloads instead of
+//! files, the browser's full screen, and a snapshot of itself for the browser tests.
+
+use crate::browser;
+use eframe::egui_wgpu;
+use eulerlab::app::studio::{before_frame, studio_ui, view_figure};
+use eulerlab::app::view_pane::ViewPane;
+use eulerlab::export::ExportError;
+use eulerlab::export::figure::RendererSource;
+use eulerlab::figure_format::OutputFormat;
+use eulerlab::render::{FigureRenderer, GpuContext};
+use eulerlab::ui::PanelState;
+use eulerlab::ui::page::download_name;
+use std::cell::RefCell;
+
+thread_local! {
+    /// The page's state as `page_state()` tells it, written each frame.
+    static SNAPSHOT: RefCell<String> = RefCell::new("{}".into());
+}
+
+thread_local! {
+    /// A download asked for from outside the panel (`download()`), taken at the next frame.
+    static ASKED: RefCell<Option<String>> = const { RefCell::new(None) };
+    /// The app's egui context, to wake it from outside.
+    static CONTEXT: RefCell<Option<egui::Context>> = const { RefCell::new(None) };
+}
+
+/// Asks the app for a download of `format` at its next frame, and wakes it.
+pub fn ask_download(format: String) {
+    ASKED.with(|a| *a.borrow_mut() = Some(format));
+    CONTEXT.with(|c| {
+        if let Some(ctx) = c.borrow().as_ref() {
+            ctx.request_repaint();
+        }
+    });
+}
+
+/// The last frame's snapshot, as JSON.
+pub fn snapshot() -> String {
+    SNAPSHOT.with(|s| s.borrow().clone())
+}
+
+/// The figure renderer for the PNG download, made on the first one (the vector formats need
+/// none).
+struct PageFigures {
+    render_state: egui_wgpu::RenderState,
+    renderer: Option<FigureRenderer>,
+}
+
+impl RendererSource for PageFigures {
+    fn get(&mut self) -> Result<&mut FigureRenderer, ExportError> {
+        let state = &self.render_state;
+        Ok(self
+            .renderer
+            .get_or_insert_with(|| FigureRenderer::new(gpu_of(state))))
+    }
+}
+
+fn gpu_of(state: &egui_wgpu::RenderState) -> GpuContext {
+    GpuContext::from_device(
+        state.adapter.clone(),
+        state.device.clone(),
+        state.queue.clone(),
+    )
+}
+
+pub struct WebApp {
+    state: PanelState,
+    pane: ViewPane,
+    change: Option<String>,
+    last_time: Option<f64>,
+    gpu: GpuContext,
+    render_state: egui_wgpu::RenderState,
+    /// The view's picture as egui knows it, and which of the pane's textures it is.
+    picture: Option<(egui::TextureId, u64)>,
+    figures: PageFigures,
+    /// Whether the page asked the browser for full screen.
+    fullscreen: bool,
+    frames: u64,
+    /// When the first frame showing the 3D view was drawn (ms since the page began).
+    first_frame_ms: Option<f64>,
+    /// For the snapshot: the angle sliders' rails (points) and the points' size.
+    slider_rails: Vec<Option<[f32; 4]>>,
+    ctx_pixels_per_point: f32,
+}
+
+impl WebApp {
+    pub fn new(
+        cc: &eframe::CreationContext<'_>,
+        state: PanelState,
+    ) -> Result<WebApp, Box<dyn std::error::Error + Send + Sync>> {
+        let render_state = cc
+            .wgpu_render_state
+            .clone()
+            .ok_or("eframe started without a wgpu device")?;
+        eulerlab::app::studio::set_up_style(&cc.egui_ctx);
+        CONTEXT.with(|c| *c.borrow_mut() = Some(cc.egui_ctx.clone()));
+        let gpu = gpu_of(&render_state);
+        let pane = ViewPane::new(&gpu, render_state.target_format, gpu.default_sample_count());
+        Ok(WebApp {
+            state,
+            pane,
+            change: None,
+            last_time: None,
+            gpu,
+            figures: PageFigures {
+                render_state: render_state.clone(),
+                renderer: None,
+            },
+            render_state,
+            picture: None,
+            fullscreen: false,
+            frames: 0,
+            first_frame_ms: None,
+            slider_rails: Vec::new(),
+            ctx_pixels_per_point: 1.0,
+        })
+    }
+
+    /// Draws the view's picture for this frame and hands it to egui (registered once, again
+    /// under the same id when the view's size made a new texture).
+    fn draw_view(&mut self, ctx: &egui::Context) {
+        let ppp = ctx.pixels_per_point();
+        let screen = ctx.content_rect();
+        let size = [
+            (screen.width() * ppp).round() as u32,
+            (screen.height() * ppp).round() as u32,
+        ];
+        let mut encoder = self.gpu.device.create_command_encoder(&Default::default());
+        let drawn = self.pane.draw_picture(&self.gpu, &mut encoder, size);
+        self.gpu.queue.submit([encoder.finish()]);
+        let (Some(drawn), Some(view)) = (drawn, self.pane.picture()) else {
+            return;
+        };
+        let device = &self.render_state.device;
+        let mut renderer = self.render_state.renderer.write();
+        let filter = wgpu::FilterMode::Nearest;
+        match self.picture {
+            Some((_, generation)) if generation == drawn.generation => {}
+            Some((id, _)) => {
+                renderer.update_egui_texture_from_wgpu_texture(device, view, filter, id);
+                self.picture = Some((id, drawn.generation));
+            }
+            None => {
+                let id = renderer.register_native_texture(device, view, filter);
+                self.picture = Some((id, drawn.generation));
+                // This frame's egui pass had no picture to show yet.
+                ctx.request_repaint();
+            }
+        }
+    }
+
+    /// The download asked for (a button, or S for the PNG), offered by the browser.
+    fn downloads(&mut self, ctx: &egui::Context) {
+        if let Some(name) = ASKED.with(|a| a.borrow_mut().take()) {
+            match name.parse::<OutputFormat>() {
+                Ok(format) if format != OutputFormat::Gif => {
+                    if let Some(page) = &mut self.state.page {
+                        page.download = Some(format);
+                    }
+                }
+                _ => {
+                    self.state.status = Some(format!(
+                        "download: '{name}' is not one of png, svg, pdf, tikz"
+                    ))
+                }
+            }
+            ctx.request_repaint();
+        }
+        let asked = std::mem::take(&mut self.state.screenshot_requested)
+            .then_some(OutputFormat::Png)
+            .or_else(|| self.state.page.as_mut().and_then(|p| p.download.take()));
+        let Some(format) = asked else {
+            return;
+        };
+        let name = download_name(format);
+        let figure = view_figure(
+            &self.state,
+            &mut self.figures,
+            format,
+            std::path::Path::new(&name),
+        );
+        if let Err(e) = &figure
+            && e.still_coming()
+        {
+            // Asked again at the next frame, until the GPU has answered.
+            if let Some(page) = &mut self.state.page {
+                page.download = Some(format);
+            }
+            self.state.status = Some(format!("preparing {name}…"));
+            ctx.request_repaint();
+            return;
+        }
+        let bytes = figure.map_err(|e| format!("{e:#}")).and_then(|figure| {
+            figure
+                .encoded()
+                .map(|b| b.into_owned())
+                .map_err(|e| format!("{e:#}"))
+        });
+        let mime = match format {
+            OutputFormat::Png => "image/png",
+            OutputFormat::Svg => "image/svg+xml",
+            OutputFormat::Pdf => "application/pdf",
+            OutputFormat::Gif => "image/gif",
+            OutputFormat::Tikz => "application/x-tex",
+        };
+        let offered = bytes
+            .and_then(|bytes| browser::download(&bytes, &name, mime).map_err(|e| format!("{e:?}")));
+        self.state.status = Some(match offered {
+            Ok(()) => format!("downloaded {name}"),
+            Err(e) => format!("download failed: {e}"),
+        });
+    }
+
+    fn write_snapshot(&mut self, ctx: &egui::Context) {
+        self.ctx_pixels_per_point = ctx.pixels_per_point();
+        self.slider_rails = (0..3)
+            .map(|i| {
+                eulerlab::ui::rotation_editor::slider_rail(ctx, i)
+                    .map(|r| [r.min.x, r.min.y, r.max.x, r.max.y])
+            })
+            .collect();
+        let params = &self.state.params;
+        let q = params.rotation.col(2);
+        let snapshot = serde_json::json!({
+            "construction": format!("{:?}", params.construction),
+            "angles_deg": params.angles.map(f64::to_degrees),
+            "q": [q.x, q.y, q.z],
+            "step": self.state.step_index().map(|i| i + 1),
+            "presenter": self.state.presenter.on,
+            "practice": self.state.practice.is_some(),
+            "status": self.state.status,
+            "description": self.pane.description().map(|d| d.text.clone()),
+            "frames": self.frames,
+            "first_frame_ms": self.first_frame_ms,
+            "backend": format!("{:?}", self.gpu.adapter.get_info().backend),
+            "pixels_per_point": self.ctx_pixels_per_point,
+            "slider_rails": self.slider_rails,
+        });
+        SNAPSHOT.with(|s| *s.borrow_mut() = snapshot.to_string());
+    }
+}
+
+impl eframe::App for WebApp {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        let ctx = ui.ctx().clone();
+        let now = ctx.input(|i| i.time);
+        before_frame(&mut self.state, &ctx, &mut self.last_time, Some(now));
+        let shown = self.picture.map(|(id, _)| id);
+        studio_ui(
+            &mut self.state,
+            &mut self.pane,
+            &mut self.change,
+            ui,
+            |painter, rect| {
+                if let Some(id) = shown {
+                    let whole =
+                        egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
+                    painter.image(id, rect, whole, egui::Color32::WHITE);
+                }
+            },
+        );
+        self.draw_view(&ctx);
+        self.downloads(&ctx);
+        if self.state.animation.playing {
+            ctx.request_repaint();
+        }
+        if self.state.presenter.fullscreen != self.fullscreen {
+            self.fullscreen = self.state.presenter.fullscreen;
+            browser::set_fullscreen(self.fullscreen);
+        }
+        self.frames += 1;
+        if shown.is_some() && self.first_frame_ms.is_none() {
+            self.first_frame_ms = Some(browser::now_ms());
+        }
+        self.write_snapshot(&ctx);
+    }
+
+    fn clear_color(&self, _visuals: &egui::Visuals) -> [f32; 4] {
+        [1.0; 4]
+    }
+}

@@ -1,0 +1,118 @@
+//! The page around the canvas: its address and query, the note line above the canvas, the
+//! browser's full screen, downloads, and its clock.
+
+use wasm_bindgen::JsCast;
+use wasm_bindgen::prelude::*;
+
+fn document() -> Option<web_sys::Document> {
+    web_sys::window()?.document()
+}
+
+/// The canvas with this id.
+pub fn canvas(id: &str) -> Result<web_sys::HtmlCanvasElement, JsValue> {
+    document()
+        .and_then(|d| d.get_element_by_id(id))
+        .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+        .ok_or_else(|| JsValue::from_str(&format!("the page has no canvas with id '{id}'")))
+}
+
+/// The page's query, without its `?`.
+pub fn query() -> String {
+    web_sys::window()
+        .and_then(|w| w.location().search().ok())
+        .unwrap_or_default()
+        .trim_start_matches('?')
+        .to_string()
+}
+
+/// The page's address without its query or fragment.
+pub fn address() -> String {
+    web_sys::window()
+        .and_then(|w| {
+            let location = w.location();
+            Some(format!(
+                "{}{}",
+                location.origin().ok()?,
+                location.pathname().ok()?
+            ))
+        })
+        .unwrap_or_default()
+}
+
+/// Milliseconds since the page began (`performance.now()`).
+pub fn now_ms() -> f64 {
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .map_or(0.0, |p| p.now())
+}
+
+/// A seed for practice where the link gives none: the clock, as the program takes it.
+pub fn clock_seed() -> u64 {
+    (js_sys::Date::now() / 1000.0) as u64 % 100_000
+}
+
+/// Shows `text` in the note line above the canvas (`#note`), or clears it.
+pub fn show_note(text: &str) {
+    if let Some(note) = document().and_then(|d| d.get_element_by_id("note")) {
+        note.set_text_content(Some(text));
+        let _ = note.set_attribute("class", if text.is_empty() { "" } else { "shown" });
+    }
+}
+
+/// After a panic the page says so in its note line (eframe's own handler logs it too).
+pub fn note_panics() {
+    let before = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        before(info);
+        show_note(&format!(
+            "The page stopped on an error; reload it to start again ({info})"
+        ));
+    }));
+}
+
+/// Asks the browser for full screen, or leaves it (presenter mode, F11).
+pub fn set_fullscreen(on: bool) {
+    let Some(document) = document() else {
+        return;
+    };
+    if on {
+        if let Some(root) = document.document_element() {
+            ask_for_fullscreen(&root);
+        }
+    } else if document.fullscreen_element().is_some() {
+        document.exit_fullscreen();
+    }
+}
+
+/// Offers `bytes` as a download named `name`.
+pub fn download(bytes: &[u8], name: &str, mime: &str) -> Result<(), JsValue> {
+    let document = document().ok_or_else(|| JsValue::from_str("no document"))?;
+    let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
+    let options = web_sys::BlobPropertyBag::new();
+    options.set_type(mime);
+    let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options)?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob)?;
+    let anchor: web_sys::HtmlAnchorElement = document.create_element("a")?.dyn_into()?;
+    anchor.set_href(&url);
+    anchor.set_download(name);
+    anchor.click();
+    web_sys::Url::revoke_object_url(&url)
+}
+
+/// `requestFullscreen()`, its refusal (no key press or click came first, as when a link
+/// opens presenter mode) said in the note line rather than left as an uncaught error.
+fn ask_for_fullscreen(root: &web_sys::Element) {
+    let asked = js_sys::Reflect::get(root, &"requestFullscreen".into())
+        .and_then(|f| f.dyn_into::<js_sys::Function>().map_err(JsValue::from))
+        .and_then(|f| f.call0(root))
+        .and_then(|p| p.dyn_into::<js_sys::Promise>().map_err(JsValue::from));
+    let refused = Closure::<dyn FnMut(JsValue)>::new(|_| {
+        show_note(
+            "Presenter mode is on; for full screen press F11 (a browser lets a page go full screen only after a key press or a click in it).",
+        );
+    });
+    if let Ok(promise) = asked {
+        let _ = promise.catch(&refused);
+    }
+    refused.forget();
+}

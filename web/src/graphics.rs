@@ -1,0 +1,83 @@
+//! The GPU the page draws with: WebGPU where the browser gives an adapter (a browser may
+//! offer `navigator.gpu` and then none, as headless Chromium does), else WebGL2, else a
+//! sentence saying that the page cannot draw here.
+
+use eframe::egui_wgpu;
+use wasm_bindgen::JsCast;
+use wasm_bindgen::prelude::*;
+
+/// Said where the browser draws neither WebGPU nor WebGL2.
+pub const NO_GRAPHICS: &str = "This page draws with WebGPU or WebGL2, and this browser offers neither (or has them turned off): try a current Firefox, Chrome, Edge or Safari with hardware acceleration on, or install eulerlab itself (see the README).";
+
+/// Whether `navigator.gpu` gives an adapter.
+async fn webgpu_adapter() -> bool {
+    let Some(window) = web_sys::window() else {
+        return false;
+    };
+    let gpu =
+        js_sys::Reflect::get(&window.navigator(), &"gpu".into()).unwrap_or(JsValue::UNDEFINED);
+    if gpu.is_undefined() || gpu.is_null() {
+        return false;
+    }
+    let Ok(request) = js_sys::Reflect::get(&gpu, &"requestAdapter".into())
+        .and_then(|f| f.dyn_into::<js_sys::Function>().map_err(JsValue::from))
+    else {
+        return false;
+    };
+    let Ok(promise) = request
+        .call0(&gpu)
+        .and_then(|p| p.dyn_into::<js_sys::Promise>().map_err(JsValue::from))
+    else {
+        return false;
+    };
+    wasm_bindgen_futures::JsFuture::from(promise)
+        .await
+        .is_ok_and(|adapter| !adapter.is_null() && !adapter.is_undefined())
+}
+
+/// Whether a canvas gives a WebGL2 context.
+fn webgl2() -> bool {
+    web_sys::window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.create_element("canvas").ok())
+        .and_then(|c| c.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+        .is_some_and(|c| matches!(c.get_context("webgl2"), Ok(Some(_))))
+}
+
+/// The backend to draw with, or `NO_GRAPHICS`.
+pub async fn backends() -> Result<wgpu::Backends, JsValue> {
+    if webgpu_adapter().await {
+        Ok(wgpu::Backends::BROWSER_WEBGPU)
+    } else if webgl2() {
+        Ok(wgpu::Backends::GL)
+    } else {
+        Err(JsValue::from_str(NO_GRAPHICS))
+    }
+}
+
+/// eframe's options: the chosen backend, the device as the native program asks for it.
+pub fn web_options(backends: wgpu::Backends) -> eframe::WebOptions {
+    let mut create = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
+    create.instance_descriptor.backends = backends;
+    create.device_descriptor = std::sync::Arc::new(eulerlab::render::gpu::device_descriptor);
+    eframe::WebOptions {
+        wgpu_options: egui_wgpu::WgpuConfiguration {
+            wgpu_setup: egui_wgpu::WgpuSetup::CreateNew(create),
+            ..Default::default()
+        },
+        ..Default::default()
+    }
+}
+
+/// One sentence for a start that failed (eframe's error is a JavaScript value).
+pub fn start_failure(error: &JsValue) -> String {
+    let said = error
+        .as_string()
+        .or_else(|| {
+            error
+                .dyn_ref::<js_sys::Error>()
+                .map(|e| String::from(e.message()))
+        })
+        .unwrap_or_else(|| format!("{error:?}"));
+    format!("The page could not start its drawing: {said}")
+}
