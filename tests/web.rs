@@ -163,7 +163,7 @@ fn the_page_works_in_headless_chromium() {
     assert!(
         locked["description"]
             .as_str()
-            .is_some_and(|d| d.contains("gimbal lock")),
+            .is_some_and(|d| d.contains("Gimbal lock at θ = 0°")),
         "the gimbal lock caption: {locked}"
     );
     let bad = &report["bad_link"];
@@ -178,7 +178,7 @@ fn the_page_works_in_headless_chromium() {
     );
     let after = angles(&bad["after_a_key"]);
     assert!(
-        (after[0] - 31.0).abs() < 1e-9,
+        (after[1] - 46.0).abs() < 1e-9,
         "the page still works: {after:?}"
     );
 
@@ -229,13 +229,18 @@ fn the_page_works_in_headless_chromium() {
     assert_eq!(none["canvas_shown"], false, "{none}");
 }
 
-/// An SVG without its provenance (the software line and the flags it was made with), which
-/// the page and the command line write each in their own words.
+/// An SVG without its provenance's record of the flags as given (the page gives none; the
+/// command line gave `--size`): every other line, the parameters' JSON among them, is kept.
 fn without_provenance(svg: &str) -> String {
     svg.lines()
-        .filter(|l| {
-            !l.contains("eulerlab:") && !l.contains("<metadata") && !l.contains("provenance")
-        })
+        .map(
+            |line| match (line.find("\"options\":{"), line.find("},\"rotation\"")) {
+                (Some(start), Some(end)) if start < end => {
+                    format!("{}{}", &line[..start], &line[end + 2..])
+                }
+                _ => line.to_string(),
+            },
+        )
         .collect::<Vec<_>>()
         .join("\n")
 }

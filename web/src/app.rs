@@ -54,7 +54,7 @@ impl RendererSource for PageFigures {
         let state = &self.render_state;
         Ok(self
             .renderer
-            .get_or_insert_with(|| FigureRenderer::new(gpu_of(state))))
+            .get_or_insert_with(|| FigureRenderer::new(gpu_of(state)).answering_later()))
     }
 }
 
