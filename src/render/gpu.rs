@@ -166,11 +166,23 @@ impl GpuContext {
     /// GPU. Every edge is anti-aliased by its own coverage (the lines, the markers, the
     /// sphere's outline, the arrowheads' outlines), so one sample looks as 4× does.
     pub fn default_sample_count(&self) -> u32 {
-        if self.adapter.get_info().device_type == wgpu::DeviceType::Cpu {
+        if self.is_software() {
             1
         } else {
             super::DEFAULT_SAMPLE_COUNT
         }
+    }
+
+    /// Whether the adapter rasterises on the CPU: one that says so, or a browser's WebGL
+    /// on one (which reports no device type, only the renderer's name: SwiftShader in
+    /// Chromium without a GPU, llvmpipe in Firefox).
+    pub fn is_software(&self) -> bool {
+        let info = self.adapter.get_info();
+        let name = info.name.to_lowercase();
+        info.device_type == wgpu::DeviceType::Cpu
+            || ["swiftshader", "llvmpipe", "softpipe", "lavapipe"]
+                .iter()
+                .any(|software| name.contains(software))
     }
 
     /// "llvmpipe (LLVM 15.0.6, 256 bits) on Gl", for logs and provenance.

@@ -81,6 +81,10 @@ pub struct WebApp {
     frames: u64,
     /// When the first frame showing the 3D view was drawn (ms since the page began).
     first_frame_ms: Option<f64>,
+    /// When the app was made (ms since the page began).
+    made_ms: f64,
+    /// The last frame's egui pass and its 3D view's drawing (ms of the page's thread).
+    timings: [f64; 2],
     /// For the snapshot: the angle sliders' rails (points) and the points' size.
     slider_rails: Vec<Option<[f32; 4]>>,
     ctx_pixels_per_point: f32,
@@ -114,6 +118,8 @@ impl WebApp {
             fullscreen: false,
             frames: 0,
             first_frame_ms: None,
+            made_ms: browser::now_ms(),
+            timings: [0.0; 2],
             slider_rails: Vec::new(),
             ctx_pixels_per_point: 1.0,
         })
@@ -235,6 +241,9 @@ impl WebApp {
             "description": self.pane.description().map(|d| d.text.clone()),
             "frames": self.frames,
             "first_frame_ms": self.first_frame_ms,
+            "made_ms": self.made_ms,
+            "ui_and_view_ms": self.timings,
+            "adapter": self.gpu.describe(),
             "backend": format!("{:?}", self.gpu.adapter.get_info().backend),
             "pixels_per_point": self.ctx_pixels_per_point,
             "slider_rails": self.slider_rails,
@@ -246,6 +255,7 @@ impl WebApp {
 impl eframe::App for WebApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
+        let began = browser::now_ms();
         let now = ctx.input(|i| i.time);
         before_frame(&mut self.state, &ctx, &mut self.last_time, Some(now));
         let shown = self.picture.map(|(id, _)| id);
@@ -262,7 +272,9 @@ impl eframe::App for WebApp {
                 }
             },
         );
+        let drawing = browser::now_ms();
         self.draw_view(&ctx);
+        self.timings = [drawing - began, browser::now_ms() - drawing];
         self.downloads(&ctx);
         if self.state.animation.playing {
             ctx.request_repaint();
