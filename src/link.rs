@@ -140,12 +140,18 @@ pub fn state_of_query(query: &str, seed: u64) -> Result<PanelState, String> {
     let mut args = command_line(query)?;
     let pairs = query_pairs(query)?;
     // Errors name the flag (`--view: expected 2 numbers`); the link's reader wants its value.
-    let in_link = |error: String| match pairs
-        .iter()
-        .find(|(key, value)| error.contains(&format!("--{key}")) && !error.contains(value.as_str()))
-    {
-        Some((key, value)) => format!("{key}={}: {error}", crate::shown::shown_text(value)),
-        None => error,
+    // The mode's own flags have the link's names there: `lesson` is `--step`, `practice`
+    // `--kind`.
+    let in_link = |error: String| {
+        let error = error
+            .replace("--step", "lesson")
+            .replace("--kind", "practice");
+        match pairs.iter().find(|(key, value)| {
+            error.contains(&format!("--{key}")) && !error.contains(value.as_str())
+        }) {
+            Some((key, value)) => format!("{key}={}: {error}", crate::shown::shown_text(value)),
+            None => error,
+        }
     };
     if args[1] == "practice" && !args.iter().any(|a| a.starts_with("--seed")) {
         args.push(format!("--seed={seed}"));
@@ -256,6 +262,7 @@ mod tests {
             ("view=25", "25"),
             ("colour=red", "colour"),
             ("practice=juggling", "juggling"),
+            ("lesson=0", "lesson"),
             ("window-size=10x10", "window-size"),
         ] {
             let error = state_of_query(query, 1).unwrap_err();

@@ -131,6 +131,16 @@ fn the_page_works_in_headless_chromium() {
         "{keyed}"
     );
 
+    // Shift+Right orbits the camera about z by 5° and leaves the rotation alone.
+    let orbited = &report["shift_key"]["state"];
+    no_errors(&report, "shift_key");
+    assert!(near(angles(orbited), angles(keyed), 1e-9), "{orbited}");
+    let (view, before_view) = (&orbited["view"], &keyed["view"]);
+    assert!(
+        (view[0].as_f64().unwrap() - (before_view[0].as_f64().unwrap() - 5.0)).abs() < 1e-9,
+        "Shift+Right: azimuth from {before_view} to {view}"
+    );
+
     // θ's slider dragged to the right: θ grows, Q moves again, φ and ψ stay.
     let before = &report["drag"]["before"];
     let dragged = &report["drag"]["state"];

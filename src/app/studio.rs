@@ -188,7 +188,8 @@ pub fn studio_ui(
         pane.show(ui, rect, &state.shown());
     });
     let ctx = ui.ctx().clone();
-    help_window(&ctx, &mut state.show_help);
+    let in_page = state.page.is_some();
+    help_window(&ctx, &mut state.show_help, in_page);
     let quit = shortcuts(state, &ctx).quit;
     // After the keys, so that the region says this frame's change in this frame.
     if let Some(words) = change_words(&before, &state.params) {

@@ -14,13 +14,28 @@ pub const ORBIT_KEY_DEG: f64 = 5.0;
 /// `ORBIT_KEY_DEG` a press: the view orbited without a mouse.
 fn orbit_keys(state: &mut PanelState, ctx: &egui::Context) {
     use egui::Key;
-    let presses = |key| ctx.input(|i| i.num_presses(key)) as f32;
+    let presses = |key| presses(ctx, key, true) as f32;
     let points_per_press = (ORBIT_KEY_DEG / ORBIT_DEG_PER_POINT) as f32;
     let across = presses(Key::ArrowLeft) - presses(Key::ArrowRight);
     let up = presses(Key::ArrowUp) - presses(Key::ArrowDown);
     if across != 0.0 || up != 0.0 {
         orbit(state, egui::vec2(across, up) * points_per_press);
     }
+}
+
+/// This frame's presses of `key` with Shift held (`shift`) or not, as each press's own
+/// modifiers say: a quick Shift+arrow can be over, Shift let go, before the frame that
+/// sees it (a browser hands the page the key and the release in one frame).
+fn presses(ctx: &egui::Context, key: egui::Key, shift: bool) -> usize {
+    ctx.input(|i| {
+        i.events
+            .iter()
+            .filter(|e| {
+                matches!(e, egui::Event::Key { key: k, pressed: true, modifiers, .. }
+                    if *k == key && modifiers.shift == shift)
+            })
+            .count()
+    })
 }
 
 /// Orbits the camera by a drag of `delta` points. The elevation stops at the poles, so the
@@ -121,10 +136,7 @@ pub fn shortcuts(state: &mut PanelState, ctx: &egui::Context) -> KeyActions {
     } else if pressed(Key::Escape) {
         actions.quit = true;
     }
-    let shift = ctx.input(|i| i.modifiers.shift);
-    if shift {
-        orbit_keys(state, ctx);
-    }
+    orbit_keys(state, ctx);
     if focused.is_none() && pressed(Key::Space) {
         state.animation.toggle();
     }
@@ -153,13 +165,14 @@ pub fn shortcuts(state: &mut PanelState, ctx: &egui::Context) -> KeyActions {
         }
     }
     // The arrows belong to a focused control (a slider), and with Shift to the camera.
-    let arrows = focused.is_none() && !shift;
+    let arrows = focused.is_none();
+    let plain = |key| presses(ctx, key, false) > 0;
     if let Some(step) = state.step_index() {
         // A presentation clicker sends PageDown / PageUp.
         let last = state.lesson.as_ref().map_or(0, |l| l.lesson.len() - 1);
-        let target = if pressed(Key::PageDown) || (arrows && pressed(Key::ArrowRight)) {
+        let target = if pressed(Key::PageDown) || (arrows && plain(Key::ArrowRight)) {
             Some((step + 1).min(last))
-        } else if pressed(Key::PageUp) || (arrows && pressed(Key::ArrowLeft)) {
+        } else if pressed(Key::PageUp) || (arrows && plain(Key::ArrowLeft)) {
             Some(step.saturating_sub(1))
         } else if pressed(Key::Home) {
             Some(0)
@@ -177,17 +190,17 @@ pub fn shortcuts(state: &mut PanelState, ctx: &egui::Context) -> KeyActions {
         return actions;
     }
     // Every press counts, however close together (two in one frame are two degrees).
-    let presses = |key| ctx.input(|i| i.num_presses(key)) as f64;
-    let nudge = presses(Key::ArrowRight) - presses(Key::ArrowLeft);
+    let count = |key| presses(ctx, key, false) as f64;
+    let nudge = count(Key::ArrowRight) - count(Key::ArrowLeft);
     if nudge != 0.0 {
         state
             .editor
             .nudge(nudge * 1f64.to_radians(), &mut state.params);
     }
-    if pressed(Key::ArrowUp) {
+    if plain(Key::ArrowUp) {
         state.editor.selected = (state.editor.selected + 2) % 3;
     }
-    if pressed(Key::ArrowDown) {
+    if plain(Key::ArrowDown) {
         state.editor.selected = (state.editor.selected + 1) % 3;
     }
     actions

@@ -343,6 +343,24 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
         });
 }
 
+/// A shortcut as the help says it: in the window as `SHORTCUTS` says, in a web page (`in_page`)
+/// as it works there (no quitting, a download for the screenshot, the browser's full screen).
+fn shortcut_words(
+    key: &'static str,
+    what: &'static str,
+    in_page: bool,
+) -> Option<(&'static str, &'static str)> {
+    if !in_page {
+        return Some((key, what));
+    }
+    match key {
+        "Esc" => None,
+        "S" => Some((key, "download the view as PNG (the size in the panel)")),
+        "F11" => Some((key, "the browser's full screen")),
+        _ => Some((key, what)),
+    }
+}
+
 /// The keyboard shortcuts, for the help overlay.
 pub const SHORTCUTS: [(&str, &str); 18] = [
     ("Space", "play / pause the animation"),
@@ -381,13 +399,16 @@ pub const SHORTCUTS: [(&str, &str); 18] = [
 ];
 
 /// The help overlay.
-pub fn help_window(ctx: &egui::Context, open: &mut bool) {
+pub fn help_window(ctx: &egui::Context, open: &mut bool, in_page: bool) {
     egui::Window::new("Keyboard and mouse")
         .open(open)
         .collapsible(false)
         .show(ctx, |ui| {
             egui::Grid::new("shortcuts").striped(true).show(ui, |ui| {
-                for (key, what) in SHORTCUTS {
+                for (key, what) in SHORTCUTS
+                    .into_iter()
+                    .filter_map(|(key, what)| shortcut_words(key, what, in_page))
+                {
                     ui.strong(key);
                     ui.label(what);
                     ui.end_row();

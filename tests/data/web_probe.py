@@ -161,6 +161,9 @@ def probe(site, out):
         frames_after(driver, 2)
         press(driver, *[Keys.ARROW_RIGHT] * 5)
         report["keys"] = {"state": frames_after(driver, 2), "errors": errors(driver)}
+        # Shift+Right orbits the view 5° (the press and Shift's release reach the page at once).
+        ActionChains(driver).key_down(Keys.SHIFT).send_keys(Keys.ARROW_RIGHT).key_up(Keys.SHIFT).perform()
+        report["shift_key"] = {"state": frames_after(driver, 2), "errors": errors(driver)}
         driver.save_screenshot(os.path.join(out, "web-keys.png"))
 
         # A slider dragged: θ's rail, from its handle, 30 pixels to the right.

@@ -234,6 +234,7 @@ impl WebApp {
             "construction": format!("{:?}", params.construction),
             "angles_deg": params.angles.map(f64::to_degrees),
             "q": [q.x, q.y, q.z],
+            "view": [params.camera.azimuth_deg, params.camera.elevation_deg],
             "step": self.state.step_index().map(|i| i + 1),
             "presenter": self.state.presenter.on,
             "practice": self.state.practice.is_some(),
