@@ -137,7 +137,7 @@ fn the_page_works_in_headless_chromium() {
     assert!(near(angles(orbited), angles(keyed), 1e-9), "{orbited}");
     let (view, before_view) = (&orbited["view"], &keyed["view"]);
     assert!(
-        (view[0].as_f64().unwrap() - (before_view[0].as_f64().unwrap() - 5.0)).abs() < 1e-9,
+        (view[0].as_f64().unwrap() - (before_view[0].as_f64().unwrap() + 5.0)).abs() < 1e-9,
         "Shift+Right: azimuth from {before_view} to {view}"
     );
 
