@@ -226,8 +226,8 @@ pub struct ConvertArgs {
     pub sequences: Vec<Sequence>,
 }
 
-#[cfg(not(target_arch = "wasm32"))]
 /// Runs the parsed command line.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn run(cli: Cli) -> Result<(), Failure> {
     match cli.command {
         Some(Command::Convert(args)) => convert(&args),
@@ -342,8 +342,8 @@ fn render_one(args: &RenderArgs) -> Result<(), Failure> {
     })
 }
 
-#[cfg(not(target_arch = "wasm32"))]
 /// A progress bar on stderr (drawn only on a terminal) for `length` steps.
+#[cfg(not(target_arch = "wasm32"))]
 fn progress_bar(length: u64, unit: &str) -> indicatif::ProgressBar {
     let bar = indicatif::ProgressBar::new(length);
     bar.set_style(

@@ -131,15 +131,16 @@ impl FigureRenderer {
         sample_count: u32,
         with_texts: bool,
     ) -> Result<RenderedFigure, RenderError> {
-        let request = FigureRequest {
+        // Only a renderer that does not wait keeps what it was asked for (a scene's copy).
+        let request = (!self.waits).then(|| FigureRequest {
             scene: scene.clone(),
             size: [width, height],
             scale,
             sample_count,
             with_texts,
-        };
-        if let Some((asked, readback)) = &self.pending
-            && *asked == request
+        });
+        if let (Some((asked, readback)), Some(request)) = (&self.pending, &request)
+            && asked == request
         {
             let Some(pixels) = readback.try_finish(&self.gpu.device)? else {
                 return Err(RenderError::NotYetRead);
@@ -173,7 +174,7 @@ impl FigureRenderer {
             );
         }
         queue.submit([encoder.finish()]);
-        if !self.waits {
+        if let Some(request) = request {
             let readback = target.start_read_back(device, queue);
             self.pending = Some((request, readback));
             return Err(RenderError::NotYetRead);

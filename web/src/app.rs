@@ -85,9 +85,6 @@ pub struct WebApp {
     made_ms: f64,
     /// The last frame's egui pass and its 3D view's drawing (ms of the page's thread).
     timings: [f64; 2],
-    /// For the snapshot: the angle sliders' rails (points) and the points' size.
-    slider_rails: Vec<Option<[f32; 4]>>,
-    ctx_pixels_per_point: f32,
 }
 
 impl WebApp {
@@ -120,8 +117,6 @@ impl WebApp {
             first_frame_ms: None,
             made_ms: browser::now_ms(),
             timings: [0.0; 2],
-            slider_rails: Vec::new(),
-            ctx_pixels_per_point: 1.0,
         })
     }
 
@@ -220,9 +215,8 @@ impl WebApp {
         });
     }
 
-    fn write_snapshot(&mut self, ctx: &egui::Context) {
-        self.ctx_pixels_per_point = ctx.pixels_per_point();
-        self.slider_rails = (0..3)
+    fn write_snapshot(&self, ctx: &egui::Context) {
+        let slider_rails: Vec<Option<[f32; 4]>> = (0..3)
             .map(|i| {
                 eulerlab::ui::rotation_editor::slider_rail(ctx, i)
                     .map(|r| [r.min.x, r.min.y, r.max.x, r.max.y])
@@ -246,8 +240,8 @@ impl WebApp {
             "ui_and_view_ms": self.timings,
             "adapter": self.gpu.describe(),
             "backend": format!("{:?}", self.gpu.adapter.get_info().backend),
-            "pixels_per_point": self.ctx_pixels_per_point,
-            "slider_rails": self.slider_rails,
+            "pixels_per_point": ctx.pixels_per_point(),
+            "slider_rails": slider_rails,
         });
         SNAPSHOT.with(|s| *s.borrow_mut() = snapshot.to_string());
     }
