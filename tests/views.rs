@@ -276,3 +276,150 @@ fn where_a_user_s_view_makes_two_axes_nearly_coincide_each_keeps_its_own_label()
     assert!(distance(&o_box, o_at) < distance(&o_box, k_at));
     assert!(distance(&k_box, k_at) < distance(&k_box, o_at));
 }
+
+/// The spin's faint circle and bold arc on screen at 800×600: how open the circle's ellipse
+/// is (its short axis over its long one) and how long the arc is in pixels.
+fn spin_on_screen(params: &Params) -> Option<(f64, f64)> {
+    let (w, h) = (800.0, 600.0);
+    let scene = build_scene(params, w / h);
+    let spin: Vec<_> = scene
+        .lines
+        .iter()
+        .filter(|l| l.element == Element::Spin && l.dash.is_none())
+        .collect();
+    let ring = spin.iter().find(|l| {
+        l.points.len() > 2 && l.points[0].distance(l.points[l.points.len() - 1]) < 1e-9
+    })?;
+    let arc = spin.iter().max_by(|a, b| a.width.total_cmp(&b.width))?;
+    let pixels = |points: &[glam::DVec3]| -> Vec<[f64; 2]> {
+        points
+            .iter()
+            .filter_map(|p| pixel_of(&scene.clip_from_world, *p, w, h))
+            .collect()
+    };
+    let ring_px = pixels(&ring.points);
+    let n = ring_px.len() as f64;
+    let mean = ring_px
+        .iter()
+        .fold([0.0, 0.0], |m, p| [m[0] + p[0] / n, m[1] + p[1] / n]);
+    let (mut sxx, mut syy, mut sxy) = (0.0, 0.0, 0.0);
+    for p in &ring_px {
+        let (dx, dy) = (p[0] - mean[0], p[1] - mean[1]);
+        sxx += dx * dx / n;
+        syy += dy * dy / n;
+        sxy += dx * dy / n;
+    }
+    let half = ((sxx - syy).powi(2) / 4.0 + sxy * sxy).sqrt();
+    let (long, short) = ((sxx + syy) / 2.0 + half, (sxx + syy) / 2.0 - half);
+    let open = (short.max(0.0) / long).sqrt();
+    let arc_px = pixels(&arc.points);
+    let length = arc_px
+        .windows(2)
+        .map(|p| ((p[1][0] - p[0][0]).powi(2) + (p[1][1] - p[0][1]).powi(2)).sqrt())
+        .sum();
+    Some((open, length))
+}
+
+#[test]
+fn the_spin_is_drawn_open_and_long_enough_to_read_from_the_view_in_use() {
+    let mut cases: Vec<(String, Params)> = figures()
+        .into_iter()
+        .map(|(name, params, _)| (name, params))
+        .collect();
+    // The issue's: at the south pole, seen edge-on, and near the line of sight (both ways).
+    type Case = (&'static str, fn(&mut FigureOptions));
+    let issue_cases: [Case; 4] = [
+        ("--zyx 30,45,60", |o| {
+            o.rotation.zyx = Some("30,45,60".into())
+        }),
+        ("--zyx 40,-60,25", |o| {
+            o.rotation.zyx = Some("40,-60,25".into())
+        }),
+        ("--zyz 25,70,40 (Q toward the eye)", |o| {
+            o.rotation.zyz = Some("25,70,40".into())
+        }),
+        ("--zyz 205,110,40 (Q away from it)", |o| {
+            o.rotation.zyz = Some("205,110,40".into())
+        }),
+    ];
+    for (name, f) in issue_cases {
+        cases.push((name.to_string(), resolved(f).params));
+    }
+    let mut measured = 0;
+    for (name, params) in cases {
+        let Some((open, length)) = spin_on_screen(&params) else {
+            println!("{name:<50} no spin circle (not shown, or at gimbal lock)");
+            continue;
+        };
+        let psi = params.angles[2].to_degrees();
+        println!("{name:<50} ψ = {psi:6.1}°: circle open {open:.2}, arc {length:5.1} px");
+        measured += 1;
+        assert!(
+            open >= 0.45,
+            "{name}: the spin's circle is seen nearly edge-on ({open})"
+        );
+        if psi.abs() >= 25.0 {
+            assert!(
+                length >= 30.0,
+                "{name}: the spin's arc is a stub ({length} px)"
+            );
+        }
+    }
+    assert!(measured >= 6, "only {measured} figures draw the spin");
+}
+
+/// The intrinsic reading turns about the gimbal's ring axes (z, the new y, the newest z):
+/// wherever it plays (`render --animate intrinsic` with no view, and the lesson's step that
+/// plays it), each turn is seen open all along, and a's arrowhead never passes over N.
+#[test]
+fn the_intrinsic_reading_s_turns_are_seen_open_and_a_keeps_off_n() {
+    let mut cases: Vec<(String, Params)> = figures()
+        .into_iter()
+        .filter(|(_, _, animation)| *animation == Some(AnimationKind::Intrinsic))
+        .map(|(name, params, _)| (name, params))
+        .collect();
+    assert!(
+        !cases.is_empty(),
+        "a lesson step plays the intrinsic reading"
+    );
+    let rendered = resolved(|o| o.animate = Some("intrinsic".into()));
+    cases.push(("render --animate intrinsic".into(), rendered.params));
+    let (w, h) = (800.0, 600.0);
+    for (name, params) in cases {
+        let camera = params.camera;
+        let clip = camera.clip_from_world(w / h);
+        let n_pixel = pixel_of(&clip, glam::DVec3::Z, w, h).unwrap();
+        let (mut least_open, mut nearest_n) = (1.0f64, f64::INFINITY);
+        for i in 0..=120 {
+            let t = f64::from(i) / 120.0;
+            let now = eulerlab::scene::AnimationFrame {
+                kind: AnimationKind::Intrinsic,
+                t,
+            }
+            .evaluate(&params);
+            if let Some(turning) = now.turning {
+                let open = turning.axis.dot(camera.toward_eye_from(glam::DVec3::ZERO));
+                least_open = least_open.min(open.abs());
+            }
+            let a = now.rotation.z_axis;
+            if a.dot(glam::DVec3::Z) < 1.0 - 1e-9 {
+                // Its arrowhead: the last tenth of the frame's arrow.
+                for s in [1.2, 1.26, 1.32] {
+                    let head = pixel_of(&clip, a * s, w, h).unwrap();
+                    let d =
+                        ((head[0] - n_pixel[0]).powi(2) + (head[1] - n_pixel[1]).powi(2)).sqrt();
+                    nearest_n = nearest_n.min(d);
+                }
+            }
+        }
+        println!(
+            "{name:<50} view {},{}: the least open turn {least_open:.3}, a's head at least {nearest_n:.1} px from N",
+            camera.azimuth_deg, camera.elevation_deg
+        );
+        assert!(least_open >= RING_OPENNESS, "{name}: {least_open}");
+        assert!(
+            nearest_n >= 15.0,
+            "{name}: a's head passes over N ({nearest_n} px)"
+        );
+    }
+}

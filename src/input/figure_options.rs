@@ -204,12 +204,18 @@ pub fn parse_size(label: &str, text: &str) -> Result<(u32, u32), InputError> {
 /// The camera of a figure whose view was not given: the textbook view, but where the
 /// gimbal is drawn (shown, or brought in by the gimbal-lock animation) the view nearest it
 /// from which every ring is seen open (`view_choice::gimbal_view`): from the textbook
-/// view the middle ring of the lecture's example is edge-on.
+/// view the middle ring of the lecture's example is edge-on. The intrinsic reading turns
+/// about the rings' axes (z, the new y, the newest z), so it takes the same view: from the
+/// textbook view its second turn is seen edge-on, and a slides down z's line over N.
 pub fn default_camera(params: &Params, animation: Option<crate::scene::AnimationKind>) -> Camera {
-    let animation = animation.filter(|kind| *kind != crate::scene::AnimationKind::Interpolation);
-    let gimbal_drawn = params.show.contains(crate::scene::Element::Gimbal)
-        || animation == Some(crate::scene::AnimationKind::GimbalLock);
-    if !gimbal_drawn {
+    use crate::scene::AnimationKind;
+    let animation = animation.filter(|kind| *kind != AnimationKind::Interpolation);
+    let rings_matter = params.show.contains(crate::scene::Element::Gimbal)
+        || matches!(
+            animation,
+            Some(AnimationKind::GimbalLock | AnimationKind::Intrinsic)
+        );
+    if !rings_matter {
         return params.camera;
     }
     let (azimuth, elevation) = crate::scene::view_choice::gimbal_view(params, animation);

@@ -14,7 +14,7 @@ use super::builder::{
 };
 use super::construction::Construction;
 use super::elements::{Element, ElementSet};
-use super::geometry::{any_perpendicular, swept_arc, swept_arc_in_steps};
+use super::geometry::{any_perpendicular, circle, swept_arc, swept_arc_in_steps};
 use super::palette::{self, Theme};
 use super::params::{Background, Params};
 use super::{EULER_TURN, Scene};
@@ -621,31 +621,54 @@ fn path(b: &mut Builder, construction: Construction, phi: f64, theta: f64, with_
 }
 
 /// 4. The spin ψ: the last turn, about the axis its first two turns carried (Q for ZYZ, where
-///    it is the isotropy subgroup Rz(ψ) of N carried to Q), drawn as an arc around that point
-///    from a frame axis before the spin to the same axis after it.
+///    it is the isotropy subgroup Rz(ψ) of N carried to Q). It is drawn as a curled arrow
+///    round that axis just outside the sphere, where no grid line runs under it, from a frame
+///    axis before the spin to the same axis after it; `spin_curl` tilts its plane toward the
+///    eye where the axis is seen side-on, so the curl never reads as a line.
 fn spin(b: &mut Builder, construction: Construction, phi: f64, theta: f64, psi: f64) {
     let color = b.theme.hue(palette::PSI);
     let carried = rz(phi) * ry(theta);
     let axis = carried * construction.carried_axis().unit();
     let before = carried * construction.spin_reference().unit();
-    let center = axis * ON_SPHERE;
     let locked = construction
         .sequence()
         .lock_angles()
         .iter()
         .any(|lock| (theta - lock).abs() < 1e-9);
-    let radius = if locked { 0.4 } else { 0.27 };
+    // At gimbal lock the spin and the first turn share the pole, and both are drawn there,
+    // on the sphere, where the lock happens.
+    let (center, radius) = if locked {
+        (axis * ON_SPHERE, 0.4)
+    } else {
+        // A small ψ on a small circle is a stub: the circle grows until the arc is long enough
+        // to read, up to half the sphere's radius.
+        let radius = (SPIN_ARC_LENGTH / psi.abs().max(1e-9)).clamp(0.3, 0.45);
+        (axis * SPIN_OUT, radius)
+    };
+    let toward_eye = b.camera.toward_eye_from(center);
+    let curl = spin_curl(axis, before, toward_eye);
+    if !locked {
+        // Off the sphere, the whole circle the reference axis's tip runs round, faint: it
+        // shows the plane of the turn and how much of it ψ takes.
+        b.line(
+            Element::Spin,
+            circle(center, curl.axis, curl.from, radius),
+            palette::with_alpha(color, 0.45),
+            1.0,
+            None,
+        );
+    }
     b.line(
         Element::Spin,
-        vec![center, center + before * radius],
+        vec![center, center + curl.from * radius],
         color,
         1.5,
         Some(DASH * 0.5),
     );
     let spin = Turn {
         center,
-        axis,
-        from: before,
+        axis: curl.axis,
+        from: curl.from,
         radius,
         angle: psi,
     };
@@ -656,14 +679,61 @@ fn spin(b: &mut Builder, construction: Construction, phi: f64, theta: f64, psi: 
         let phi_color = b.theme.hue(palette::PHI);
         let inner = radius * 0.6;
         let reference = ry(theta) * construction.spin_reference().unit();
+        let first = spin_curl(DVec3::Z, reference, toward_eye);
         let first_turn = Turn {
             center,
-            axis: DVec3::Z,
-            from: reference,
+            axis: first.axis,
+            from: first.from,
             radius: inner,
             angle: phi,
         };
         b.labelled_turn(Element::Spin, first_turn, "φ", phi_color, inner - 0.08);
+    }
+}
+
+/// How far out along its axis the spin's curl is drawn: past the sphere, below the head of
+/// the frame axis it turns about.
+const SPIN_OUT: f64 = 1.2;
+
+/// The length (in the sphere's radii) that the spin's arc is given where the circle allows.
+const SPIN_ARC_LENGTH: f64 = 0.32;
+
+/// The least openness (|cos| of the angle between the curl's plane normal and the line of
+/// sight) that a curl is drawn with: its ellipse at least half as wide as it is long.
+pub(super) const SPIN_OPENNESS: f64 = 0.5;
+
+/// The plane a spin's curl is drawn in: `axis` itself where it is seen open enough, else
+/// `axis` tilted toward the eye (at most 30°, and never past the plane of sight, so the curl
+/// still turns the way the spin turns), with `from` the reference direction laid into it.
+pub(super) struct Curl {
+    pub axis: DVec3,
+    pub from: DVec3,
+}
+
+pub(super) fn spin_curl(axis: DVec3, from: DVec3, toward_eye: DVec3) -> Curl {
+    let cos_gamma = axis.dot(toward_eye);
+    if cos_gamma.abs() >= SPIN_OPENNESS {
+        return Curl { axis, from };
+    }
+    let across = (toward_eye - axis * cos_gamma)
+        .try_normalize()
+        .unwrap_or_else(|| any_perpendicular(axis));
+    let gamma = cos_gamma.clamp(-1.0, 1.0).acos();
+    let wanted = SPIN_OPENNESS.acos();
+    // Tilt toward the eye when the axis faces it, away when it faces away: the least tilt.
+    let tilt = if cos_gamma >= 0.0 {
+        gamma - wanted
+    } else {
+        (std::f64::consts::PI - wanted) - gamma
+    };
+    let sign = if cos_gamma >= 0.0 { 1.0 } else { -1.0 };
+    let tilted = (axis * tilt.cos() + across * (sign * tilt.sin())).normalize();
+    let laid = (from - tilted * from.dot(tilted))
+        .try_normalize()
+        .unwrap_or_else(|| any_perpendicular(tilted));
+    Curl {
+        axis: tilted,
+        from: laid,
     }
 }
 
@@ -784,6 +854,41 @@ mod tests {
     use crate::math::lecture::north_pole_image;
     use crate::scene::Polyline;
     use std::f64::consts::PI;
+
+    #[test]
+    fn the_spin_s_curl_is_seen_open_and_turns_the_way_the_spin_turns() {
+        let mut worst_tilt: f64 = 0.0;
+        for i in 0..40 {
+            for j in 0..=20 {
+                let (az, el) = (
+                    f64::from(i) * 9.0_f64.to_radians(),
+                    f64::from(j) * 9.0 - 90.0,
+                );
+                let axis = DVec3::new(
+                    el.to_radians().cos() * az.cos(),
+                    el.to_radians().cos() * az.sin(),
+                    el.to_radians().sin(),
+                );
+                let from = any_perpendicular(axis);
+                for eye in [DVec3::X, DVec3::new(0.3, -0.5, 0.81).normalize()] {
+                    let curl = spin_curl(axis, from, eye);
+                    let open = curl.axis.dot(eye).abs();
+                    assert!(open >= SPIN_OPENNESS - 1e-9, "{axis} from {eye}: {open}");
+                    // Never tilted past the plane of sight: seen from the eye, it still turns
+                    // the way a turn about the true axis turns.
+                    assert!(curl.axis.dot(eye) * axis.dot(eye) >= 0.0);
+                    let tilt = curl.axis.dot(axis).clamp(-1.0, 1.0).acos().to_degrees();
+                    worst_tilt = worst_tilt.max(tilt);
+                    assert!(curl.from.dot(curl.axis).abs() < 1e-12);
+                    assert!((curl.from.length() - 1.0).abs() < 1e-12);
+                    if axis.dot(eye).abs() >= SPIN_OPENNESS {
+                        assert_eq!(curl.axis, axis, "an open curl keeps its own axis");
+                    }
+                }
+            }
+        }
+        assert!(worst_tilt <= 30.0 + 1e-9, "{worst_tilt}");
+    }
 
     fn lines_of(scene: &Scene, element: Element) -> Vec<&Polyline> {
         scene
