@@ -316,9 +316,14 @@ fn render_one(args: &RenderArgs) -> Result<(), Failure> {
         check_writable(path).map_err(Failure::input)?;
     }
     let size = [spec.width, spec.height];
-    let room_for_captions = spec.animation.is_none();
+    let captions = crate::render::view3d::Captions::for_figure(
+        &spec.params,
+        spec.animation.as_ref(),
+        size,
+        spec.scale,
+    );
     let mut renderer = LazyRenderer::new(|| {
-        FigureRenderer::headless_for(&spec.params, size, spec.scale, room_for_captions)
+        FigureRenderer::headless_for(&spec.params, size, spec.scale, captions)
     });
     if !format.is_vector() {
         let gpu = &renderer.get().map_err(Failure::failed)?.gpu;

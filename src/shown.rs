@@ -109,6 +109,16 @@ pub fn fixed(value: f64, decimals: usize) -> String {
     }
 }
 
+/// A difference that is zero up to rounding, for a reader: "0" where it is exactly zero
+/// (not "0.0e0"), else in e-notation with two digits ("1.1e-16").
+pub fn residual(value: f64) -> String {
+    if value == 0.0 {
+        "0".into()
+    } else {
+        format!("{value:.1e}")
+    }
+}
+
 /// Degrees for a label, with no needless decimals and a true minus sign: 30°, 98.4°, −60°.
 /// An angle near but not at one of the singular places (0°, ±90°, 180°, where the formulas
 /// break) gets the decimals that show it is not there: 179.9999°, not 180°.

@@ -1,6 +1,7 @@
 //! No text of a figure is crossed by a stroke: every figure of the lecture's scene file, every
-//! lesson step's still figure, the gimbal and interpolation figures and two with the legend and practice's ghost frame, at 400×300, 800×600
-//! and 1600×1200, are rendered without their texts, and inside the box of each text (the
+//! lesson step's still figure, the gimbal and interpolation figures and two with the legend and
+//! practice's ghost frame, and the captions of moments of every animation (in the band its run
+//! keeps), at 400×300, 800×600 and 1600×1200, are rendered without their texts, and inside the box of each text (the
 //! annotations' `labels`) that picture holds no pixel of any stroke, arrowhead or marker: only
 //! the sphere and its faint grid may lie there (the equator counts as a stroke). Every box
 //! lies inside the picture, and every text keeps WCAG AA's 4.5:1 against what lies under it
@@ -15,7 +16,7 @@ use eulerlab::lesson::Lesson;
 use eulerlab::projected::obstacles::Frame2d;
 use eulerlab::projected::placement::place_texts;
 use eulerlab::render::FigureRenderer;
-use eulerlab::render::view3d::scene_for;
+use eulerlab::render::view3d::{Captions, scene_for};
 use eulerlab::scene::palette::{contrast_ratio, over_srgb, srgb8};
 use eulerlab::scene::{Element, Params, Rgba, Scene};
 
@@ -67,6 +68,48 @@ fn figures() -> Vec<(String, Params)> {
             o.to = Some("ZYZ:200,120,300".into());
         }),
     ));
+    out
+}
+
+/// Moments of every animation, each with the caption band its whole run keeps, at `size`:
+/// of these only the captions are checked (a moving label may pass over a moving stroke).
+fn animation_moments(size: [u32; 2], scale: f32) -> Vec<(String, Params, Captions)> {
+    use eulerlab::figure_format::AnimationSpec;
+    use eulerlab::render::view3d::animation_band;
+    use eulerlab::scene::AnimationKind;
+    let mut out = Vec::new();
+    for kind in [
+        AnimationKind::Construction,
+        AnimationKind::Intrinsic,
+        AnimationKind::Extrinsic,
+        AnimationKind::EulerTheorem,
+        AnimationKind::GimbalLock,
+    ] {
+        let mut o = FigureOptions {
+            animate: Some(eulerlab::figure_format::animation_name(kind).into()),
+            ..Default::default()
+        };
+        o.size = Some(format!("{}x{}", size[0], size[1]));
+        let spec = o.resolve().unwrap();
+        let animation = AnimationSpec {
+            kind,
+            frames: 60,
+            fps: 20,
+        };
+        let band = animation_band(&spec.params, &animation, size, scale);
+        for index in [6, 25, 40, 52] {
+            let mut params = spec.params;
+            params.animation = animation.moment(index);
+            out.push((
+                format!(
+                    "--animate {} frame {index}",
+                    eulerlab::figure_format::animation_name(kind)
+                ),
+                params,
+                Captions::Band(band),
+            ));
+        }
+    }
     out
 }
 
@@ -125,9 +168,15 @@ fn no_text_is_crossed_by_a_stroke_at_three_sizes() {
     let mut checked = 0;
     let mut least_contrast = (f64::INFINITY, String::new());
     for (size, scale) in [([400, 300], 1.0), ([800, 600], 1.0), ([1600, 1200], 1.0)] {
-        for (name, params) in figures() {
+        let stills = figures()
+            .into_iter()
+            .map(|(name, params)| (name, params, Captions::OwnBand, true));
+        let moments = animation_moments(size, scale)
+            .into_iter()
+            .map(|(name, params, captions)| (name, params, captions, false));
+        for (name, params, captions, every_text) in stills.chain(moments) {
             let figure = format!("{name} {}×{}", size[0], size[1]);
-            let scene = scene_for(&params, size, scale, true);
+            let scene = scene_for(&params, size, scale, captions);
             let bare = renderer
                 .render_scene(scene.clone(), size, scale, samples, false)
                 .unwrap()
@@ -161,6 +210,9 @@ fn no_text_is_crossed_by_a_stroke_at_three_sizes() {
                 "{figure}: the axes' ink at the origin: {probe} pixels"
             );
             for (label, &(color, alpha)) in annotations.labels.iter().zip(&looks) {
+                if !every_text && label.kind != "caption" {
+                    continue;
+                }
                 checked += 1;
                 let [x0, y0, x1, y1] = label.bounds;
                 let what = format!(

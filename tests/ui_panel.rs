@@ -77,6 +77,28 @@ fn gimbal_lock_is_announced_at_theta_zero() {
 }
 
 #[test]
+fn an_exact_zero_difference_reads_0_not_0_0e0() {
+    // At the identity T = I = Rz(0) exactly, and C Rz(θₖ) Cᵀ = X = I exactly.
+    let identity =
+        eulerlab::scene::Params::from_angles(eulerlab::scene::Construction::Zyz, [0.0; 3]);
+    let mut harness = Harness::builder()
+        .with_context_setup(eulerlab::render::fonts::install)
+        .with_size(egui::vec2(520.0, 1400.0))
+        .build_ui_state(
+            |ui, state: &mut PanelState| panel(state, ui),
+            PanelState::new(identity),
+        );
+    toggle_euler_theorem(&mut harness);
+    assert!(shows(&harness, "max |T − Rz(ψ)| = 0"));
+    assert!(shows(&harness, "max |C Rz(θₖ) Cᵀ − X| = 0"));
+    assert!(!shows(&harness, "0.0e0"), "an exact zero in e-notation");
+    // A difference that rounding leaves is still shown as one.
+    let mut harness = self::harness();
+    toggle_euler_theorem(&mut harness);
+    assert!(!shows(&harness, "0.0e0"));
+}
+
+#[test]
 fn a_bad_matrix_shows_its_message_and_keeps_the_rotation() {
     let mut harness = harness();
     let before = harness.state().params.rotation;

@@ -13,7 +13,7 @@ use crate::figure_format::OutputFormat;
 use crate::input::figure_options::{FigureOptions, FigureSpec};
 use crate::math::rows_of;
 use crate::projected::project;
-use crate::render::view3d::scene_for;
+use crate::render::view3d::{Captions, scene_for};
 use crate::render::{FigureRenderer, RenderError};
 use crate::scene::describe::describe;
 use std::path::{Path, PathBuf};
@@ -144,12 +144,13 @@ pub fn render_figure(
         annotations,
     };
     if to.format.is_vector() {
-        let scene = scene_for(
+        let captions = Captions::for_figure(
             &spec.params,
+            spec.animation.as_ref(),
             [width, height],
             spec.scale,
-            spec.animation.is_none(),
         );
+        let scene = scene_for(&spec.params, [width, height], spec.scale, captions);
         let description = describe(&spec.params, &scene);
         let annotations = annotate(&scene, &description.text);
         let provenance = Provenance {
@@ -183,8 +184,14 @@ pub fn render_figure(
     };
     // The still figure: the whole figure, or an animation's last frame (rendered first, so
     // its annotations and a GIF's palette are known before the frames stream out).
-    // A still figure leaves its captions room; an animation keeps one framing throughout.
-    renderer.leave_room_for_captions(spec.animation.is_none());
+    // A still figure leaves its captions room; an animation keeps one band for all its
+    // frames' captions, so its framing stays put.
+    renderer.place_captions(Captions::for_figure(
+        &spec.params,
+        spec.animation.as_ref(),
+        [width, height],
+        spec.scale,
+    ));
     let still = renderer.render_sampled(&spec.params, width, height, spec.scale, samples)?;
     let mut description = describe(&spec.params, &still.scene);
     if let Some(animation) = spec.animation {

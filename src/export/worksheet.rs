@@ -9,7 +9,7 @@ use crate::input::InputError;
 use crate::math::{AxisAngle, rows_of};
 use crate::practice::{Degenerate, Exercise, Kind, exercise};
 use crate::projected::project;
-use crate::render::view3d::scene_for;
+use crate::render::view3d::{Captions, scene_for};
 use crate::scene::{Construction, Element, ElementSet, Params};
 use crate::shown::fixed;
 use glam::DMat3;
@@ -648,7 +648,7 @@ pub fn target_figure(target: &DMat3, construction: Construction, number: u64, se
     }
     params.show = show;
     let [width, height] = FIGURE_PIXELS;
-    let mut scene = scene_for(&params, [width, height], 1.0, false);
+    let mut scene = scene_for(&params, [width, height], 1.0, Captions::Over);
     // A gimbal lock's caption would say what the problem asks.
     scene.notes.clear();
     let flat = project(&scene, &params.camera, width, height, 1.0);

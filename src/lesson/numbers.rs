@@ -7,7 +7,7 @@ use crate::math::max_abs_difference;
 use crate::math::rotation::{ry, rz};
 use crate::math::{Readout, rows_of};
 use crate::scene::{AnimationFrame, Construction, Params};
-use crate::shown::{AngleUnit, fixed};
+use crate::shown::{AngleUnit, fixed, residual};
 use glam::{DMat3, DVec3};
 
 /// What the figure shows now: the frame's rotation and the construction's angles that made
@@ -210,16 +210,6 @@ fn below_full_turn(angle: f64) -> f64 {
         0.0
     } else {
         angle
-    }
-}
-
-/// A difference that is zero up to rounding: "0" where it is exactly zero (not "0.0e0"),
-/// else in e-notation.
-fn residual(value: f64) -> String {
-    if value == 0.0 {
-        "0".into()
-    } else {
-        format!("{value:.1e}")
     }
 }
 

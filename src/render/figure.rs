@@ -4,7 +4,7 @@
 
 use super::labels::{LabelOverlay, LabelText};
 use super::offscreen::unpremultiply_srgb;
-use super::view3d::{View3d, scene_for};
+use super::view3d::{Captions, View3d, scene_for};
 use super::{GpuContext, RenderError};
 use crate::scene::{Params, Scene};
 
@@ -68,30 +68,25 @@ impl FigureRenderer {
     }
 
     /// `headless` for a first figure known in advance (`params` at `size` and `scale`, its
-    /// captions given room or not): the device starts on another thread while this one loads
+    /// captions placed as `captions` says): the device starts on another thread while this one loads
     /// the fonts and sets that figure's labels, which took 8 ms of a 1600×1200 figure's 140.
     pub fn headless_for(
         params: &Params,
         size: [u32; 2],
         scale: f32,
-        room_for_captions: bool,
+        captions: Captions,
     ) -> Result<FigureRenderer, RenderError> {
         let (gpu, text) = crate::side_by_side::join(GpuContext::headless, || {
             let mut text = LabelText::default();
-            text.warm_up(
-                &scene_for(params, size, scale, room_for_captions),
-                size,
-                scale,
-            );
+            text.warm_up(&scene_for(params, size, scale, captions), size, scale);
             text
         });
         Ok(FigureRenderer::with_text(gpu?, text))
     }
 
-    /// Whether the figures rendered from now on leave their captions a band at the top
-    /// (still figures) or keep one framing whatever their captions (an animation's frames).
-    pub fn leave_room_for_captions(&mut self, on: bool) {
-        self.view.room_for_captions = on;
+    /// Where the captions of the figures rendered from now on go.
+    pub fn place_captions(&mut self, captions: Captions) {
+        self.view.captions = captions;
     }
 
     /// Renders `params` at `width × height` pixels, `scale` pixels per point (line widths
@@ -116,8 +111,7 @@ impl FigureRenderer {
         scale: f32,
         sample_count: u32,
     ) -> Result<RenderedFigure, RenderError> {
-        let room = self.view.room_for_captions;
-        let scene = super::view3d::scene_for(params, [width, height], scale, room);
+        let scene = scene_for(params, [width, height], scale, self.view.captions);
         self.render_scene(scene, [width, height], scale, sample_count, true)
     }
 

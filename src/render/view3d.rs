@@ -5,8 +5,55 @@
 use super::draw_data::ViewRect;
 use super::offscreen::OffscreenTarget;
 use super::{GpuContext, RenderError, Renderer};
-use crate::projected::layout::make_room_for_captions;
+use crate::figure_format::AnimationSpec;
+use crate::projected::layout::{caption_room, make_room_for_captions};
 use crate::scene::{Params, Scene, build_scene};
+
+/// Where a picture's captions go.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Captions {
+    /// Over the picture, which keeps its framing (the window, which frames its own view).
+    Over,
+    /// In a band of their own at the top, the picture shrunk to leave it (a still figure).
+    OwnBand,
+    /// In a band of this fraction of the height, the same for every frame of an animation
+    /// (`animation_band`), so the picture neither jumps nor runs under a long caption.
+    Band(f64),
+}
+
+impl Captions {
+    /// A still figure's captions (`OwnBand`), or an animation's band over all its frames.
+    pub fn for_figure(
+        params: &Params,
+        animation: Option<&AnimationSpec>,
+        size: [u32; 2],
+        scale: f32,
+    ) -> Captions {
+        match animation {
+            None => Captions::OwnBand,
+            Some(animation) => Captions::Band(animation_band(params, animation, size, scale)),
+        }
+    }
+}
+
+/// The band an animation's captions need: the most any of its frames' captions (the last,
+/// still frame's included) take from the top of a picture `size` pixels at `scale`.
+pub fn animation_band(
+    params: &Params,
+    animation: &AnimationSpec,
+    size: [u32; 2],
+    scale: f32,
+) -> f64 {
+    let points = size.map(|side| f64::from(side) / f64::from(scale));
+    let aspect = f64::from(size[0]) / f64::from(size[1]);
+    (0..animation.frames)
+        .map(|index| {
+            let mut frame = *params;
+            frame.animation = animation.moment(index);
+            caption_room(&build_scene(&frame, aspect).notes, points)
+        })
+        .fold(0.0, f64::max)
+}
 
 /// What `View3d::draw` did.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -21,28 +68,19 @@ pub struct View3d {
     renderer: Renderer,
     target: Option<OffscreenTarget>,
     last: Option<(Scene, f32)>,
-    /// Whether the picture shrinks to leave its captions a band of their own at the top
-    /// (a still figure), or keeps one framing whatever its captions (an animation's frames).
-    pub room_for_captions: bool,
+    /// Where the captions go.
+    pub captions: Captions,
 }
 
 /// The scene a figure of `size` pixels at `scale` pixels per point draws, raster or vector
 /// alike (so that both set their texts in the same places), its grid as fine as the largest
-/// raster's: with its captions given a band of their own at the top where
-/// `room_for_captions` (a still figure).
-pub fn scene_for(params: &Params, size: [u32; 2], scale: f32, room_for_captions: bool) -> Scene {
-    let scene = build_scene(params, f64::from(size[0]) / f64::from(size[1]));
-    with_room_for_captions(scene, size, scale, room_for_captions)
-}
-
-fn with_room_for_captions(
-    mut scene: Scene,
-    size: [u32; 2],
-    scale: f32,
-    room_for_captions: bool,
-) -> Scene {
-    if room_for_captions {
-        make_room_for_captions(&mut scene, size, scale);
+/// raster's, its captions placed as `captions` says.
+pub fn scene_for(params: &Params, size: [u32; 2], scale: f32, captions: Captions) -> Scene {
+    let mut scene = build_scene(params, f64::from(size[0]) / f64::from(size[1]));
+    match captions {
+        Captions::Over => {}
+        Captions::OwnBand => make_room_for_captions(&mut scene, size, scale),
+        Captions::Band(fraction) => scene.leave_room(fraction, 0.0),
     }
     scene
 }
@@ -53,7 +91,7 @@ impl View3d {
             renderer: Renderer::new(device, sample_count, super::COLOR_FORMAT),
             target: None,
             last: None,
-            room_for_captions: false,
+            captions: Captions::Over,
         }
     }
 
@@ -71,7 +109,7 @@ impl View3d {
         sample_count: u32,
     ) -> Result<Drawn, RenderError> {
         gpu.check_size(width, height)?;
-        let scene = scene_for(params, [width, height], scale, self.room_for_captions);
+        let scene = scene_for(params, [width, height], scale, self.captions);
         self.draw_scene(gpu, encoder, scene, [width, height], scale, sample_count)
     }
 

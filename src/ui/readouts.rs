@@ -6,7 +6,7 @@ use crate::math::euler::EulerAngles;
 use crate::math::lecture::RecoveryCase;
 use crate::math::{Readout, Sequence, rows_of};
 use crate::scene::palette;
-use crate::shown::{AngleUnit, fixed, true_minus};
+use crate::shown::{AngleUnit, fixed, residual, true_minus};
 use egui::{Color32, RichText};
 
 /// A palette hue as text on the panel: in the tone the figures' labels take on the panel's
@@ -168,9 +168,9 @@ pub fn isotropy_step(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
     )));
     matrix_grid(ui, "isotropy", &iso.t, false);
     ui.label(mono(format!(
-        "T N = N, so T = Rz(ψ): ψ = {}, max |T − Rz(ψ)| = {:.1e}",
+        "T N = N, so T = Rz(ψ): ψ = {}, max |T − Rz(ψ)| = {}",
         angle(unit, iso.psi),
-        iso.residual
+        residual(iso.residual)
     )));
     if readout.zyz.gimbal_lock.is_some() {
         ui.colored_label(
@@ -196,11 +196,10 @@ pub fn euler_theorem_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit
     // significant digits, with how far acos is off.
     let precise = |radians: f64| format!("{:.10}{}", unit.from_radians(radians), unit.symbol());
     ui.label(mono(format!(
-        "θₖ = {} by atan2, {} by acos: acos is off by {:.1e}{}",
+        "θₖ = {} by atan2, {} by acos: {}",
         precise(rec.theta),
         precise(rec.theta_acos),
-        unit.from_radians((rec.theta_acos - rec.theta).abs()),
-        unit.symbol()
+        acos_off(unit.from_radians((rec.theta_acos - rec.theta).abs()), unit)
     )));
     ui.label(mono(format!(
         "k sin θₖ = ((X₃₂ − X₂₃)/2, (X₁₃ − X₃₁)/2, (X₂₁ − X₁₂)/2) = {}",
@@ -241,9 +240,18 @@ pub fn euler_theorem_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit
     ui.label(mono("C has k as its third column; X = C Rz(θₖ) Cᵀ:"));
     matrix_grid(ui, "frame-c", &rec.c, false);
     ui.label(mono(format!(
-        "max |C Rz(θₖ) Cᵀ − X| = {:.1e}",
-        rec.c_residual
+        "max |C Rz(θₖ) Cᵀ − X| = {}",
+        residual(rec.c_residual)
     )));
+}
+
+/// How far acos is off atan2, in `unit`: "the same" where not at all.
+fn acos_off(off: f64, unit: AngleUnit) -> String {
+    if off == 0.0 {
+        "the same".into()
+    } else {
+        format!("acos is off by {}{}", residual(off), unit.symbol())
+    }
 }
 
 #[cfg(test)]
