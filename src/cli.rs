@@ -185,7 +185,7 @@ pub struct ViewArgs {
     pub figure: FigureOptions,
     #[command(flatten)]
     pub window: WindowArgs,
-    /// Play an animation on opening: construction, intrinsic, extrinsic, euler-turn, gimbal-lock, interpolation, compose (with --compose and --then), or all (in turn)
+    /// Play an animation on opening: construction, intrinsic, extrinsic, readings, euler-turn, gimbal-lock, interpolation, compose (with --compose and --then), or all (in turn)
     #[arg(long, value_name = "KIND")]
     pub play: Option<String>,
     /// With --play: start over when it ends, for ever (a display stand; the soak benchmark)

@@ -98,7 +98,7 @@ impl std::str::FromStr for OutputFormat {
 
 /// The names `--animate` and `--play` take.
 pub const KNOWN_ANIMATIONS: &str =
-    "construction, intrinsic, extrinsic, euler-turn, gimbal-lock, interpolation, compose";
+    "construction, intrinsic, extrinsic, readings, euler-turn, gimbal-lock, interpolation, compose";
 
 /// The animations `--animate` names.
 pub fn parse_animation_kind(name: &str) -> Result<AnimationKind, String> {
@@ -106,6 +106,7 @@ pub fn parse_animation_kind(name: &str) -> Result<AnimationKind, String> {
         "construction" => Ok(AnimationKind::Construction),
         "intrinsic" => Ok(AnimationKind::Intrinsic),
         "extrinsic" => Ok(AnimationKind::Extrinsic),
+        "readings" => Ok(AnimationKind::Readings),
         "euler-turn" => Ok(AnimationKind::EulerTheorem),
         "gimbal-lock" => Ok(AnimationKind::GimbalLock),
         "interpolation" => Ok(AnimationKind::Interpolation),
@@ -123,6 +124,7 @@ pub fn animation_name(kind: AnimationKind) -> &'static str {
         AnimationKind::Construction => "construction",
         AnimationKind::Intrinsic => "intrinsic",
         AnimationKind::Extrinsic => "extrinsic",
+        AnimationKind::Readings => "readings",
         AnimationKind::EulerTheorem => "euler-turn",
         AnimationKind::GimbalLock => "gimbal-lock",
         AnimationKind::Interpolation => "interpolation",

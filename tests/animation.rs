@@ -1,7 +1,7 @@
 //! `eulerlab render --animate` as a user runs it: an APNG and a GIF with the frame count and
 //! delays asked for, whose first frame shows the unrotated frame and whose last frame is the
-//! still figure (within the golden images' tolerance); bad animation flags are in
-//! cli_vector.rs.
+//! still figure (within the golden images' tolerance), in the framing the whole animation
+//! keeps for its captions; bad animation flags are in cli_vector.rs.
 
 mod common;
 use common::{eulerlab, stderr};
@@ -14,6 +14,29 @@ fn arg(path: &Path) -> &str {
 fn render(args: &[&str]) {
     let out = eulerlab(args);
     assert!(out.status.success(), "{args:?}: {}", stderr(&out));
+}
+
+/// The still figure (the default rotation at 400×300) as the animation `kind` of `frames`
+/// frames frames it: its picture shrunk for the band its captions keep throughout. The band
+/// is above zero here: a still PNG would be framed otherwise.
+fn still_in_the_animation_s_framing(kind: &str, frames: u32) -> image::RgbaImage {
+    use eulerlab::figure_format::{AnimationSpec, parse_animation_kind};
+    use eulerlab::render::view3d::{Captions, animation_band};
+    let o = eulerlab::input::figure_options::FigureOptions {
+        size: Some("400x300".into()),
+        ..Default::default()
+    };
+    let params = o.resolve().unwrap().params;
+    let animation = AnimationSpec {
+        kind: parse_animation_kind(kind).unwrap(),
+        frames,
+        fps: 12,
+    };
+    let band = animation_band(&params, &animation, [400, 300], 1.0);
+    assert!(band > 0.02, "{kind}: its captions need room ({band})");
+    let mut renderer = eulerlab::render::FigureRenderer::headless().unwrap();
+    renderer.place_captions(Captions::Band(band));
+    renderer.render(&params, 400, 300, 1.0).unwrap().image
 }
 
 /// Places a frame's rectangle of RGBA `pixels` at `[x, y, width, height]` over a copy of
@@ -93,7 +116,7 @@ const TOLERANCE_PIXELS: usize = 600;
 #[test]
 fn apng_has_the_frames_and_delays_asked_for_and_ends_on_the_still_figure() {
     let dir = tempfile::tempdir().unwrap();
-    let (animation, still) = (dir.path().join("a.png"), dir.path().join("still.png"));
+    let animation = dir.path().join("a.png");
     let size = ["--size", "400x300"];
     render(
         &[
@@ -112,12 +135,11 @@ fn apng_has_the_frames_and_delays_asked_for_and_ends_on_the_still_figure() {
         ]
         .concat(),
     );
-    render(&[&["render", "-o", arg(&still)][..], &size].concat());
     let (frames, delays, plays) = apng_frames(&animation);
     assert_eq!(frames.len(), 12);
     assert!(delays.iter().all(|d| *d == (1, 12)), "{delays:?}");
     assert_eq!(plays, 0, "loops for ever");
-    let still = image::open(&still).unwrap().to_rgba8();
+    let still = still_in_the_animation_s_framing("construction", 12);
     let off = pixels_off(frames.last().unwrap(), &still, 8);
     println!("APNG: the last frame differs from the still PNG in {off} pixels");
     assert!(off <= TOLERANCE_PIXELS, "{off} pixels off");
@@ -133,7 +155,7 @@ fn apng_has_the_frames_and_delays_asked_for_and_ends_on_the_still_figure() {
 #[test]
 fn gif_has_the_frames_and_delays_asked_for_and_ends_on_the_still_figure() {
     let dir = tempfile::tempdir().unwrap();
-    let (animation, still) = (dir.path().join("a.gif"), dir.path().join("still.png"));
+    let animation = dir.path().join("a.gif");
     let size = ["--size", "400x300"];
     render(
         &[
@@ -152,14 +174,13 @@ fn gif_has_the_frames_and_delays_asked_for_and_ends_on_the_still_figure() {
         ]
         .concat(),
     );
-    render(&[&["render", "-o", arg(&still)][..], &size].concat());
     let (frames, delays) = gif_frames(&animation);
     assert_eq!(frames.len(), 7);
     assert!(
         delays.iter().all(|d| *d == 4),
         "1/25 s is 4 hundredths: {delays:?}"
     );
-    let still = image::open(&still).unwrap().to_rgba8();
+    let still = still_in_the_animation_s_framing("euler-turn", 7);
     // A palette of 256 colours moves pale shades by a few levels.
     let off = pixels_off(frames.last().unwrap(), &still, 24);
     println!("GIF: the last frame differs from the still PNG in {off} pixels");
@@ -170,7 +191,10 @@ fn gif_has_the_frames_and_delays_asked_for_and_ends_on_the_still_figure() {
 fn every_animation_starts_from_the_unrotated_frame() {
     let dir = tempfile::tempdir().unwrap();
     let unrotated = dir.path().join("identity.png");
-    let common = ["--size", "400x300", "--show", "frame", "--msaa", "1"];
+    // One view for all: left to itself the intrinsic reading takes the gimbal's.
+    let common = [
+        "--size", "400x300", "--show", "frame", "--msaa", "1", "--view", "25,20",
+    ];
     render(
         &[
             &["render", "--zyz", "0,0,0", "-o", arg(&unrotated)][..],
@@ -179,7 +203,13 @@ fn every_animation_starts_from_the_unrotated_frame() {
         .concat(),
     );
     let unrotated = image::open(&unrotated).unwrap().to_rgba8();
-    for kind in ["construction", "intrinsic", "extrinsic", "euler-turn"] {
+    for kind in [
+        "construction",
+        "intrinsic",
+        "extrinsic",
+        "readings",
+        "euler-turn",
+    ] {
         let path = dir.path().join(format!("{kind}.png"));
         render(
             &[

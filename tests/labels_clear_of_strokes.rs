@@ -82,6 +82,7 @@ fn animation_moments(size: [u32; 2], scale: f32) -> Vec<(String, Params, Caption
         AnimationKind::Construction,
         AnimationKind::Intrinsic,
         AnimationKind::Extrinsic,
+        AnimationKind::Readings,
         AnimationKind::EulerTheorem,
         AnimationKind::GimbalLock,
     ] {

@@ -277,13 +277,13 @@ fn with_reduced_motion_a_step_s_animation_waits_and_keys_step_it() {
         !harness.state().animation.playing,
         "held once reduced motion is asked for"
     );
-    // The next step with a story (step 6, the intrinsic reading) does not start it either.
+    // The next step with a story (step 6, both readings) does not start it either.
     for _ in 0..5 {
         harness.key_press(egui::Key::PageDown);
         harness.run();
     }
     let animation = &harness.state().animation;
-    assert_eq!(animation.kind, AnimationKind::Intrinsic);
+    assert_eq!(animation.kind, AnimationKind::Readings);
     assert!(
         !animation.playing && !animation.active,
         "waits for Space or a step"

@@ -370,12 +370,18 @@ fn the_spin_is_drawn_open_and_long_enough_to_read_from_the_view_in_use() {
 
 /// The intrinsic reading turns about the gimbal's ring axes (z, the new y, the newest z):
 /// wherever it plays (`render --animate intrinsic` with no view, and the lesson's step that
-/// plays it), each turn is seen open all along, and a's arrowhead never passes over N.
+/// plays both readings), each turn of either reading is seen open all along, and a's
+/// arrowhead never passes over N.
 #[test]
 fn the_intrinsic_reading_s_turns_are_seen_open_and_a_keeps_off_n() {
     let mut cases: Vec<(String, Params)> = figures()
         .into_iter()
-        .filter(|(_, _, animation)| *animation == Some(AnimationKind::Intrinsic))
+        .filter(|(_, _, animation)| {
+            matches!(
+                animation,
+                Some(AnimationKind::Intrinsic | AnimationKind::Readings)
+            )
+        })
         .map(|(name, params, _)| (name, params))
         .collect();
     assert!(
@@ -392,12 +398,10 @@ fn the_intrinsic_reading_s_turns_are_seen_open_and_a_keeps_off_n() {
         let (mut least_open, mut nearest_n) = (1.0f64, f64::INFINITY);
         for i in 0..=120 {
             let t = f64::from(i) / 120.0;
-            let now = eulerlab::scene::AnimationFrame {
-                kind: AnimationKind::Intrinsic,
-                t,
-            }
-            .evaluate(&params);
-            if let Some(turning) = now.turning {
+            // Both readings' turns: where only the intrinsic plays, the extrinsic's are the
+            // base axes z and y, open from every view these figures take.
+            let [now, fixed] = eulerlab::scene::animation::readings(&params, t);
+            for turning in [now.turning, fixed.turning].into_iter().flatten() {
                 let open = turning.axis.dot(camera.toward_eye_from(glam::DVec3::ZERO));
                 least_open = least_open.min(open.abs());
             }

@@ -67,7 +67,7 @@ pub struct FigureOptions {
     /// With TikZ: write a whole `standalone` LaTeX document, not just the tikzpicture
     #[arg(long, num_args = 0..=1, default_missing_value = "true", value_name = "BOOL")]
     pub tikz_standalone: Option<bool>,
-    /// Write an animation (APNG for .png, or GIF): construction, intrinsic, extrinsic, euler-turn, gimbal-lock, interpolation or compose (with --compose A --then B: A then B, then B then A, from the identity)
+    /// Write an animation (APNG for .png, or GIF): construction, intrinsic, extrinsic, readings (both at once), euler-turn, gimbal-lock, interpolation or compose (with --compose A --then B: A then B, then B then A, from the identity)
     #[arg(long, value_name = "KIND")]
     pub animate: Option<String>,
     /// Frames of the animation, 1 to 1000; the last is the still figure [default: 60]
@@ -213,7 +213,7 @@ pub fn default_camera(params: &Params, animation: Option<crate::scene::Animation
     let rings_matter = params.show.contains(crate::scene::Element::Gimbal)
         || matches!(
             animation,
-            Some(AnimationKind::GimbalLock | AnimationKind::Intrinsic)
+            Some(AnimationKind::GimbalLock | AnimationKind::Intrinsic | AnimationKind::Readings)
         );
     if !rings_matter {
         return params.camera;

@@ -27,6 +27,10 @@ impl AnimationKind {
                 Construction::Zyz => "Extrinsic: fixed z, fixed y, fixed z",
                 Construction::Zyx => "Extrinsic: fixed x, fixed y, fixed z",
             },
+            AnimationKind::Readings => match construction {
+                Construction::Zyz => "Both readings: moving z, y, z and fixed z, y, z",
+                Construction::Zyx => "Both readings: moving z, y, x and fixed x, y, z",
+            },
             AnimationKind::EulerTheorem => "Euler's theorem: one turn about k",
             AnimationKind::GimbalLock => "Gimbal lock: θ to the lock and back",
             AnimationKind::Interpolation => "From A to B: slerp, linear ZYZ, linear ZYX",
@@ -112,6 +116,10 @@ impl AnimationFrame {
                     caption,
                     turning: None,
                 }
+            }
+            AnimationKind::Readings => {
+                let [moving, _] = readings(params, self.t);
+                moving
             }
             AnimationKind::Intrinsic | AnimationKind::Extrinsic => {
                 let intrinsic = self.kind == AnimationKind::Intrinsic;
@@ -214,6 +222,16 @@ impl AnimationFrame {
             }
         }
     }
+}
+
+/// Both readings at `t`, step for step: the intrinsic one (the frame n, o, a) and the
+/// extrinsic one (drawn as n′, o′, a′), each captioned with the axes it turns about.
+pub fn readings(params: &Params, t: f64) -> [Animated; 2] {
+    let at = |kind| AnimationFrame { kind, t }.evaluate(params);
+    let (mut moving, mut fixed) = (at(AnimationKind::Intrinsic), at(AnimationKind::Extrinsic));
+    moving.caption = format!("moving axes, n, o, a: {}", moving.caption);
+    fixed.caption = format!("fixed axes, n′, o′, a′: {}", fixed.caption);
+    [moving, fixed]
 }
 
 /// A turn of the "Order matters" story as its caption names it: "Rz(90°)" about "z" for a
@@ -526,6 +544,70 @@ mod tests {
             "{}",
             caption(0.875)
         );
+    }
+
+    #[test]
+    fn both_readings_pass_through_their_own_frames_and_end_on_r() {
+        use crate::math::rotation::{rx, ry, rz};
+        let close = |a: &DMat3, b: &DMat3| max_abs_difference(a, b) < 1e-12;
+        for (construction, last) in [
+            (Construction::Zyz, rz as fn(f64) -> DMat3),
+            (Construction::Zyx, rx),
+        ] {
+            for angles in [
+                [30.0f64, 45.0, 60.0],
+                [200.0, -70.0, 310.0],
+                [10.0, 0.0, 80.0],
+            ] {
+                let [phi, theta, psi] = angles.map(f64::to_radians);
+                let params = Params::from_angles(construction, [phi, theta, psi]);
+                let r = params.rotation;
+                let at = |t: f64| readings(&params, t).map(|a| a.rotation);
+                // Each step's end: the moving axes reading has Rz(φ), then Rz(φ) Ry(θ); the
+                // fixed axes one R(ψ), then Ry(θ) R(ψ).
+                let [moving, fixed] = at(1.0 / 3.0);
+                assert!(close(&moving, &rz(phi)), "{construction:?} {angles:?}");
+                assert!(close(&fixed, &last(psi)), "{construction:?} {angles:?}");
+                let [moving, fixed] = at(2.0 / 3.0);
+                assert!(close(&moving, &(rz(phi) * ry(theta))));
+                assert!(close(&fixed, &(ry(theta) * last(psi))));
+                let [moving, fixed] = at(1.0);
+                assert!(close(&moving, &r) && close(&fixed, &r), "both end on R");
+                // Between, the two frames differ (where the angles do).
+                let [moving, fixed] = at(0.5);
+                if phi != psi {
+                    assert!(max_abs_difference(&moving, &fixed) > 1e-3);
+                }
+                // The animation's own frame is the moving axes' reading.
+                let now = AnimationFrame {
+                    kind: AnimationKind::Readings,
+                    t: 0.5,
+                }
+                .evaluate(&params);
+                assert!(close(&now.rotation, &moving));
+            }
+        }
+    }
+
+    #[test]
+    fn both_readings_are_captioned_with_the_axes_they_turn_about() {
+        let params = Params::default();
+        let [moving, fixed] = readings(&params, 0.5);
+        assert_eq!(
+            moving.caption,
+            "moving axes, n, o, a: 2. about the new axis y (the frame's o) by 45°"
+        );
+        assert_eq!(
+            fixed.caption,
+            "fixed axes, n′, o′, a′: 2. about the fixed y axis by 45°"
+        );
+        let [moving, fixed] = readings(&params, 0.1);
+        assert!(
+            moving
+                .caption
+                .ends_with("1. about the axis z (the frame's a) by 30°")
+        );
+        assert!(fixed.caption.ends_with("1. about the fixed z axis by 60°"));
     }
 
     #[test]

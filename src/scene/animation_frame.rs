@@ -23,13 +23,18 @@ pub enum AnimationKind {
     /// Order matters (`--compose A --then B`): from the identity, A then B about the fixed
     /// axes, ending on B·A; then from the identity again B then A, ending on A·B.
     Compose,
+    /// Both readings of the product at once: the intrinsic one turns the frame n, o, a about
+    /// its moving axes while the extrinsic one turns a second frame n′, o′, a′ about the
+    /// fixed axes, step for step, and the two end on the same frame R.
+    Readings,
 }
 
 impl AnimationKind {
-    pub const ALL: [AnimationKind; 7] = [
+    pub const ALL: [AnimationKind; 8] = [
         AnimationKind::Construction,
         AnimationKind::Intrinsic,
         AnimationKind::Extrinsic,
+        AnimationKind::Readings,
         AnimationKind::EulerTheorem,
         AnimationKind::GimbalLock,
         AnimationKind::Interpolation,

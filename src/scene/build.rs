@@ -72,6 +72,14 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
         grid_step_deg,
     };
     let animated = params.animation.map(|a| a.evaluate(params));
+    // Both readings at once: the extrinsic one, drawn beside the intrinsic `animated`.
+    let fixed_reading = params
+        .animation
+        .filter(|a| a.kind == AnimationKind::Readings)
+        .map(|a| {
+            let [_, fixed] = super::animation::readings(params, a.t);
+            fixed
+        });
     let show = shown_while_animating(params);
     // The frame and Q as they are now (mid-animation, or the rotation itself).
     let r = animated.as_ref().map_or(params.rotation, |a| a.rotation);
@@ -102,12 +110,15 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
     if show.contains(Element::Grid) {
         grid(&mut b);
     }
-    let axis_labels = AxisLabels::of(
+    let mut axis_labels = AxisLabels::of(
         show.contains(Element::Axes),
         show.contains(Element::Frame),
         r,
         (show.contains(Element::EulerAxis) && axis_angle.axis_defined).then_some(axis_angle.axis),
     );
+    if let (Some(fixed), true) = (&fixed_reading, show.contains(Element::Frame)) {
+        axis_labels.name_primes_on(r, &fixed.rotation);
+    }
     if show.contains(Element::Axes) {
         for (i, (axis, hex)) in [
             (DVec3::X, palette::X),
@@ -175,9 +186,20 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
         steps_done(&mut b, &animated.steps_done);
         // Once the turn has begun: the first frame is still the unrotated one.
         if let Some(turning) = animated.turning.filter(|t| t.angle != 0.0) {
-            turn_in_progress(&mut b, &turning);
+            turn_in_progress(&mut b, &turning, TURN_RADIUS);
         }
         b.scene.notes.push(animated.caption.clone());
+    }
+    if let Some(fixed) = &fixed_reading {
+        // The extrinsic reading beside the intrinsic one: its frame primed, its turn on a
+        // smaller circle, so the two turns in progress are told apart.
+        if b.frame_shown {
+            reading_ghost(&mut b, &fixed.rotation, r);
+        }
+        if let Some(turning) = fixed.turning.filter(|t| t.angle != 0.0) {
+            turn_in_progress(&mut b, &turning, FIXED_TURN_RADIUS);
+        }
+        b.scene.notes.push(fixed.caption.clone());
     }
     // While the construction is at its first step, the turns still to come are not drawn
     // (no "φ = 0°" before φ starts).
@@ -345,6 +367,56 @@ impl AxisLabels {
     }
 }
 
+impl AxisLabels {
+    /// Where the other reading's frame `primed` has an axis on the frame `r`'s (n′ on n: at
+    /// the start, at the end, and on the axis a step turns both about), that axis is drawn
+    /// once and its label names both: "n = n′", "a = a′ = z".
+    fn name_primes_on(&mut self, r: glam::DMat3, primed: &glam::DMat3) {
+        let pairs = [
+            ("n", r.x_axis, primed.x_axis),
+            ("o", r.y_axis, primed.y_axis),
+            ("a", r.z_axis, primed.z_axis),
+        ];
+        for (name, column, other) in pairs {
+            if !super::view_choice::same_direction(column, other) {
+                continue;
+            }
+            for text in self.texts.iter_mut().flatten() {
+                let parts: Vec<String> = text
+                    .split(" = ")
+                    .flat_map(|part| {
+                        let mut out = vec![part.to_string()];
+                        if part == name {
+                            out.push(format!("{name}′"));
+                        }
+                        out
+                    })
+                    .collect();
+                *text = parts.join(" = ");
+            }
+        }
+    }
+}
+
+/// The other reading's frame n′, o′, a′ (`primed`), as a ghost frame: only its axes that do
+/// not lie on the frame `r`'s own (those are named with it, "n = n′").
+fn reading_ghost(b: &mut Builder, primed: &glam::DMat3, r: glam::DMat3) {
+    let apart = [
+        (primed.x_axis, r.x_axis),
+        (primed.y_axis, r.y_axis),
+        (primed.z_axis, r.z_axis),
+    ]
+    .map(|(p, own)| !super::view_choice::same_direction(p, own));
+    for (name, column) in [
+        ("n′", primed.x_axis),
+        ("o′", primed.y_axis),
+        ("a′", primed.z_axis),
+    ] {
+        b.name_point(name, column * FRAME_LENGTH);
+    }
+    ghost_frame_axes(b, primed, apart);
+}
+
 /// During an animation some elements would tell another story: the composition readings
 /// show the frame turning, not the path, and only Euler's theorem shows k.
 fn shown_while_animating(params: &Params) -> ElementSet {
@@ -352,7 +424,7 @@ fn shown_while_animating(params: &Params) -> ElementSet {
     if let Some(frame) = params.animation {
         let hidden: &[Element] = match frame.kind {
             AnimationKind::Construction => &[Element::EulerAxis],
-            AnimationKind::Intrinsic | AnimationKind::Extrinsic => {
+            AnimationKind::Intrinsic | AnimationKind::Extrinsic | AnimationKind::Readings => {
                 &[Element::Path, Element::Spin, Element::EulerAxis]
             }
             AnimationKind::EulerTheorem => &[Element::Path, Element::Spin],
@@ -413,11 +485,20 @@ fn steps_done(b: &mut Builder, frames: &[glam::DMat3]) {
 /// A target orientation as a ghost frame: faint, thin and finely dashed, labelled with
 /// primes (n′, o′, a′) so it is not taken for the frame itself.
 fn ghost_frame(b: &mut Builder, target: &glam::DMat3) {
-    for (name, column, hex) in [
+    ghost_frame_axes(b, target, [true; 3]);
+}
+
+/// The ghost frame's axes where `drawn` says so.
+fn ghost_frame_axes(b: &mut Builder, target: &glam::DMat3, drawn: [bool; 3]) {
+    for (_, (name, column, hex)) in [
         ("n′", target.x_axis, palette::X),
         ("o′", target.y_axis, palette::Y),
         ("a′", target.z_axis, palette::Z),
-    ] {
+    ]
+    .into_iter()
+    .enumerate()
+    .filter(|(i, _)| drawn[*i])
+    {
         let faint = palette::with_alpha(b.theme.hue(hex), 0.5);
         b.arrow(
             Element::Frame,
@@ -467,7 +548,7 @@ const TURNING_ROD_WIDTH: f32 = 5.0;
 
 /// The turn a reading of the product is making: its axis marked, bold and pale, in the
 /// colour of its angle, and the arc turned so far with the angle's name and value.
-fn turn_in_progress(b: &mut Builder, turning: &super::animation::Turning) {
+fn turn_in_progress(b: &mut Builder, turning: &super::animation::Turning, radius: f64) {
     let hex = [palette::PHI, palette::THETA, palette::PSI][turning.angle_index];
     let name = ["φ", "θ", "ψ"][turning.angle_index];
     let color = b.theme.hue(hex);
@@ -483,11 +564,16 @@ fn turn_in_progress(b: &mut Builder, turning: &super::animation::Turning) {
         center: DVec3::ZERO,
         axis: turning.axis,
         from: turning.from,
-        radius: 0.62,
+        radius,
         angle: turning.angle,
     };
-    b.labelled_turn(Element::Frame, turn, name, color, 0.75);
+    b.labelled_turn(Element::Frame, turn, name, color, radius + 0.13);
 }
+
+/// The radius of the arc a reading's turn in progress sweeps; the fixed axes' reading,
+/// drawn beside the moving one, sweeps a smaller one.
+const TURN_RADIUS: f64 = 0.62;
+const FIXED_TURN_RADIUS: f64 = 0.4;
 
 /// The grid's circles are drawn in steps of at least 3°, not the 1° of the figure's own
 /// arcs: a 3° chord strays from its circle by 0.034 % of the radius (R(1 − cos 1.5°),
@@ -854,6 +940,45 @@ mod tests {
     use crate::math::lecture::north_pole_image;
     use crate::scene::Polyline;
     use std::f64::consts::PI;
+
+    #[test]
+    fn both_readings_draw_the_fixed_axes_frame_primed_and_name_shared_axes_once() {
+        let at = |t: f64| {
+            let params = Params {
+                animation: Some(crate::scene::AnimationFrame {
+                    kind: AnimationKind::Readings,
+                    t,
+                }),
+                ..Params::default()
+            };
+            let scene = build_scene(&params, 4.0 / 3.0);
+            let [_, fixed] = super::super::animation::readings(&params, t);
+            (scene, fixed.rotation)
+        };
+        let texts = |scene: &Scene| -> Vec<String> {
+            scene.labels.iter().map(|l| l.text.clone()).collect()
+        };
+        // Mid-way the two frames differ: n′, o′, a′ drawn where the fixed reading has them.
+        let (scene, fixed) = at(0.5);
+        for (name, column) in [
+            ("n′", fixed.x_axis),
+            ("o′", fixed.y_axis),
+            ("a′", fixed.z_axis),
+        ] {
+            let named = scene.named_points.iter().find(|p| p.name == name).unwrap();
+            assert!((named.world - column * FRAME_LENGTH).length() < 1e-12);
+            assert!(texts(&scene).contains(&name.to_string()), "{name}");
+        }
+        assert_eq!(scene.notes.len(), 2, "{:?}", scene.notes);
+        assert!(scene.notes[0].starts_with("moving axes"));
+        assert!(scene.notes[1].starts_with("fixed axes"));
+        // In the first step both turn about z: a and a′ stay on z, one arrow, one label.
+        let (scene, _) = at(0.1);
+        let texts = texts(&scene);
+        assert!(texts.contains(&"a = a′ = z".to_string()), "{texts:?}");
+        assert!(!texts.contains(&"a′".to_string()));
+        assert!(texts.contains(&"n′".to_string()));
+    }
 
     #[test]
     fn the_spin_s_curl_is_seen_open_and_turns_the_way_the_spin_turns() {
