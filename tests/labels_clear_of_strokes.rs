@@ -1,13 +1,13 @@
 //! No text of a figure is crossed by a stroke: every figure of the lecture's scene file, every
-//! lesson step's still figure, the gimbal and interpolation figures and two with the legend and
-//! practice's ghost frame, and the captions of moments of every animation (in the band its run
-//! keeps), at 400×300, 800×600 and 1600×1200, are rendered without their texts, and inside the box of each text (the
-//! annotations' `labels`) that picture holds no pixel of any stroke, arrowhead or marker: only
-//! the sphere and its faint grid may lie there (the equator counts as a stroke). Every box
-//! lies inside the picture, and every text keeps WCAG AA's 4.5:1 against what lies under it
-//! (its halo over the label-free picture), labels behind the sphere included. The five
-//! labels with the least room around them are printed and kept as crops in
-//! target/tmp/label-room/ for a look.
+//! lesson step's still figure, the gimbal and interpolation figures, the two bodies, two with
+//! the legend and practice's ghost frame, and the captions of moments of every animation (in
+//! the band its run keeps), at 400×300, 800×600 and 1600×1200, are rendered without their
+//! texts, and inside the box of each text (the annotations' `labels`) that picture holds no
+//! pixel of any stroke, arrowhead, marker or body face: only the sphere and its faint grid
+//! may lie there (the equator counts as a stroke). Every box lies inside the picture, and
+//! every text keeps WCAG AA's 4.5:1 against what lies under it (its halo over the
+//! label-free picture), labels behind the sphere included. The five labels with the least
+//! room around them are printed and kept as crops in target/tmp/label-room/ for a look.
 
 use eulerlab::export::annotations::Annotations;
 use eulerlab::input::figure_options::FigureOptions;
@@ -61,6 +61,17 @@ fn figures() -> Vec<(String, Params)> {
         ..Params::default()
     };
     out.push(("practice-ghost".into(), practice));
+    out.push((
+        "aircraft".into(),
+        options(|o| {
+            o.rotation.zyx = Some("30,45,60".into());
+            o.body = Some("aircraft".into());
+        }),
+    ));
+    out.push((
+        "gripper".into(),
+        options(|o| o.body = Some("gripper".into())),
+    ));
     out.push((
         "interpolation".into(),
         options(|o| {
@@ -124,6 +135,8 @@ fn background_of(scene: &Scene) -> Scene {
     });
     bare.cones.clear();
     bare.markers.clear();
+    // The body is ink a label keeps off, as a stroke is.
+    bare.facets.clear();
     bare
 }
 

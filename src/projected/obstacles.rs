@@ -1,6 +1,6 @@
 //! What a label must keep off: the boxes of the arrowheads and markers, which a label may
-//! never cover, the figure's strokes (the equator among them), which it may cross only where
-//! no spot is free, and the faint grid lines, which it had better not sit on (they are
+//! never cover, the figure's strokes (the equator among them) and the body's faces, which it
+//! may cross only where no spot is free, and the faint grid lines, which it had better not sit on (they are
 //! everywhere on the sphere, and the halo lifts a label off them).
 
 use super::rect::Rect;
@@ -81,9 +81,31 @@ impl Obstacles {
                 })
                 .collect()
         };
+        // The body's faces: a label on a wing is as hard to read as one on a stroke, so each
+        // face counts as its edges and medians (strokes that draw nothing).
+        let mut segments: Vec<Segment> = segments_of(false);
+        for facet in &scene.facets {
+            let [a, b, c] = facet.points;
+            let middle = |p: DVec3, q: DVec3| (p + q) / 2.0;
+            for (p, q) in [
+                (a, b),
+                (b, c),
+                (c, a),
+                (a, middle(b, c)),
+                (b, middle(c, a)),
+                (c, middle(a, b)),
+            ] {
+                if let (Some(p), Some(q)) = (pixel(p), pixel(q)) {
+                    segments.push(Segment {
+                        ends: [p, q],
+                        reach: 0.0,
+                    });
+                }
+            }
+        }
         Obstacles {
             boxes,
-            segments: segments_of(false),
+            segments,
             faint: segments_of(true),
             area: Some(Rect::from_min_size(frame.origin, frame.size)),
         }

@@ -210,6 +210,13 @@ fn body_color(theme: &Theme) -> Rgba {
     [c[0], c[1], c[2], 1.0]
 }
 
+/// The body's outline: a dark slate (a light one on the dark background), half opaque, so
+/// the edge reads without drawing the body as a wireframe.
+pub fn outline_color(theme: &Theme) -> Rgba {
+    let c = theme.ink;
+    [c[0], c[1], c[2], 0.55]
+}
+
 /// `hex` mixed halfway to the body's neutral: a part in an axis's colour, paler than the
 /// axis, so the axis's own arrow still stands out.
 fn tinted(theme: &Theme, hex: u32, neutral: Rgba) -> Rgba {

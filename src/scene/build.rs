@@ -106,6 +106,11 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
         let model = params.body;
         b.name_point(model.point_name(), r * model.point());
         b.scene.facets = super::body::carried(model, r, &b.theme);
+        let camera = b.camera;
+        let edge = super::body::outline_color(&b.theme);
+        for run in super::body_outline::outline(&b.scene.facets, |p| camera.toward_eye_from(p)) {
+            b.line(Element::Body, run.to_vec(), edge, BODY_OUTLINE_WIDTH, None);
+        }
     }
     if show.contains(Element::Grid) {
         grid(&mut b);
@@ -542,6 +547,10 @@ fn ghost_euler_axis(b: &mut Builder, axis_angle: &AxisAngle) {
         16.0,
     );
 }
+
+/// The width (points) of the body's outline: a crisp edge over faces drawn with one sample a
+/// pixel.
+const BODY_OUTLINE_WIDTH: f32 = 1.0;
 
 /// The width (points) of the pale rod along the axis a reading of the product turns about.
 const TURNING_ROD_WIDTH: f32 = 5.0;

@@ -4,6 +4,7 @@
 pub mod animation;
 pub mod animation_frame;
 pub mod body;
+pub mod body_outline;
 pub mod build;
 mod builder;
 pub mod camera;
