@@ -73,6 +73,28 @@ fn figures() -> Vec<(&'static str, FigureOptions)> {
             }),
         ),
         (
+            "aircraft",
+            figure(|o| {
+                o.rotation.zyx = Some("30,45,60".into());
+                o.body = Some("aircraft".into());
+                o.show = Some("sphere,axes,frame,body,labels".into());
+            }),
+        ),
+        (
+            "gripper",
+            figure(|o| {
+                o.body = Some("gripper".into());
+                o.show = Some("sphere,axes,frame,body,labels".into());
+            }),
+        ),
+        (
+            "compose",
+            figure(|o| {
+                o.compose = Some("ZYZ:90,0,0".into());
+                o.then = Some("axis-angle:0,1,0,90".into());
+            }),
+        ),
+        (
             "interpolation",
             figure(|o| {
                 o.from = Some("ZYZ:10,20,30".into());
@@ -91,6 +113,8 @@ fn figures_match_their_snapshots_on_every_backend() {
         .max_failed_pixels(600);
     let mut failures = Vec::new();
     for (backend, mut renderer) in renderers() {
+        // As `render` makes a still figure: its captions in a band of their own.
+        renderer.place_captions(eulerlab::render::view3d::Captions::OwnBand);
         for (name, figure) in figures() {
             let spec = figure.resolve().unwrap();
             let rendered = renderer

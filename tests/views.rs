@@ -427,3 +427,54 @@ fn the_intrinsic_reading_s_turns_are_seen_open_and_a_keeps_off_n() {
         );
     }
 }
+
+/// Wherever the body is drawn (the lesson's steps that show it, and a figure given only
+/// `--body`, whose default view is chosen for it), it reads: the aircraft's nose and the
+/// gripper's approach across the line of sight, the wings open, the fingers apart.
+#[test]
+fn the_body_reads_from_the_view_of_every_figure_that_draws_it() {
+    use eulerlab::scene::view_choice::body_reads;
+    let mut cases: Vec<(String, Params)> = figures()
+        .into_iter()
+        .filter(|(_, params, _)| params.show.contains(Element::Body))
+        .map(|(name, params, _)| (name, params))
+        .collect();
+    assert!(!cases.is_empty(), "a lesson step shows the body");
+    for (rotation, body) in [
+        ("zyx", "aircraft"),
+        ("zyz", "aircraft"),
+        ("zyz", "gripper"),
+        ("zyx", "gripper"),
+    ] {
+        let spec = resolved(|o| {
+            o.body = Some(body.into());
+            if rotation == "zyx" {
+                o.rotation.zyx = Some("30,45,60".into());
+            }
+        });
+        cases.push((format!("--{rotation} 30,45,60 --body {body}"), spec.params));
+    }
+    // The gripper from the textbook view: its approach a points nearly at the eye.
+    let mut textbook = resolved(|o| o.body = Some("gripper".into())).params;
+    textbook.camera = textbook.camera.looking_from(25.0, 20.0);
+    assert!(!body_reads(
+        textbook.body,
+        textbook.rotation,
+        &textbook.camera
+    ));
+    for (name, params) in cases {
+        let camera = params.camera;
+        let toward_eye = camera.toward_eye_from(glam::DVec3::ZERO);
+        let r = params.rotation;
+        println!(
+            "{name:<50} {:?} from {},{}: |n·v| {:.2}, |o·v| {:.2}, |a·v| {:.2}",
+            params.body,
+            camera.azimuth_deg,
+            camera.elevation_deg,
+            r.x_axis.dot(toward_eye).abs(),
+            r.y_axis.dot(toward_eye).abs(),
+            r.z_axis.dot(toward_eye).abs()
+        );
+        assert!(body_reads(params.body, r, &camera), "{name}");
+    }
+}

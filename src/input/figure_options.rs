@@ -206,7 +206,9 @@ pub fn parse_size(label: &str, text: &str) -> Result<(u32, u32), InputError> {
 /// from which every ring is seen open (`view_choice::gimbal_view`): from the textbook
 /// view the middle ring of the lecture's example is edge-on. The intrinsic reading turns
 /// about the rings' axes (z, the new y, the newest z), so it takes the same view: from the
-/// textbook view its second turn is seen edge-on, and a slides down z's line over N.
+/// textbook view its second turn is seen edge-on, and a slides down z's line over N. A
+/// figure that shows the body takes the view nearest the textbook's where it reads (its
+/// nose or approach across the line of sight: `view_choice::body_view`).
 pub fn default_camera(params: &Params, animation: Option<crate::scene::AnimationKind>) -> Camera {
     use crate::scene::AnimationKind;
     let animation = animation.filter(|kind| *kind != AnimationKind::Interpolation);
@@ -216,6 +218,10 @@ pub fn default_camera(params: &Params, animation: Option<crate::scene::Animation
             Some(AnimationKind::GimbalLock | AnimationKind::Intrinsic | AnimationKind::Readings)
         );
     if !rings_matter {
+        if params.show.contains(crate::scene::Element::Body) {
+            let (azimuth, elevation) = crate::scene::view_choice::body_view(params);
+            return params.camera.looking_from(azimuth, elevation);
+        }
         return params.camera;
     }
     let (azimuth, elevation) = crate::scene::view_choice::gimbal_view(params, animation);

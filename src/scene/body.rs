@@ -214,7 +214,7 @@ fn body_color(theme: &Theme) -> Rgba {
 /// the edge reads without drawing the body as a wireframe.
 pub fn outline_color(theme: &Theme) -> Rgba {
     let c = theme.ink;
-    [c[0], c[1], c[2], 0.55]
+    [c[0], c[1], c[2], 0.8]
 }
 
 /// `hex` mixed halfway to the body's neutral: a part in an axis's colour, paler than the

@@ -737,12 +737,16 @@ fn spin(b: &mut Builder, construction: Construction, phi: f64, theta: f64, psi: 
     } else {
         // A small ψ on a small circle is a stub: the circle grows until the arc is long enough
         // to read, up to half the sphere's radius.
-        let radius = (SPIN_ARC_LENGTH / psi.abs().max(1e-9)).clamp(0.3, 0.45);
+        let radius = if psi == 0.0 {
+            0.3
+        } else {
+            (SPIN_ARC_LENGTH / psi.abs()).clamp(0.3, 0.45)
+        };
         (axis * SPIN_OUT, radius)
     };
     let toward_eye = b.camera.toward_eye_from(center);
     let curl = spin_curl(axis, before, toward_eye);
-    if !locked {
+    if !locked && psi != 0.0 {
         // Off the sphere, the whole circle the reference axis's tip runs round, faint: it
         // shows the plane of the turn and how much of it ψ takes.
         b.line(

@@ -2,15 +2,16 @@
 //! rings are seen from a camera, and a search near a wanted view for one where no two axes
 //! that differ in space nearly coincide on screen and every ring is seen open. The lecture's
 //! figures and the lesson's steps were given their views with it (tests/views.rs holds them
-//! to it), and a figure that shows the gimbal takes its default view from it.
+//! to it), and a figure that shows the gimbal or the body takes its default view from it.
 
 use super::animation_frame::{AnimationFrame, AnimationKind};
+use super::body::BodyModel;
 use super::builder::{AXIS_LENGTH, EULER_AXIS_LENGTH, FRAME_LENGTH};
 use super::camera::{Camera, TEXTBOOK_AZIMUTH_DEG, TEXTBOOK_ELEVATION_DEG};
 use super::elements::Element;
 use super::gimbal::rings;
 use super::params::Params;
-use glam::DVec3;
+use glam::{DMat3, DVec3};
 
 /// Two drawn directions whose |cosine| is above 1 − this are one line in space (a = z at
 /// gimbal lock, n = y after a quarter turn about z): drawn, and labelled, as one.
@@ -200,6 +201,50 @@ pub struct Wanted {
     pub ring_angles: Vec<[f64; 3]>,
     /// Whether x must point to the left on screen and y to the right (by [`SIDE_DEG`]).
     pub textbook_sides: bool,
+    /// The body drawn, carried by this rotation, which must read (`body_reads`).
+    pub body: Option<(BodyModel, DMat3)>,
+}
+
+/// The most a body's key axis may lie along the line of sight (|cos|): the aircraft's nose
+/// and the gripper's approach at least 41° off it, so they are seen across, not end-on.
+pub const BODY_AXIS_ALONG_SIGHT: f64 = 0.75;
+/// The least the aircraft's wings' plane is seen open (|cos| of its normal, a, with the line
+/// of sight): a wing seen edge-on is a line.
+pub const WINGS_OPEN: f64 = 0.3;
+
+/// Whether the body `model`, carried by `r`, reads from `camera`: the aircraft with its nose
+/// across the line of sight and its wings open, the gripper with its approach across it and
+/// its fingers apart on screen (their sliding axis o not along it either).
+pub fn body_reads(model: BodyModel, r: DMat3, camera: &Camera) -> bool {
+    let toward_eye = camera.toward_eye_from(DVec3::ZERO);
+    let along = |axis: DVec3| axis.dot(toward_eye).abs();
+    match model {
+        BodyModel::Aircraft => {
+            along(r.x_axis) <= BODY_AXIS_ALONG_SIGHT && along(r.z_axis) >= WINGS_OPEN
+        }
+        BodyModel::Gripper => {
+            along(r.z_axis) <= BODY_AXIS_ALONG_SIGHT && along(r.y_axis) <= BODY_AXIS_ALONG_SIGHT
+        }
+    }
+}
+
+/// The default view of a figure that shows the body: the one nearest the textbook view, with
+/// its sides, where the body reads (`body_reads`) and no two axes nearly coincide; the
+/// textbook view where none does.
+pub fn body_view(params: &Params) -> (f64, f64) {
+    let textbook = (TEXTBOOK_AZIMUTH_DEG, TEXTBOOK_ELEVATION_DEG);
+    let body = Some((params.body, params.rotation));
+    [SOUGHT_SEPARATION_DEG, SEPARATION_DEG]
+        .into_iter()
+        .find_map(|separation_deg| {
+            let wanted = Wanted {
+                separation_deg,
+                body,
+                ..Wanted::axes_apart()
+            };
+            view_near(params, textbook, &wanted)
+        })
+        .unwrap_or(textbook)
 }
 
 /// Whether `camera` shows x pointing to the left and y to the right, each at least
@@ -226,6 +271,7 @@ impl Wanted {
             ring_openness: 0.0,
             ring_angles: Vec::new(),
             textbook_sides: true,
+            body: None,
         }
     }
 
@@ -236,6 +282,9 @@ impl Wanted {
 
     fn met(&self, params: &Params, axes: &[DrawnAxis], camera: &Camera) -> bool {
         (!self.textbook_sides || keeps_textbook_sides(camera))
+            && self
+                .body
+                .is_none_or(|(model, r)| body_reads(model, r, camera))
             && self.ring_angles.iter().all(|&angles| {
                 ring_openness(params, angles, camera)
                     .iter()
@@ -321,6 +370,7 @@ pub fn gimbal_view(params: &Params, animation: Option<AnimationKind>) -> (f64, f
                     ring_openness,
                     ring_angles: ring_angles.clone(),
                     textbook_sides,
+                    body: None,
                 };
                 view_near(params, textbook, &wanted)
             },
