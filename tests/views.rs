@@ -478,3 +478,72 @@ fn the_body_reads_from_the_view_of_every_figure_that_draws_it() {
         assert!(body_reads(params.body, r, &camera), "{name}");
     }
 }
+
+/// The spin's arc turns on screen as ψ turns about its axis seen from the eye: counter-
+/// clockwise where the axis's tip faces the eye, clockwise where it faces away, even where
+/// the circle is tilted toward the eye because the axis is seen nearly side-on (n · v = ±0.10
+/// here, ZYX with θ = 0 from 25,20).
+#[test]
+fn the_spin_turns_the_way_psi_turns_seen_from_the_eye() {
+    let (w, h) = (800.0, 600.0);
+    let mut near_side_on = [false; 2];
+    for phi in [100.0, 109.0, 112.0, 115.0, 118.0, 121.0, 130.0, 30.0, 250.0] {
+        for psi in [60.0f64, -60.0] {
+            let spec = resolved(|o| {
+                o.rotation.zyx = Some(format!("{phi},0,{psi}"));
+                o.view = Some("25,20".into());
+            });
+            let params = spec.params;
+            let n = params.rotation.x_axis;
+            // Seen from the curl, just outside the sphere along n (the line of sight there).
+            let facing = n.dot(params.camera.toward_eye_from(n * 1.2));
+            let tip_toward_eye = facing > 0.0;
+            if facing.abs() < 0.15 {
+                near_side_on[usize::from(tip_toward_eye)] = true;
+            }
+            let scene = build_scene(&params, w / h);
+            let spin: Vec<_> = scene
+                .lines
+                .iter()
+                .filter(|l| l.element == Element::Spin && l.dash.is_none())
+                .collect();
+            let ring = spin
+                .iter()
+                .find(|l| {
+                    l.points.len() > 2 && l.points[0].distance(l.points[l.points.len() - 1]) < 1e-9
+                })
+                .unwrap();
+            let arc = spin
+                .iter()
+                .max_by(|a, b| a.width.total_cmp(&b.width))
+                .unwrap();
+            // Screen coordinates with y up, so that counter-clockwise is positive.
+            let screen = |p: glam::DVec3| {
+                let [x, y] = pixel_of(&scene.clip_from_world, p, w, h).unwrap();
+                glam::DVec2::new(x, -y)
+            };
+            let ring_px: Vec<_> = ring.points.iter().map(|p| screen(*p)).collect();
+            let center = ring_px.iter().sum::<glam::DVec2>() / ring_px.len() as f64;
+            let sweep: f64 = arc
+                .points
+                .windows(2)
+                .map(|p| (screen(p[0]) - center).perp_dot(screen(p[1]) - center))
+                .sum();
+            let counter_clockwise = sweep > 0.0;
+            println!(
+                "ZYX {phi},0,{psi}: n · v {facing:+.2}, the arc turns {} on screen",
+                if counter_clockwise {
+                    "counter-clockwise"
+                } else {
+                    "clockwise"
+                }
+            );
+            assert_eq!(
+                counter_clockwise,
+                tip_toward_eye == (psi > 0.0),
+                "ZYX {phi},0,{psi}"
+            );
+        }
+    }
+    assert_eq!(near_side_on, [true, true], "both sides seen nearly side-on");
+}

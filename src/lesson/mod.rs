@@ -557,6 +557,45 @@ mod tests {
     }
 
     #[test]
+    fn the_orders_numbers_show_the_step_s_rotation_and_each_reading_so_far() {
+        let params = Params::from_angles(
+            crate::scene::Construction::Zyz,
+            [30f64, 45.0, 60.0].map(f64::to_radians),
+        );
+        // Mid-way through the second step of both readings: θ half turned in each, φ done
+        // about the moving axes, ψ done about the fixed ones.
+        let moment = crate::scene::AnimationFrame {
+            kind: AnimationKind::Readings,
+            t: 0.5,
+        };
+        let shown = numbers::OnScreen::of(&params, Some(moment));
+        let lines = numbers::live_numbers("orders", &shown, AngleUnit::Degrees);
+        assert_eq!(lines[0], "φ = 30.00°, θ = 45.00°, ψ = 60.00°", "{lines:?}");
+        assert!(
+            lines.iter().any(
+                |l| l.starts_with("Rot(Q, ψ) Rz(φ) Ry(θ) − Rz(φ) Ry(θ) Rz(ψ)")
+                    && l.contains("Q = (0.612, 0.354, 0.707)")
+            ),
+            "{lines:?}"
+        );
+        assert!(
+            lines.contains(&"moving axes so far: Rz(30.00°) Ry(22.50°) Rz(0.00°)".to_string()),
+            "{lines:?}"
+        );
+        assert!(
+            lines.contains(&"fixed axes so far: Rz(0.00°) Ry(22.50°) Rz(60.00°)".to_string()),
+            "{lines:?}"
+        );
+        // Still, no reading is under way.
+        let still = numbers::live_numbers(
+            "orders",
+            &numbers::OnScreen::of(&params, None),
+            AngleUnit::Degrees,
+        );
+        assert!(!still.iter().any(|l| l.contains("so far")), "{still:?}");
+    }
+
+    #[test]
     fn every_live_formula_gives_the_angles_it_names() {
         // The ZYZ and ZYX formulas the lesson shows, evaluated as written, give the angles
         // back; and at each lock the one formula gives the fixed combination.

@@ -18,11 +18,17 @@ pub struct OnScreen {
     pub readout: Readout,
     pub angles: [f64; 3],
     pub construction: Construction,
+    /// The rotation the step is about, whatever moment an animation is at.
+    pub whole: Readout,
+    /// While a reading of the product plays: the angles each reading has turned so far
+    /// (the moving axes' first, then the fixed axes'), as the product's three angles.
+    pub so_far: Vec<(&'static str, [f64; 3])>,
 }
 
 impl OnScreen {
     /// The figure of `params`, at `animation`'s moment where one is playing.
     pub fn of(params: &Params, animation: Option<AnimationFrame>) -> OnScreen {
+        use crate::scene::AnimationKind;
         let (rotation, angles): (DMat3, [f64; 3]) = match animation {
             Some(frame) => {
                 let animated = frame.evaluate(params);
@@ -30,10 +36,26 @@ impl OnScreen {
             }
             None => (params.rotation, params.angles),
         };
+        let so_far = match animation {
+            Some(frame) => {
+                let at = |kind| AnimationFrame { kind, t: frame.t }.evaluate(params).angles;
+                let moving = ("moving axes", at(AnimationKind::Intrinsic));
+                let fixed = ("fixed axes", at(AnimationKind::Extrinsic));
+                match frame.kind {
+                    AnimationKind::Intrinsic => vec![moving],
+                    AnimationKind::Extrinsic => vec![fixed],
+                    AnimationKind::Readings => vec![moving, fixed],
+                    _ => Vec::new(),
+                }
+            }
+            None => Vec::new(),
+        };
         OnScreen {
             readout: Readout::of(&rotation),
             angles,
             construction: params.construction,
+            whole: Readout::of(&params.rotation),
+            so_far,
         }
     }
 
@@ -42,8 +64,10 @@ impl OnScreen {
         let readout = Readout::of(rotation);
         OnScreen {
             angles: readout.zyz.angles,
+            whole: readout.clone(),
             readout,
             construction: Construction::Zyz,
+            so_far: Vec::new(),
         }
     }
 }
@@ -382,11 +406,14 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
             ]
         }
         "orders" => {
-            let [phi, theta, psi] = readout.zyz.angles;
-            let q = readout.north_pole_image;
-            let product = readout.rotation;
+            // The rotation the step is about, not a moment of the readings' animation: mid-run
+            // its ψ is 0 and the check is empty.
+            let whole = &on_screen.whole;
+            let [phi, theta, psi] = whole.zyz.angles;
+            let q = whole.north_pole_image;
+            let product = whole.rotation;
             let third_way = rodrigues(q, psi) * rz(phi) * ry(theta);
-            vec![
+            let mut lines = vec![
                 format!("φ = {}, θ = {}, ψ = {}", a(phi), a(theta), a(psi)),
                 "intrinsic: about z by φ, the new y by θ, the newest z by ψ".into(),
                 "extrinsic: about the fixed z by ψ, the fixed y by θ, the fixed z by φ".into(),
@@ -395,7 +422,17 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
                     residual(max_abs_difference(&third_way, &product)),
                     vector(q)
                 ),
-            ]
+            ];
+            let last = on_screen.construction.sequence().axes[2].letter();
+            for (reading, [p, t, s]) in &on_screen.so_far {
+                lines.push(format!(
+                    "{reading} so far: Rz({}) Ry({}) R{last}({})",
+                    a(*p),
+                    a(*t),
+                    a(*s)
+                ));
+            }
+            lines
         }
         "zyz-recovery" => {
             let r = readout.rotation;

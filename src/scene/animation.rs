@@ -142,7 +142,14 @@ impl AnimationFrame {
                     })
                     .collect();
                 let base_axis = axes[order[step]];
-                let (axis, angle) = (base_axis.letter(), deg(params.angles[order[step]]));
+                let (axis, angle) = (
+                    base_axis.letter(),
+                    format!(
+                        "{} = {}",
+                        ["φ", "θ", "ψ"][order[step]],
+                        deg(params.angles[order[step]])
+                    ),
+                );
                 // The frame before the turn in progress, and that turn's axis in the base frame:
                 // the moving axis as the frame carries it, or the fixed one.
                 let before = steps_done_last(&steps_done);
@@ -229,8 +236,8 @@ impl AnimationFrame {
 pub fn readings(params: &Params, t: f64) -> [Animated; 2] {
     let at = |kind| AnimationFrame { kind, t }.evaluate(params);
     let (mut moving, mut fixed) = (at(AnimationKind::Intrinsic), at(AnimationKind::Extrinsic));
-    moving.caption = format!("moving axes, n, o, a: {}", moving.caption);
-    fixed.caption = format!("fixed axes, n′, o′, a′: {}", fixed.caption);
+    moving.caption = format!("moving axes, n, o, a (dashed): {}", moving.caption);
+    fixed.caption = format!("fixed axes, n′, o′, a′ (dotted): {}", fixed.caption);
     [moving, fixed]
 }
 
@@ -595,19 +602,23 @@ mod tests {
         let [moving, fixed] = readings(&params, 0.5);
         assert_eq!(
             moving.caption,
-            "moving axes, n, o, a: 2. about the new axis y (the frame's o) by 45°"
+            "moving axes, n, o, a (dashed): 2. about the new axis y (the frame's o) by θ = 45°"
         );
         assert_eq!(
             fixed.caption,
-            "fixed axes, n′, o′, a′: 2. about the fixed y axis by 45°"
+            "fixed axes, n′, o′, a′ (dotted): 2. about the fixed y axis by θ = 45°"
         );
         let [moving, fixed] = readings(&params, 0.1);
         assert!(
             moving
                 .caption
-                .ends_with("1. about the axis z (the frame's a) by 30°")
+                .ends_with("1. about the axis z (the frame's a) by φ = 30°")
         );
-        assert!(fixed.caption.ends_with("1. about the fixed z axis by 60°"));
+        assert!(
+            fixed
+                .caption
+                .ends_with("1. about the fixed z axis by ψ = 60°")
+        );
     }
 
     #[test]

@@ -85,7 +85,16 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
     let r = animated.as_ref().map_or(params.rotation, |a| a.rotation);
     let [phi, theta, psi] = animated.as_ref().map_or(params.angles, |a| a.angles);
     let construction = params.construction;
-    let q = r * NORTH_POLE;
+    // Q is where the frame takes N: moving with it in the construction (the path carries N
+    // to Q), but in the readings of the product Q = R N stays put as the target that a
+    // reaches (after two turns about the moving axes, only after the third about the fixed).
+    let reading = params.animation.is_some_and(|a| {
+        matches!(
+            a.kind,
+            AnimationKind::Intrinsic | AnimationKind::Extrinsic | AnimationKind::Readings
+        )
+    });
+    let q = if reading { params.rotation } else { r } * NORTH_POLE;
     let readout = Readout::of(&params.rotation);
     let axis_angle = readout.axis_angle;
 
@@ -191,7 +200,7 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
         steps_done(&mut b, &animated.steps_done);
         // Once the turn has begun: the first frame is still the unrotated one.
         if let Some(turning) = animated.turning.filter(|t| t.angle != 0.0) {
-            turn_in_progress(&mut b, &turning, TURN_RADIUS);
+            turn_in_progress(&mut b, &turning, false);
         }
         b.scene.notes.push(animated.caption.clone());
     }
@@ -202,7 +211,7 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
             reading_ghost(&mut b, &fixed.rotation, r);
         }
         if let Some(turning) = fixed.turning.filter(|t| t.angle != 0.0) {
-            turn_in_progress(&mut b, &turning, FIXED_TURN_RADIUS);
+            turn_in_progress(&mut b, &turning, true);
         }
         b.scene.notes.push(fixed.caption.clone());
     }
@@ -556,8 +565,15 @@ const BODY_OUTLINE_WIDTH: f32 = 1.0;
 const TURNING_ROD_WIDTH: f32 = 5.0;
 
 /// The turn a reading of the product is making: its axis marked, bold and pale, in the
-/// colour of its angle, and the arc turned so far with the angle's name and value.
-fn turn_in_progress(b: &mut Builder, turning: &super::animation::Turning, radius: f64) {
+/// colour of its angle, and the arc turned so far with the angle's name and value; the
+/// fixed axes' reading's arc, beside the moving one's (`fixed`), on a smaller circle and
+/// dotted, as its frame n′, o′, a′ is.
+fn turn_in_progress(b: &mut Builder, turning: &super::animation::Turning, fixed: bool) {
+    let radius = if fixed {
+        FIXED_TURN_RADIUS
+    } else {
+        TURN_RADIUS
+    };
     let hex = [palette::PHI, palette::THETA, palette::PSI][turning.angle_index];
     let name = ["φ", "θ", "ψ"][turning.angle_index];
     let color = b.theme.hue(hex);
@@ -576,7 +592,13 @@ fn turn_in_progress(b: &mut Builder, turning: &super::animation::Turning, radius
         radius,
         angle: turning.angle,
     };
+    let drawn = b.scene.lines.len();
     b.labelled_turn(Element::Frame, turn, name, color, radius + 0.13);
+    if fixed {
+        for arc in &mut b.scene.lines[drawn..] {
+            arc.dash = Some(DASH * 0.4);
+        }
+    }
 }
 
 /// The radius of the arc a reading's turn in progress sweeps; the fixed axes' reading,

@@ -212,15 +212,21 @@ pub const BODY_AXIS_ALONG_SIGHT: f64 = 0.75;
 /// of sight): a wing seen edge-on is a line.
 pub const WINGS_OPEN: f64 = 0.3;
 
+/// How nearly a side view looks along the wings (|cos| of o with the line of sight): seen
+/// so, the fuselage, fin and tailplane show the pitch as a profile does.
+pub const SIDE_ON: f64 = 0.8;
+
 /// Whether the body `model`, carried by `r`, reads from `camera`: the aircraft with its nose
-/// across the line of sight and its wings open, the gripper with its approach across it and
-/// its fingers apart on screen (their sliding axis o not along it either).
+/// across the line of sight and its wings open, or seen side-on (its profile); the gripper
+/// with its approach across it and its fingers apart on screen (their sliding axis o not
+/// along it either).
 pub fn body_reads(model: BodyModel, r: DMat3, camera: &Camera) -> bool {
     let toward_eye = camera.toward_eye_from(DVec3::ZERO);
     let along = |axis: DVec3| axis.dot(toward_eye).abs();
     match model {
         BodyModel::Aircraft => {
-            along(r.x_axis) <= BODY_AXIS_ALONG_SIGHT && along(r.z_axis) >= WINGS_OPEN
+            along(r.x_axis) <= BODY_AXIS_ALONG_SIGHT
+                && (along(r.z_axis) >= WINGS_OPEN || along(r.y_axis) >= SIDE_ON)
         }
         BodyModel::Gripper => {
             along(r.z_axis) <= BODY_AXIS_ALONG_SIGHT && along(r.y_axis) <= BODY_AXIS_ALONG_SIGHT

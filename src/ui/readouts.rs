@@ -40,14 +40,24 @@ fn mono(text: impl Into<String>) -> RichText {
     RichText::new(whole_parts(&true_minus(&text.into()))).monospace()
 }
 
-/// `text` with every space made non-breaking but those after a ",", ":" or ";": a narrow
-/// panel breaks "q = (w 0.6533, x 0.0990, …)" after a part, never inside "w 0.6533" or
-/// "max |T − Rz(ψ)|".
+/// `text` with every space made non-breaking but those after a ",", ":" or ";" outside a
+/// function's parentheses: a narrow panel breaks "q = (w 0.6533, x 0.0990, …)" after a
+/// part, never inside "w 0.6533", "max |T − Rz(ψ)|", "Rot(Q, ψ)" or "atan2(R₂₁, R₁₁)".
 pub fn whole_parts(text: &str) -> String {
     let mut previous = ' ';
+    // For each open parenthesis, whether it opens a function's arguments (a name before it).
+    let mut open: Vec<bool> = Vec::new();
     text.chars()
         .map(|c| {
-            let breakable = c != ' ' || matches!(previous, ',' | ':' | ';');
+            let in_call = open.last() == Some(&true);
+            let breakable = c != ' ' || (matches!(previous, ',' | ':' | ';') && !in_call);
+            match c {
+                '(' => open.push(previous.is_alphanumeric()),
+                ')' => {
+                    open.pop();
+                }
+                _ => {}
+            }
             previous = c;
             if breakable { c } else { '\u{a0}' }
         })
@@ -268,6 +278,11 @@ mod tests {
         assert_eq!(
             whole_parts("ψ = 60.00°, max |T − R| = 1e−16"),
             format!("ψ{nb}={nb}60.00°, max{nb}|T{nb}−{nb}R|{nb}={nb}1e−16")
+        );
+        // A function's arguments stay together; a tuple's parts may part.
+        assert_eq!(
+            whole_parts("Rot(Q, ψ) A, atan2(R₂₁, R₁₁) = (1, 2)"),
+            format!("Rot(Q,{nb}ψ){nb}A, atan2(R₂₁,{nb}R₁₁){nb}={nb}(1, 2)")
         );
     }
 }

@@ -14,7 +14,7 @@ use wasm_bindgen::prelude::*;
 #[wasm_bindgen]
 pub async fn start(canvas_id: String) -> Result<(), JsValue> {
     let canvas = browser::canvas(&canvas_id)?;
-    let backends = graphics::backends().await?;
+    let backends = graphics::backends().await;
     let opened = eulerlab::link::state_of_query(&browser::query(), browser::clock_seed());
     let (mut state, note) = match opened {
         Ok(state) => (state, None),
@@ -38,7 +38,7 @@ pub async fn start(canvas_id: String) -> Result<(), JsValue> {
             Box::new(move |cc| Ok(Box::new(app::WebApp::new(cc, state)?))),
         )
         .await
-        .map_err(|e| JsValue::from_str(&graphics::start_failure(&e)))?;
+        .map_err(|e| JsValue::from_str(&graphics::start_failure(&e, backends)))?;
     std::mem::forget(runner);
     Ok(())
 }
