@@ -89,14 +89,11 @@ fn animation_moments(size: [u32; 2], scale: f32) -> Vec<(String, Params, Caption
     use eulerlab::render::view3d::animation_band;
     use eulerlab::scene::AnimationKind;
     let mut out = Vec::new();
-    for kind in [
-        AnimationKind::Construction,
-        AnimationKind::Intrinsic,
-        AnimationKind::Extrinsic,
-        AnimationKind::Readings,
-        AnimationKind::EulerTheorem,
-        AnimationKind::GimbalLock,
-    ] {
+    // Every animation of the rotation itself (interpolation and compose need more flags).
+    let kinds = AnimationKind::ALL
+        .into_iter()
+        .filter(|k| !matches!(k, AnimationKind::Interpolation | AnimationKind::Compose));
+    for kind in kinds {
         let mut o = FigureOptions {
             animate: Some(eulerlab::figure_format::animation_name(kind).into()),
             ..Default::default()

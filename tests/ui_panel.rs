@@ -11,12 +11,17 @@ use eulerlab::ui::{InputMode, PanelState, panel};
 
 /// Whether some widget shows text containing `text` (a label and its text run may both).
 fn harness() -> Harness<'static, PanelState> {
+    harness_of(eulerlab::scene::Params::default())
+}
+
+/// The panel opened on `params`.
+fn harness_of(params: eulerlab::scene::Params) -> Harness<'static, PanelState> {
     Harness::builder()
         .with_context_setup(eulerlab::render::fonts::install)
         .with_size(egui::vec2(520.0, 1400.0))
         .build_ui_state(
             |ui, state: &mut PanelState| panel(state, ui),
-            PanelState::default(),
+            PanelState::new(params),
         )
 }
 
@@ -81,13 +86,7 @@ fn an_exact_zero_difference_reads_0_not_0_0e0() {
     // At the identity T = I = Rz(0) exactly, and C Rz(θₖ) Cᵀ = X = I exactly.
     let identity =
         eulerlab::scene::Params::from_angles(eulerlab::scene::Construction::Zyz, [0.0; 3]);
-    let mut harness = Harness::builder()
-        .with_context_setup(eulerlab::render::fonts::install)
-        .with_size(egui::vec2(520.0, 1400.0))
-        .build_ui_state(
-            |ui, state: &mut PanelState| panel(state, ui),
-            PanelState::new(identity),
-        );
+    let mut harness = harness_of(identity);
     toggle_euler_theorem(&mut harness);
     assert!(shows(&harness, "max |T − Rz(ψ)| = 0"));
     assert!(shows(&harness, "max |C Rz(θₖ) Cᵀ − X| = 0"));
@@ -274,13 +273,7 @@ fn acos_against_atan2_shows_the_digits_that_make_the_point() {
         eulerlab::scene::Construction::Zyz,
         [0.0, 1e-6f64.to_radians(), 0.0],
     );
-    let mut harness = Harness::builder()
-        .with_context_setup(eulerlab::render::fonts::install)
-        .with_size(egui::vec2(520.0, 1400.0))
-        .build_ui_state(
-            |ui, state: &mut PanelState| panel(state, ui),
-            PanelState::new(tiny),
-        );
+    let mut harness = harness_of(tiny);
     toggle_euler_theorem(&mut harness);
     assert!(
         shows(&harness, "θₖ = 0.0000010000° by atan2"),
