@@ -63,6 +63,10 @@ pub struct Turning {
     pub from: glam::DVec3,
     pub angle: f64,
     pub angle_index: usize,
+    /// The cosine between the arrow the turn carries and its axis: 0 about a moving axis
+    /// (the frame's arrows are perpendicular), else that arrow's height along the fixed
+    /// axis, so its arc runs on the arrow's own circle of latitude.
+    pub lift: f64,
 }
 
 /// How far along each of three equal steps `t` is.
@@ -168,6 +172,7 @@ impl AnimationFrame {
                     from,
                     angle: params.angles[order[step]] * fractions[step],
                     angle_index: order[step],
+                    lift: across.dot(turning_axis),
                 });
                 // The frame's arrows are named n, o, a for x, y, z: the moving axis is named both ways.
                 let frame_name = ['n', 'o', 'a'][base_axis.index()];

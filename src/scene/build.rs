@@ -585,18 +585,25 @@ fn turn_in_progress(b: &mut Builder, turning: &super::animation::Turning, fixed:
         TURNING_ROD_WIDTH,
         None,
     );
+    // On the circle the turned arrow's tip runs round (scaled to `radius`), so the arc ends
+    // on the arrow: about a fixed axis the arrow need not be perpendicular to it.
+    let lift = turning.lift.clamp(-1.0, 1.0);
     let turn = Turn {
-        center: DVec3::ZERO,
+        center: turning.axis * lift * radius,
         axis: turning.axis,
         from: turning.from,
-        radius,
+        radius: radius * (1.0 - lift * lift).sqrt(),
         angle: turning.angle,
     };
-    let drawn = b.scene.lines.len();
-    b.labelled_turn(Element::Frame, turn, name, color, radius + 0.13);
+    let (lines, labels) = (b.scene.lines.len(), b.scene.labels.len());
+    b.labelled_turn(Element::Frame, turn, name, color, turn.radius + 0.13);
     if fixed {
-        for arc in &mut b.scene.lines[drawn..] {
+        // Told apart from the moving reading's arc beside it: dotted, and said in its label.
+        for arc in &mut b.scene.lines[lines..] {
             arc.dash = Some(DASH * 0.4);
+        }
+        for label in &mut b.scene.labels[labels..] {
+            label.text.push_str(" (fixed axes)");
         }
     }
 }

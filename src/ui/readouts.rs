@@ -41,8 +41,10 @@ fn mono(text: impl Into<String>) -> RichText {
 }
 
 /// `text` with every space made non-breaking but those after a ",", ":" or ";" outside a
-/// function's parentheses: a narrow panel breaks "q = (w 0.6533, x 0.0990, …)" after a
-/// part, never inside "w 0.6533", "max |T − Rz(ψ)|", "Rot(Q, ψ)" or "atan2(R₂₁, R₁₁)".
+/// function's parentheses, and those after a closing parenthesis outside any: a narrow
+/// panel breaks "q = (w 0.6533, x 0.0990, …)" after a part and "φ = atan2(R₂₁, R₁₁) =
+/// atan2(0.000, 0.866)" before an "=", never inside "w 0.6533", "max |T − Rz(ψ)|",
+/// "Rot(Q, ψ)" or "atan2(R₂₁, R₁₁)".
 pub fn whole_parts(text: &str) -> String {
     let mut previous = ' ';
     // For each open parenthesis, whether it opens a function's arguments (a name before it).
@@ -50,7 +52,9 @@ pub fn whole_parts(text: &str) -> String {
     text.chars()
         .map(|c| {
             let in_call = open.last() == Some(&true);
-            let breakable = c != ' ' || (matches!(previous, ',' | ':' | ';') && !in_call);
+            let after_part = matches!(previous, ',' | ':' | ';') && !in_call;
+            let after_call = previous == ')' && open.is_empty();
+            let breakable = c != ' ' || after_part || after_call;
             match c {
                 '(' => open.push(previous.is_alphanumeric()),
                 ')' => {
@@ -282,7 +286,7 @@ mod tests {
         // A function's arguments stay together; a tuple's parts may part.
         assert_eq!(
             whole_parts("Rot(Q, ψ) A, atan2(R₂₁, R₁₁) = (1, 2)"),
-            format!("Rot(Q,{nb}ψ){nb}A, atan2(R₂₁,{nb}R₁₁){nb}={nb}(1, 2)")
+            format!("Rot(Q,{nb}ψ) A, atan2(R₂₁,{nb}R₁₁) ={nb}(1, 2)")
         );
     }
 }
