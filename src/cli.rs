@@ -316,12 +316,9 @@ fn render_one(args: &RenderArgs) -> Result<(), Failure> {
         check_writable(path).map_err(Failure::input)?;
     }
     let size = [spec.width, spec.height];
-    let captions = crate::render::view3d::Captions::for_figure(
-        &spec.params,
-        spec.animation.as_ref(),
-        size,
-        spec.scale,
-    );
+    // The first figure's labels are set early only to have their glyphs ready, whatever the
+    // framing: an animation's caption band is worked out where its frames are drawn.
+    let captions = crate::render::view3d::Captions::OwnBand;
     let mut renderer = LazyRenderer::new(|| {
         FigureRenderer::headless_for(&spec.params, size, spec.scale, captions)
     });

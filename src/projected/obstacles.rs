@@ -1,7 +1,7 @@
 //! What a label must keep off: the boxes of the arrowheads and markers, which a label may
 //! never cover, the figure's strokes (the equator among them) and the body's faces, which it
-//! may cross only where no spot is free, and the faint grid lines, which it had better not sit on (they are
-//! everywhere on the sphere, and the halo lifts a label off them).
+//! may cross only where no spot is free, and the faint grid lines, which it had better not
+//! sit on (they are everywhere on the sphere, and the halo lifts a label off them).
 
 use super::rect::Rect;
 use crate::scene::camera::pixel_of;

@@ -210,8 +210,8 @@ fn body_color(theme: &Theme) -> Rgba {
     [c[0], c[1], c[2], 1.0]
 }
 
-/// The body's outline: a dark slate (a light one on the dark background), half opaque, so
-/// the edge reads without drawing the body as a wireframe.
+/// The body's outline: the ink's tone (light on the dark background), a little see-through,
+/// yet opaque enough to cover the steps of faces drawn with one sample a pixel.
 pub fn outline_color(theme: &Theme) -> Rgba {
     let c = theme.ink;
     [c[0], c[1], c[2], 0.8]

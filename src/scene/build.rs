@@ -71,15 +71,15 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
         frame_shown: params.show.contains(Element::Frame),
         grid_step_deg,
     };
-    let animated = params.animation.map(|a| a.evaluate(params));
-    // Both readings at once: the extrinsic one, drawn beside the intrinsic `animated`.
-    let fixed_reading = params
-        .animation
-        .filter(|a| a.kind == AnimationKind::Readings)
-        .map(|a| {
-            let [_, fixed] = super::animation::readings(params, a.t);
-            fixed
-        });
+    // The moment of the animation; with both readings at once, the extrinsic one too, drawn
+    // beside the intrinsic `animated`.
+    let (animated, fixed_reading) = match params.animation {
+        Some(a) if a.kind == AnimationKind::Readings => {
+            let [moving, fixed] = super::animation::readings(params, a.t);
+            (Some(moving), Some(fixed))
+        }
+        moment => (moment.map(|a| a.evaluate(params)), None),
+    };
     let show = shown_while_animating(params);
     // The frame and Q as they are now (mid-animation, or the rotation itself).
     let r = animated.as_ref().map_or(params.rotation, |a| a.rotation);
@@ -258,10 +258,7 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
         .compose
         .filter(|order| crate::math::max_abs_difference(&order.ba(), &params.rotation) <= 1e-9);
     if let Some(order) = &compared {
-        let ab = order.ab();
-        for (name, column) in [("n′", ab.x_axis), ("o′", ab.y_axis), ("a′", ab.z_axis)] {
-            b.name_point(name, column * FRAME_LENGTH);
-        }
+        name_primed_points(&mut b, &order.ab());
         if show.contains(Element::Frame) {
             ghost_frame(&mut b, &order.ab());
             // Its labels whole and in the text tone of their hue, even where the sphere hides
@@ -379,9 +376,7 @@ impl AxisLabels {
         }
         labels
     }
-}
 
-impl AxisLabels {
     /// Where the other reading's frame `primed` has an axis on the frame `r`'s (n′ on n: at
     /// the start, at the end, and on the axis a step turns both about), that axis is drawn
     /// once and its label names both: "n = n′", "a = a′ = z".
@@ -421,6 +416,12 @@ fn reading_ghost(b: &mut Builder, primed: &glam::DMat3, r: glam::DMat3) {
         (primed.z_axis, r.z_axis),
     ]
     .map(|(p, own)| !super::view_choice::same_direction(p, own));
+    name_primed_points(b, primed);
+    ghost_frame_axes(b, primed, apart);
+}
+
+/// The tips of a primed frame's arrows, named n′, o′, a′ for the annotations.
+fn name_primed_points(b: &mut Builder, primed: &glam::DMat3) {
     for (name, column) in [
         ("n′", primed.x_axis),
         ("o′", primed.y_axis),
@@ -428,7 +429,6 @@ fn reading_ghost(b: &mut Builder, primed: &glam::DMat3, r: glam::DMat3) {
     ] {
         b.name_point(name, column * FRAME_LENGTH);
     }
-    ghost_frame_axes(b, primed, apart);
 }
 
 /// During an animation some elements would tell another story: the composition readings

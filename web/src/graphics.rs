@@ -18,12 +18,8 @@ async fn webgpu_adapter() -> bool {
     let asked = js_sys::Reflect::get(&window, &"eulerlabAdapter".into())
         .ok()
         .and_then(|p| p.dyn_into::<js_sys::Promise>().ok());
-    let promise = match asked {
-        Some(promise) => promise,
-        None => match request_adapter(&window) {
-            Some(promise) => promise,
-            None => return false,
-        },
+    let Some(promise) = asked.or_else(|| request_adapter(&window)) else {
+        return false;
     };
     wasm_bindgen_futures::JsFuture::from(promise)
         .await
@@ -46,7 +42,7 @@ fn request_adapter(window: &web_sys::Window) -> Option<js_sys::Promise> {
 
 /// Whether a canvas gives a WebGL2 context: asked only once a start on WebGL2 has failed (a
 /// context made only to ask took a tenth of a second of the first frame), to say why.
-pub fn webgl2() -> bool {
+fn webgl2() -> bool {
     web_sys::window()
         .and_then(|w| w.document())
         .and_then(|d| d.create_element("canvas").ok())
