@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # The web page against the native window, in one run on one machine:
 # - the first frame: from navigation to the first frame that shows the 3D view, in headless
-#   Chromium on software WebGL2 (5 loads), against `eulerlab view --exit-after-frames 1` on
-#   GL under Xvfb, from the process's start to its exit after its first frame (5 runs);
+#   Chromium on software WebGL2, drawn by SwiftShader (as in CI) and by ANGLE on llvmpipe
+#   (the window's driver), for a first visit in a browser just started (3), a new visit in a
+#   running browser (5) and a return visit with V8's code cached (5), against
+#   `eulerlab view --exit-after-frames 1` on GL under Xvfb, from the process's start to its
+#   exit after its first frame (5 runs);
 # - a dragged frame: the page's frames while the mouse drags the camera for 200 moves,
 #   against the window's frame while θ drags (`cargo bench --bench frame`, on GL).
 # Medians; the ratios are what to compare, absolute times drift on shared machines.
@@ -32,12 +35,17 @@ python3 - "$frame" "${native[*]}" "${xvfb[*]}" <<'PY'
 import json, statistics, sys
 page = json.load(open("target/tmp/web-bench/page.json"))
 frame_line, native, xvfb = sys.argv[1], [int(v) for v in sys.argv[2].split()], [int(v) for v in sys.argv[3].split()]
-page_first = statistics.median(page["first_frame_ms"])
 native_first = statistics.median(native) - statistics.median(xvfb)
+print(f"window on GL: first frame {native_first:.0f} ms after its start (runs {native} ms, less xvfb-run's {statistics.median(xvfb):.0f} ms)")
+for route in ("swiftshader", "llvmpipe"):
+    r = page[route]
+    for visit, what in (("first_visit_ms", "first visit, browser just started"),
+                        ("new_visit_ms", "new visit, browser running"),
+                        ("return_visit_ms", "return visit, code cached")):
+        ms = statistics.median(r[visit])
+        print(f"page on {route} ({r['backend']}), {what}: first frame {ms:.0f} ms "
+              f"(loads {r[visit]}): {ms / native_first:.2f}x the window's (goal <= 2x)")
 page_drag = page["drag_seconds"] * 1000 / max(page["drag_frames"], 1)
 native_drag = float(frame_line.split("ms/frame")[0].split()[-1])
-print(f"page on {page['backend']}: first frame {page_first:.0f} ms after navigation (loads: {page['first_frame_ms']})")
-print(f"window on GL: first frame {native_first:.0f} ms after its start (runs {native} ms, less xvfb-run's {statistics.median(xvfb):.0f} ms)")
-print(f"first frame: the page takes {page_first / native_first:.2f}x the window's time (goal <= 2x)")
-print(f"dragged frame: the page {page_drag:.1f} ms ({page['drag_frames']} frames in {page['drag_seconds']:.2f} s), the window {native_drag:.1f} ms: {page_drag / native_drag:.2f}x")
+print(f"dragged frame: the page on swiftshader {page_drag:.1f} ms ({page['drag_frames']} frames in {page['drag_seconds']:.2f} s), the window {native_drag:.1f} ms: {page_drag / native_drag:.2f}x")
 PY

@@ -1,7 +1,8 @@
 //! No text of a figure is crossed by a stroke: every figure of the lecture's scene file, every
 //! lesson step's still figure, the gimbal and interpolation figures, the two bodies, two with
-//! the legend and practice's ghost frame, and the captions of moments of every animation (in
-//! the band its run keeps), at 400×300, 800×600 and 1600×1200, are rendered without their
+//! the legend and practice's ghost frame, the captions of moments of every animation (in
+//! the band its run keeps), and the window's view (its lesson steps, θ dragged through
+//! gimbal lock, every animation played, in the band the window keeps), at 400×300, 800×600 and 1600×1200, are rendered without their
 //! texts, and inside the box of each text (the annotations' `labels`) that picture holds no
 //! pixel of any stroke, arrowhead, marker or body face: only the sphere and its faint grid
 //! may lie there (the equator counts as a stroke). Every box lies inside the picture, and
@@ -18,7 +19,7 @@ use eulerlab::projected::placement::place_texts;
 use eulerlab::render::FigureRenderer;
 use eulerlab::render::view3d::{Captions, scene_for};
 use eulerlab::scene::palette::{contrast_ratio, over_srgb, srgb8};
-use eulerlab::scene::{Element, Params, Rgba, Scene};
+use eulerlab::scene::{Element, HALO_OPACITY, Params, Rgba, Scene};
 
 /// A pixel differs from the background picture by more than this in some channel: ink.
 const INK: u8 = 40;
@@ -122,6 +123,75 @@ fn animation_moments(size: [u32; 2], scale: f32) -> Vec<(String, Params, Caption
     out
 }
 
+/// The window's view (and the page's) as it changes under the hand, its captions in the
+/// band it keeps (`CaptionBand`): each lesson step opened, θ dragged through gimbal lock,
+/// and every animation played to its end (of its moving moments only the captions are
+/// checked).
+fn window_views(size: [u32; 2], scale: f32) -> Vec<(String, Params, Scene, bool)> {
+    use eulerlab::figure_format::AnimationSpec;
+    use eulerlab::render::caption_band::CaptionBand;
+    use eulerlab::scene::{AnimationKind, build_raster_scene};
+    let view = |band: &mut CaptionBand, params: &Params| {
+        let mut scene = build_raster_scene(params, f64::from(size[0]), f64::from(size[1]));
+        band.fit(params, &mut scene, size, scale);
+        scene
+    };
+    let mut out = Vec::new();
+    let lesson = Lesson::built_in();
+    for (i, step) in lesson.steps.iter().enumerate() {
+        let params = step.params(Params::default(), &Params::default());
+        let scene = view(&mut CaptionBand::default(), &params);
+        out.push((
+            format!("window, lesson step {}", i + 1),
+            params,
+            scene,
+            true,
+        ));
+    }
+    let mut band = CaptionBand::default();
+    for theta in [20.0, 5.0, 0.0, -5.0] {
+        let params = Params::from_angles(
+            eulerlab::scene::Construction::Zyz,
+            [30.0_f64, theta, 60.0].map(f64::to_radians),
+        );
+        let scene = view(&mut band, &params);
+        out.push((
+            format!("window, θ dragged to {theta}°"),
+            params,
+            scene,
+            true,
+        ));
+    }
+    let kinds = AnimationKind::ALL
+        .into_iter()
+        .filter(|k| !matches!(k, AnimationKind::Interpolation | AnimationKind::Compose));
+    for kind in kinds {
+        let animation = AnimationSpec {
+            kind,
+            frames: 60,
+            fps: 20,
+        };
+        let mut band = CaptionBand::default();
+        let still = Params::default();
+        for index in [0, 6, 25, 40, 52, 59] {
+            let params = Params {
+                animation: animation.moment(index),
+                ..still
+            };
+            let scene = view(&mut band, &params);
+            let name = eulerlab::figure_format::animation_name(kind);
+            let ended = params.animation.is_none();
+            out.push((
+                format!("window, {name} played, frame {index}"),
+                params,
+                scene,
+                ended,
+            ));
+        }
+    }
+    out
+}
+
 /// `scene` with only what may lie under a text: the sphere and its faint grid.
 fn background_of(scene: &Scene) -> Scene {
     let mut bare = scene.clone();
@@ -158,10 +228,6 @@ fn text_looks(scene: &Scene, size: [u32; 2], scale: f32) -> Vec<([u8; 3], f32)> 
         .collect()
 }
 
-/// The halo's opacity under a text of opacity `alpha` (the PNG's 0.9, the vector
-/// formats' 0.85: the lesser).
-const HALO_OPACITY: f32 = 0.85;
-
 struct Room {
     figure: String,
     text: String,
@@ -179,15 +245,20 @@ fn no_text_is_crossed_by_a_stroke_at_three_sizes() {
     let mut checked = 0;
     let mut least_contrast = (f64::INFINITY, String::new());
     for (size, scale) in [([400, 300], 1.0), ([800, 600], 1.0), ([1600, 1200], 1.0)] {
-        let stills = figures()
-            .into_iter()
-            .map(|(name, params)| (name, params, Captions::OwnBand, true));
+        let stills = figures().into_iter().map(|(name, params)| {
+            let scene = scene_for(&params, size, scale, Captions::OwnBand);
+            (name, params, scene, true)
+        });
         let moments = animation_moments(size, scale)
             .into_iter()
-            .map(|(name, params, captions)| (name, params, captions, false));
-        for (name, params, captions, every_text) in stills.chain(moments) {
+            .map(|(name, params, captions)| {
+                let scene = scene_for(&params, size, scale, captions);
+                (name, params, scene, false)
+            });
+        for (name, params, scene, every_text) in
+            stills.chain(moments).chain(window_views(size, scale))
+        {
             let figure = format!("{name} {}×{}", size[0], size[1]);
-            let scene = scene_for(&params, size, scale, captions);
             let bare = renderer
                 .render_scene(scene.clone(), size, scale, samples, false)
                 .unwrap()

@@ -12,11 +12,15 @@
 //! frames (the panel redrawn for a hover, say) only blit it. On a software rasteriser the
 //! adapter's samples are 1 too, so the quick frame already is the still one and is kept.
 //!
+//! Its captions have a band of their own at the top of the view (`CaptionBand`), steady
+//! as the angles and the camera move.
+//!
 //! For a screen reader the view is an image in egui's AccessKit tree, named by the figure's
 //! title and described in the figures' own words (`scene::describe`), described again only
 //! when what it shows changes (not as the camera orbits).
 
 use crate::render::blit::{Blit, BlitSource};
+use crate::render::caption_band::CaptionBand;
 use crate::render::draw_data::ViewRect;
 use crate::render::labels::paint_labels;
 use crate::render::offscreen::texture;
@@ -57,7 +61,11 @@ struct Picture {
 
 pub struct ViewPane {
     moving: Renderer,
-    still: Renderer,
+    /// The still frame's renderer, at the adapter's samples; none at one sample, where the
+    /// quick frame's renderer draws the still frame too (its pipelines are not made twice:
+    /// on WebGL each is a program the browser compiles before the first frame).
+    still: Option<Renderer>,
+    still_samples: u32,
     blit: Blit,
     picture: Option<Picture>,
     request: Option<ViewRequest>,
@@ -76,6 +84,8 @@ pub struct ViewPane {
     blit_whole: bool,
     /// How many picture textures it has made (a new one for each new size).
     pictures_made: u64,
+    /// The top of the view kept for the captions.
+    caption_band: CaptionBand,
 }
 
 fn attachment(
@@ -106,7 +116,8 @@ impl ViewPane {
         let plain_view = (!format.is_srgb() && gpu.can_reinterpret_srgb()).then_some(PLAIN_FORMAT);
         ViewPane {
             moving: Renderer::new(device, 1, COLOR_FORMAT),
-            still: Renderer::new(device, still_samples, COLOR_FORMAT),
+            still: (still_samples > 1).then(|| Renderer::new(device, still_samples, COLOR_FORMAT)),
+            still_samples,
             blit: Blit::new(device, format, plain_view.is_some()),
             plain_view,
             srgb_frame: format.is_srgb(),
@@ -117,6 +128,7 @@ impl ViewPane {
             passes_drawn: 0,
             blit_whole: false,
             pictures_made: 0,
+            caption_band: CaptionBand::default(),
         }
     }
 
@@ -142,7 +154,9 @@ impl ViewPane {
             // Moving: a quick frame now, and one more to refine it.
             ui.ctx().request_repaint();
         }
-        let scene = build_raster_scene(params, f64::from(rect_px[2]), f64::from(rect_px[3]));
+        let mut scene = build_raster_scene(params, f64::from(rect_px[2]), f64::from(rect_px[3]));
+        self.caption_band
+            .fit(params, &mut scene, [rect_px[2], rect_px[3]], ppp);
         paint_labels(ui.painter(), &scene, rect);
         let told = Params {
             camera: Default::default(),
@@ -230,7 +244,7 @@ impl ViewPane {
         if w == 0 || h == 0 {
             return None;
         }
-        let samples = self.still.sample_count;
+        let samples = self.still_samples;
         if self.picture.as_ref().is_none_or(|c| c.size != [w, h]) {
             let picture = texture(
                 device,
@@ -283,16 +297,17 @@ impl ViewPane {
                 ..request.clone()
             });
         } else if picture.holds.as_ref() != Some(request) {
-            self.still.prepare(device, queue, &request.scene, whole);
+            let still = self.still.as_mut().unwrap_or(&mut self.moving);
+            still.prepare(device, queue, &request.scene, whole);
             let (color, resolve, depth) = match &picture.multisampled {
                 Some((color, depth)) => (color, Some(&picture.view), depth),
                 None => (&picture.view, None, &picture.depth),
             };
             let mut pass = clearing_pass(encoder, color, resolve, Some(depth), background);
-            self.still.draw(&mut pass);
+            still.draw(&mut pass);
             drop(pass);
             self.passes_drawn += 1;
-            picture.painted = self.still.painted();
+            picture.painted = still.painted();
             picture.holds = Some(request.clone());
         }
         Some(DrawnPicture {

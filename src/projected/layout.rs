@@ -124,7 +124,7 @@ pub fn make_room_for_captions(scene: &mut Scene, pixels: [u32; 2], scale: f32) {
 }
 
 /// A label's room below its anchor, in points, when working out what a figure leaves free.
-const LABEL_ROOM: f64 = 22.0;
+pub const LABEL_ROOM: f64 = 22.0;
 
 /// The fraction of a picture `size` points large that lies below everything `scene` draws
 /// (its labels given a line's room below their anchors).

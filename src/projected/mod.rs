@@ -401,7 +401,12 @@ fn texts(p: &Projector, ppp: f64) -> (Vec<Text>, Vec<Shape>) {
             baseline: placed.rect.center()[1] + metrics.baseline_below_middle(size),
             size,
             color,
-            halo: [halo[0], halo[1], halo[2], 0.85 * alpha],
+            halo: [
+                halo[0],
+                halo[1],
+                halo[2],
+                crate::scene::HALO_OPACITY * alpha,
+            ],
             halo_width: 2.0 * layout::HALO_REACH * ppp,
         });
     }

@@ -136,6 +136,20 @@ impl Obstacles {
         length_in(&self.segments, rect)
     }
 
+    /// The length of stroke whose ink runs through `inner`, and through `outer` (which holds
+    /// `inner`), in one pass: a segment beside `outer` is passed over once.
+    pub fn stroke_lengths_in(&self, inner: &Rect, outer: &Rect) -> [f64; 2] {
+        let mut lengths = [0.0, 0.0];
+        for segment in self.segments.iter().filter(|s| s.may_reach(outer)) {
+            let in_outer = clipped_length(&segment.ends, &outer.expand(segment.reach));
+            if in_outer > 0.0 && segment.may_reach(inner) {
+                lengths[0] += clipped_length(&segment.ends, &inner.expand(segment.reach));
+            }
+            lengths[1] += in_outer;
+        }
+        lengths
+    }
+
     /// The length of faint grid line whose ink runs through `rect`.
     pub fn faint_length_in(&self, rect: &Rect) -> f64 {
         length_in(&self.faint, rect)
@@ -155,8 +169,21 @@ fn near(segments: &[Segment], region: &Rect) -> Vec<Segment> {
 fn length_in(segments: &[Segment], rect: &Rect) -> f64 {
     segments
         .iter()
+        .filter(|segment| segment.may_reach(rect))
         .map(|segment| clipped_length(&segment.ends, &rect.expand(segment.reach)))
         .sum()
+}
+
+impl Segment {
+    /// Whether its ink's box meets `rect` (a quick test before clipping: most segments
+    /// near a label lie wholly beside each spot tried for it).
+    fn may_reach(&self, rect: &Rect) -> bool {
+        let [a, b] = self.ends;
+        (0..2).all(|axis| {
+            a[axis].min(b[axis]) - self.reach <= rect.max[axis]
+                && a[axis].max(b[axis]) + self.reach >= rect.min[axis]
+        })
+    }
 }
 
 /// The length of `segment` inside `rect` (Liang–Barsky clipping).
@@ -200,6 +227,39 @@ mod tests {
         assert!((diagonal - 200f64.sqrt()).abs() < 1e-9);
         // A diagonal that passes by a corner, inside neither slab where the other is.
         assert_eq!(clipped_length(&[[-5.0, 4.0], [4.0, -5.0]], &rect), 0.0);
+    }
+
+    /// The quick box test and the one pass over two boxes give what clipping every
+    /// segment against each box gives, for boxes all over the lecture's figure.
+    #[test]
+    fn the_quick_tests_change_no_length() {
+        let scene = crate::scene::build_scene(&crate::scene::Params::default(), 4.0 / 3.0);
+        let frame = Frame2d {
+            origin: [0.0, 0.0],
+            size: [800.0, 600.0],
+            units_per_point: 1.0,
+        };
+        let obstacles = Obstacles::of(&scene, frame);
+        let clipped_all = |rect: &Rect| -> f64 {
+            obstacles
+                .segments
+                .iter()
+                .map(|s| clipped_length(&s.ends, &rect.expand(s.reach)))
+                .sum()
+        };
+        let mut crossed = 0;
+        for (x, y) in
+            (0..40).flat_map(|i| (0..30).map(move |j| (20.0 * f64::from(i), 20.0 * f64::from(j))))
+        {
+            let inner = Rect::from_min_size([x, y], [37.0, 14.0]);
+            let outer = inner.expand(3.0);
+            let [a, b] = obstacles.stroke_lengths_in(&inner, &outer);
+            assert_eq!(a, clipped_all(&inner), "{inner:?}");
+            assert_eq!(b, clipped_all(&outer), "{outer:?}");
+            assert_eq!(obstacles.stroke_length_in(&inner), a);
+            crossed += usize::from(a > 0.0);
+        }
+        assert!(crossed > 100, "{crossed} boxes crossed by strokes");
     }
 
     #[test]

@@ -264,8 +264,10 @@ fn best_spot(
         let on_text = placed.iter().any(|p| p.expand(gap).intersects(&rect))
             || leader.is_some_and(|l| placed.iter().any(|p| crosses(&l, p)));
         let forbidden = near.boxes_covered(&halo) + usize::from(outside) + usize::from(on_text);
-        let stroke = near.stroke_length_in(&halo) / unit;
-        let close = near.stroke_length_in(&halo.expand(CLEARANCE * unit)) / unit - stroke;
+        let [stroke, near_halo] = near
+            .stroke_lengths_in(&halo, &halo.expand(CLEARANCE * unit))
+            .map(|length| length / unit);
+        let close = near_halo - stroke;
         let faint = near.faint_length_in(&halo) / unit;
         let cost = base
             + FORBIDDEN * forbidden as f64

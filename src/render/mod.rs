@@ -2,6 +2,7 @@
 //! the headless PNG and the test images alike. It knows no command line and no panel.
 
 pub mod blit;
+pub mod caption_band;
 pub mod draw_data;
 pub mod draw_order;
 pub mod egui_painter;

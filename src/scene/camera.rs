@@ -123,14 +123,19 @@ impl Camera {
     /// viewport's height (for a sphere seen straight on: the figure's is a few per cent off
     /// the axis, which changes it by less than a thousandth).
     pub fn sphere_radius_on_screen(&self, aspect: f64) -> f64 {
+        self.ball_radius_on_screen(1.0, aspect)
+    }
+
+    /// The same for a ball of `radius` about the origin.
+    pub fn ball_radius_on_screen(&self, radius: f64, aspect: f64) -> f64 {
         match self.projection {
             Projection::Perspective { fov_deg } => {
-                let distance = self.eye().length().max(1.0 + 1e-9);
-                let half_angle = (1.0 / distance).asin();
+                let distance = self.eye().length().max(radius + 1e-9);
+                let half_angle = (radius / distance).asin();
                 half_angle.tan() / Camera::half_height_tangent(fov_deg, aspect)
             }
             Projection::Orthographic { fov_deg } => {
-                1.0 / (self.distance * Camera::half_height_tangent(fov_deg, aspect))
+                radius / (self.distance * Camera::half_height_tangent(fov_deg, aspect))
             }
         }
     }

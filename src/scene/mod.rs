@@ -98,6 +98,12 @@ pub const EULER_TURN: &str = "θₖ";
 /// The most a label whose point the sphere hides is dimmed: to this opacity, where its text
 /// keeps `palette::TEXT_CONTRAST` against the background that way.
 pub const HIDDEN_LABEL_ALPHA: f32 = 0.4;
+/// How far from the origin anything a figure draws reaches, in units of the sphere's
+/// radius: the Euler axis's tip (the longest arrow), its label beyond it aside.
+pub const FIGURE_REACH: f64 = builder::EULER_AXIS_LENGTH;
+/// The halo's opacity under a label of opacity 1, the least any format draws it with (the
+/// PNG's and the window's 0.9, the vector formats' 0.85).
+pub const HALO_OPACITY: f32 = 0.85;
 
 /// Everything a frame draws, in world space, for one aspect ratio.
 #[derive(Clone, Debug, PartialEq)]
@@ -140,16 +146,20 @@ impl Scene {
         if above + below == 0.0 {
             return;
         }
-        let s = 1.0 - above - below;
-        // Clip x and y shrink by s; y then moves by (below − above) (in units of w), so the
-        // view's top edge comes down to 1 − 2·above and its bottom edge up to −1 + 2·below.
-        let shrink = DMat4::from_cols(
+        // The view's top edge comes down to 1 − 2·above and its bottom edge up to −1 + 2·below.
+        self.scale_and_shift(1.0 - above - below, below - above);
+    }
+
+    /// Scales the picture by `s` about its centre, then moves it up by `t` (in units of
+    /// half its height): a point at clip y goes to s·y + t, at clip x to s·x.
+    pub fn scale_and_shift(&mut self, s: f64, t: f64) {
+        let change = DMat4::from_cols(
             glam::DVec4::new(s, 0.0, 0.0, 0.0),
             glam::DVec4::new(0.0, s, 0.0, 0.0),
             glam::DVec4::new(0.0, 0.0, 1.0, 0.0),
-            glam::DVec4::new(0.0, below - above, 0.0, 1.0),
+            glam::DVec4::new(0.0, t, 0.0, 1.0),
         );
-        self.clip_from_world = shrink * self.clip_from_world;
+        self.clip_from_world = change * self.clip_from_world;
     }
 
     /// Whether the view is orthographic (clip w the same everywhere).
@@ -169,8 +179,9 @@ impl Scene {
     }
 
     /// The opacity `label` is drawn with: whole where its point is seen; where the sphere
-    /// hides it, dimmed (to say so) only as far as its text keeps WCAG AA's contrast
-    /// (`palette::TEXT_CONTRAST`) against the background.
+    /// hides it, dimmed (to say so) only as far as its text keeps its contrast:
+    /// `palette::TEXT_CONTRAST` against the background, and WCAG AA's 4.5:1 where the
+    /// faint grid lies under it, seen through its halo (which is dimmed with the text).
     pub fn label_alpha(&self, label: &Label) -> f32 {
         if label.visible {
             return 1.0;
@@ -180,9 +191,20 @@ impl Scene {
             [r, g, b]
         };
         let (ink, background) = (rgb(label.color), rgb(self.halo_color()));
+        // The grid's own tone: no faint line under a halo is further from the background.
+        let grid = self
+            .lines
+            .iter()
+            .find(|l| l.element == Element::Grid && l.width <= 1.0)
+            .map(|l| rgb(l.color));
         let readable = |alpha: f32| {
             let shown = palette::over_srgb(ink, alpha, background);
             palette::contrast_ratio(shown, background) >= palette::TEXT_CONTRAST
+                && grid.is_none_or(|grid| {
+                    let ground = palette::over_srgb(background, HALO_OPACITY * alpha, grid);
+                    let shown = palette::over_srgb(ink, alpha, ground);
+                    palette::contrast_ratio(shown, ground) >= palette::WCAG_AA_TEXT
+                })
         };
         (0..=30)
             .map(|step| HIDDEN_LABEL_ALPHA + (1.0 - HIDDEN_LABEL_ALPHA) * step as f32 / 30.0)

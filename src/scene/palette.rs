@@ -72,6 +72,9 @@ pub fn over_srgb(top: [u8; 3], alpha: f32, under: [u8; 3]) -> [u8; 3] {
 /// under 24 px, with a margin for the blending's rounding.
 pub const TEXT_CONTRAST: f64 = 4.8;
 
+/// WCAG AA's least contrast for text: what every text keeps against whatever lies under it.
+pub const WCAG_AA_TEXT: f64 = 4.5;
+
 /// The contrast a text tone takes against the background, above `TEXT_CONTRAST` so that the
 /// sphere's shading under a label's halo leaves it readable.
 pub const TONE_CONTRAST: f64 = 5.0;

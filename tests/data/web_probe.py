@@ -226,40 +226,81 @@ def probe(site, out):
     return report
 
 
+# How the browser draws: the software WebGL2 CI's tests use (SwiftShader, Chromium's own),
+# and WebGL2 through ANGLE on Mesa's llvmpipe, the driver the native window draws with on
+# this machine (what a browser allowed to use the system's GL driver does).
+ROUTES = {
+    "swiftshader": [],
+    "llvmpipe": ["--use-gl=angle", "--use-angle=gl-egl", "--ignore-gpu-blocklist"],
+}
+
+# How long a page is kept open before the next visit, for V8 to keep its optimised code:
+# it caches a module's code two seconds after compiling it (`--wasm-caching-timeout-ms`).
+DWELL = 4.0
+
+
+def visit(driver, base, dwell=0.0):
+    """One visit from a blank page; its first frame (ms after navigation)."""
+    driver.get("about:blank")
+    seen, _ = open_page(driver, base)
+    time.sleep(dwell)
+    return round(seen["first_frame_ms"], 1), seen["backend"]
+
+
 def bench(site, out, runs):
-    """Navigation to the first frame showing the view, and a dragged frame's time."""
+    """Navigation to the first frame showing the view, on each route, for three visits: the
+    first in a browser just started, a new one in a browser already running (the page left
+    at once, before V8 caches its code), and a return (each page kept open DWELL seconds);
+    then a dragged frame's time, on SwiftShader."""
     downloads = tempfile.mkdtemp(prefix="eulerlab-downloads-")
     server = serve(site)
     base = f"http://127.0.0.1:{server.server_address[1]}/"
-    first = []
-    driver = browser(downloads)
+    report = {}
     try:
-        for _ in range(runs):
-            driver.get("about:blank")
-            seen, _ = open_page(driver, base)
-            first.append(seen["first_frame_ms"])
-        # The camera dragged across the view for 200 moves, as fast as the page takes them.
-        ActionChains(driver).move_to_element_with_offset(canvas(driver), 300, 0).click().perform()
-        frames_after(driver, 3)
-        before = state(driver)["frames"]
-        started = time.time()
-        actions = ActionBuilder(driver, duration=0)
-        pointer = actions.pointer_action
-        pointer.move_to_location(900, 400)
-        pointer.pointer_down()
-        for i in range(200):
-            pointer.move_to_location(900 + (i % 40) * 4 - 80, 400)
-            pointer.pause(0.005)
-        pointer.pointer_up()
-        actions.perform()
-        elapsed = time.time() - started
-        frames = state(driver)["frames"] - before
-        backend = state(driver)["backend"]
+        for route, flags in ROUTES.items():
+            first, new, back = [], [], []
+            for _ in range(3):
+                driver = browser(downloads, flags)
+                try:
+                    first.append(visit(driver, base)[0])
+                finally:
+                    driver.quit()
+            driver = browser(downloads, flags)
+            try:
+                visit(driver, base)
+                new = [visit(driver, base)[0] for _ in range(runs)]
+                visit(driver, base, DWELL)
+                back = [visit(driver, base, DWELL)[0] for _ in range(runs)]
+                backend = visit(driver, base)[1]
+            finally:
+                driver.quit()
+            report[route] = {"first_visit_ms": first, "new_visit_ms": new,
+                             "return_visit_ms": back, "backend": backend}
+        driver = browser(downloads)
+        try:
+            visit(driver, base)
+            # The camera dragged across the view for 200 moves, as fast as the page takes them.
+            ActionChains(driver).move_to_element_with_offset(canvas(driver), 300, 0).click().perform()
+            frames_after(driver, 3)
+            before = state(driver)["frames"]
+            started = time.time()
+            actions = ActionBuilder(driver, duration=0)
+            pointer = actions.pointer_action
+            pointer.move_to_location(900, 400)
+            pointer.pointer_down()
+            for i in range(200):
+                pointer.move_to_location(900 + (i % 40) * 4 - 80, 400)
+                pointer.pause(0.005)
+            pointer.pointer_up()
+            actions.perform()
+            elapsed = time.time() - started
+            report["drag_frames"] = state(driver)["frames"] - before
+            report["drag_seconds"] = elapsed
+        finally:
+            driver.quit()
     finally:
-        driver.quit()
         server.shutdown()
-    return {"first_frame_ms": first, "drag_frames": frames, "drag_seconds": elapsed,
-            "backend": backend}
+    return report
 
 
 if __name__ == "__main__":

@@ -10,7 +10,8 @@ use eulerlab::app::view_pane::ViewPane;
 use eulerlab::export::ExportError;
 use eulerlab::export::figure::RendererSource;
 use eulerlab::figure_format::OutputFormat;
-use eulerlab::render::{FigureRenderer, GpuContext};
+use eulerlab::render::offscreen::texture;
+use eulerlab::render::{COLOR_FORMAT, FigureRenderer, GpuContext};
 use eulerlab::ui::PanelState;
 use eulerlab::ui::page::download_name;
 use std::cell::RefCell;
@@ -73,8 +74,10 @@ pub struct WebApp {
     last_time: Option<f64>,
     gpu: GpuContext,
     render_state: egui_wgpu::RenderState,
-    /// The view's picture as egui knows it, and which of the pane's textures it is.
-    picture: Option<(egui::TextureId, u64)>,
+    /// The view's picture as egui knows it, and which of the pane's textures it is (0: none
+    /// yet, the id held by a blank texture, so that the first frame's egui pass can show the
+    /// picture its 3D pass then draws).
+    picture: (egui::TextureId, u64),
     figures: PageFigures,
     /// Whether the page asked the browser for full screen.
     fullscreen: bool,
@@ -92,6 +95,7 @@ impl WebApp {
         cc: &eframe::CreationContext<'_>,
         state: PanelState,
     ) -> Result<WebApp, Box<dyn std::error::Error + Send + Sync>> {
+        browser::mark("eulerlab: graphics started");
         let render_state = cc
             .wgpu_render_state
             .clone()
@@ -100,6 +104,20 @@ impl WebApp {
         CONTEXT.with(|c| *c.borrow_mut() = Some(cc.egui_ctx.clone()));
         let gpu = gpu_of(&render_state);
         let pane = ViewPane::new(&gpu, render_state.target_format, gpu.default_sample_count());
+        let blank = texture(
+            &gpu.device,
+            "no view picture yet",
+            [1, 1],
+            1,
+            COLOR_FORMAT,
+            wgpu::TextureUsages::TEXTURE_BINDING,
+            &[],
+        );
+        let picture = render_state.renderer.write().register_native_texture(
+            &gpu.device,
+            &blank.create_view(&Default::default()),
+            wgpu::FilterMode::Nearest,
+        );
         Ok(WebApp {
             state,
             pane,
@@ -111,7 +129,7 @@ impl WebApp {
                 renderer: None,
             },
             render_state,
-            picture: None,
+            picture: (picture, 0),
             fullscreen: false,
             frames: 0,
             first_frame_ms: None,
@@ -120,8 +138,8 @@ impl WebApp {
         })
     }
 
-    /// Draws the view's picture for this frame and hands it to egui (registered once, again
-    /// under the same id when the view's size made a new texture).
+    /// Draws the view's picture for this frame and hands it to egui, under the id this
+    /// frame's egui pass already shows (again when the view's size made a new texture).
     fn draw_view(&mut self, ctx: &egui::Context) {
         let ppp = ctx.pixels_per_point();
         let screen = ctx.content_rect();
@@ -135,21 +153,18 @@ impl WebApp {
         let (Some(drawn), Some(view)) = (drawn, self.pane.picture()) else {
             return;
         };
-        let device = &self.render_state.device;
-        let mut renderer = self.render_state.renderer.write();
-        let filter = wgpu::FilterMode::Nearest;
-        match self.picture {
-            Some((_, generation)) if generation == drawn.generation => {}
-            Some((id, _)) => {
-                renderer.update_egui_texture_from_wgpu_texture(device, view, filter, id);
-                self.picture = Some((id, drawn.generation));
-            }
-            None => {
-                let id = renderer.register_native_texture(device, view, filter);
-                self.picture = Some((id, drawn.generation));
-                // This frame's egui pass had no picture to show yet.
-                ctx.request_repaint();
-            }
+        let (id, generation) = self.picture;
+        if generation != drawn.generation {
+            self.render_state
+                .renderer
+                .write()
+                .update_egui_texture_from_wgpu_texture(
+                    &self.render_state.device,
+                    view,
+                    wgpu::FilterMode::Nearest,
+                    id,
+                );
+            self.picture = (id, drawn.generation);
         }
     }
 
@@ -253,18 +268,15 @@ impl eframe::App for WebApp {
         let began = browser::now_ms();
         let now = ctx.input(|i| i.time);
         before_frame(&mut self.state, &ctx, &mut self.last_time, Some(now));
-        let shown = self.picture.map(|(id, _)| id);
+        let (shown, _) = self.picture;
         studio_ui(
             &mut self.state,
             &mut self.pane,
             &mut self.change,
             ui,
             |painter, rect| {
-                if let Some(id) = shown {
-                    let whole =
-                        egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
-                    painter.image(id, rect, whole, egui::Color32::WHITE);
-                }
+                let whole = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
+                painter.image(shown, rect, whole, egui::Color32::WHITE);
             },
         );
         let drawing = browser::now_ms();
@@ -279,7 +291,8 @@ impl eframe::App for WebApp {
             browser::set_fullscreen(self.fullscreen);
         }
         self.frames += 1;
-        if shown.is_some() && self.first_frame_ms.is_none() {
+        // The picture this frame's egui pass shows is in place once its 3D pass drew one.
+        if self.picture.1 != 0 && self.first_frame_ms.is_none() {
             self.first_frame_ms = Some(browser::now_ms());
         }
         self.write_snapshot(&ctx);

@@ -46,6 +46,14 @@ pub fn now_ms() -> f64 {
         .map_or(0.0, |p| p.now())
 }
 
+/// Marks a moment of the page's start on the browser's timeline (`performance.mark`), for
+/// the benchmark to read where the first frame's time goes.
+pub fn mark(name: &str) {
+    if let Some(performance) = web_sys::window().and_then(|w| w.performance()) {
+        let _ = performance.mark(name);
+    }
+}
+
 /// A seed for practice where the link gives none: the clock, as the program takes it.
 pub fn clock_seed() -> u64 {
     (js_sys::Date::now() / 1000.0) as u64 % 100_000

@@ -15,6 +15,7 @@ use wasm_bindgen::prelude::*;
 pub async fn start(canvas_id: String) -> Result<(), JsValue> {
     let canvas = browser::canvas(&canvas_id)?;
     let backends = graphics::backends().await;
+    browser::mark("eulerlab: backend chosen");
     let opened = eulerlab::link::state_of_query(&browser::query(), browser::clock_seed());
     let (mut state, note) = match opened {
         Ok(state) => (state, None),
