@@ -50,12 +50,13 @@ print(f"window on GL: first frame {native_first:.0f} ms after its start (runs {n
 print(f"window on GL, Mesa's shader cache off: first frame {native_cold:.0f} ms (runs {cold} ms)")
 for route in ("swiftshader", "llvmpipe"):
     r = page[route]
+    print(f"page on {route}: drawn by {r['backend']}")
     for visit, what in (("first_visit_ms", "first visit, browser just started"),
                         ("new_visit_ms", "new visit, browser running"),
                         ("return_visit_ms", "return visit, code cached")):
         ms = statistics.median(r[visit])
         cold_ratio = f", {ms / native_cold:.2f}x its cold start" if visit == "first_visit_ms" else ""
-        print(f"page on {route} ({r['backend']}), {what}: first frame {ms:.0f} ms "
+        print(f"page on {route}, {what}: first frame {ms:.0f} ms "
               f"(loads {r[visit]}): {ms / native_first:.2f}x the window's{cold_ratio} (goal <= 2x)")
 page_drag = page["drag_seconds"] * 1000 / max(page["drag_frames"], 1)
 native_drag = float(frame_line.split("ms/frame")[0].split()[-1])

@@ -2,8 +2,8 @@
 //! lesson step's still figure, the gimbal and interpolation figures, the two bodies, two with
 //! the legend and practice's ghost frame, the captions of moments of every animation (in
 //! the band its run keeps), and the window's view (its lesson steps, θ dragged through
-//! gimbal lock, every animation played, in the band the window keeps), at 400×300, 800×600 and 1600×1200, are rendered without their
-//! texts, and inside the box of each text (the annotations' `labels`) that picture holds no
+//! gimbal lock, every animation played, in the band the window keeps), at 400×300, 800×600
+//! and 1600×1200, are rendered without their texts, and inside the box of each text (the annotations' `labels`) that picture holds no
 //! pixel of any stroke, arrowhead, marker or body face: only the sphere and its faint grid
 //! may lie there (the equator counts as a stroke). Every box lies inside the picture, and
 //! every text keeps WCAG AA's 4.5:1 against what lies under it (its halo over the

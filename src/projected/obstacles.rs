@@ -5,7 +5,7 @@
 
 use super::rect::Rect;
 use crate::scene::camera::pixel_of;
-use crate::scene::{Element, Scene};
+use crate::scene::{Element, FAINT_GRID_WIDTH, Scene};
 use glam::DVec3;
 
 /// A segment of a stroke in image coordinates, and how far its ink reaches either side of
@@ -15,9 +15,6 @@ pub struct Segment {
     pub ends: [[f64; 2]; 2],
     pub reach: f64,
 }
-
-/// The grid's faint lines are this wide (points); the equator, wider and darker, is a stroke.
-const FAINT_GRID_WIDTH: f32 = 1.0;
 
 /// The arrowheads', markers' and strokes' places in one picture, in its units (pixels for
 /// the vector back ends, points for the label pass).

@@ -6,12 +6,16 @@
 //! change, so the view does not jump each time a caption comes and goes (gimbal lock
 //! passed while θ is dragged); it is worked out afresh when what is shown changes.
 
-use super::view3d::animation_band;
+use super::view3d::{animation_notes, most_caption_room};
 use crate::figure_format::{AnimationSpec, DEFAULT_FPS, DEFAULT_FRAMES};
 use crate::projected::layout::{LABEL_ROOM, caption_room};
 use crate::scene::{
     AnimationKind, BodyModel, Construction, ElementSet, FIGURE_REACH, Params, Scene,
 };
+
+/// The most of a view's height the band takes, as for a still figure (`Scene::leave_room`):
+/// a view too small for its captions keeps most of it for the figure.
+const MOST_BAND: f64 = 0.4;
 
 /// Leaves the top `band` of the height of `scene` (a view of `size` pixels at `scale`)
 /// free: the figure, everything within `FIGURE_REACH` of the origin and its labels, moves
@@ -22,11 +26,14 @@ fn clear_band(params: &Params, scene: &mut Scene, band: f64, size: [u32; 2], sca
     if band <= 0.0 {
         return;
     }
-    let aspect = f64::from(size[0]) / f64::from(size[1]);
     let label = LABEL_ROOM * f64::from(scale) / f64::from(size[1]);
-    // The figure's top and bottom, as fractions of the height from the top.
+    let aspect = f64::from(size[0]) / f64::from(size[1]);
+    // The origin's place (the camera looks a little above it) and the figure's top and
+    // bottom, as fractions of the height from the top.
+    let origin = scene.clip_from_world * glam::DVec4::W;
+    let centre = (1.0 - origin.y / origin.w) / 2.0;
     let reach = params.camera.ball_radius_on_screen(FIGURE_REACH, aspect) / 2.0 + label;
-    let (top, bottom) = ((0.5 - reach).max(0.0), (0.5 + reach).min(1.0));
+    let (top, bottom) = ((centre - reach).max(0.0), (centre + reach).min(1.0));
     if top >= band {
         return;
     }
@@ -65,8 +72,8 @@ impl Shown {
 pub struct CaptionBand {
     /// What it was worked out for, and its fraction of the view's height.
     held: Option<(Shown, f64)>,
-    /// The last animation's band: the animation (its rotation and kind), and the band.
-    animation: Option<(Params, AnimationKind, Shown, f64)>,
+    /// The last animation (its rotation and kind) and the captions of each of its frames.
+    animation: Option<(Params, AnimationKind, Vec<Vec<String>>)>,
 }
 
 impl CaptionBand {
@@ -74,44 +81,52 @@ impl CaptionBand {
     /// pixels at `scale` pixels per point.
     pub fn fit(&mut self, params: &Params, scene: &mut Scene, size: [u32; 2], scale: f32) {
         let shown = Shown::of(params, size, scale);
-        let need = match params.animation {
-            Some(moment) => self.animation_need(params, moment.kind, shown),
-            None => caption_room(&scene.notes, size.map(|s| f64::from(s) / f64::from(scale))),
-        };
+        let points = size.map(|s| f64::from(s) / f64::from(scale));
+        let mut need = caption_room(&scene.notes, points);
+        if let Some(moment) = params.animation {
+            let run = self.animation_notes(params, moment.kind, size);
+            need = need.max(most_caption_room(run, size, scale));
+        }
         let band = match self.held {
             Some((held, band)) if held == shown => band.max(need),
             _ => need,
         };
         self.held = Some((shown, band));
-        clear_band(params, scene, band, size, scale);
+        clear_band(params, scene, band.min(MOST_BAND), size, scale);
     }
 
     /// The fraction of the height the captions take now (0 without any).
     pub fn fraction(&self) -> f64 {
-        self.held.map_or(0.0, |(_, band)| band)
+        self.held.map_or(0.0, |(_, band)| band.min(MOST_BAND))
     }
 
-    /// The band the animation of `kind` on `params` needs over its whole run, worked out
-    /// once for each animation.
-    fn animation_need(&mut self, params: &Params, kind: AnimationKind, shown: Shown) -> f64 {
+    /// The captions of every frame of the animation of `kind` on `params`, worked out once
+    /// for each animation (they do not change with the view's size).
+    fn animation_notes(
+        &mut self,
+        params: &Params,
+        kind: AnimationKind,
+        size: [u32; 2],
+    ) -> &[Vec<String>] {
         let run = Params {
             animation: None,
             camera: Default::default(),
             ..*params
         };
-        if let Some((p, k, s, band)) = &self.animation
-            && (*p, *k, *s) == (run, kind, shown)
-        {
-            return *band;
+        let cached = self
+            .animation
+            .as_ref()
+            .is_some_and(|(p, k, _)| (*p, *k) == (run, kind));
+        if !cached {
+            let spec = AnimationSpec {
+                kind,
+                frames: DEFAULT_FRAMES,
+                fps: DEFAULT_FPS,
+            };
+            let aspect = f64::from(size[0]) / f64::from(size[1]);
+            self.animation = Some((run, kind, animation_notes(&run, &spec, aspect)));
         }
-        let spec = AnimationSpec {
-            kind,
-            frames: DEFAULT_FRAMES,
-            fps: DEFAULT_FPS,
-        };
-        let band = animation_band(&run, &spec, shown.size, shown.scale);
-        self.animation = Some((run, kind, shown, band));
-        band
+        &self.animation.as_ref().expect("just made").2
     }
 }
 
@@ -160,6 +175,25 @@ mod tests {
         assert_eq!(fitted(&mut band, &zyx).0, 0.0);
     }
 
+    /// A view too small for its captions keeps them at most `MOST_BAND` of its height, and
+    /// its figure the right way up, below them.
+    #[test]
+    fn a_small_view_keeps_most_of_itself_for_the_figure() {
+        let params = zyz([30.0, 0.0, 60.0]);
+        let mut scene = build_raster_scene(&params, 120.0, 90.0);
+        let mut band = CaptionBand::default();
+        band.fit(&params, &mut scene, [120, 90], 1.0);
+        assert!(caption_room(&scene.notes, [120.0, 90.0]) > MOST_BAND);
+        assert_eq!(band.fraction(), MOST_BAND);
+        let pixel = |p: glam::DVec3| {
+            crate::scene::camera::pixel_of(&scene.clip_from_world, p, 120.0, 90.0).unwrap()
+        };
+        let (top, bottom) = (pixel(glam::DVec3::Z), pixel(-glam::DVec3::Z));
+        assert!(top[1] < bottom[1], "upright: {top:?} above {bottom:?}");
+        assert!(top[1] >= MOST_BAND * 90.0, "below the band: {top:?}");
+        assert!(bottom[1] <= 90.0, "inside the view: {bottom:?}");
+    }
+
     /// A playing animation keeps the band its whole run needs, as `render` gives it, from
     /// its first moment to its end and after.
     #[test]
@@ -171,7 +205,7 @@ mod tests {
                 frames: DEFAULT_FRAMES,
                 fps: DEFAULT_FPS,
             };
-            let whole = animation_band(&params, &spec, SIZE, 1.0);
+            let whole = crate::render::view3d::animation_band(&params, &spec, SIZE, 1.0);
             assert!(whole > 0.02, "{kind:?}: {whole}");
             let mut band = CaptionBand::default();
             for t in [0.0, 0.2, 0.5, 0.9] {

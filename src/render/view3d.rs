@@ -44,14 +44,33 @@ pub fn animation_band(
     size: [u32; 2],
     scale: f32,
 ) -> f64 {
-    let points = size.map(|side| f64::from(side) / f64::from(scale));
     let aspect = f64::from(size[0]) / f64::from(size[1]);
+    most_caption_room(&animation_notes(params, animation, aspect), size, scale)
+}
+
+/// The captions of each of an animation's frames (the last, still frame's included), as
+/// drawn at `aspect`.
+pub fn animation_notes(
+    params: &Params,
+    animation: &AnimationSpec,
+    aspect: f64,
+) -> Vec<Vec<String>> {
     (0..animation.frames)
         .map(|index| {
             let mut frame = *params;
             frame.animation = animation.moment(index);
-            caption_room(&build_scene(&frame, aspect).notes, points)
+            build_scene(&frame, aspect).notes
         })
+        .collect()
+}
+
+/// The most room any of these frames' captions take from the top of a picture `size`
+/// pixels at `scale`, as a fraction of its height.
+pub fn most_caption_room(frames: &[Vec<String>], size: [u32; 2], scale: f32) -> f64 {
+    let points = size.map(|side| f64::from(side) / f64::from(scale));
+    frames
+        .iter()
+        .map(|notes| caption_room(notes, points))
         .fold(0.0, f64::max)
 }
 

@@ -104,6 +104,9 @@ pub const FIGURE_REACH: f64 = builder::EULER_AXIS_LENGTH;
 /// The halo's opacity under a label of opacity 1, the least any format draws it with (the
 /// PNG's and the window's 0.9, the vector formats' 0.85).
 pub const HALO_OPACITY: f32 = 0.85;
+/// The grid's faint lines are at most this wide (points); the equator, wider and darker,
+/// counts as a stroke.
+pub const FAINT_GRID_WIDTH: f32 = 1.0;
 
 /// Everything a frame draws, in world space, for one aspect ratio.
 #[derive(Clone, Debug, PartialEq)]
@@ -195,7 +198,7 @@ impl Scene {
         let grid = self
             .lines
             .iter()
-            .find(|l| l.element == Element::Grid && l.width <= 1.0)
+            .find(|l| l.element == Element::Grid && l.width <= FAINT_GRID_WIDTH)
             .map(|l| rgb(l.color));
         let readable = |alpha: f32| {
             let shown = palette::over_srgb(ink, alpha, background);

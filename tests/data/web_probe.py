@@ -244,7 +244,7 @@ def visit(driver, base, dwell=0.0):
     driver.get("about:blank")
     seen, _ = open_page(driver, base)
     time.sleep(dwell)
-    return round(seen["first_frame_ms"], 1), seen["backend"]
+    return round(seen["first_frame_ms"], 1), f'{seen["backend"]}: {seen["adapter"]}'
 
 
 def bench(site, out, runs):
