@@ -10,12 +10,8 @@ use super::view3d::{animation_notes, most_caption_room};
 use crate::figure_format::{AnimationSpec, DEFAULT_FPS, DEFAULT_FRAMES};
 use crate::projected::layout::{LABEL_ROOM, caption_room};
 use crate::scene::{
-    AnimationKind, BodyModel, Construction, ElementSet, FIGURE_REACH, Params, Scene,
+    AnimationKind, BodyModel, Construction, ElementSet, FIGURE_REACH, MOST_ROOM_LEFT, Params, Scene,
 };
-
-/// The most of a view's height the band takes, as for a still figure (`Scene::leave_room`):
-/// a view too small for its captions keeps most of it for the figure.
-const MOST_BAND: f64 = 0.4;
 
 /// Leaves the top `band` of the height of `scene` (a view of `size` pixels at `scale`)
 /// free: the figure, everything within `FIGURE_REACH` of the origin and its labels, moves
@@ -92,12 +88,12 @@ impl CaptionBand {
             _ => need,
         };
         self.held = Some((shown, band));
-        clear_band(params, scene, band.min(MOST_BAND), size, scale);
+        clear_band(params, scene, band.min(MOST_ROOM_LEFT), size, scale);
     }
 
     /// The fraction of the height the captions take now (0 without any).
     pub fn fraction(&self) -> f64 {
-        self.held.map_or(0.0, |(_, band)| band.min(MOST_BAND))
+        self.held.map_or(0.0, |(_, band)| band.min(MOST_ROOM_LEFT))
     }
 
     /// The captions of every frame of the animation of `kind` on `params`, worked out once
@@ -175,7 +171,7 @@ mod tests {
         assert_eq!(fitted(&mut band, &zyx).0, 0.0);
     }
 
-    /// A view too small for its captions keeps them at most `MOST_BAND` of its height, and
+    /// A view too small for its captions keeps them at most `MOST_ROOM_LEFT` of its height, and
     /// its figure the right way up, below them.
     #[test]
     fn a_small_view_keeps_most_of_itself_for_the_figure() {
@@ -183,14 +179,14 @@ mod tests {
         let mut scene = build_raster_scene(&params, 120.0, 90.0);
         let mut band = CaptionBand::default();
         band.fit(&params, &mut scene, [120, 90], 1.0);
-        assert!(caption_room(&scene.notes, [120.0, 90.0]) > MOST_BAND);
-        assert_eq!(band.fraction(), MOST_BAND);
+        assert!(caption_room(&scene.notes, [120.0, 90.0]) > MOST_ROOM_LEFT);
+        assert_eq!(band.fraction(), MOST_ROOM_LEFT);
         let pixel = |p: glam::DVec3| {
             crate::scene::camera::pixel_of(&scene.clip_from_world, p, 120.0, 90.0).unwrap()
         };
         let (top, bottom) = (pixel(glam::DVec3::Z), pixel(-glam::DVec3::Z));
         assert!(top[1] < bottom[1], "upright: {top:?} above {bottom:?}");
-        assert!(top[1] >= MOST_BAND * 90.0, "below the band: {top:?}");
+        assert!(top[1] >= MOST_ROOM_LEFT * 90.0, "below the band: {top:?}");
         assert!(bottom[1] <= 90.0, "inside the view: {bottom:?}");
     }
 

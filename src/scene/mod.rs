@@ -107,6 +107,9 @@ pub const HALO_OPACITY: f32 = 0.85;
 /// The grid's faint lines are at most this wide (points); the equator, wider and darker,
 /// counts as a stroke.
 pub const FAINT_GRID_WIDTH: f32 = 1.0;
+/// The most of a picture's height its captions' band (or its legend's) may take: a picture
+/// too small for them keeps the rest for the figure.
+pub const MOST_ROOM_LEFT: f64 = 0.4;
 
 /// Everything a frame draws, in world space, for one aspect ratio.
 #[derive(Clone, Debug, PartialEq)]
@@ -140,12 +143,15 @@ pub struct LegendEntry {
 }
 
 impl Scene {
-    /// Shrinks the picture so that its top `above` and its bottom `below` of the height (each
-    /// at most 0.4) are left free, for the captions and the legend. A transform after the
-    /// projection, so every format and every label (all placed through `clip_from_world`)
-    /// moves with it.
+    /// Shrinks the picture so that its top `above` and its bottom `below` of the height
+    /// (each at most `MOST_ROOM_LEFT`) are left free, for the captions and the legend. A
+    /// transform after the projection, so every format and every label (all placed through
+    /// `clip_from_world`) moves with it.
     pub fn leave_room(&mut self, above: f64, below: f64) {
-        let (above, below) = (above.clamp(0.0, 0.4), below.clamp(0.0, 0.4));
+        let (above, below) = (
+            above.clamp(0.0, MOST_ROOM_LEFT),
+            below.clamp(0.0, MOST_ROOM_LEFT),
+        );
         if above + below == 0.0 {
             return;
         }
