@@ -127,6 +127,7 @@ pub struct LessonArgs {
 }
 
 #[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("written").args(["worksheet", "notebook"])))]
 pub struct PracticeArgs {
     /// find-angles, read-matrix, predict-q, or all (in turn) [default: all]
     #[arg(long, value_name = "KIND")]
@@ -141,11 +142,18 @@ pub struct PracticeArgs {
         conflicts_with_all = ["screenshot", "exit_after_frames", "window_size", "presenter"]
     )]
     pub worksheet: Option<PathBuf>,
-    /// With --worksheet: how many problems, 1 to 200 [default: 10]
+    /// Write the same problems as a Jupyter notebook to solve in code: OUT.ipynb, a function to write for each kind and checks that run it on the set, degenerate cases included
+    #[arg(
+        long,
+        value_name = "OUT.ipynb",
+        conflicts_with_all = ["screenshot", "exit_after_frames", "window_size", "presenter", "answers"]
+    )]
+    pub notebook: Option<PathBuf>,
+    /// With --worksheet or --notebook: how many problems, 1 to 200 [default: 10]
     #[arg(
         long,
         value_name = "N",
-        requires = "worksheet",
+        requires = "written",
         allow_hyphen_values = true
     )]
     pub count: Option<String>,
@@ -408,27 +416,43 @@ pub fn view_state(
     figure: &FigureOptions,
 ) -> Result<crate::ui::PanelState, crate::input::InputError> {
     use crate::input::InputError;
-    for (key, given) in [
-        ("format", figure.format.is_some()),
-        ("tikz-standalone", figure.tikz_standalone.is_some()),
-        ("animate", figure.animate.is_some()),
-        ("frames", figure.frames.is_some()),
-        ("fps", figure.fps.is_some()),
-    ] {
-        if given {
-            return Err(InputError::invalid(
-                format!("--{key}"),
-                "goes with render, not the window (the window plays animations with --play)",
-            ));
-        }
+    if let Some(key) = figure.render_only_given() {
+        return Err(InputError::invalid(
+            format!("--{key}"),
+            "goes with render, not the window (the window plays animations with --play, and its screenshot takes --size)",
+        ));
     }
-    let spec = figure.resolve()?;
+    let mut spec = figure.resolve()?;
+    spec.warnings.extend(onto_the_sliders(&mut spec.params));
     let mut state = crate::ui::PanelState::new(spec.params);
     if let Some(size) = &figure.size {
         state.screenshot_size = size.clone();
     }
     state.warnings = spec.warnings;
     Ok(state)
+}
+
+/// Angles the sliders cannot hold (θ = 200°, φ = −30°) open as the same rotation's angles
+/// in the sliders' ranges, with a line that says so: the sliders and the figure then agree.
+fn onto_the_sliders(params: &mut crate::scene::Params) -> Option<String> {
+    let sequence = params.construction.sequence();
+    let (low, high) = sequence.middle_range();
+    let turn = 0.0..=std::f64::consts::TAU;
+    let [phi, theta, psi] = params.angles;
+    if turn.contains(&phi) && turn.contains(&psi) && (low..=high).contains(&theta) {
+        return None;
+    }
+    let typed = params.angles.map(crate::shown::degrees_label).join(", ");
+    *params = params.with_matrix(params.rotation);
+    let names = ["φ", "θ", "ψ"];
+    let kept = params.angles.map(crate::shown::degrees_label).join(", ");
+    Some(format!(
+        "{} = {typed} is outside the sliders' ranges ({} in [{}, {}]): the same rotation opens as {kept}",
+        names.join(", "),
+        names[1],
+        crate::shown::degrees_label(low),
+        crate::shown::degrees_label(high),
+    ))
 }
 
 /// The panel's state for all of `view`'s own flags: `view_state`'s figure, and the animation
@@ -593,30 +617,49 @@ fn lesson(args: &LessonArgs) -> Result<(), Failure> {
 #[cfg(not(target_arch = "wasm32"))]
 fn practice(args: &PracticeArgs) -> Result<(), Failure> {
     let (kinds, seed) = practice_set(args).map_err(Failure::input)?;
-    if let Some(out) = &args.worksheet {
-        return worksheet(args, out, &kinds, seed);
+    if args.worksheet.is_some() || args.notebook.is_some() {
+        return write_problems(args, &kinds, seed);
     }
     let practice = crate::ui::practice::PracticeState::new(&kinds, seed);
     open_window(crate::ui::PanelState::practising(practice), &args.window)
 }
 
-/// `practice --worksheet`: every input checked before anything is written.
-fn worksheet(
+/// `practice --worksheet` or `--notebook`: every input checked before anything is written,
+/// then the set written whole, or nothing.
+fn write_problems(
     args: &PracticeArgs,
-    out: &std::path::Path,
     kinds: &[crate::practice::Kind],
     seed: u64,
 ) -> Result<(), Failure> {
     use crate::export::worksheet::{Worksheet, WorksheetFormat, parse_count};
     let count = parse_count(args.count.as_deref()).map_err(Failure::input)?;
-    let format = WorksheetFormat::from_path(out).map_err(Failure::input)?;
-    let unwritable =
-        |e: crate::export::atomic::WriteError| Failure::input(anyhow::anyhow!("--worksheet: {e}"));
-    check_writable(out).map_err(unwritable)?;
     let sheet = Worksheet::new(kinds, seed, count, args.answers);
-    crate::export::atomic::write_atomically(out, &sheet.to_bytes(format)).map_err(unwritable)?;
+    let (flag, out, bytes, what) = match (&args.worksheet, &args.notebook) {
+        (Some(out), _) => {
+            let format = WorksheetFormat::from_path(out).map_err(Failure::input)?;
+            ("--worksheet", out, sheet.to_bytes(format), "")
+        }
+        (None, Some(out)) => {
+            let extension = out
+                .extension()
+                .map(|e| e.to_string_lossy().to_ascii_lowercase());
+            if extension.as_deref() != Some("ipynb") {
+                return Err(Failure::input(anyhow::anyhow!(
+                    "--notebook: '{}' is not an .ipynb file",
+                    crate::shown::shown_path(out)
+                )));
+            }
+            let text = crate::export::notebook::notebook(&sheet);
+            ("--notebook", out, text.into_bytes(), " as a notebook")
+        }
+        (None, None) => unreachable!("practice writes a set only when one is asked for"),
+    };
+    let unwritable =
+        |e: crate::export::atomic::WriteError| Failure::input(anyhow::anyhow!("{flag}: {e}"));
+    check_writable(out).map_err(unwritable)?;
+    crate::export::atomic::write_atomically(out, &bytes).map_err(unwritable)?;
     eprintln!(
-        "eulerlab: wrote {count} problems (seed {seed}) to {}",
+        "eulerlab: wrote {count} problems (seed {seed}){what} to {}",
         crate::shown::shown_path(out)
     );
     Ok(())

@@ -58,11 +58,11 @@ pub struct SequenceAngles {
 
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct AxisAngleReport {
-    pub axis: [f64; 3],
+    /// The axis; null at θₖ = 0, where every axis is right.
+    pub axis: Option<[f64; 3]>,
     pub angle: f64,
     pub axis_defined: bool,
     /// θ = 180°: k and −k are both right (the sign shown is the convention).
-    #[serde(skip)]
     pub sign_arbitrary: bool,
 }
 
@@ -165,7 +165,7 @@ impl ConvertReport {
             zyz: lecture_angles(readout, Sequence::ZYZ, unit),
             zyx: lecture_angles(readout, Sequence::ZYX, unit),
             axis_angle: AxisAngleReport {
-                axis: axis_angle.axis.to_array(),
+                axis: axis_angle.axis_defined.then(|| axis_angle.axis.to_array()),
                 angle: unit.from_radians(axis_angle.angle),
                 axis_defined: axis_angle.axis_defined,
                 sign_arbitrary: axis_angle.sign_arbitrary,
@@ -239,8 +239,7 @@ impl ConvertReport {
                 );
             }
         }
-        let k = self.axis_angle.axis;
-        if self.axis_angle.axis_defined {
+        if let Some(k) = self.axis_angle.axis {
             let _ = writeln!(
                 out,
                 "Euler's theorem: θₖ = {}{u} about k = ({}, {}, {})",

@@ -112,7 +112,12 @@ impl Expr {
 
     /// The formula with the exercise's numbers put in: "atan2(−0.500, 0.866)".
     pub fn numbers(&self, r: &DMat3) -> String {
-        self.write(&Numbers(r))
+        self.numbers_to(r, 3)
+    }
+
+    /// The same with each entry to `decimals` decimals, as the matrix beside it is printed.
+    pub fn numbers_to(&self, r: &DMat3, decimals: usize) -> String {
+        self.write(&Numbers(r, decimals))
     }
 
     fn is_sum(&self) -> bool {
@@ -178,7 +183,7 @@ trait Leaf {
 }
 
 struct Symbols;
-struct Numbers<'a>(&'a DMat3);
+struct Numbers<'a>(&'a DMat3, usize);
 
 const SUBSCRIPTS: [char; 4] = ['₀', '₁', '₂', '₃'];
 
@@ -203,19 +208,19 @@ impl Leaf for Symbols {
 
 impl Leaf for Numbers<'_> {
     fn entry(&self, row: usize, col: usize) -> String {
-        shown(entry(row, col).eval(self.0))
+        shown_to(entry(row, col).eval(self.0), self.1)
     }
     fn given(&self, _: &str, radians: f64) -> String {
         degrees_label(radians)
     }
     fn trace(&self) -> String {
-        shown(Expr::Trace.eval(self.0))
+        shown_to(Expr::Trace.eval(self.0), self.1)
     }
     fn trig(&self, name: &str, _: &Expr, written: &str) -> String {
         format!("{name}({written})")
     }
     fn negated_entry(&self, a: &Expr) -> Option<String> {
-        matches!(a, Expr::Entry(..)).then(|| shown(-a.eval(self.0)))
+        matches!(a, Expr::Entry(..)).then(|| shown_to(-a.eval(self.0), self.1))
     }
 }
 
@@ -230,7 +235,23 @@ fn signed(term: String) -> String {
 
 /// A number as a hint shows it: three decimals, a true minus sign.
 pub fn shown(value: f64) -> String {
-    true_minus(&fixed(value, 3))
+    shown_to(value, 3)
+}
+
+/// A number to `decimals` decimals, a true minus sign.
+pub fn shown_to(value: f64, decimals: usize) -> String {
+    true_minus(&fixed(value, decimals))
+}
+
+/// A matrix as a reader has it when it is printed to `decimals` decimals: what a student
+/// who follows a hint computes with.
+pub fn printed(r: &DMat3, decimals: usize) -> DMat3 {
+    // The printed text read back: the rounding is the one the reader sees, ties included.
+    DMat3::from_cols_array(&r.to_cols_array().map(|v| {
+        fixed(v, decimals)
+            .parse()
+            .expect("a fixed-point number reads back")
+    }))
 }
 
 /// A whole number as written in a formula ("1", "2").
@@ -271,11 +292,15 @@ pub fn zyz_angles() -> AngleFormulas {
     }
 }
 
-/// The ZYX angles back from R: θ from R₃₁ = −sin θ, φ from the first column, ψ from the
-/// third row.
+/// The ZYX angles back from R: θ from R₃₁ = −sin θ and the first column's length across z,
+/// √(R₁₁² + R₂₁²) = cos θ, with atan2 (asin(−R₃₁) alone loses digits near ±90°, where the
+/// angles lock), φ from the first column, ψ from the third row.
 pub fn zyx_angles() -> AngleFormulas {
     AngleFormulas {
-        theta: entry(3, 1).negative().asin(),
+        theta: Expr::atan2(
+            entry(3, 1).negative(),
+            entry(1, 1).squared().plus(entry(2, 1).squared()).sqrt(),
+        ),
         phi: Expr::atan2(entry(2, 1), entry(1, 1)),
         psi: Expr::atan2(entry(3, 2), entry(3, 3)),
     }
@@ -299,7 +324,11 @@ impl VectorExpr {
         format!("({})", self.0.each_ref().map(|e| e.symbols()).join(", "))
     }
     pub fn numbers(&self, r: &DMat3) -> String {
-        format!("({})", self.0.each_ref().map(|e| e.numbers(r)).join(", "))
+        self.numbers_to(r, 3)
+    }
+    pub fn numbers_to(&self, r: &DMat3, decimals: usize) -> String {
+        let each = self.0.each_ref().map(|e| e.numbers_to(r, decimals));
+        format!("({})", each.join(", "))
     }
 }
 

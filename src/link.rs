@@ -252,6 +252,20 @@ mod tests {
         assert!(lesson.presenter.on);
         let practice = state_of_query("practice=", 3).unwrap();
         assert!(practice.practice.is_some());
+        // θ past the slider's 180°: the same rotation as the lecture's triple, said in one
+        // line, so that the slider and the figure agree.
+        let past = state_of_query("zyz=30,200,60", 1).unwrap();
+        let degrees = past.params.angles.map(|a| a.to_degrees().round());
+        assert_eq!(degrees, [210.0, 160.0, 240.0]);
+        let typed = crate::math::Sequence::ZYZ.compose([30f64, 200.0, 60.0].map(f64::to_radians));
+        assert!(crate::math::max_abs_difference(&past.params.rotation, &typed) < 1e-12);
+        assert_eq!(past.warnings.len(), 1, "{:?}", past.warnings);
+        assert!(
+            past.warnings[0].contains("θ in [0°, 180°]")
+                && past.warnings[0].contains("210°, 160°, 240°"),
+            "{:?}",
+            past.warnings
+        );
     }
 
     #[test]
@@ -264,6 +278,10 @@ mod tests {
             ("practice=juggling", "juggling"),
             ("lesson=0", "lesson"),
             ("window-size=10x10", "window-size"),
+            // Only render has a use for these: refused, not dropped.
+            ("scale=2", "scale"),
+            ("msaa=4", "msaa"),
+            ("width=8cm", "width"),
         ] {
             let error = state_of_query(query, 1).unwrap_err();
             assert!(!error.contains('\n'), "{query}: {error}");

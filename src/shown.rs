@@ -93,6 +93,22 @@ impl AngleUnit {
     pub fn show(self, radians: f64, decimals: usize) -> String {
         fixed(self.from_radians(radians), decimals) + self.symbol()
     }
+
+    /// The same, but an angle near and not at a singular place (0°, ±90°, 180°, 360°, where
+    /// the formulas break) gets the decimals that show it is not there, up to ten: 179.9999°
+    /// beside a figure that says so, not 180.00°. Rounding noise (below 1e-9 rad) is at it.
+    pub fn show_near_singular(self, radians: f64, decimals: usize) -> String {
+        let quarter = std::f64::consts::FRAC_PI_2;
+        let off = (radians - (radians / quarter).round() * quarter).abs();
+        let mut decimals = decimals;
+        while off > 1e-9
+            && decimals < 10
+            && self.from_radians(off) < 0.5 * 10f64.powi(-(decimals as i32))
+        {
+            decimals += 1;
+        }
+        self.show(radians, decimals)
+    }
 }
 
 /// A number with `decimals` decimals, and no "-0.00".
@@ -174,6 +190,20 @@ fn degrees_label_ascii(radians: f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn readouts_near_a_singular_angle_say_they_are_not_at_it() {
+        let show = |deg: f64| AngleUnit::Degrees.show_near_singular(deg.to_radians(), 2);
+        assert_eq!(show(179.9999), "179.9999°");
+        assert_eq!(show(0.0001), "0.0001°");
+        assert_eq!(show(180.0), "180.00°");
+        assert_eq!(show(45.004), "45.00°");
+        assert_eq!(
+            show(90.0 - 1e-13),
+            "90.00°",
+            "rounding noise is at the lock"
+        );
+    }
 
     #[test]
     fn labels_near_a_singular_angle_say_they_are_not_at_it() {

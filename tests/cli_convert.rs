@@ -51,7 +51,16 @@ fn json_reports_gimbal_lock_and_the_undefined_axis() {
     assert!((v["zyz"]["family"]["value"].as_f64().unwrap() - 45.0).abs() < 1e-12);
     let v = json(&["convert", "--quaternion", "1,0,0,0", "--json"]);
     assert_eq!(v["axis_angle"]["axis_defined"], false);
+    assert_eq!(
+        v["axis_angle"]["axis"],
+        serde_json::Value::Null,
+        "no axis, not (0, 0, 1)"
+    );
     assert_eq!(v["axis_angle"]["angle"], 0.0);
+    assert_eq!(v["axis_angle"]["sign_arbitrary"], false);
+    let v = json(&["convert", "--axis-angle", "1,1,0,180", "--json"]);
+    assert_eq!(v["axis_angle"]["sign_arbitrary"], true, "k and −k at 180°");
+    assert_eq!(v["axis_angle"]["axis_defined"], true);
 }
 
 #[test]

@@ -26,17 +26,6 @@ fn python_with_pyatspi() -> Option<&'static str> {
     })
 }
 
-/// Whether a missing outside program fails the test.
-fn tools_required() -> bool {
-    std::env::var("EULERLAB_REQUIRE_TOOLS").is_ok_and(|v| v == "1")
-}
-
-/// Says why the test cannot run, and fails where the tools are required.
-fn skip(why: &str) {
-    assert!(!tools_required(), "{why}, and EULERLAB_REQUIRE_TOOLS=1");
-    println!("skipped: {why}");
-}
-
 /// The figure's description for the angles φ, θ, ψ (degrees), as the window's view is drawn.
 fn words_for(angles_deg: [f64; 3]) -> (Params, String, String) {
     let params = Params::from_angles(Construction::Zyz, angles_deg.map(f64::to_radians));
@@ -54,7 +43,9 @@ fn a_screen_reader_reads_the_theta_slider_and_the_view_as_they_change() {
         return;
     };
     let Some(python) = python_with_pyatspi() else {
-        return skip("python3 cannot import pyatspi (apt-get install python3-pyatspi)");
+        return common::skip_or_fail(
+            "python3 cannot import pyatspi (apt-get install python3-pyatspi)",
+        );
     };
     // The window needs a display: the one the tests run under (CI's xvfb-run), else one of
     // its own.

@@ -204,9 +204,34 @@ fn keyboard_shortcuts_drive_the_state() {
         eulerlab::scene::Params::default(),
         "R resets"
     );
+    // Esc backs out and never quits: the help overlay closes, full screen is left, and a
+    // second and third Esc with nothing left to back out of do nothing.
+    harness.key_press(egui::Key::H);
+    harness.run();
+    assert!(harness.state().show_help);
+    harness.state_mut().presenter.fullscreen = true;
     harness.key_press(egui::Key::Escape);
     harness.run();
-    assert_eq!(harness.state().status.as_deref(), Some("quit"));
+    assert!(!harness.state().show_help, "Esc closes the help");
+    assert!(harness.state().presenter.fullscreen, "one thing at a time");
+    harness.key_press(egui::Key::Escape);
+    harness.run();
+    assert!(
+        !harness.state().presenter.fullscreen,
+        "Esc leaves full screen"
+    );
+    for _ in 0..2 {
+        harness.key_press(egui::Key::Escape);
+        harness.run();
+    }
+    assert_eq!(harness.state().status, None, "Esc never quits");
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Q);
+    harness.run();
+    assert_eq!(
+        harness.state().status.as_deref(),
+        Some("quit"),
+        "Ctrl+Q quits"
+    );
 }
 
 #[test]

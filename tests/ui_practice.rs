@@ -87,7 +87,7 @@ fn find_the_angles_is_solved_with_the_sliders_and_scored() {
 #[test]
 fn a_gimbal_lock_target_is_accepted_along_its_family() {
     let mut harness = harness(Kind::FindAngles, 11);
-    for _ in 0..3 {
+    for _ in 0..eulerlab::practice::FIRST_DEGENERATE {
         skip(&mut harness);
     }
     let Exercise::FindAngles {
@@ -101,7 +101,7 @@ fn a_gimbal_lock_target_is_accepted_along_its_family() {
     };
     assert!(
         degenerate.is_some(),
-        "the fourth exercise is degenerate on purpose"
+        "the third exercise is degenerate on purpose"
     );
     let deg = angles.map(f64::to_degrees);
     // Either φ + δ with ψ − δ or with ψ + δ keeps the frame; try both, as a student might.
@@ -189,4 +189,98 @@ fn harness_read_matrix_bad() -> Harness<'static, PanelState> {
     harness.get_by_label("Check").click();
     harness.run();
     harness
+}
+
+/// Every text the panel shows now, and the captions of the figure it draws.
+fn everything_read(harness: &Harness<'_, PanelState>) -> Vec<String> {
+    use egui_kittest::kittest::NodeT;
+    let mut texts: Vec<String> = harness
+        .query_all_by_label_contains("")
+        .filter_map(|node| {
+            let node = node.accesskit_node();
+            node.value().or(node.label())
+        })
+        .collect();
+    let scene = eulerlab::scene::build_scene(&harness.state().shown(), 4.0 / 3.0);
+    texts.extend(scene.notes.iter().cloned());
+    texts.extend(scene.labels.iter().map(|l| l.text.clone()));
+    texts
+}
+
+#[test]
+fn read_the_matrix_and_predict_q_state_nothing_of_the_answer_until_solved() {
+    use eulerlab::math::AxisAngle;
+    use eulerlab::scene::AnimationKind;
+    use eulerlab::shown::{degrees_label, fixed};
+    for kind in [Kind::ReadMatrix, Kind::PredictQ] {
+        for seed in [1, 2024] {
+            let mut harness = harness(kind, seed);
+            // A student who plays every story and opens every section first.
+            harness
+                .state_mut()
+                .animation
+                .play(&AnimationKind::ALL, true);
+            harness
+                .state_mut()
+                .params
+                .show
+                .set(eulerlab::scene::Element::Interpolation, true);
+            harness.run();
+            let e = current(&harness);
+            let answer: Vec<String> = match &e {
+                Exercise::ReadMatrix { matrix, .. } => {
+                    let aa = AxisAngle::from_matrix(matrix);
+                    vec![
+                        degrees_label(aa.angle),
+                        format!("{:.2}°", aa.angle.to_degrees()),
+                        format!("({}, {}", fixed(aa.axis.x, 2), fixed(aa.axis.y, 2)),
+                    ]
+                }
+                _ => {
+                    let q = e.rotation().z_axis;
+                    vec![format!("({}, {}", fixed(q.x, 2), fixed(q.y, 2))]
+                }
+            };
+            let texts = everything_read(&harness);
+            for digits in &answer {
+                let digits = eulerlab::shown::true_minus(digits);
+                let said = texts.iter().find(|t| t.contains(&digits));
+                assert!(said.is_none(), "{kind:?} seed {seed}: {digits} in {said:?}");
+            }
+            assert!(
+                harness.state().shown().animation.is_none(),
+                "no story plays"
+            );
+            // Once revealed, they come back.
+            harness.get_by_label("Reveal").click();
+            harness.run();
+            assert!(
+                shows(&harness, "Animation"),
+                "{kind:?}: the animation section is back"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_typed_fields_examples_fit_their_fields() {
+    use eulerlab::ui::practice::{FIELD_WIDTH, angle_example};
+    let harness = harness(Kind::ReadMatrix, 1);
+    for unit in [
+        eulerlab::shown::AngleUnit::Degrees,
+        eulerlab::shown::AngleUnit::Radians,
+    ] {
+        let example = angle_example(unit);
+        let font = egui::TextStyle::Body.resolve(&harness.ctx.style_of(egui::Theme::Light));
+        let width = harness.ctx.fonts_mut(|f| {
+            f.layout_no_wrap(example.to_string(), font, egui::Color32::BLACK)
+                .size()
+                .x
+        });
+        // The field's inner margin is 4 points a side.
+        assert!(
+            width <= FIELD_WIDTH - 8.0,
+            "{example}: {width} of {FIELD_WIDTH}"
+        );
+    }
 }

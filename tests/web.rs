@@ -20,8 +20,15 @@ fn root() -> PathBuf {
 
 /// Why the browser test cannot run here, if it cannot.
 fn missing() -> Option<String> {
-    common::outside_tool("chromium", "chromium")?;
-    common::outside_tool("chromedriver", "chromium-driver")?;
+    // `outside_tool` is None where the tool is missing: that is a reason to skip.
+    for (tool, package) in [
+        ("chromium", "chromium"),
+        ("chromedriver", "chromium-driver"),
+    ] {
+        if common::outside_tool(tool, package).is_none() {
+            return Some(format!("{tool} is missing (apt-get install {package})"));
+        }
+    }
     let selenium = std::process::Command::new("python3")
         .args(["-c", "import selenium"])
         .output()
@@ -34,12 +41,6 @@ fn missing() -> Option<String> {
         return Some("the page is not built (bash web/build.sh writes target/web/)".into());
     }
     None
-}
-
-fn skip_or_fail(why: &str) {
-    let required = std::env::var("EULERLAB_REQUIRE_TOOLS").is_ok_and(|v| v == "1");
-    assert!(!required, "{why}, and EULERLAB_REQUIRE_TOOLS=1");
-    println!("skipped: {why}");
 }
 
 fn image(path: &Path) -> image::RgbaImage {
@@ -83,7 +84,7 @@ fn near(a: [f64; 3], b: [f64; 3], tolerance: f64) -> bool {
 #[test]
 fn the_page_works_in_headless_chromium() {
     if let Some(why) = missing() {
-        skip_or_fail(&why);
+        common::skip_or_fail(&why);
         return;
     }
     let figures = root().join("target/figures");

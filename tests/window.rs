@@ -47,6 +47,11 @@ fn bad_view_flags_are_input_errors() {
             "--play: unknown animation 'spin'",
         ),
         (&["view", "--repeat"], "--play"),
+        // What only render uses is refused, not silently dropped.
+        (&["view", "--scale", "2"], "--scale: goes with render"),
+        (&["view", "--msaa", "4"], "--msaa: goes with render"),
+        (&["view", "--width", "8cm"], "--width: goes with render"),
+        (&["view", "--format", "svg"], "--format: goes with render"),
     ]);
 }
 
@@ -97,16 +102,11 @@ fn display_for(what: &str) -> bool {
         return true;
     }
     assert!(
-        !tools_required(),
+        !common::tools_required(),
         "no DISPLAY, and EULERLAB_REQUIRE_TOOLS=1: run the tests under Xvfb"
     );
     println!("no DISPLAY: {what} is not opened (run under xvfb-run -a -s -noreset)");
     false
-}
-
-/// Whether a missing outside program (here: a display, a Vulkan driver) fails the test.
-fn tools_required() -> bool {
-    std::env::var("EULERLAB_REQUIRE_TOOLS").is_ok_and(|v| v == "1")
 }
 
 /// Opens the real window on `backend` (as `WGPU_BACKEND` names it), lets it draw its
@@ -136,7 +136,7 @@ fn assert_panel_and_view(image: &image::RgbaImage) {
 fn the_window_opens_on_gl_and_on_vulkan_and_saves_what_it_draws() {
     if std::env::var_os("DISPLAY").is_none() {
         assert!(
-            !tools_required(),
+            !common::tools_required(),
             "no DISPLAY, and EULERLAB_REQUIRE_TOOLS=1: run the tests under Xvfb (xvfb-run -a -s -noreset cargo test)"
         );
         println!(
@@ -152,7 +152,7 @@ fn the_window_opens_on_gl_and_on_vulkan_and_saves_what_it_draws() {
     ] {
         if eulerlab::render::GpuContext::headless_on(&[backends]).is_err() {
             assert!(
-                !tools_required(),
+                !common::tools_required(),
                 "no {backend} adapter (apt-get install mesa-vulkan-drivers libegl-mesa0) and EULERLAB_REQUIRE_TOOLS=1"
             );
             println!(

@@ -213,7 +213,7 @@ fn backends() -> Vec<(&'static str, wgpu::Backends)> {
         let found = GpuContext::headless_on(&[backends]).is_ok();
         if !found {
             assert!(
-                !tools_required(),
+                !common::tools_required(),
                 "no {name} adapter (apt-get install mesa-vulkan-drivers libegl-mesa0) and EULERLAB_REQUIRE_TOOLS=1"
             );
             println!(
@@ -223,10 +223,6 @@ fn backends() -> Vec<(&'static str, wgpu::Backends)> {
         found
     })
     .collect()
-}
-
-fn tools_required() -> bool {
-    std::env::var("EULERLAB_REQUIRE_TOOLS").is_ok_and(|v| v == "1")
 }
 
 fn kept(name: &str) -> PathBuf {

@@ -185,7 +185,7 @@ fn json_answers_rebuild_what_each_problem_gives() {
         let e = exercise(&[], seed, i as u64);
         assert_eq!(p["number"], i + 1);
         assert_eq!(p["kind"], e.kind().name());
-        assert_eq!(p["text"], e.prompt().as_str());
+        assert_eq!(p["text"], e.paper_prompt().as_str());
         assert_eq!(p["degenerate"].is_null(), e.degenerate().is_none(), "{p}");
         degenerate += usize::from(!p["degenerate"].is_null());
         let hints: Vec<String> = e.hints().into_iter().map(|h| h.text).collect();
@@ -286,7 +286,7 @@ fn a_seed_gives_the_same_bytes_and_the_windows_exercises() {
     assert_eq!(problems.len(), 10);
     for (i, p) in problems.iter().enumerate() {
         let e = exercise(&[Kind::ReadMatrix], 31337, i as u64);
-        assert_eq!(p["text"], e.prompt().as_str());
+        assert_eq!(p["text"], e.paper_prompt().as_str());
         // serde_json writes the shortest digits that read back exactly; its reader (without
         // the float_roundtrip feature) may then be one unit in the last place off.
         assert!(max_abs_difference(&matrix(&p["matrix"]), &e.rotation()) < 1e-15);

@@ -111,6 +111,7 @@ fn scale_keys(state: &mut PanelState, ctx: &egui::Context) {
 pub fn shortcuts(state: &mut PanelState, ctx: &egui::Context) -> KeyActions {
     use egui::Key;
     scale_keys(state, ctx);
+    let quit = ctx.input_mut(|i| i.consume_key(egui::Modifiers::COMMAND, Key::Q));
     let pressed = |key| ctx.input(|i| i.key_pressed(key));
     if pressed(Key::F11) {
         state.presenter.fullscreen = !state.presenter.fullscreen;
@@ -119,22 +120,25 @@ pub fn shortcuts(state: &mut PanelState, ctx: &egui::Context) -> KeyActions {
     // the panel's controls (egui's own); a control with the focus keeps the keys that
     // operate it (Space and Enter press it, the arrows move a slider) and Esc lets it go.
     if ctx.text_edit_focused() {
-        return KeyActions::default();
+        return KeyActions { quit };
     }
     let focused = ctx.memory(|m| m.focused());
-    let mut actions = KeyActions::default();
+    let actions = KeyActions { quit };
     if pressed(Key::P) {
         state.presenter.toggle(&mut state.params);
     }
     if pressed(Key::F9) {
         state.presenter.panel_hidden = !state.presenter.panel_hidden;
     }
-    if let Some(id) = focused {
-        if pressed(Key::Escape) {
-            ctx.memory_mut(|m| m.surrender_focus(id));
+    // Esc backs out of things, one at a time (egui itself lets a focused control go on
+    // Esc); it never closes the window, which would throw away the student's work. The
+    // window manager and Ctrl+Q close it.
+    if pressed(Key::Escape) {
+        if state.show_help {
+            state.show_help = false;
+        } else if state.presenter.fullscreen {
+            state.presenter.fullscreen = false;
         }
-    } else if pressed(Key::Escape) {
-        actions.quit = true;
     }
     orbit_keys(state, ctx);
     if focused.is_none() && pressed(Key::Space) {

@@ -263,7 +263,7 @@ impl Worksheet {
                 ProblemJson {
                     number,
                     kind: e.kind().name(),
-                    text: e.prompt(),
+                    text: e.paper_prompt(),
                     convention: convention_name,
                     matrix,
                     given,

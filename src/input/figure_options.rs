@@ -97,6 +97,26 @@ pub struct FigureOptions {
     pub unknown: std::collections::BTreeMap<String, toml::Value>,
 }
 
+impl FigureOptions {
+    /// The first flag given that only `render` has a use for (a file's format, its printed
+    /// width, its pixels' scale and samples, an animation written to a file): the window and
+    /// the page refuse it rather than drop it.
+    pub fn render_only_given(&self) -> Option<&'static str> {
+        [
+            ("format", self.format.is_some()),
+            ("width", self.width.is_some()),
+            ("scale", self.scale.is_some()),
+            ("msaa", self.msaa.is_some()),
+            ("tikz-standalone", self.tikz_standalone.is_some()),
+            ("animate", self.animate.is_some()),
+            ("frames", self.frames.is_some()),
+            ("fps", self.fps.is_some()),
+        ]
+        .into_iter()
+        .find_map(|(key, given)| given.then_some(key))
+    }
+}
+
 /// A list of names as a TOML array or as one comma-separated string, kept as the string.
 fn list_or_string<'de, D: Deserializer<'de>>(d: D) -> Result<Option<String>, D::Error> {
     #[derive(Deserialize)]

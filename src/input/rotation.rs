@@ -181,7 +181,23 @@ impl RotationText {
                         label: label.to_string(),
                         reason,
                     })?;
-                sequence.compose(angles(rest, "A,B,C")?)
+                let given = angles(rest, "A,B,C")?;
+                // The lecture's two products, given by name, are drawn with the angles as
+                // typed (a lock's φ and ψ kept), where the sliders can hold them.
+                let construction = [
+                    (Sequence::ZYZ, Construction::Zyz),
+                    (Sequence::ZYX, Construction::Zyx),
+                ]
+                .into_iter()
+                .find_map(|(s, c)| (s == sequence).then_some(c));
+                if let Some(construction) = construction.filter(|_| on_the_sliders(sequence, given))
+                {
+                    typed = Some(TypedAngles {
+                        construction,
+                        angles: given,
+                    });
+                }
+                sequence.compose(given)
             }
             RotationText::AxisAngle(text) => {
                 let [kx, ky, kz, angle] = parse_numbers::<4>(label, text, "KX,KY,KZ,ANGLE")?;
@@ -221,11 +237,27 @@ impl RotationText {
     }
 }
 
+/// Whether the sliders hold these angles as they are: φ and ψ in [0°, 360°], the middle
+/// angle in the sequence's range.
+fn on_the_sliders(sequence: Sequence, [first, middle, last]: [f64; 3]) -> bool {
+    let (low, high) = sequence.middle_range();
+    let turn = 0.0..=std::f64::consts::TAU;
+    turn.contains(&first) && turn.contains(&last) && (low..=high).contains(&middle)
+}
+
 /// A rotation written as one SPEC (see [`RotationText::from_spec`]), resolved; `label`
 /// (`--from`, `to`, …) names it in errors.
 pub fn resolve_spec(label: &str, spec: &str, unit: AngleUnit) -> Result<DMat3, InputError> {
-    let text = RotationText::from_spec(label, spec)?;
-    Ok(text.resolve(unit, Some(label))?.matrix)
+    Ok(resolve_spec_as_typed(label, spec, unit)?.matrix)
+}
+
+/// The same, keeping the angles where the SPEC is the lecture's ZYZ or ZYX.
+pub fn resolve_spec_as_typed(
+    label: &str,
+    spec: &str,
+    unit: AngleUnit,
+) -> Result<ResolvedRotation, InputError> {
+    RotationText::from_spec(label, spec)?.resolve(unit, Some(label))
 }
 
 /// A length in a warning: six decimals, or six significant digits in e-notation where it is
@@ -469,10 +501,29 @@ mod tests {
                 angles: [30f64, 90.0, 60.0].map(f64::to_radians)
             })
         );
+        // The lecture's ZYZ as a SPEC (a lesson step's rotation, interpolate's --from) keeps
+        // a lock's φ and ψ too; another sequence, or angles the sliders cannot hold, do not.
         let r = RotationText::Euler("ZYZ:30,0,60".into())
             .resolve(AngleUnit::Degrees, None)
             .unwrap();
-        assert_eq!(r.typed, None);
+        assert_eq!(
+            r.typed,
+            Some(TypedAngles {
+                construction: Construction::Zyz,
+                angles: [30f64, 0.0, 60.0].map(f64::to_radians)
+            })
+        );
+        for other in [
+            "ZXZ:30,0,60",
+            "zyz:30,0,60",
+            "ZYZ:30,200,60",
+            "ZYX:30,120,0",
+        ] {
+            let r = RotationText::Euler(other.into())
+                .resolve(AngleUnit::Degrees, None)
+                .unwrap();
+            assert_eq!(r.typed, None, "{other}");
+        }
     }
 
     #[test]

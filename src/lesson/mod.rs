@@ -3,10 +3,11 @@
 //! (`assets/lesson/lecture-9.toml`, built in) or a teacher's own (`lesson --file`), read and
 //! checked here, each error placed at its step, key and line; pure, no egui, no I/O.
 
+pub mod errata;
 pub mod numbers;
 
 use crate::figure_format::parse_animation_kind;
-use crate::input::rotation::resolve_spec;
+use crate::input::rotation::{resolve_spec, resolve_spec_as_typed};
 use crate::input::scene_file::{line_at, syntax};
 use crate::input::{AngleUnit, InputError};
 use crate::scene::{AnimationKind, Construction, ElementSet, Params};
@@ -36,6 +37,9 @@ pub struct Step {
     pub animate: Option<AnimationKind>,
     /// The rotation the step is about, where it has its own.
     pub rotation: Option<DMat3>,
+    /// Its angles as the lesson file gives them, where it names the lecture's ZYZ or ZYX:
+    /// the figure, the sliders and the numbers keep them (a lock's φ and ψ included).
+    pub typed: Option<crate::input::rotation::TypedAngles>,
     /// A solid carried by the frame (`body`), shown with the step's elements.
     pub body: Option<crate::scene::BodyModel>,
     /// Two rotations A and B composed both ways (`compose = [A, B]`, as `render --compose A
@@ -55,7 +59,12 @@ impl Step {
                 } else {
                     Construction::Zyz
                 };
-                Params::from_matrix(r).with_construction(construction)
+                match self.typed.filter(|t| t.construction == construction) {
+                    Some(typed) if self.compose.is_none() => {
+                        Params::from_angles(typed.construction, typed.angles)
+                    }
+                    _ => Params::from_matrix(r).with_construction(construction),
+                }
             }
             None => own,
         }
@@ -317,10 +326,14 @@ impl Step {
                     .map_err(|e| InputError::invalid(label, e.to_string()))
             })?;
         let view = fields.required("view")?.check(finite_view)?;
-        let rotation = fields
+        let resolved = fields
             .optional::<String>("rotation")?
-            .map(|entry| entry.check(|spec, label| resolve_spec(label, &spec, AngleUnit::Degrees)))
+            .map(|entry| {
+                entry.check(|spec, label| resolve_spec_as_typed(label, &spec, AngleUnit::Degrees))
+            })
             .transpose()?;
+        let typed = resolved.as_ref().and_then(|r| r.typed);
+        let rotation = resolved.map(|r| r.matrix);
         let compose = fields
             .optional::<[String; 2]>("compose")?
             .map(|entry| {
@@ -378,6 +391,7 @@ impl Step {
             view,
             animate,
             rotation,
+            typed,
             body,
             compose,
         })
@@ -680,6 +694,22 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.starts_with("step 1: rotation: expected 3 numbers"), "{e}");
+        // A teacher's step at gimbal lock keeps the angles written: φ = 40°, ψ = 20° on the
+        // sliders, the labels and the captions, not the ψ = 0 member R fixes (60°, 0°).
+        let locked = Lesson::parse(&step("rotation = \"ZYZ:40,0,20\"").replace(
+            "[\"sphere\"]",
+            "[\"sphere\", \"axes\", \"frame\", \"path\", \"spin\", \"labels\"]",
+        ))
+        .unwrap();
+        let params = locked.steps[0].params(Params::default(), &Params::default());
+        assert_eq!(
+            params.angles.map(|a| a.to_degrees().round()),
+            [40.0, 0.0, 20.0]
+        );
+        let scene = crate::scene::build_scene(&params, 4.0 / 3.0);
+        let words: Vec<&str> = scene.labels.iter().map(|l| l.text.as_str()).collect();
+        assert!(!words.iter().any(|w| w.contains("60°")), "{words:?}");
+        assert!(words.iter().any(|w| w.contains("40°")), "{words:?}");
         let e = Lesson::parse(&step("").replace("\"sphere\"", "\"spheres\""))
             .unwrap_err()
             .to_string();

@@ -181,7 +181,9 @@ fn recovery_lines(readout: &Readout) -> Vec<String> {
         } else {
             "θₖ"
         };
-        let from_end = |r: f64| format!("{:.6e}°", distance_from_end(r).to_degrees());
+        // Twelve digits: enough to show where θₖ's own rounding ends (about ten digits).
+        let gap = |g: f64| format!("{:.12e}°", g.to_degrees());
+        let from_end = |r: f64| gap(distance_from_end(r));
         lines.push(format!(
             "acos:  θₖ = {}, {end} = {}",
             deg(rec.theta_acos),
@@ -193,13 +195,23 @@ fn recovery_lines(readout: &Readout) -> Vec<String> {
             from_end(rec.theta)
         ));
         lines.push(agreement(rec.theta_acos, rec.theta));
-        lines.push(format!(
-            "of {end} itself, acos gets {}",
-            digits_right(
-                distance_from_end(rec.theta_acos),
-                distance_from_end(rec.theta)
-            )
-        ));
+        let acos_digits = digits_of(distance_from_end(rec.theta_acos), rec.from_end);
+        if near_half_turn {
+            // The reference is the gap formed directly from the matrix's sine and cosine
+            // parts; tests hold it to 30-digit arithmetic on the same entries.
+            lines.push(format!(
+                "directly: {end} = atan2(‖vee(X − Xᵀ)‖/2, −(tr X − 1)/2) = {}",
+                gap(rec.from_end)
+            ));
+            lines.push(format!(
+                "measured against it, acos gets {acos_digits} of {end}; atan2's θₖ, then 180° minus it, gets {} (θₖ ≈ 180° is rounded first)",
+                digits_of(distance_from_end(rec.theta), rec.from_end)
+            ));
+        } else {
+            lines.push(format!(
+                "of θₖ itself acos gets {acos_digits}; atan2 forms the small angle directly and keeps them"
+            ));
+        }
     } else {
         lines.push(format!("acos:  θₖ = {}", deg(rec.theta_acos)));
         lines.push(format!("atan2: θₖ = {}", deg(rec.theta)));
@@ -228,6 +240,23 @@ fn recovery_lines(readout: &Readout) -> Vec<String> {
     lines
 }
 
+/// The keys whose lines read the ZYZ angles back from R (the isotropy step says it in its
+/// own first line).
+const READ_BACK: [&str; 2] = ["orders", "zyz-recovery"];
+
+/// At a ZYZ lock the angles read back from R are one member of a family: said wherever they
+/// are, so that a φ, ψ that differ from the sliders' do not look like an error.
+fn read_back_at_a_lock(key: &str, readout: &Readout, unit: AngleUnit) -> Option<String> {
+    let lock = readout.zyz.gimbal_lock?;
+    READ_BACK.contains(&key).then(|| {
+        format!(
+            "gimbal lock: the φ, θ, ψ read back from R take ψ = 0; only {} = {} is fixed, and every φ, ψ with it is as right",
+            lock.combination.between("φ", "ψ"),
+            unit.show(lock.value, 2)
+        )
+    })
+}
+
 /// An angle of [0°, 360°) that rounding left a hair below 360°, as 0.
 fn below_full_turn(angle: f64) -> f64 {
     if std::f64::consts::TAU - angle < 1e-9 {
@@ -238,10 +267,10 @@ fn below_full_turn(angle: f64) -> f64 {
 }
 
 /// How many significant digits of `truth` an approximation gets right, in words.
-fn digits_right(approximation: f64, truth: f64) -> String {
+fn digits_of(approximation: f64, truth: f64) -> String {
     match significant_digits(approximation, truth) {
-        None => "every digit right".into(),
-        Some(digits) => format!("only {digits} significant digits right; atan2 keeps them all"),
+        None => "every digit".into(),
+        Some(digits) => format!("{digits} significant digits"),
     }
 }
 
@@ -284,7 +313,9 @@ impl NumberLine {
 /// The lines for `key` as the panel shows them: text, and matrices as grids.
 pub fn live_lines(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<NumberLine> {
     matrix_lines(key, on_screen, unit).unwrap_or_else(|| {
-        lines_for(key, on_screen, unit)
+        let mut lines = lines_for(key, on_screen, unit);
+        lines.extend(read_back_at_a_lock(key, &on_screen.readout, unit));
+        lines
             .into_iter()
             .map(|line| NumberLine::Text(crate::shown::true_minus(&line)))
             .collect()
@@ -294,14 +325,28 @@ pub fn live_lines(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<Numbe
 /// The keys whose numbers hold a matrix: T (isotropy), R (zyz), C (Euler's theorem).
 fn matrix_lines(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Option<Vec<NumberLine>> {
     let readout = &on_screen.readout;
-    let a = |radians: f64| unit.show(radians, 2);
+    let a = |radians: f64| unit.show_near_singular(radians, 2);
     let text = |line: String| NumberLine::Text(crate::shown::true_minus(&line));
     let [phi, theta, psi] = readout.zyz.angles;
     Some(match key {
         "isotropy" => {
             let iso = &readout.isotropy;
             vec![
-                text(format!("φ = {}, θ = {} from Q", a(iso.phi), a(iso.theta))),
+                text(match readout.zyz.gimbal_lock {
+                    // Q = ±N fixes θ, not φ: the φ read back is the lock's ψ = 0 member.
+                    Some(lock) => format!(
+                        "Q = {}N fixes θ = {} but not φ: only {} is fixed, and φ = {} is taken with ψ = 0",
+                        if iso.theta > std::f64::consts::FRAC_PI_2 {
+                            "−"
+                        } else {
+                            ""
+                        },
+                        a(iso.theta),
+                        lock.combination.between("φ", "ψ"),
+                        a(iso.phi)
+                    ),
+                    None => format!("φ = {}, θ = {} from Q", a(iso.phi), a(iso.theta)),
+                }),
                 NumberLine::Matrix {
                     name: "T",
                     matrix: iso.t,
@@ -351,7 +396,7 @@ fn matrix_lines(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Option<Vec<
 
 fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
     let readout = &on_screen.readout;
-    let a = |radians: f64| unit.show(radians, 2);
+    let a = |radians: f64| unit.show_near_singular(radians, 2);
     let [phi, theta, psi] = readout.zyz.angles;
     match key {
         "north-pole" => {
@@ -384,24 +429,27 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
             ]
         }
         "stabilizer" => {
-            let iso = &readout.isotropy;
-            let t = iso.t;
+            // The turn about N itself, by the ψ on screen: Q's own stabilizer, the conjugate
+            // A Rz(ψ) Aᵀ, comes with the three readings.
+            let psi = match on_screen.construction {
+                Construction::Zyz => on_screen.angles[2],
+                Construction::Zyx => psi,
+            };
+            let g = rz(psi);
             vec![
                 format!(
-                    "g = Ry(θ)ᵀ Rz(φ)ᵀ R (the next step's T; φ = {}, θ = {}) keeps N: g N = {}",
-                    a(iso.phi),
-                    a(iso.theta),
-                    vector(t.z_axis)
+                    "g = Rz(ψ) with ψ = {}: g N = {} = N",
+                    a(below_full_turn(crate::math::wrap_full_turn(psi))),
+                    vector(g.z_axis)
                 ),
                 format!(
                     "its first two columns {} and {} lie in the x–y plane",
-                    vector(t.x_axis),
-                    vector(t.y_axis)
+                    vector(g.x_axis),
+                    vector(g.y_axis)
                 ),
                 format!(
-                    "det g = {}, so g = Rz(ψ) with ψ = {}",
-                    fixed(t.determinant(), 3),
-                    a(below_full_turn(iso.psi))
+                    "det g = {}: and every g with g N = N is such a turn",
+                    fixed(g.determinant(), 3)
                 ),
             ]
         }
@@ -530,6 +578,26 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
                     near.steady.between("φ", "ψ")
                 ));
             }
+            let j = crate::math::lecture::angle_rate_matrix(sequence, on_screen.angles);
+            let third = sequence.axes[2].letter();
+            lines.push(format!(
+                "ω = J (φ̇, θ̇, ψ̇)ᵀ, J = [ẑ  Rz(φ) ŷ  Rz(φ) Ry(θ) {third}̂] = [{}]",
+                matrix(&j)
+            ));
+            lines.push(format!(
+                "det J = {} = {}: {}",
+                if third == 'z' {
+                    "−sin θ"
+                } else {
+                    "−cos θ"
+                },
+                fixed(j.determinant(), 3),
+                if j.determinant().abs() < 1e-9 {
+                    "no rates turn the frame one way, and J⁻¹ does not exist"
+                } else {
+                    "J⁻¹ carries 1/det J, the gain near the lock"
+                }
+            ));
             let own = sequence.decompose(&readout.rotation);
             if own.gimbal_lock.is_some() {
                 lines.push(format!(

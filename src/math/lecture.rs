@@ -51,6 +51,21 @@ pub fn isotropy_check(x: &DMat3) -> IsotropyCheck {
     }
 }
 
+/// The map from the angles' rates to the frame's angular velocity, ω = J (φ̇, θ̇, ψ̇)ᵀ, of an
+/// intrinsic product R = R₁(φ) R₂(θ) R₃(ψ): J's columns are the first axis, the second as
+/// the first turn carries it, and the third as the first two carry it. Its rank drops where
+/// the sequence locks (det J = −sin θ for ZYZ, −cos θ for ZYX).
+pub fn angle_rate_matrix(sequence: Sequence, [first, middle, _]: [f64; 3]) -> DMat3 {
+    use super::rotation::elementary;
+    let [a, b, c] = sequence.axes;
+    let after_first = elementary(a, first);
+    DMat3::from_cols(
+        a.unit(),
+        after_first * b.unit(),
+        after_first * elementary(b, middle) * c.unit(),
+    )
+}
+
 /// Which of the lecture's recovery formulas holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "kebab-case")]
@@ -73,6 +88,10 @@ pub struct Recovery {
     pub theta_acos: f64,
     /// θ = atan2(‖vee(X − Xᵀ)‖/2, (tr X − 1)/2): keeps them.
     pub theta: f64,
+    /// θ's distance from the nearer end of [0, π], computed directly: atan2(s, c) below π/2
+    /// and atan2(s, −c) above it, with s = ‖vee(X − Xᵀ)‖/2 and c = (tr X − 1)/2. Taking π − θ
+    /// after θ would keep only the digits that θ ≈ π leaves (about ten at 180° − 0.0001°).
+    pub from_end: f64,
     pub sin_theta: f64,
     /// `(k_x, k_y, k_z) sin θ = ((ōz − āy)/2, (āx − n̄z)/2, (n̄y − ōx)/2)`.
     pub k_sin_theta: DVec3,
@@ -93,6 +112,12 @@ pub fn recovery(x: &DMat3) -> Recovery {
     let cos_theta = (trace - 1.0) / 2.0;
     let axis_angle = AxisAngle::from_matrix(x);
     let theta = axis_angle.angle;
+    let half_sin = skew_vector(x).length() / 2.0;
+    let from_end = if theta > std::f64::consts::FRAC_PI_2 {
+        half_sin.atan2(-cos_theta)
+    } else {
+        half_sin.atan2(cos_theta)
+    };
     let sin_theta = theta.sin();
     let case = if !axis_angle.axis_defined {
         RecoveryCase::Zero
@@ -112,6 +137,7 @@ pub fn recovery(x: &DMat3) -> Recovery {
         cos_theta,
         theta_acos: cos_theta.clamp(-1.0, 1.0).acos(),
         theta,
+        from_end,
         sin_theta,
         k_sin_theta: skew_vector(x) * 0.5,
         case,
@@ -189,5 +215,128 @@ mod tests {
         let r = recovery(&x);
         assert!((r.theta - 1e-9).abs() < 1e-22);
         assert!((r.theta_acos - 1e-9).abs() > 1e-10);
+    }
+
+    /// A double-double number (hi + lo, about 32 significant digits): an independent truth
+    /// for the gap 180° − θₖ, computed from the same float entries without forming θₖ.
+    #[derive(Clone, Copy)]
+    struct Dd(f64, f64);
+
+    impl Dd {
+        fn of(a: f64) -> Dd {
+            Dd(a, 0.0)
+        }
+        fn two_sum(a: f64, b: f64) -> Dd {
+            let s = a + b;
+            let bb = s - a;
+            Dd(s, (a - (s - bb)) + (b - bb))
+        }
+        fn add(self, o: Dd) -> Dd {
+            let Dd(s, e) = Dd::two_sum(self.0, o.0);
+            let Dd(hi, lo) = Dd::two_sum(s, e + self.1 + o.1);
+            Dd(hi, lo)
+        }
+        fn neg(self) -> Dd {
+            Dd(-self.0, -self.1)
+        }
+        fn mul(self, o: Dd) -> Dd {
+            let p = self.0 * o.0;
+            let e = self.0.mul_add(o.0, -p) + self.0 * o.1 + self.1 * o.0;
+            Dd::two_sum(p, e)
+        }
+        fn div(self, o: Dd) -> Dd {
+            let q = self.0 / o.0;
+            // One Newton step: q + (self − q o)/o.
+            let r = self.add(Dd::of(q).mul(o).neg());
+            Dd::of(q).add(Dd::of(r.0 / o.0))
+        }
+        fn sqrt(self) -> Dd {
+            let y = self.0.sqrt();
+            let r = self.add(Dd::of(y).mul(Dd::of(y)).neg());
+            Dd::of(y).add(Dd::of(r.0 / (2.0 * y)))
+        }
+    }
+
+    /// atan2(s, −c) for a small ratio, in double-double: atan t = t − t³/3 + t⁵/5 − …
+    fn gap_from_half_turn_dd(x: &DMat3) -> f64 {
+        let e = |row: usize, col: usize| x.col(col)[row];
+        let difference = |a: f64, b: f64| Dd::two_sum(a, -b);
+        let d = [
+            difference(e(2, 1), e(1, 2)),
+            difference(e(0, 2), e(2, 0)),
+            difference(e(1, 0), e(0, 1)),
+        ];
+        let norm = d[0]
+            .mul(d[0])
+            .add(d[1].mul(d[1]))
+            .add(d[2].mul(d[2]))
+            .sqrt();
+        let half_sin = norm.mul(Dd::of(0.5));
+        let trace = Dd::of(e(0, 0)).add(Dd::of(e(1, 1))).add(Dd::of(e(2, 2)));
+        let minus_cos = trace.add(Dd::of(-1.0)).mul(Dd::of(-0.5));
+        let t = half_sin.div(minus_cos);
+        assert!(t.0 < 1e-3, "the series is for a small gap");
+        let t2 = t.mul(t);
+        let mut term = t;
+        let mut sum = t;
+        for n in 1..8 {
+            term = term.mul(t2).neg();
+            sum = sum.add(term.mul(Dd::of(1.0 / (2 * n + 1) as f64)));
+        }
+        sum.0 + sum.1
+    }
+
+    #[test]
+    fn the_rate_map_gives_the_angular_velocity_and_loses_rank_at_the_lock() {
+        // ω from the derivative of R itself, Ṙ Rᵀ = [ω]×, by central differences.
+        for sequence in [Sequence::ZYZ, Sequence::ZYX] {
+            let angles = [0.7, 0.4, -1.1];
+            let rates = DVec3::new(0.3, -0.8, 0.5);
+            let h = 1e-6;
+            let at = |t: f64| sequence.compose([0, 1, 2].map(|i| angles[i] + t * rates[i]));
+            let derivative = (at(h) - at(-h)) * (0.5 / h);
+            let omega = skew_vector(&(derivative * at(0.0).transpose())) * 0.5;
+            let j = angle_rate_matrix(sequence, angles);
+            assert!((j * rates - omega).length() < 1e-8, "{sequence}");
+            let det = j.determinant();
+            let want = if sequence == Sequence::ZYZ {
+                -angles[1].sin()
+            } else {
+                -angles[1].cos()
+            };
+            assert!((det - want).abs() < 1e-14, "{sequence}: {det}");
+        }
+        let locked = angle_rate_matrix(Sequence::ZYZ, [0.7, 0.0, 0.2]);
+        assert!(locked.determinant().abs() < 1e-15);
+    }
+
+    #[test]
+    fn the_gap_from_a_half_turn_keeps_every_digit_against_double_double() {
+        // Step 12's rotation, and others near the half turn.
+        for (k, degrees) in [
+            (DVec3::new(1.0, 2.0, 2.0) / 3.0, 179.9999),
+            (DVec3::new(-2.0, 1.0, 2.0) / 3.0, 179.99),
+            (DVec3::new(0.6, 0.0, 0.8), 179.999999),
+        ] {
+            let x = rodrigues(k, f64::to_radians(degrees));
+            let truth = gap_from_half_turn_dd(&x);
+            let r = recovery(&x);
+            let relative = |g: f64| ((g - truth) / truth).abs();
+            assert!(
+                relative(r.from_end) < 1e-15,
+                "{degrees}: {:e}",
+                relative(r.from_end)
+            );
+            // θₖ first, then 180° − θₖ: only the digits θₖ ≈ π leaves (ulp(π)/gap).
+            let subtracted = relative(PI - r.theta);
+            assert!(
+                subtracted > 1e-15 && subtracted < 1e-7,
+                "{degrees}: {subtracted:e}"
+            );
+            assert!(
+                relative(PI - r.theta_acos) > subtracted,
+                "{degrees}: acos keeps fewer"
+            );
+        }
     }
 }

@@ -2,7 +2,8 @@
 //! egui, no wgpu.
 
 use crate::formula::{
-    Expr, VectorExpr, entry, given, lock_combination, number, shown, zyx_angles, zyz_angles,
+    Expr, VectorExpr, entry, given, lock_combination, number, printed, shown, shown_to, zyx_angles,
+    zyz_angles,
 };
 use crate::math::AxisAngle;
 use crate::math::euler::Combination;
@@ -53,8 +54,13 @@ impl Hint {
     }
 
     /// A hint for angle `index`, its sentence written by `write(symbols, numbers)`.
-    fn angle(index: usize, formula: Expr, r: &DMat3, write: impl Fn(&str, &str) -> String) -> Hint {
-        let text = write(&formula.symbols(), &formula.numbers(r));
+    fn angle(
+        index: usize,
+        formula: Expr,
+        (r, decimals): (&DMat3, usize),
+        write: impl Fn(&str, &str) -> String,
+    ) -> Hint {
+        let text = write(&formula.symbols(), &formula.numbers_to(r, decimals));
         Hint::gives(Gives::Angle { index, formula }, text)
     }
 }
@@ -73,8 +79,9 @@ pub fn convention_words(construction: Construction) -> (&'static str, &'static s
     }
 }
 
-/// What a hint adds after an angle that atan2 gives: the sliders run over [0°, 360°).
-const FULL_TURN: &str = " (add 360° if it comes out negative: the slider runs from 0° to 360°)";
+/// What a hint adds after an angle that atan2 gives: φ and ψ are given over [0°, 360°).
+const FULL_TURN: &str =
+    " (add 360° if it comes out negative: φ and ψ are given from 0° to 360°, as the sliders run)";
 
 fn sum_or_difference(combination: Combination) -> &'static str {
     if combination.sign() == '+' {
@@ -87,7 +94,7 @@ fn sum_or_difference(combination: Combination) -> &'static str {
 /// θₖ = 180°: the differences vanish, and k comes from the symmetric part (R + I)/2 = k kᵀ.
 /// Its diagonal gives only k₁², k₂², k₃² (no signs); its column j is k_j k, a multiple of k,
 /// and the column with the largest diagonal entry is the one furthest from zero.
-fn half_turn_hint(r: &DMat3) -> Hint {
+fn half_turn_hint(r: &DMat3, decimals: usize) -> Hint {
     let half = |row: usize, col: usize| {
         let e = entry(row, col);
         if row == col {
@@ -104,13 +111,53 @@ fn half_turn_hint(r: &DMat3) -> Hint {
     let column = VectorExpr([half(1, j), half(2, j), half(3, j)]);
     let text = format!(
         "sin θₖ = 0, so the off-diagonal differences are all 0 and say nothing. Use the symmetric part: (R + I)/2 = k kᵀ. Its diagonal ({}, {}, {}) gives only kx², ky², kz², not their signs; each column is a multiple of k. Take column {j}, the one with the largest diagonal entry: {} = {}, and scale it to unit length. k and −k are both right.",
-        shown(diagonal[0]),
-        shown(diagonal[1]),
-        shown(diagonal[2]),
+        shown_to(diagonal[0], decimals),
+        shown_to(diagonal[1], decimals),
+        shown_to(diagonal[2], decimals),
         column.symbols(),
-        column.numbers(r)
+        column.numbers_to(r, decimals)
     );
     Hint::gives(Gives::Axis(column), text)
+}
+
+/// Where |cos θₖ| from the printed trace is above this, the hint takes θₖ by atan2: acos's
+/// slope 1/sin θₖ magnifies the printing's rounding there (a half turn about (1, 1, 1)/√3
+/// printed to three decimals gives acos(−0.9995) = 178.2°).
+const NEAR_AN_END_COS: f64 = 0.99;
+
+/// θₖ from the trace, as the lecture takes it; near 0° and 180° with the sine from the
+/// off-diagonal differences too.
+fn turn_angle_hint(r: &DMat3, decimals: usize) -> Hint {
+    let cos = Expr::Trace.minus(number(1.0)).over(number(2.0));
+    // Half a number with `decimals` decimals needs one more to be shown exactly.
+    let cos_value = shown_to(cos.eval(r), decimals + 1);
+    if cos.eval(r).abs() <= NEAR_AN_END_COS {
+        return Hint::gives(
+            Gives::TurnAngle(cos.clone().acos()),
+            format!(
+                "The trace gives the angle: tr R = 1 + 2 cos θₖ, so θₖ = acos({}) = acos({}) = acos({cos_value}), in [0°, 180°].",
+                cos.symbols(),
+                cos.numbers_to(r, decimals),
+            ),
+        );
+    }
+    let square =
+        |a: (usize, usize), b: (usize, usize)| entry(a.0, a.1).minus(entry(b.0, b.1)).squared();
+    let sin = square((3, 2), (2, 3))
+        .plus(square((1, 3), (3, 1)))
+        .plus(square((2, 1), (1, 2)))
+        .sqrt()
+        .over(number(2.0));
+    let sin_value = shown_to(sin.eval(r), decimals + 1);
+    Hint::gives(
+        Gives::TurnAngle(Expr::atan2(sin.clone(), cos.clone())),
+        format!(
+            "The trace gives cos θₖ: tr R = 1 + 2 cos θₖ, so cos θₖ = {} = {} = {cos_value}. That is within the printing's rounding of ±1, where acos magnifies every rounding; take the sine from the off-diagonal differences as well: sin θₖ = {} = {sin_value}, and θₖ = atan2(sin θₖ, cos θₖ) = atan2({sin_value}, {cos_value}), in [0°, 180°].",
+            cos.symbols(),
+            cos.numbers_to(r, decimals),
+            sin.symbols(),
+        ),
+    )
 }
 
 /// What the student is asked to do.
@@ -213,6 +260,10 @@ pub struct Feedback {
     pub error: Option<f64>,
 }
 
+/// Decimals of a matrix on a worksheet, and in the window's practice panel.
+pub const PAPER_DECIMALS: usize = 3;
+pub const WINDOW_DECIMALS: usize = 4;
+
 /// Solved when the frames agree this closely (the angle of R_targetᵀ R).
 pub const FRAME_TOLERANCE_DEG: f64 = 1.0;
 /// θ typed within this of the true angle.
@@ -259,7 +310,7 @@ impl Exercise {
             Exercise::FindAngles { construction, .. } => {
                 let (name, product) = convention_words(*construction);
                 format!(
-                    "Find the {name} angles φ, θ, ψ, R = {product}, of the target frame n′, o′, a′ drawn beside, the columns of"
+                    "Find the {name} angles φ, θ, ψ, R = {product}, of the target frame n, o, a drawn beside, the columns of"
                 )
             }
             _ => self.prompt(),
@@ -354,8 +405,17 @@ impl Exercise {
     /// hint that computes something carries its formula (`Hint::gives`), from which its text
     /// is written, so that a test can follow it.
     pub fn hints(&self) -> Vec<Hint> {
-        let r = self.rotation();
-        let n = |row: usize, col: usize| shown(r.col(col - 1)[row - 1]);
+        self.hints_as_printed(PAPER_DECIMALS)
+    }
+
+    /// The hints beside a matrix printed to `decimals` decimals: every number they quote,
+    /// and every value their formulas give, is computed from the printed entries, as a
+    /// student who follows them computes.
+    pub fn hints_as_printed(&self, decimals: usize) -> Vec<Hint> {
+        let r = printed(&self.rotation(), decimals);
+        let at = (&r, decimals);
+        let show = |v: f64| shown_to(v, decimals);
+        let n = |row: usize, col: usize| show(r.col(col - 1)[row - 1]);
         match self {
             Exercise::FindAngles {
                 construction: Construction::Zyz,
@@ -363,24 +423,24 @@ impl Exercise {
             } => {
                 let mut hints = vec![
                     Hint::prose(format!(
-                        "In these hints R is the target, R = [n′ o′ a′]. Its third column a′ is Q = (cos φ sin θ, sin φ sin θ, cos θ) = ({}, {}, {}).",
+                        "In these hints R is the target's matrix, its columns the target frame's axes. Its third column is Q = (cos φ sin θ, sin φ sin θ, cos θ) = ({}, {}, {}).",
                         n(1, 3),
                         n(2, 3),
                         n(3, 3)
                     )),
-                    Hint::angle(1, entry(3, 3).acos(), &r, |f, v| {
+                    Hint::angle(1, zyz_angles().theta, at, |f, v| {
                         format!(
-                            "So cos θ = R₃₃: θ = {f} = {v}, in [0°, 180°] (with three decimals acos is close enough here; near 0° or 180° use the lesson's atan2 form). Set θ first."
+                            "So cos θ = R₃₃ and sin θ = √(R₁₃² + R₂₃²): θ = {f} = {v}, in [0°, 180°] (atan2 of both, because near 0° and 180° acos(R₃₃) magnifies the rounding of the printed R₃₃). Set θ first."
                         )
                     }),
                 ];
                 if self.degenerate() == Some(Degenerate::GimbalLock) {
-                    hints.push(self.lock_hint(&r));
+                    hints.push(self.lock_hint(&r, decimals));
                 } else {
-                    hints.push(Hint::angle(0, zyz_angles().phi, &r, |f, v| {
+                    hints.push(Hint::angle(0, zyz_angles().phi, at, |f, v| {
                         format!("φ from the third column: φ = {f} = {v}{FULL_TURN}.")
                     }));
-                    hints.push(Hint::angle(2, zyz_angles().psi, &r, |f, v| {
+                    hints.push(Hint::angle(2, zyz_angles().psi, at, |f, v| {
                         format!("ψ from the third row: ψ = {f} = {v}{FULL_TURN}.")
                     }));
                 }
@@ -390,39 +450,30 @@ impl Exercise {
                 construction: Construction::Zyx,
                 ..
             } => {
-                let mut hints = vec![Hint::angle(1, zyx_angles().theta, &r, |f, v| {
+                let mut hints = vec![Hint::angle(1, zyx_angles().theta, at, |f, v| {
                     format!(
-                        "In these hints R is the target, R = [n′ o′ a′] = Rz(φ) Ry(θ) Rx(ψ). Its bottom-left entry is R₃₁ = −sin θ: θ = {f} = {v}, in [−90°, 90°]. Set θ first."
+                        "In these hints R is the target's matrix, its columns the target frame's axes: R = Rz(φ) Ry(θ) Rx(ψ). Its bottom-left entry is R₃₁ = −sin θ, and its first column's length across z is √(R₁₁² + R₂₁²) = cos θ: θ = {f} = {v}, in [−90°, 90°] (atan2 of both, because near ±90° asin(−R₃₁) magnifies the rounding). Set θ first."
                     )
                 })];
                 if self.degenerate() == Some(Degenerate::GimbalLock) {
-                    hints.push(self.lock_hint(&r));
+                    hints.push(self.lock_hint(&r, decimals));
                 } else {
-                    hints.push(Hint::angle(0, zyx_angles().phi, &r, |f, v| {
+                    hints.push(Hint::angle(0, zyx_angles().phi, at, |f, v| {
                         format!("φ from the first column: φ = {f} = {v}{FULL_TURN}.")
                     }));
-                    hints.push(Hint::angle(2, zyx_angles().psi, &r, |f, v| {
+                    hints.push(Hint::angle(2, zyx_angles().psi, at, |f, v| {
                         format!("ψ from the third row: ψ = {f} = {v}{FULL_TURN}.")
                     }));
                 }
                 hints
             }
             Exercise::ReadMatrix { degenerate, .. } => {
-                let cos = Expr::Trace.minus(number(1.0)).over(number(2.0));
-                let mut hints = vec![Hint::gives(
-                    Gives::TurnAngle(cos.clone().acos()),
-                    format!(
-                        "The trace gives the angle: tr R = 1 + 2 cos θₖ, so θₖ = acos({}) = acos({}) = acos({}), in [0°, 180°].",
-                        cos.symbols(),
-                        cos.numbers(&r),
-                        shown(cos.eval(&r))
-                    ),
-                )];
+                let mut hints = vec![turn_angle_hint(&r, decimals)];
                 match degenerate {
                     Some(Degenerate::NoTurn) => hints.push(Hint::prose(
                         "cos θₖ = 1: θₖ = 0, R = I turns nothing, and every axis k is right.",
                     )),
-                    Some(Degenerate::HalfTurn) => hints.push(half_turn_hint(&r)),
+                    Some(Degenerate::HalfTurn) => hints.push(half_turn_hint(&r, decimals)),
                     _ => {
                         let differences = VectorExpr([
                             entry(3, 2).minus(entry(2, 3)),
@@ -434,7 +485,7 @@ impl Exercise {
                             format!(
                                 "The axis from the off-diagonal differences: 2 sin θₖ k = {} = {}. Scale it to unit length: that is k.",
                                 differences.symbols(),
-                                differences.numbers(&r)
+                                differences.numbers_to(&r, decimals)
                             ),
                         ));
                     }
@@ -448,7 +499,7 @@ impl Exercise {
                     given("θ", *theta).cos(),
                 ]);
                 let mut hints = vec![Hint::prose(
-                    "Q = R N is the third column of Rz(φ) Ry(θ): Ry(θ) takes N down the meridian in the x–z plane, then Rz(φ) turns it along its circle of latitude (ERRATA 1: the turn about y comes first).",
+                    "Q = R N is the third column of Rz(φ) Ry(θ): Ry(θ) takes N down the meridian in the x–z plane, then Rz(φ) turns it along its circle of latitude. (The lecture's prose names the turn about z first; its matrices, which this follows, turn about y first.)",
                 )];
                 if self.degenerate().is_some() {
                     let (first, q) = if theta.cos() > 0.0 {
@@ -463,7 +514,7 @@ impl Exercise {
                 }
                 hints.push(Hint::gives(
                     Gives::Point(q.clone()),
-                    format!("Q = {} = {}.", q.symbols(), q.numbers(&r)),
+                    format!("Q = {} = {}.", q.symbols(), q.numbers_to(&r, decimals)),
                 ));
                 hints
             }
@@ -473,7 +524,7 @@ impl Exercise {
     /// At a gimbal-lock target: the one combination of φ and ψ the upper-left block fixes,
     /// with the formula and sign right for this lock (atan2(−R₁₂, R₂₂) is φ + ψ at ZYZ θ = 0
     /// and ZYX θ = −90°, φ − ψ at ZYZ θ = 180° and ZYX θ = +90°).
-    fn lock_hint(&self, r: &DMat3) -> Hint {
+    fn lock_hint(&self, r: &DMat3, decimals: usize) -> Hint {
         let e = self.construction_sequence().decompose(r);
         let lock = e
             .gimbal_lock
@@ -484,7 +535,7 @@ impl Exercise {
             "At θ = {} the first and last turns are about one axis, so only {which} is fixed: {which} = {} = {}{FULL_TURN}. Any φ and ψ with that {} are right; ψ = 0 is the simplest.",
             degrees_label(e.angles[1]),
             formula.symbols(),
-            formula.numbers(r),
+            formula.numbers_to(r, decimals),
             sum_or_difference(lock.combination)
         );
         Hint::gives(
@@ -553,18 +604,8 @@ fn check_axis_angle(matrix: &DMat3, angle: f64, axis: DVec3) -> Feedback {
         error: Some(angle_off),
     };
     if !angle_right {
-        // A turn by θ about k is the turn by 360° − θ about −k: the same rotation, outside
-        // the range Euler's theorem takes.
-        let other_way = std::f64::consts::TAU - angle;
-        if ((other_way - truth.angle).abs().to_degrees() < ANGLE_TOLERANCE_DEG)
-            && angle > truth.angle
-        {
-            return not_right(format!(
-                "θₖ = {} about your k is the same turn as {} about −k. Euler's theorem takes θₖ in [0°, 180°]: give {} and −k.",
-                degrees_label(angle),
-                degrees_label(other_way),
-                degrees_label(other_way),
-            ));
+        if let Some(message) = past_half_turn(&truth, angle, axis) {
+            return not_right(message);
         }
         let hint = if angle > truth.angle {
             "too large"
@@ -613,6 +654,34 @@ fn check_axis_angle(matrix: &DMat3, angle: f64, axis: DVec3) -> Feedback {
             degrees_label(axis_off)
         ))
     }
+}
+
+/// θₖ typed past 180° whose 360° − θₖ is right: what that turn is, with the k the student
+/// typed. A turn by θ about k is the turn by 360° − θ about −k, so the typed pair is this
+/// rotation only where the typed k is −k; with k itself it is the inverse.
+fn past_half_turn(truth: &AxisAngle, angle: f64, axis: DVec3) -> Option<String> {
+    let other_way = std::f64::consts::TAU - angle;
+    let in_range = degrees_label(other_way);
+    if angle <= std::f64::consts::PI
+        || (other_way - truth.angle).abs().to_degrees() >= ANGLE_TOLERANCE_DEG
+    {
+        return None;
+    }
+    let typed = degrees_label(angle);
+    let within = |k: DVec3, candidate: DVec3| {
+        k.dot(candidate).clamp(-1.0, 1.0).acos().to_degrees() < AXIS_TOLERANCE_DEG
+    };
+    Some(match axis.try_normalize() {
+        Some(k) if within(k, -truth.axis) => format!(
+            "θₖ = {typed} about your k is this rotation the long way round: the same turn as {in_range} about −k. Euler's theorem takes θₖ in [0°, 180°]: give {in_range} and −k (your k reversed)."
+        ),
+        Some(k) if within(k, truth.axis) => format!(
+            "θₖ = {typed} about your k is the same turn as {in_range} about −k, which turns the other way from R (its inverse, Rᵀ). R turns {in_range} about your k: give {in_range} and keep k."
+        ),
+        _ => format!(
+            "Euler's theorem takes θₖ in [0°, 180°], and {typed} is past 180°: the turn by {typed} about k is the turn by 360° − {typed} = {in_range} about −k. Give the angle in range, then check k."
+        ),
+    })
 }
 
 /// Q typed for the true `q`.

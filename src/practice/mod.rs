@@ -11,8 +11,11 @@ use crate::scene::Construction;
 use glam::DVec3;
 use std::f64::consts::PI;
 
-/// Every fourth exercise is a degenerate case, on purpose.
+/// Every fourth exercise of each kind is a degenerate case, on purpose, from the kind's
+/// `FIRST_DEGENERATE`-th on (counted from 0): the third of each kind, so that a sheet of ten
+/// problems of all three kinds has each kind's hardest case, the half turn first.
 pub const DEGENERATE_EVERY: u64 = 4;
+pub const FIRST_DEGENERATE: u64 = 2;
 
 /// SplitMix64: a tiny generator whose sequence is fixed by this code, not by a crate's
 /// version, so a seed gives the same exercises everywhere and for ever.
@@ -44,9 +47,10 @@ pub fn exercise(kinds: &[Kind], seed: u64, index: u64) -> Exercise {
     let kinds = if kinds.is_empty() { Kind::ALL } else { kinds };
     let kind = kinds[(index % kinds.len() as u64) as usize];
     let mut rng = SplitMix(seed ^ index.wrapping_mul(0xD1B5_4A32_D192_ED03));
-    // Which degenerate case, cycling through those the kind has.
-    let special =
-        (index % DEGENERATE_EVERY == DEGENERATE_EVERY - 1).then_some(index / DEGENERATE_EVERY);
+    // Which degenerate case, cycling through those the kind has, counted within the kind.
+    let of_its_kind = index / kinds.len() as u64;
+    let special = (of_its_kind % DEGENERATE_EVERY == FIRST_DEGENERATE)
+        .then_some(of_its_kind / DEGENERATE_EVERY);
     match kind {
         Kind::FindAngles => {
             let construction = if rng.next().is_multiple_of(2) {
@@ -76,10 +80,15 @@ pub fn exercise(kinds: &[Kind], seed: u64, index: u64) -> Exercise {
                 Some(_) => (0.0, Some(Degenerate::NoTurn)),
                 None => (rng.angle(20, 170), None),
             };
-            Exercise::ReadMatrix {
-                matrix: rodrigues(axis, angle),
-                degenerate,
-            }
+            // A half turn is exactly symmetric, 2 k kᵀ − I: Rodrigues' formula would leave
+            // sin π ≈ 1.2e−16 in its off-diagonal differences, and k readable from them.
+            let matrix = if degenerate == Some(Degenerate::HalfTurn) {
+                glam::DMat3::from_cols(axis * axis.x, axis * axis.y, axis * axis.z) * 2.0
+                    - glam::DMat3::IDENTITY
+            } else {
+                rodrigues(axis, angle)
+            };
+            Exercise::ReadMatrix { matrix, degenerate }
         }
         Kind::PredictQ => {
             let phi = rng.angle(0, 355);

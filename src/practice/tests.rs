@@ -32,7 +32,10 @@ fn degenerate_cases_come_up_on_purpose() {
         let set: Vec<Exercise> = (0..16).map(|i| exercise(&[kind], 1, i)).collect();
         let degenerate = set.iter().filter(|e| e.degenerate().is_some()).count();
         assert_eq!(degenerate, 4, "{kind:?}: every fourth");
-        assert!(set[3].degenerate().is_some(), "{kind:?}");
+        assert!(
+            set[FIRST_DEGENERATE as usize].degenerate().is_some(),
+            "{kind:?}"
+        );
     }
     let kinds: Vec<Option<Degenerate>> = (0..16)
         .map(|i| exercise(&[Kind::ReadMatrix], 1, i).degenerate())
@@ -224,8 +227,14 @@ fn hints_carry_the_exercises_own_numbers() {
 /// written (atan2 as atan2, acos as acos), put together as the hints say (at a lock ψ = 0
 /// and φ the fixed combination; k scaled to unit length; no axis where none is asked).
 fn follow_the_hints(e: &Exercise) -> Answer {
-    let r = e.rotation();
-    let hints = e.hints();
+    follow_the_printed_hints(e, crate::practice::exercise::PAPER_DECIMALS)
+}
+
+/// The same on the numbers as printed to `decimals` decimals (three on a worksheet, four in
+/// the window): the student has only those.
+fn follow_the_printed_hints(e: &Exercise, decimals: usize) -> Answer {
+    let r = crate::formula::printed(&e.rotation(), decimals);
+    let hints = e.hints_as_printed(decimals);
     let mut angles = [None; 3];
     let mut turn = None;
     let mut axis = None;
@@ -286,11 +295,66 @@ fn follow_the_hints(e: &Exercise) -> Answer {
 }
 
 #[test]
+fn following_the_hints_on_the_printed_numbers_solves_every_exercise() {
+    // The worksheet's sheet of the issue that found the half-turn hint failing (problems 12,
+    // 84, 100, 116 and 188 of seed 2024), at three decimals and at the window's four.
+    for decimals in [3, 4] {
+        for index in 0..200 {
+            let e = exercise(&[Kind::ReadMatrix], 2024, index);
+            let f = e.check(&follow_the_printed_hints(&e, decimals));
+            assert!(
+                f.solved,
+                "seed 2024 no. {} at {decimals} decimals: {}\nhints: {:#?}",
+                index + 1,
+                f.message,
+                e.hints_as_printed(decimals)
+                    .iter()
+                    .map(|h| &h.text)
+                    .collect::<Vec<_>>()
+            );
+        }
+    }
+    // A half turn about (1, 1, 1)/√3, the diagonal printed as −0.333 three times: the trace
+    // the hint quotes is the sum of the printed entries, and its answer is 180°.
+    let k = glam::DVec3::ONE.normalize();
+    let e = Exercise::ReadMatrix {
+        matrix: crate::math::axis_angle::rodrigues(k, PI),
+        degenerate: Some(Degenerate::HalfTurn),
+    };
+    let first = &e.hints_as_printed(3)[0].text;
+    assert!(
+        first.contains("−0.333 + (−0.333) + (−0.333)") || first.contains("−0.999"),
+        "{first}"
+    );
+    assert!(
+        !first.contains("−1.000"),
+        "the printed trace is −0.999: {first}"
+    );
+    let Answer::AxisAngle { angle, .. } = follow_the_printed_hints(&e, 3) else {
+        panic!()
+    };
+    assert!((angle - PI).abs() < 1e-12, "{}", angle.to_degrees());
+    // The lecture's acos alone on the same printed numbers is 1.8° off: the case the hint
+    // must not send the student into.
+    let printed = crate::formula::printed(&e.rotation(), 3);
+    let trace = printed.x_axis.x + printed.y_axis.y + printed.z_axis.z;
+    assert!((((trace - 1.0) / 2.0).acos().to_degrees() - 178.19).abs() < 0.01);
+}
+
+#[test]
 fn following_the_hints_solves_every_exercise_degenerate_ones_included() {
     let mut cases = std::collections::HashMap::new();
     for seed in 0..60 {
         for index in 0..24 {
             let e = exercise(Kind::ALL, seed, index);
+            for decimals in [3, 4] {
+                let f = e.check(&follow_the_printed_hints(&e, decimals));
+                assert!(
+                    f.solved,
+                    "seed {seed} no. {index} at {decimals} decimals: {e:?}\n{}",
+                    f.message
+                );
+            }
             let answer = follow_the_hints(&e);
             let f = e.check(&answer);
             assert!(
@@ -371,7 +435,8 @@ fn the_two_hints_that_misled_now_lead_to_the_answer() {
     let Answer::AxisAngle { axis, .. } = follow_the_hints(&e) else {
         panic!()
     };
-    assert!(axis.dot(k).abs() > 1.0 - 1e-12, "{axis}");
+    // From the printed entries: within the checker's tolerance of ±k.
+    assert!(axis.dot(k).abs() > 0.5f64.to_radians().cos(), "{axis}");
 }
 
 #[test]
@@ -391,6 +456,43 @@ fn an_angle_past_180_degrees_is_explained_as_the_turn_the_other_way() {
         "{}",
         f.message
     );
+    // Doing what it says, 100° about the typed k reversed, solves it.
+    let followed = e.check(&Answer::AxisAngle {
+        angle: 100f64.to_radians(),
+        axis: k,
+    });
+    assert!(followed.solved, "{}", followed.message);
+}
+
+#[test]
+fn an_angle_past_180_degrees_with_the_right_k_is_told_to_keep_k() {
+    // 200° about the right k is 160° about −k: the inverse. The feedback follows the k typed.
+    let k = DVec3::new(1.0, 2.0, 2.0) / 3.0;
+    let e = Exercise::ReadMatrix {
+        matrix: crate::math::axis_angle::rodrigues(k, 160f64.to_radians()),
+        degenerate: None,
+    };
+    let f = e.check(&Answer::AxisAngle {
+        angle: 200f64.to_radians(),
+        axis: k * 3.0,
+    });
+    assert!(!f.solved);
+    assert!(
+        f.message.contains("give 160° and keep k") && f.message.contains("inverse"),
+        "{}",
+        f.message
+    );
+    let followed = e.check(&Answer::AxisAngle {
+        angle: 160f64.to_radians(),
+        axis: k * 3.0,
+    });
+    assert!(followed.solved, "{}", followed.message);
+    // A k that is neither: the angle in range is named, and nothing about the typed k.
+    let f = e.check(&Answer::AxisAngle {
+        angle: 200f64.to_radians(),
+        axis: DVec3::X,
+    });
+    assert!(f.message.contains("then check k"), "{}", f.message);
 }
 
 #[test]
@@ -430,4 +532,30 @@ fn kinds_parse_by_name() {
         "matrix".parse::<Kind>().unwrap_err().to_string(),
         "unknown kind 'matrix' (known: find-angles, read-matrix, predict-q, all)"
     );
+}
+
+#[test]
+fn a_ten_problem_sheet_of_all_kinds_has_each_kinds_hard_case() {
+    for seed in 0..100 {
+        let set: Vec<Exercise> = (0..10).map(|i| exercise(Kind::ALL, seed, i)).collect();
+        for kind in Kind::ALL {
+            assert!(
+                set.iter()
+                    .any(|e| e.kind() == *kind && e.degenerate().is_some()),
+                "seed {seed}: no degenerate {kind:?} in ten"
+            );
+        }
+        assert!(
+            set.iter()
+                .any(|e| e.degenerate() == Some(Degenerate::HalfTurn)),
+            "seed {seed}: the half turn is the first read-matrix case"
+        );
+        // And a sheet of one kind has it by its third problem.
+        for kind in Kind::ALL {
+            assert!(
+                exercise(&[*kind], seed, 2).degenerate().is_some(),
+                "{kind:?}"
+            );
+        }
+    }
 }

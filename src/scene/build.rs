@@ -304,7 +304,25 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
         b.scene.labels.clear();
         b.scene.notes.clear();
     }
-    b.scene.legend = super::legend::legend(show, params.construction, &b.theme);
+    // k and C are not drawn at θₖ = 0, where every axis is right: the legend leaves them out.
+    let mut listed = show;
+    if !axis_angle.axis_defined {
+        listed.set(Element::EulerAxis, false);
+        listed.set(Element::FrameC, false);
+    }
+    let primed = if params.ghost.is_some() {
+        Some(super::legend::Primed::Target)
+    } else if compared.is_some() && show.contains(Element::Frame) {
+        Some(super::legend::Primed::OtherOrder)
+    } else if fixed_reading.is_some() && show.contains(Element::Frame) {
+        Some(super::legend::Primed::FixedAxes)
+    } else {
+        None
+    };
+    b.scene.legend = super::legend::legend(listed, params.construction, &b.theme);
+    if let (Some(primed), false) = (primed, b.scene.legend.is_empty()) {
+        super::legend::primed_legend(&mut b.scene.legend, primed, &b.theme);
+    }
     if show.contains(Element::Body) && !b.scene.legend.is_empty() {
         super::legend::body_legend(&mut b.scene.legend, params.body, &b.theme);
     }

@@ -62,6 +62,33 @@ pub fn legend(show: ElementSet, construction: Construction, theme: &Theme) -> Ve
     out
 }
 
+/// What a primed frame n′, o′, a′ is, where one is drawn: primes mean a different frame in
+/// practice, in the order figure and in the readings, so the legend says which.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Primed {
+    /// Practice's target, to be reached.
+    Target,
+    /// The order figure's A·B beside B·A.
+    OtherOrder,
+    /// The readings: the same product's turns about the fixed axes.
+    FixedAxes,
+}
+
+/// The primed frame's line, after the frame's.
+pub fn primed_legend(out: &mut Vec<LegendEntry>, primed: Primed, theme: &Theme) {
+    let text = match primed {
+        Primed::Target => "n′, o′, a′ (faint, fine dashes): the target frame to reach",
+        Primed::OtherOrder => {
+            "n′, o′, a′ (faint, fine dashes): A·B, B then A; n, o, a: B·A, A then B"
+        }
+        Primed::FixedAxes => "n′, o′, a′ (faint, fine dashes): the same turns about the fixed axes",
+    };
+    out.push(LegendEntry {
+        text: text.into(),
+        color: theme.ink,
+    });
+}
+
 /// The body's lines, after the others: which of its axes is which.
 pub fn body_legend(out: &mut Vec<LegendEntry>, body: super::BodyModel, theme: &Theme) {
     for text in body.legend() {
@@ -75,6 +102,35 @@ pub fn body_legend(out: &mut Vec<LegendEntry>, body: super::BodyModel, theme: &T
 #[cfg(test)]
 mod tests {
     use crate::scene::{Element, Params, build_scene};
+
+    #[test]
+    fn the_legend_names_only_what_is_drawn_and_says_what_a_primed_frame_is() {
+        let mut params = Params::from_matrix(glam::DMat3::IDENTITY);
+        for e in [Element::Legend, Element::EulerAxis, Element::FrameC] {
+            params.show.set(e, true);
+        }
+        let texts = |p: &Params| -> Vec<String> {
+            build_scene(p, 1.0)
+                .legend
+                .into_iter()
+                .map(|e| e.text)
+                .collect()
+        };
+        // θₖ = 0: neither k nor C is drawn, so neither is named.
+        let none = texts(&params);
+        assert!(
+            !none
+                .iter()
+                .any(|t| t.starts_with("k, ") || t.starts_with("C ")),
+            "{none:?}"
+        );
+        params.ghost = Some(crate::math::rotation::rz(1.0));
+        let target = texts(&params);
+        assert!(
+            target.iter().any(|t| t.contains("the target frame")),
+            "{target:?}"
+        );
+    }
 
     #[test]
     fn the_legend_lists_what_is_shown_and_tells_the_two_thetas_apart() {

@@ -148,6 +148,27 @@ pub fn formula_parts(formula: &str) -> Vec<&str> {
 /// The heading of a step's argument in full.
 pub const DETAILS_HEADING: &str = "The argument in full";
 
+/// The errata a step cites ("ERRATA 3"), in full, folded: the student has the program, not
+/// the lecture's ERRATA.md.
+fn errata_ui(ui: &mut egui::Ui, step: &crate::lesson::Step) {
+    let words = format!("{} {}", step.text, step.details.as_deref().unwrap_or(""));
+    let cited: Vec<_> = crate::lesson::errata::ERRATA
+        .iter()
+        .filter(|e| words.contains(&format!("ERRATA {}", e.number)))
+        .collect();
+    if cited.is_empty() {
+        return;
+    }
+    egui::CollapsingHeader::new("The lecture's errata cited here")
+        .default_open(false)
+        .show(ui, |ui| {
+            for erratum in cited {
+                let text = format!("ERRATA {}: {}", erratum.number, erratum.text);
+                ui.add(egui::Label::new(RichText::new(text).size(LESSON_TEXT_SIZE)).wrap());
+            }
+        });
+}
+
 /// The Lesson section of the panel. In presenter mode (`presenting`) a step's argument in
 /// full starts folded, so that the slide shows its text, formula and numbers.
 pub fn lesson_ui(
@@ -191,6 +212,7 @@ pub fn lesson_ui(
                 ui.add(egui::Label::new(RichText::new(details).size(LESSON_TEXT_SIZE)).wrap());
             });
     }
+    errata_ui(ui, &step);
     ui.add_space(4.0);
     formula_ui(ui, &step.formula);
     ui.add_space(4.0);

@@ -249,17 +249,32 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                 }
             }
             ui.separator();
-            egui::CollapsingHeader::new("Animation")
-                .default_open(true)
-                .show(ui, |ui| {
-                    let comparing = state.params.compose.is_some();
-                    state.animation.ui(ui, state.params.construction, comparing);
-                });
-            egui::CollapsingHeader::new("From A to B: slerp and Euler angles")
-                .default_open(false)
-                .show(ui, |ui| {
-                    interpolation::interpolation_ui(ui, &mut state.params, &mut state.animation);
-                });
+            if state
+                .practice
+                .as_ref()
+                .is_some_and(|p| p.answer_kept_back())
+            {
+                // Each of these states θₖ, k or Q: they come back once it is solved or revealed.
+                ui.label(
+                    "Animation and From A to B come back once this exercise is solved or revealed.",
+                );
+            } else {
+                egui::CollapsingHeader::new("Animation")
+                    .default_open(true)
+                    .show(ui, |ui| {
+                        let comparing = state.params.compose.is_some();
+                        state.animation.ui(ui, state.params.construction, comparing);
+                    });
+                egui::CollapsingHeader::new("From A to B: slerp and Euler angles")
+                    .default_open(false)
+                    .show(ui, |ui| {
+                        interpolation::interpolation_ui(
+                            ui,
+                            &mut state.params,
+                            &mut state.animation,
+                        );
+                    });
+            }
             egui::CollapsingHeader::new("Show")
                 .default_open(false)
                 .show(ui, |ui| {
@@ -354,7 +369,7 @@ fn shortcut_words(
         return Some((key, what));
     }
     match key {
-        "Esc" => None,
+        "Ctrl+Q" => None,
         "S" => Some((key, "download the view as PNG (the size in the panel)")),
         "F11" => Some((key, "the browser's full screen")),
         _ => Some((key, what)),
@@ -362,7 +377,7 @@ fn shortcut_words(
 }
 
 /// The keyboard shortcuts, for the help overlay.
-pub const SHORTCUTS: [(&str, &str); 18] = [
+pub const SHORTCUTS: [(&str, &str); 19] = [
     ("Space", "play / pause the animation"),
     (
         "Comma, Period",
@@ -395,7 +410,11 @@ pub const SHORTCUTS: [(&str, &str); 18] = [
     ("Up, Down", "select φ, θ or ψ"),
     ("S", "screenshot (PNG, the size in the panel)"),
     ("H", "this help"),
-    ("Esc", "quit"),
+    (
+        "Esc",
+        "close this help, leave full screen (a focused control: let it go)",
+    ),
+    ("Ctrl+Q", "quit"),
 ];
 
 /// The help overlay.

@@ -53,11 +53,25 @@ impl PracticeState {
         editor.set_mode(mode, params);
     }
 
+    /// Whether what states the answer is kept back now: read the matrix and predict Q until
+    /// solved or revealed (an animation, the interpolation from I to R, C and a body carried
+    /// by the frame all state θₖ, k or Q). Find the angles shows the student's own rotation.
+    pub fn answer_kept_back(&self) -> bool {
+        let done = self.session.solved || self.session.revealed;
+        !done && !matches!(self.session.current, Exercise::FindAngles { .. })
+    }
+
     /// The figure as the exercise shows it: the ghost target, and what would give the
     /// answer away hidden until it is solved or revealed.
     pub fn shown(&self, params: &Params) -> Params {
         let mut shown = *params;
         let done = self.session.solved || self.session.revealed;
+        if self.answer_kept_back() {
+            shown.animation = None;
+            for e in [Element::Interpolation, Element::FrameC, Element::Body] {
+                shown.show.set(e, false);
+            }
+        }
         // The frames (and the ghost) tell the story; the construction's arcs would crowd it.
         shown.show.set(Element::Path, false);
         shown.show.set(Element::Spin, false);
@@ -149,11 +163,12 @@ pub fn practice_ui(
             ui.label("R =");
             matrix_grid(ui, "practice matrix", matrix, true);
             // The example follows the panel's unit: 120° is 2.094 rad.
-            let example = match editor.unit {
-                AngleUnit::Degrees => "θₖ in [0, 180], e.g. 120",
-                AngleUnit::Radians => "θₖ in [0, π] rad, e.g. 2.094",
-            };
-            typed_field(ui, "θₖ", &mut practice.angle_text, example);
+            typed_field(
+                ui,
+                "θₖ",
+                &mut practice.angle_text,
+                angle_example(editor.unit),
+            );
             typed_field(ui, "k", &mut practice.axis_text, "e.g. 1, 1, 0");
             if ui.button("Check").clicked() {
                 practice.check_typed(editor.unit);
@@ -180,7 +195,7 @@ pub fn practice_ui(
         };
         ui.colored_label(color, &feedback.message);
     }
-    let hints = exercise.hints();
+    let hints = exercise.hints_as_printed(crate::practice::exercise::WINDOW_DECIMALS);
     for (i, hint) in hints.iter().take(practice.session.hints_shown).enumerate() {
         ui.label(format!("Hint {}: {hint}", i + 1));
     }
@@ -203,13 +218,24 @@ pub fn practice_ui(
     ui.label(practice.session.score_text());
 }
 
+/// How wide a typed field is: its example fits whole (a test measures it).
+pub const FIELD_WIDTH: f32 = 220.0;
+
+/// θₖ's example, in the panel's unit: 120° is 2.094 rad.
+pub fn angle_example(unit: AngleUnit) -> &'static str {
+    match unit {
+        AngleUnit::Degrees => "0 to 180, e.g. 120",
+        AngleUnit::Radians => "0 to π rad, e.g. 2.094",
+    }
+}
+
 fn typed_field(ui: &mut egui::Ui, name: &str, text: &mut String, hint: &str) {
     ui.horizontal(|ui| {
         let label = ui.label(name);
         ui.add(
             egui::TextEdit::singleline(text)
                 .hint_text(hint)
-                .desired_width(160.0),
+                .desired_width(FIELD_WIDTH),
         )
         .labelled_by(label.id);
     });

@@ -26,7 +26,7 @@ fn angle(unit: AngleUnit, radians: f64) -> String {
         AngleUnit::Degrees => 2,
         AngleUnit::Radians => 4,
     };
-    unit.show(radians, decimals)
+    unit.show_near_singular(radians, decimals)
 }
 
 fn vector(v: glam::DVec3) -> String {
@@ -41,7 +41,7 @@ fn mono(text: impl Into<String>) -> RichText {
 }
 
 /// `text` with every space made non-breaking but those after a ",", ":" or ";" outside a
-/// function's parentheses, and those after a closing parenthesis outside any: a narrow
+/// function's parentheses, and those after a closing parenthesis outside any before an "=": a narrow
 /// panel breaks "q = (w 0.6533, x 0.0990, …)" after a part and "φ = atan2(R₂₁, R₁₁) =
 /// atan2(0.000, 0.866)" before an "=", never inside "w 0.6533", "max |T − Rz(ψ)|",
 /// "Rot(Q, ψ)" or "atan2(R₂₁, R₁₁)".
@@ -49,11 +49,15 @@ pub fn whole_parts(text: &str) -> String {
     let mut previous = ' ';
     // For each open parenthesis, whether it opens a function's arguments (a name before it).
     let mut open: Vec<bool> = Vec::new();
-    text.chars()
-        .map(|c| {
+    let chars: Vec<char> = text.chars().collect();
+    chars
+        .iter()
+        .enumerate()
+        .map(|(i, &c)| {
             let in_call = open.last() == Some(&true);
             let after_part = matches!(previous, ',' | ':' | ';') && !in_call;
-            let after_call = previous == ')' && open.is_empty();
+            // After a call only before an "=": a product such as C Rz(θₖ) Cᵀ stays whole.
+            let after_call = previous == ')' && open.is_empty() && chars.get(i + 1) == Some(&'=');
             let breakable = c != ' ' || after_part || after_call;
             match c {
                 '(' => open.push(previous.is_alphanumeric()),
@@ -286,7 +290,12 @@ mod tests {
         // A function's arguments stay together; a tuple's parts may part.
         assert_eq!(
             whole_parts("Rot(Q, ψ) A, atan2(R₂₁, R₁₁) = (1, 2)"),
-            format!("Rot(Q,{nb}ψ) A, atan2(R₂₁,{nb}R₁₁) ={nb}(1, 2)")
+            format!("Rot(Q,{nb}ψ){nb}A, atan2(R₂₁,{nb}R₁₁) ={nb}(1, 2)")
+        );
+        // A product of calls is one part.
+        assert_eq!(
+            whole_parts("C Rz(θₖ) Cᵀ − X"),
+            format!("C{nb}Rz(θₖ){nb}Cᵀ{nb}−{nb}X")
         );
     }
 }

@@ -129,13 +129,20 @@ pub fn outside_tool(name: &str, package: &str) -> Option<&'static str> {
     if found {
         return Some(Box::leak(name.to_string().into_boxed_str()));
     }
-    let required = std::env::var("EULERLAB_REQUIRE_TOOLS").is_ok_and(|v| v == "1");
-    assert!(
-        !required,
-        "{name} is missing (apt-get install {package}) and EULERLAB_REQUIRE_TOOLS=1"
-    );
-    println!("skipped: {name} is missing (apt-get install {package})");
+    skip_or_fail(&format!("{name} is missing (apt-get install {package})"));
     None
+}
+
+/// Whether a missing outside program fails the test (`EULERLAB_REQUIRE_TOOLS=1`, as CI sets
+/// it) rather than skips it.
+pub fn tools_required() -> bool {
+    std::env::var("EULERLAB_REQUIRE_TOOLS").is_ok_and(|v| v == "1")
+}
+
+/// Says why a test cannot run and skips it, or fails where the tools are required.
+pub fn skip_or_fail(why: &str) {
+    assert!(!tools_required(), "{why}, and EULERLAB_REQUIRE_TOOLS=1");
+    println!("skipped: {why}");
 }
 
 /// Runs an outside program and asserts that it succeeded.
