@@ -13,7 +13,8 @@ use crate::figure_format::OutputFormat;
 use crate::input::figure_options::{FigureOptions, FigureSpec, parse_size};
 use crate::render::egui_painter::{EguiPainter, Screen};
 use crate::render::{FigureRenderer, GpuContext};
-use crate::ui::view_words::{announce, change_words};
+use crate::ui::announcements::{Heard, news};
+use crate::ui::view_words::announce;
 use crate::ui::{PanelState, help_window, panel};
 use std::path::PathBuf;
 
@@ -166,7 +167,7 @@ pub fn studio_ui(
     ui: &mut egui::Ui,
     under_view: impl FnOnce(&egui::Painter, egui::Rect),
 ) -> bool {
-    let before = state.params;
+    let before = Heard::of(state);
     if !state.presenter.panel_hidden {
         // Presenter mode's panel has its own width, in its larger points: about two
         // fifths of a 1280-pixel screen at the presenter's scale.
@@ -191,8 +192,8 @@ pub fn studio_ui(
     let in_page = state.page.is_some();
     help_window(&ctx, &mut state.show_help, in_page);
     let quit = shortcuts(state, &ctx).quit;
-    // After the keys, so that the region says this frame's change in this frame.
-    if let Some(words) = change_words(&before, &state.params) {
+    // After the keys, so that the region says this frame's news in this frame.
+    if let Some(words) = news(&before, &Heard::of(state)) {
         *change = Some(words);
     }
     if let Some(text) = change.as_deref() {

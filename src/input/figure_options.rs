@@ -88,7 +88,7 @@ pub struct FigureOptions {
     /// The second rotation B of --compose, written as --from
     #[arg(long, value_name = "SPEC", allow_hyphen_values = true)]
     pub then: Option<String>,
-    /// A solid carried by the rotated frame: aircraft (nose n, right wing o, belly a) or gripper (fingers along a, sliding along o); shows the body element
+    /// A solid carried by the rotated frame: aircraft (nose n, left wing o, fin a: x forward, y left, z up) or gripper (fingers along a, sliding along o); shows the body element
     #[arg(long, value_name = "MODEL")]
     pub body: Option<String>,
     /// Keys of a scene-file table that are none of the above (an error there).

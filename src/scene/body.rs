@@ -3,9 +3,9 @@
 //! frame's axes mean for a thing that turns. Built in code: a few dozen flat triangles.
 //!
 //! The models, in their own frame (x, y, z become n, o, a under R), about the origin:
-//! - aircraft: the aerospace body axes, nose along x, right wing along y, belly along z (the
-//!   fin along −z: up in a world with z down, hanging down in these z-up figures); in a
-//!   world with z down too, ZYX φ, θ, ψ are its yaw, pitch and roll;
+//! - aircraft: a robot's body axes (x forward, y left, z up, as ROS's REP 103 has them, in
+//!   these z-up figures): nose along x, left wing along y, the fin up along z; ZYX φ, θ, ψ
+//!   are its yaw, pitch and roll, a negative θ raising the nose;
 //! - gripper: the lecture's hand, the approach a (z) between the two fingers, which point
 //!   along it and slide along o (y); n = o × a.
 
@@ -55,9 +55,9 @@ impl BodyModel {
     pub fn legend(self) -> &'static [&'static str] {
         match self {
             BodyModel::Aircraft => &[
-                "aircraft: nose along n (x), right wing along o (y), belly along a (z)",
-                "z down in aerospace books, up here: the aircraft is seen upside down",
-                "with z down, ZYX φ, θ, ψ are yaw, pitch, roll (books: ψ, θ, φ)",
+                "aircraft: nose along n (x), left wing along o (y), fin along a (z)",
+                "ZYX φ, θ, ψ: yaw, pitch, roll; here θ < 0 raises the nose",
+                "aerospace books put z down and the right wing on y: there θ > 0 does",
             ],
             BodyModel::Gripper => {
                 &["gripper: fingers along the approach a, sliding along o, n = o × a"]
@@ -227,7 +227,7 @@ fn tinted(theme: &Theme, hex: u32, neutral: Rgba) -> Rgba {
 
 fn aircraft(m: &mut Mesh, theme: &Theme, neutral: Rgba) {
     let nose = tinted(theme, palette::X, neutral);
-    let right = tinted(theme, palette::Y, neutral);
+    let left = tinted(theme, palette::Y, neutral);
     // The fuselage: an octagonal tube along x, a cone to the nose, a flat tail end.
     let ring = |x: f64, r: f64| -> Vec<DVec3> {
         (0..8)
@@ -244,7 +244,7 @@ fn aircraft(m: &mut Mesh, theme: &Theme, neutral: Rgba) {
         m.tri([front[i], front[j], DVec3::X * NOSE], nose);
     }
     m.fan(&tail.iter().rev().copied().collect::<Vec<_>>(), neutral);
-    // The wings, swept back, thin slabs at the fuselage's middle; the right one (+y) in
+    // The wings, swept back, thin slabs at the fuselage's middle; the left one (+y) in
     // o's colour.
     let wing = |side: f64| {
         [
@@ -254,9 +254,9 @@ fn aircraft(m: &mut Mesh, theme: &Theme, neutral: Rgba) {
             DVec3::new(-0.28, 0.0, 0.0),
         ]
     };
-    m.slab(&wing(1.0), DVec3::Z * 0.035, right);
+    m.slab(&wing(1.0), DVec3::Z * 0.035, left);
     m.slab(&wing(-1.0), DVec3::Z * 0.035, neutral);
-    // The tailplane, and the fin standing up (along −z, away from the belly).
+    // The tailplane, and the fin standing up along z.
     let tailplane = |side: f64| {
         [
             DVec3::new(-0.62, 0.0, 0.0),
@@ -265,14 +265,14 @@ fn aircraft(m: &mut Mesh, theme: &Theme, neutral: Rgba) {
             DVec3::new(-0.86, 0.0, 0.0),
         ]
     };
-    m.slab(&tailplane(1.0), DVec3::Z * 0.025, right);
+    m.slab(&tailplane(1.0), DVec3::Z * 0.025, left);
     m.slab(&tailplane(-1.0), DVec3::Z * 0.025, neutral);
     m.slab(
         &[
-            DVec3::new(-0.58, 0.0, -0.05),
-            DVec3::new(-0.84, 0.0, -0.36),
-            DVec3::new(-0.93, 0.0, -0.36),
-            DVec3::new(-0.86, 0.0, -0.05),
+            DVec3::new(-0.58, 0.0, 0.05),
+            DVec3::new(-0.84, 0.0, 0.36),
+            DVec3::new(-0.93, 0.0, 0.36),
+            DVec3::new(-0.86, 0.0, 0.05),
         ],
         DVec3::Y * 0.025,
         neutral,
@@ -434,12 +434,12 @@ mod tests {
                 .map(|p| p.dot(axis))
                 .fold(f64::NEG_INFINITY, f64::max)
         };
-        // The aircraft: nose farthest along x, wings along ±y, the fin up along −z.
+        // The aircraft: nose farthest along x, wings along ±y, the fin up along z.
         let nose = extent(BodyModel::Aircraft, DVec3::X);
         assert!((nose - NOSE * BODY_SCALE).abs() < 1e-12);
         assert!(extent(BodyModel::Aircraft, DVec3::Y) > 0.5);
         assert!(
-            extent(BodyModel::Aircraft, -DVec3::Z) > 3.0 * extent(BodyModel::Aircraft, DVec3::Z)
+            extent(BodyModel::Aircraft, DVec3::Z) > 3.0 * extent(BodyModel::Aircraft, -DVec3::Z)
         );
         assert!(BodyModel::Aircraft.point().normalize().dot(DVec3::X) > 1.0 - 1e-12);
         // The gripper: fingers along a to its tip, spread along o, thin along n.

@@ -160,11 +160,11 @@ mod tests {
 
     #[test]
     fn an_edge_behind_a_nearer_face_is_not_drawn() {
-        // The aircraft seen from above its back (−z, where its fin stands): the fuselage's
-        // belly edges lie behind the wings and the fuselage and are left out.
+        // The aircraft seen from below (−z, away from its fin): the edges on its back lie
+        // behind the wings and the fuselage and are left out.
         let facets = model(BodyModel::Aircraft, &Theme::light(false));
-        let from_above = |_| -DVec3::Z;
-        let runs = outline(&facets, from_above);
+        let from_below = |_| -DVec3::Z;
+        let runs = outline(&facets, from_below);
         assert!(!runs.is_empty());
         for [a, b] in &runs {
             let mid = (*a + *b) / 2.0;

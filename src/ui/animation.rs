@@ -175,10 +175,10 @@ impl AnimationState {
                 self.t = 0.0;
             }
         });
-        if ui
-            .add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("time"))
-            .changed()
-        {
+        let time = ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("time"));
+        let run = RUN_SECONDS / self.speed;
+        super::view_words::say_value(ui, &time, format!("{:.2} s of {run:.2} s", self.t * run));
+        if time.changed() {
             self.active = true;
         }
         ui.add(

@@ -2,6 +2,7 @@
 //! wgpu in it, so it is tested with egui_kittest without a GPU.
 
 pub mod animation;
+pub mod announcements;
 pub mod interpolation;
 pub mod lesson;
 pub mod order;

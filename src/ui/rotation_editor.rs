@@ -230,16 +230,17 @@ impl RotationEditor {
         let unit = self.unit;
         let (lo, hi) = self.ranges()[index];
         let mut value = unit.from_radians(self.angles[index]);
+        let shown = move |v: f64| {
+            crate::shown::true_minus(&match unit {
+                AngleUnit::Degrees => format!("{v:.2}°"),
+                AngleUnit::Radians => format!("{v:.4}"),
+            })
+        };
         let slider = egui::Slider::new(&mut value, unit.from_radians(lo)..=unit.from_radians(hi))
             .text(label)
             // Shown rounded, kept exact: rounding the value itself would move the rotation.
             // A true minus sign shown, and read back as typed either way.
-            .custom_formatter(move |v, _| {
-                crate::shown::true_minus(&match unit {
-                    AngleUnit::Degrees => format!("{v:.2}°"),
-                    AngleUnit::Radians => format!("{v:.4}"),
-                })
-            })
+            .custom_formatter(move |v, _| shown(v))
             .custom_parser(|text| {
                 text.trim()
                     .trim_end_matches('°')
@@ -249,6 +250,13 @@ impl RotationEditor {
                     .ok()
             });
         let response = ui.add(slider);
+        // Said with its unit: "30.00°", "0.5236 rad".
+        let decimals = match unit {
+            AngleUnit::Degrees => 2,
+            AngleUnit::Radians => 4,
+        };
+        let said = crate::shown::true_minus(&unit.show(unit.to_radians(value), decimals));
+        super::view_words::say_value(ui, &response, said);
         let rail = egui::Rect::from_min_size(
             response.rect.min,
             egui::vec2(ui.spacing().slider_width, response.rect.height()),

@@ -1,0 +1,254 @@
+//! What a screen reader hears without moving the focus (WCAG 2.1, 4.1.3 status messages):
+//! each frame's news, found by comparing what the panel says before and after it, said once
+//! in the polite live region. Practice feedback and the score, an exercise's prompt, a
+//! lesson step, an input error, an animation starting and ending, and what a change of the
+//! rotation did; never what a sighted student cannot see (in practice, the rotation that is
+//! the answer).
+
+use super::PanelState;
+use super::view_words::change_words;
+use crate::scene::Params;
+
+/// The part of the panel's state whose changes are news, taken before and after a frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Heard {
+    params: Params,
+    /// The lesson's step: its position and title ("step 4 of 12: ZYZ Euler angles").
+    step: Option<String>,
+    practice: Option<PracticeHeard>,
+    /// What is wrong with what was typed in the rotation's own fields.
+    typed_error: Option<String>,
+    /// The animation on screen and whether it plays: (its name, playing, finished).
+    animation: Option<(&'static str, bool, bool)>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+struct PracticeHeard {
+    index: u64,
+    /// The exercise's title and prompt, as the panel shows them.
+    prompt: String,
+    feedback: Option<String>,
+    solved: bool,
+    score: String,
+    input_error: Option<String>,
+    /// Whether the rotation is the answer (read the matrix, predict Q, until solved).
+    kept_back: bool,
+    /// Whether the student's own sliders make the rotation (find the angles).
+    sliders: bool,
+}
+
+impl Heard {
+    pub fn of(state: &PanelState) -> Heard {
+        let practice = state.practice.as_ref().map(|p| {
+            let exercise = &p.session.current;
+            PracticeHeard {
+                index: p.session.index,
+                prompt: format!(
+                    "Exercise {}: {}. {}",
+                    p.session.index + 1,
+                    exercise.kind().title(),
+                    exercise.prompt()
+                ),
+                feedback: p.session.feedback.as_ref().map(|f| f.message.clone()),
+                solved: p.session.solved,
+                score: p.session.score_text(),
+                input_error: p.input_error.clone(),
+                kept_back: p.answer_kept_back(),
+                sliders: matches!(exercise, crate::practice::Exercise::FindAngles { .. }),
+            }
+        });
+        let step = state.lesson.as_ref().map(|l| {
+            format!(
+                "step {} of {}: {}",
+                l.index + 1,
+                l.lesson.len(),
+                l.step().title
+            )
+        });
+        let animation = state.animation.frame().map(|frame| {
+            (
+                crate::figure_format::animation_name(frame.kind),
+                state.animation.playing,
+                state.animation.t >= 1.0,
+            )
+        });
+        Heard {
+            params: state.params,
+            step,
+            practice,
+            typed_error: state.editor.message.clone(),
+            animation,
+        }
+    }
+}
+
+/// The news between `before` and `after`, most pressing first: an input error, practice's
+/// feedback or a new exercise, a lesson step, the animation, then what the rotation did.
+pub fn news(before: &Heard, after: &Heard) -> Option<String> {
+    let new =
+        |b: &Option<String>, a: &Option<String>| a.clone().filter(|text| b.as_ref() != Some(text));
+    if let Some(error) = new(&before.typed_error, &after.typed_error) {
+        return Some(error);
+    }
+    if let Some(practice) = &after.practice {
+        let was = before.practice.as_ref();
+        if let Some(error) = new(
+            &was.and_then(|p| p.input_error.clone()),
+            &practice.input_error,
+        ) {
+            return Some(error);
+        }
+        if was.is_none_or(|p| p.index != practice.index) {
+            return Some(format!("{} {}", practice.prompt, practice.score));
+        }
+        let was = was.expect("the same exercise");
+        // Find the angles checks on every slider move: its feedback is news when it turns
+        // to solved; a checked answer's feedback always is.
+        let checked = !practice.sliders && new(&was.feedback, &practice.feedback).is_some();
+        if checked || (practice.solved && !was.solved) {
+            let feedback = practice.feedback.clone().unwrap_or_default();
+            return Some(format!("{feedback} {}", practice.score));
+        }
+    }
+    if let Some(step) = new(&before.step, &after.step) {
+        return Some(step);
+    }
+    match (before.animation, after.animation) {
+        (Some((_, false, _)) | None, Some((name, true, _))) => {
+            return Some(format!("playing: {name}"));
+        }
+        // The next story of a run.
+        (Some((was, true, _)), Some((name, true, _))) if was != name => {
+            return Some(format!("playing: {name}"));
+        }
+        // At its end a story either holds its last moment or gives the view back.
+        (Some((name, true, false)), Some((_, false, true)) | None) => {
+            return Some(format!("finished: {name}"));
+        }
+        _ => {}
+    }
+    let hidden = after.practice.as_ref().is_some_and(|p| p.kept_back);
+    if hidden {
+        return None;
+    }
+    change_words(&before.params, &after.params)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::practice::{Exercise, Kind};
+    use crate::shown::AngleUnit;
+    use crate::ui::practice::PracticeState;
+
+    fn practising(kind: Kind, seed: u64) -> PanelState {
+        PanelState::practising(PracticeState::new(&[kind], seed))
+    }
+
+    fn next(state: &mut PanelState) {
+        let practice = state.practice.as_mut().unwrap();
+        practice.next(&mut state.params, &mut state.editor);
+    }
+
+    #[test]
+    fn a_new_exercise_is_announced_and_never_its_answer() {
+        for kind in [Kind::PredictQ, Kind::ReadMatrix] {
+            let mut state = practising(kind, 3);
+            for _ in 0..4 {
+                let before = Heard::of(&state);
+                next(&mut state);
+                let said = news(&before, &Heard::of(&state)).expect("news");
+                let e = state.practice.as_ref().unwrap().session.current.clone();
+                assert!(said.starts_with("Exercise "), "{said}");
+                assert!(said.contains("Score:"), "{said}");
+                assert!(!said.contains("Q moves"), "{kind:?}: {said}");
+                if kind == Kind::ReadMatrix {
+                    assert!(!said.contains("φ ="), "not the target's angles: {said}");
+                }
+                let q = e.rotation().z_axis;
+                let q_text = crate::shown::true_minus(&format!("{:.2}, {:.2}", q.x, q.y));
+                assert!(!said.contains(&q_text), "{said}");
+                // A change of the view the answer is (none a student makes) says nothing.
+                let before = Heard::of(&state);
+                state.params.camera.azimuth_deg += 10.0;
+                assert_eq!(news(&before, &Heard::of(&state)), None);
+            }
+        }
+    }
+
+    #[test]
+    fn feedback_the_score_a_step_an_error_and_the_animation_are_announced() {
+        // Predict Q: a typed answer's feedback with the score; a bad one's error.
+        let mut state = practising(Kind::PredictQ, 1);
+        let q = state
+            .practice
+            .as_ref()
+            .unwrap()
+            .session
+            .current
+            .rotation()
+            .z_axis;
+        let practice = state.practice.as_mut().unwrap();
+        practice.point_text = format!("{}, {}, {}", q.x, q.y, q.z);
+        let before = Heard::of(&state);
+        state
+            .practice
+            .as_mut()
+            .unwrap()
+            .check_typed(AngleUnit::Degrees);
+        let said = news(&before, &Heard::of(&state)).unwrap();
+        assert!(
+            said.starts_with("Solved") && said.contains("Score: 1 solved of 1"),
+            "{said}"
+        );
+        let practice = state.practice.as_mut().unwrap();
+        practice.point_text = "1, two, 3".into();
+        let before = Heard::of(&state);
+        state
+            .practice
+            .as_mut()
+            .unwrap()
+            .check_typed(AngleUnit::Degrees);
+        let said = news(&before, &Heard::of(&state)).unwrap();
+        assert!(said.contains("two"), "the input error: {said}");
+        // Find the angles: solved is news, each slider step's distance is not.
+        let mut state = practising(Kind::FindAngles, 2);
+        let Exercise::FindAngles { target, .. } = state.practice.as_ref().unwrap().session.current
+        else {
+            panic!()
+        };
+        let before = Heard::of(&state);
+        state
+            .practice
+            .as_mut()
+            .unwrap()
+            .session
+            .check(&crate::practice::Answer::Rotation(target));
+        let said = news(&before, &Heard::of(&state)).unwrap();
+        assert!(said.starts_with("Solved"), "{said}");
+        // The lesson's step, and an animation starting and ending.
+        let mut state =
+            PanelState::in_lesson(crate::lesson::Lesson::built_in(), 0, Params::default());
+        let before = Heard::of(&state);
+        state.go_to_step(3);
+        assert_eq!(
+            news(&before, &Heard::of(&state)).as_deref(),
+            Some("step 4 of 12: ZYZ Euler angles")
+        );
+        let mut state = PanelState::default();
+        let before = Heard::of(&state);
+        state
+            .animation
+            .play(&[crate::scene::AnimationKind::Construction], false);
+        assert_eq!(
+            news(&before, &Heard::of(&state)).as_deref(),
+            Some("playing: construction")
+        );
+        let before = Heard::of(&state);
+        state.animation.advance(100.0);
+        assert_eq!(
+            news(&before, &Heard::of(&state)).as_deref(),
+            Some("finished: construction")
+        );
+    }
+}
