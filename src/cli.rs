@@ -526,6 +526,9 @@ fn view(args: &ViewArgs) -> Result<(), Failure> {
 /// Opens the window on `state`, with its screenshot and size options checked first.
 #[cfg(not(target_arch = "wasm32"))]
 fn open_window(mut state: crate::ui::PanelState, args: &WindowArgs) -> Result<(), Failure> {
+    let (settings, unreadable) = crate::app::settings::Settings::load();
+    unreadable.iter().for_each(|w| warn(w));
+    state.single_keys = settings.single_key_shortcuts;
     apply_window_flags(&mut state, args);
     let size = match &args.window_size {
         Some(text) => crate::input::parse_size("--window-size", text).map_err(Failure::input)?,

@@ -172,3 +172,28 @@ fn every_text_of_the_panel_meets_wcag_aa_in_both_themes() {
     }
     assert!(failures.is_empty(), "{failures:#?}");
 }
+
+#[test]
+fn controls_keep_3_to_1_against_the_panel_in_both_themes() {
+    // WCAG 1.4.11: an unchecked box, an unchecked radio button and a slider's rail are
+    // painted in the widgets' bg_fill; what marks them (the tick, the handle's ring) in
+    // their fg_stroke.
+    let ctx = egui::Context::default();
+    eulerlab::app::studio::set_up_style(&ctx);
+    for theme in [egui::Theme::Light, egui::Theme::Dark] {
+        let style = ctx.style_of(theme);
+        let visuals = &style.visuals;
+        let rgb = |c: Color32| [c.r(), c.g(), c.b()];
+        let panel = rgb(visuals.panel_fill);
+        for (state, w) in [
+            ("inactive", &visuals.widgets.inactive),
+            ("hovered", &visuals.widgets.hovered),
+            ("active", &visuals.widgets.active),
+        ] {
+            let ratio = contrast_ratio(rgb(w.bg_fill), panel);
+            assert!(ratio >= 3.0, "{theme:?} {state}: a control at {ratio:.2}:1");
+            let mark = contrast_ratio(rgb(w.fg_stroke.color), rgb(w.bg_fill));
+            assert!(mark >= 3.0, "{theme:?} {state}: its mark at {mark:.2}:1");
+        }
+    }
+}

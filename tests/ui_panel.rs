@@ -224,7 +224,11 @@ fn keyboard_shortcuts_drive_the_state() {
         harness.key_press(egui::Key::Escape);
         harness.run();
     }
-    assert_eq!(harness.state().status, None, "Esc never quits");
+    assert_ne!(
+        harness.state().status.as_deref(),
+        Some("quit"),
+        "Esc never quits"
+    );
     harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Q);
     harness.run();
     assert_eq!(
@@ -232,6 +236,51 @@ fn keyboard_shortcuts_drive_the_state() {
         Some("quit"),
         "Ctrl+Q quits"
     );
+}
+
+#[test]
+fn single_key_shortcuts_can_be_turned_off_and_a_reset_undone() {
+    let mut harness = Harness::builder()
+        .with_context_setup(eulerlab::render::fonts::install)
+        .with_size(egui::vec2(400.0, 300.0))
+        .build_ui_state(
+            |ui, state: &mut PanelState| {
+                let ctx = ui.ctx().clone();
+                eulerlab::app::view_input::shortcuts(state, &ctx);
+            },
+            PanelState::default(),
+        );
+    // A student's own rotation, then a stray R: Ctrl+Z brings it back.
+    harness.key_press(egui::Key::ArrowRight);
+    harness.run();
+    let own = harness.state().params;
+    assert_ne!(own, eulerlab::scene::Params::default());
+    harness.key_press(egui::Key::R);
+    harness.run();
+    assert_eq!(harness.state().params, eulerlab::scene::Params::default());
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run();
+    assert_eq!(harness.state().params, own, "Ctrl+Z undoes the reset");
+    // With single keys off, R, S, P, H, Space and 2 do nothing; the arrows still nudge.
+    harness.state_mut().single_keys = false;
+    for key in [
+        egui::Key::R,
+        egui::Key::S,
+        egui::Key::P,
+        egui::Key::H,
+        egui::Key::Space,
+        egui::Key::Num2,
+    ] {
+        harness.key_press(key);
+        harness.run();
+    }
+    let state = harness.state();
+    assert_eq!(state.params, own, "R and 2 left it alone");
+    assert!(!state.screenshot_requested && !state.presenter.on && !state.show_help);
+    assert!(!state.animation.playing);
+    harness.key_press(egui::Key::ArrowRight);
+    harness.run();
+    assert_ne!(harness.state().params, own, "the arrows still work");
 }
 
 #[test]
@@ -369,4 +418,35 @@ fn panel_numbers_carry_a_true_minus_sign() {
         seen > 30 && negative > 5,
         "{seen} texts, {negative} with a negative number"
     );
+}
+
+#[test]
+fn tab_scrolls_the_focused_control_into_view() {
+    use egui_kittest::kittest::Queryable;
+    let size = egui::vec2(420.0, 500.0);
+    let mut harness = Harness::builder()
+        .with_context_setup(eulerlab::render::fonts::install)
+        .with_size(size)
+        .build_ui_state(
+            |ui, state: &mut PanelState| panel(state, ui),
+            PanelState::default(),
+        );
+    harness.run();
+    let mut reached = false;
+    for _ in 0..80 {
+        harness.key_press(egui::Key::Tab);
+        harness.run();
+        harness.run();
+        let button = harness.get_by_label("Reset (R)");
+        if button.is_focused() {
+            let rect = button.rect();
+            assert!(
+                rect.min.y >= 0.0 && rect.max.y <= size.y,
+                "Reset is focused at {rect:?}, outside the {size:?} panel"
+            );
+            reached = true;
+            break;
+        }
+    }
+    assert!(reached, "Tab reaches Reset");
 }

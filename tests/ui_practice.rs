@@ -284,3 +284,22 @@ fn the_typed_fields_examples_fit_their_fields() {
         );
     }
 }
+
+#[test]
+fn find_the_angles_gives_the_target_in_numbers_too() {
+    let mut harness = harness(Kind::FindAngles, 11);
+    let Exercise::FindAngles { target, .. } = current(&harness) else {
+        panic!()
+    };
+    harness
+        .get_by_label_contains("The target in numbers")
+        .click();
+    harness.run();
+    // Each entry of the target's matrix, as printed, is in the tree.
+    for column in [target.x_axis, target.y_axis, target.z_axis] {
+        for v in column.to_array() {
+            let text = eulerlab::shown::fixed(v, 4);
+            assert!(shows(&harness, text.trim_start_matches('-')), "{text}");
+        }
+    }
+}

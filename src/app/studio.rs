@@ -122,6 +122,20 @@ pub fn set_up_style(ctx: &egui::Context) {
             }
         });
     }
+    // An unchecked box, an unchecked radio button and a slider's rail are painted in the
+    // widgets' bg_fill: egui's is 1.18:1 against its panel. WCAG 1.4.11 asks 3:1 of a
+    // control's boundary (tests/contrast.rs measures it).
+    for (theme, [inactive, hovered, active]) in [
+        (egui::Theme::Light, [140, 125, 110]),
+        (egui::Theme::Dark, [110, 125, 140]),
+    ] {
+        ctx.style_mut_of(theme, |style| {
+            let widgets = &mut style.visuals.widgets;
+            widgets.inactive.bg_fill = egui::Color32::from_gray(inactive);
+            widgets.hovered.bg_fill = egui::Color32::from_gray(hovered);
+            widgets.active.bg_fill = egui::Color32::from_gray(active);
+        });
+    }
     // The dark theme is presenter mode's: near-white text, not egui's grey, for contrast
     // on a projector.
     ctx.style_mut_of(egui::Theme::Dark, |style| {

@@ -106,42 +106,15 @@ fn scale_keys(state: &mut PanelState, ctx: &egui::Context) {
     }
 }
 
-/// Applies the keyboard shortcuts (none but F11 and the scale keys while a text field has
-/// the keyboard).
-pub fn shortcuts(state: &mut PanelState, ctx: &egui::Context) -> KeyActions {
+/// The shortcuts that are one character key with no modifier, which a speech-input user or
+/// a stray key can set off: only while `PanelState::single_keys` is on (WCAG 2.1.4).
+fn single_key_shortcuts(state: &mut PanelState, ctx: &egui::Context, focused: bool) {
     use egui::Key;
-    scale_keys(state, ctx);
-    let quit = ctx.input_mut(|i| i.consume_key(egui::Modifiers::COMMAND, Key::Q));
-    let pressed = |key| ctx.input(|i| i.key_pressed(key));
-    if pressed(Key::F11) {
-        state.presenter.fullscreen = !state.presenter.fullscreen;
-    }
-    // Only a text field keeps the keys to itself. Tab and Shift+Tab move the focus through
-    // the panel's controls (egui's own); a control with the focus keeps the keys that
-    // operate it (Space and Enter press it, the arrows move a slider) and Esc lets it go.
-    if ctx.text_edit_focused() {
-        return KeyActions { quit };
-    }
-    let focused = ctx.memory(|m| m.focused());
-    let actions = KeyActions { quit };
+    let pressed = |key| ctx.input(|i| i.modifiers.is_none() && i.key_pressed(key));
     if pressed(Key::P) {
         state.presenter.toggle(&mut state.params);
     }
-    if pressed(Key::F9) {
-        state.presenter.panel_hidden = !state.presenter.panel_hidden;
-    }
-    // Esc backs out of things, one at a time (egui itself lets a focused control go on
-    // Esc); it never closes the window, which would throw away the student's work. The
-    // window manager and Ctrl+Q close it.
-    if pressed(Key::Escape) {
-        if state.show_help {
-            state.show_help = false;
-        } else if state.presenter.fullscreen {
-            state.presenter.fullscreen = false;
-        }
-    }
-    orbit_keys(state, ctx);
-    if focused.is_none() && pressed(Key::Space) {
+    if !focused && pressed(Key::Space) {
         state.animation.toggle();
     }
     // The story stepped by hand, for reduced motion or a close look.
@@ -167,6 +140,46 @@ pub fn shortcuts(state: &mut PanelState, ctx: &egui::Context) -> KeyActions {
         if pressed(key) {
             state.preset_view(i);
         }
+    }
+}
+
+/// Applies the keyboard shortcuts (none but F11 and the scale keys while a text field has
+/// the keyboard).
+pub fn shortcuts(state: &mut PanelState, ctx: &egui::Context) -> KeyActions {
+    use egui::Key;
+    scale_keys(state, ctx);
+    let quit = ctx.input_mut(|i| i.consume_key(egui::Modifiers::COMMAND, Key::Q));
+    let pressed = |key| ctx.input(|i| i.key_pressed(key));
+    if pressed(Key::F11) {
+        state.presenter.fullscreen = !state.presenter.fullscreen;
+    }
+    // Only a text field keeps the keys to itself. Tab and Shift+Tab move the focus through
+    // the panel's controls (egui's own); a control with the focus keeps the keys that
+    // operate it (Space and Enter press it, the arrows move a slider) and Esc lets it go.
+    if ctx.text_edit_focused() {
+        return KeyActions { quit };
+    }
+    let focused = ctx.memory(|m| m.focused());
+    let actions = KeyActions { quit };
+    if ctx.input_mut(|i| i.consume_key(egui::Modifiers::COMMAND, Key::Z)) {
+        state.undo_reset();
+    }
+    if pressed(Key::F9) {
+        state.presenter.panel_hidden = !state.presenter.panel_hidden;
+    }
+    // Esc backs out of things, one at a time (egui itself lets a focused control go on
+    // Esc); it never closes the window, which would throw away the student's work. The
+    // window manager and Ctrl+Q close it.
+    if pressed(Key::Escape) {
+        if state.show_help {
+            state.show_help = false;
+        } else if state.presenter.fullscreen {
+            state.presenter.fullscreen = false;
+        }
+    }
+    orbit_keys(state, ctx);
+    if state.single_keys {
+        single_key_shortcuts(state, ctx, focused.is_some());
     }
     // The arrows belong to a focused control (a slider), and with Shift to the camera.
     let arrows = focused.is_none();

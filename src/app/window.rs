@@ -89,6 +89,8 @@ struct WindowApp {
     running: Option<Running>,
     error: Option<WindowError>,
     frames: u64,
+    /// The settings as last kept on disk: a change in the panel is written at once.
+    settings: super::settings::Settings,
 }
 
 /// Opens the window and runs until it is closed.
@@ -103,7 +105,11 @@ pub fn run(options: ViewOptions) -> Result<(), WindowError> {
     let event_loop = EventLoop::<UserEvent>::with_user_event()
         .build()
         .map_err(display_error)?;
+    let settings = super::settings::Settings {
+        single_key_shortcuts: options.state.single_keys,
+    };
     let mut app = WindowApp {
+        settings,
         proxy: event_loop.create_proxy(),
         options,
         running: None,
@@ -316,6 +322,15 @@ impl ApplicationHandler<UserEvent> for WindowApp {
             WindowEvent::RedrawRequested => match running.redraw() {
                 Ok(Some(mut frame)) => {
                     self.frames += 1;
+                    let now = super::settings::Settings {
+                        single_key_shortcuts: running.studio.state.single_keys,
+                    };
+                    if now != self.settings {
+                        self.settings = now;
+                        if let Err(e) = now.save() {
+                            running.studio.state.status = Some(format!("settings not kept: {e}"));
+                        }
+                    }
                     let done = self
                         .options
                         .exit_after_frames

@@ -59,6 +59,12 @@ pub struct PanelState {
     pub order: order::OrderState,
     /// In a web page: its address and the download asked for (`None` in the window).
     pub page: Option<page::Page>,
+    /// Whether keys without a modifier (R, S, P, H, 1–4, Space, Comma, Period) act as
+    /// shortcuts: a speech-input user or a stray key may turn them off (WCAG 2.1.4), and the
+    /// window remembers the choice.
+    pub single_keys: bool,
+    /// What Reset replaced, for Ctrl+Z (one step back).
+    pub undo: Option<Box<PanelState>>,
 }
 
 impl Default for PanelState {
@@ -84,6 +90,8 @@ impl PanelState {
             euler_theorem_open: false,
             order: order::OrderState::default(),
             page: None,
+            single_keys: true,
+            undo: None,
         }
     }
 
@@ -121,8 +129,30 @@ impl PanelState {
         state
     }
 
-    /// Back to the lecture's example, keeping the window's size and the unit.
+    /// Back to the lecture's example, keeping the window's size and the unit; Ctrl+Z
+    /// (`undo_reset`) brings back what was there.
     pub fn reset(&mut self) {
+        let mut before = self.clone();
+        before.undo = None;
+        self.reset_keeping_settings();
+        self.undo = Some(Box::new(before));
+        self.status = Some("reset to the lecture's example: Ctrl+Z undoes it".into());
+    }
+
+    /// Back to what the last Reset replaced, if anything.
+    pub fn undo_reset(&mut self) {
+        if let Some(before) = self.undo.take() {
+            let page = self.page.take();
+            *self = *before;
+            // The page's address and pending download are the page's, not the state's.
+            self.page = page;
+            self.status = Some("reset undone".into());
+        }
+    }
+
+    fn reset_keeping_settings(&mut self) {
+        let single_keys = self.single_keys;
+        let page = self.page.take();
         let unit = self.editor.unit;
         let practice = self.practice.take();
         let lesson = self.lesson.take();
@@ -130,6 +160,8 @@ impl PanelState {
         let background = self.params.background;
         let reduced_motion = self.animation.reduced_motion;
         *self = PanelState::default();
+        self.single_keys = single_keys;
+        self.page = page;
         self.presenter = presenter;
         // A setting the user chose, as presenter mode is.
         self.animation.reduced_motion = reduced_motion;
@@ -335,10 +367,18 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                 if ui.button("Reset (R)").clicked() {
                     state.reset();
                 }
+                if state.undo.is_some() && ui.button("Undo reset (Ctrl+Z)").clicked() {
+                    state.undo_reset();
+                }
                 if ui.button("Help (H)").clicked() {
                     state.show_help = !state.show_help;
                 }
             });
+            ui.checkbox(
+                &mut state.single_keys,
+                "Single-key shortcuts (R, S, P, H, 1–4, Space, Comma, Period)",
+            )
+            .on_hover_text("Off: only keys with Ctrl, the arrows, Page and F keys act; the buttons do the rest");
             if state.page.is_some() {
                 page::download_row(state, ui);
             } else {
@@ -356,7 +396,23 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
             if let Some(status) = &state.status {
                 ui.label(status);
             }
+            scroll_to_new_focus(ui);
         });
+}
+
+/// Scrolls the panel so that a control that has just taken the focus (Tab, Shift+Tab) is in
+/// view (WCAG 2.4.7): egui moves the focus but not the scroll area.
+fn scroll_to_new_focus(ui: &mut egui::Ui) {
+    let seen = egui::Id::new("eulerlab: focus scrolled to");
+    let ctx = ui.ctx().clone();
+    let focused = ctx.memory(|m| m.focused());
+    let before = ctx.data(|d| d.get_temp::<Option<egui::Id>>(seen)).flatten();
+    if focused != before {
+        ctx.data_mut(|d| d.insert_temp(seen, focused));
+        if let Some(rect) = focused.and_then(|id| ctx.read_response(id)).map(|r| r.rect) {
+            ui.scroll_to_rect(rect, None);
+        }
+    }
 }
 
 /// A shortcut as the help says it: in the window as `SHORTCUTS` says, in a web page (`in_page`)
@@ -378,7 +434,7 @@ fn shortcut_words(
 }
 
 /// The keyboard shortcuts, for the help overlay.
-pub const SHORTCUTS: [(&str, &str); 19] = [
+pub const SHORTCUTS: [(&str, &str); 20] = [
     ("Space", "play / pause the animation"),
     (
         "Comma, Period",
@@ -403,6 +459,7 @@ pub const SHORTCUTS: [(&str, &str); 19] = [
     ),
     ("Home, End", "the lesson's first / last step"),
     ("R", "reset to the lecture's example"),
+    ("Ctrl+Z", "undo the reset"),
     ("1 – 4", "textbook, top, front, side view"),
     (
         "Left, Right",

@@ -154,7 +154,15 @@ pub fn practice_ui(
     ));
     ui.label(exercise.prompt());
     match &exercise {
-        Exercise::FindAngles { .. } => {
+        Exercise::FindAngles { target, .. } => {
+            // The same task without sight: the target frame's axes as numbers, the columns
+            // of its matrix, as a worksheet gives them.
+            egui::CollapsingHeader::new("The target in numbers: its matrix [n′ o′ a′]")
+                .default_open(false)
+                .show(ui, |ui| {
+                    ui.label("R_target =");
+                    matrix_grid(ui, "practice target", &target, true);
+                });
             editor.ui(ui, params);
             // Feedback follows the sliders, live.
             practice.session.check(&Answer::Rotation(params.rotation));
