@@ -403,7 +403,7 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
 /// Scrolls the panel so that a control that has just taken the focus (Tab, Shift+Tab) is in
 /// view (WCAG 2.4.7): egui moves the focus but not the scroll area.
 fn scroll_to_new_focus(ui: &mut egui::Ui) {
-    let seen = egui::Id::new("eulerlab: focus scrolled to");
+    let seen = egui::Id::unique("eulerlab: focus scrolled to");
     let ctx = ui.ctx().clone();
     let focused = ctx.memory(|m| m.focused());
     let before = ctx.data(|d| d.get_temp::<Option<egui::Id>>(seen)).flatten();

@@ -161,7 +161,7 @@ pub fn practice_ui(
                 .default_open(false)
                 .show(ui, |ui| {
                     ui.label("R_target =");
-                    matrix_grid(ui, "practice target", &target, true);
+                    matrix_grid(ui, "practice target", target, true);
                 });
             editor.ui(ui, params);
             // Feedback follows the sliders, live.
