@@ -217,6 +217,9 @@ pub struct RenderArgs {
     /// Where the scene file's figures are written (created if missing) [default: .]
     #[arg(long, value_name = "DIR", requires = "scene")]
     pub out_dir: Option<PathBuf>,
+    /// With --animate: write the frames as DIR/frame-000.png, … (created if missing), the last held for --hold, and DIR/animation.tex, which plays them in a beamer slide (\usepackage{animate})
+    #[arg(long, value_name = "DIR", conflicts_with_all = ["out", "annotations", "scene"])]
+    pub frames_dir: Option<PathBuf>,
 }
 
 #[derive(Debug, Args)]
@@ -311,6 +314,9 @@ fn interpolate(args: &InterpolateArgs) -> Result<(), Failure> {
 fn render_one(args: &RenderArgs) -> Result<(), Failure> {
     let spec = args.figure.resolve().map_err(Failure::input)?;
     spec.warnings.iter().for_each(|w| warn(w));
+    if let Some(dir) = &args.frames_dir {
+        return render_frames(&spec, dir);
+    }
     let out = args.out.as_deref().ok_or_else(|| {
         Failure::input(anyhow::anyhow!(
             "render needs -o OUT.png (or .svg, .pdf, .tex, .gif; or --scene FILE.toml)"
@@ -350,6 +356,79 @@ fn render_one(args: &RenderArgs) -> Result<(), Failure> {
         scope.spawn(move || drop(renderer));
         figure.write().map_err(Failure::failed)
     })
+}
+
+/// `render --animate KIND --frames-dir DIR`: the frames as PNG files and the LaTeX that
+/// plays them; everything checked before the first file is written.
+fn render_frames(
+    spec: &crate::input::figure_options::FigureSpec,
+    dir: &std::path::Path,
+) -> Result<(), Failure> {
+    use crate::export::frames::{PLAYER, file_count, file_name, player};
+    let animation = spec
+        .animation
+        .ok_or_else(|| Failure::input(anyhow::anyhow!("--frames-dir: goes with --animate KIND")))?;
+    if spec.format.is_some_and(|f| f != OutputFormat::Png) {
+        return Err(Failure::input(anyhow::anyhow!(
+            "--frames-dir: the frames are PNG; leave out --format"
+        )));
+    }
+    let unwritable = |e: std::io::Error| {
+        Failure::input(anyhow::anyhow!(
+            "--frames-dir: {}: {e}",
+            crate::shown::shown_path(dir)
+        ))
+    };
+    std::fs::create_dir_all(dir).map_err(unwritable)?;
+    check_writable(&dir.join(PLAYER)).map_err(Failure::input)?;
+    let size = [spec.width, spec.height];
+    let captions = crate::render::view3d::Captions::for_figure(
+        &spec.params,
+        Some(&animation),
+        size,
+        spec.scale,
+    );
+    let mut renderer = FigureRenderer::headless_for(&spec.params, size, spec.scale, captions)
+        .map_err(Failure::failed)?;
+    renderer.place_captions(captions);
+    renderer
+        .gpu
+        .check_size(spec.width, spec.height)
+        .map_err(|e| Failure::input(anyhow::anyhow!("--size: {e}")))?;
+    let count = file_count(&animation);
+    let bar = progress_bar(u64::from(count), "frames");
+    // The still figure (the last frame), rendered once however long it is held.
+    let mut still: Option<Vec<u8>> = None;
+    for index in 0..count {
+        let mut params = spec.params;
+        params.animation = animation.moment(index.min(animation.frames - 1));
+        if params.animation.is_some() || still.is_none() {
+            let figure = renderer
+                .render(&params, spec.width, spec.height, spec.scale)
+                .map_err(Failure::failed)?;
+            let png = crate::export::png::encode_png(&figure.image, &[])
+                .map_err(|e| Failure::failed(anyhow::anyhow!(e)))?;
+            if params.animation.is_some() {
+                let path = dir.join(file_name(index, count));
+                crate::export::atomic::write_atomically(&path, &png).map_err(Failure::input)?;
+                bar.inc(1);
+                continue;
+            }
+            still = Some(png);
+        }
+        let path = dir.join(file_name(index, count));
+        let bytes = still.as_deref().expect("the still figure is rendered");
+        crate::export::atomic::write_atomically(&path, bytes).map_err(Failure::input)?;
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    crate::export::atomic::write_atomically(&dir.join(PLAYER), player(dir, &animation).as_bytes())
+        .map_err(Failure::input)?;
+    eprintln!(
+        "eulerlab: wrote {count} frames and {PLAYER} to {}",
+        crate::shown::shown_path(dir)
+    );
+    Ok(())
 }
 
 /// A progress bar on stderr (drawn only on a terminal) for `length` steps.

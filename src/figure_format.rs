@@ -139,6 +139,10 @@ pub struct AnimationSpec {
     pub kind: AnimationKind,
     pub frames: u32,
     pub fps: u32,
+    /// Seconds the last frame stays: where the story's point is, before it starts over.
+    pub hold: f64,
+    /// How many times it plays; 0 for ever.
+    pub loops: u32,
 }
 
 fn serialize_kind<S: serde::Serializer>(kind: &AnimationKind, s: S) -> Result<S::Ok, S::Error> {
@@ -148,6 +152,27 @@ fn serialize_kind<S: serde::Serializer>(kind: &AnimationKind, s: S) -> Result<S:
 pub const DEFAULT_FRAMES: u32 = 60;
 pub const DEFAULT_FPS: u32 = 20;
 pub const MAX_FRAMES: u32 = 1000;
+pub const DEFAULT_HOLD_SECONDS: f64 = 2.0;
+pub const MAX_HOLD_SECONDS: f64 = 60.0;
+
+/// How an animation's frames are timed: each 1/fps s, the last `hold` s, played `loops`
+/// times (0: for ever).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Timing {
+    pub fps: u32,
+    pub hold: f64,
+    pub loops: u32,
+}
+
+impl AnimationSpec {
+    pub fn timing(&self) -> Timing {
+        Timing {
+            fps: self.fps,
+            hold: self.hold,
+            loops: self.loops,
+        }
+    }
+}
 
 impl AnimationSpec {
     /// The moment of frame `index`: evenly from the start (t = 0) to the end; the last frame
@@ -198,6 +223,8 @@ mod tests {
             kind: AnimationKind::Construction,
             frames: 5,
             fps: 10,
+            hold: 2.0,
+            loops: 0,
         };
         assert_eq!(spec.moment(0).unwrap().t, 0.0);
         assert_eq!(spec.moment(3).unwrap().t, 0.75);

@@ -31,6 +31,8 @@ fn still_in_the_animation_s_framing(kind: &str, frames: u32) -> image::RgbaImage
         kind: parse_animation_kind(kind).unwrap(),
         frames,
         fps: 12,
+        hold: 2.0,
+        loops: 0,
     };
     let band = animation_band(&params, &animation, [400, 300], 1.0);
     assert!(band > 0.02, "{kind}: its captions need room ({band})");
@@ -137,7 +139,9 @@ fn apng_has_the_frames_and_delays_asked_for_and_ends_on_the_still_figure() {
     );
     let (frames, delays, plays) = apng_frames(&animation);
     assert_eq!(frames.len(), 12);
-    assert!(delays.iter().all(|d| *d == (1, 12)), "{delays:?}");
+    let (last, each) = delays.split_last().unwrap();
+    assert!(each.iter().all(|d| *d == (1, 12)), "{delays:?}");
+    assert_eq!(*last, (2000, 1000), "the still figure held 2 s: {delays:?}");
     assert_eq!(plays, 0, "loops for ever");
     let still = still_in_the_animation_s_framing("construction", 12);
     let off = pixels_off(frames.last().unwrap(), &still, 8);
@@ -176,10 +180,12 @@ fn gif_has_the_frames_and_delays_asked_for_and_ends_on_the_still_figure() {
     );
     let (frames, delays) = gif_frames(&animation);
     assert_eq!(frames.len(), 7);
+    let (last, each) = delays.split_last().unwrap();
     assert!(
-        delays.iter().all(|d| *d == 4),
+        each.iter().all(|d| *d == 4),
         "1/25 s is 4 hundredths: {delays:?}"
     );
+    assert_eq!(*last, 200, "the still figure held 2 s");
     let still = still_in_the_animation_s_framing("euler-turn", 7);
     // A palette of 256 colours moves pale shades by a few levels.
     let off = pixels_off(frames.last().unwrap(), &still, 24);
@@ -257,4 +263,77 @@ fn scene_files_hold_animated_figures() {
     let (frames, delays) = gif_frames(&out_dir.join("gif.gif"));
     assert_eq!((frames.len(), delays[0]), (4, 10));
     assert!(!out_dir.join("bad.svg").exists());
+}
+
+#[test]
+fn frames_for_beamer_are_numbered_held_and_play_in_pdflatex() {
+    let dir = tempfile::tempdir().unwrap();
+    let args = [
+        "render",
+        "--animate",
+        "construction",
+        "--frames",
+        "6",
+        "--fps",
+        "10",
+        "--hold",
+        "0.5",
+        "--size",
+        "200x150",
+        "--frames-dir",
+        "anim",
+    ]
+    .map(String::from);
+    let out = common::eulerlab_in(dir.path(), &args);
+    assert!(out.status.success(), "{}", stderr(&out));
+    // Six frames, the last of them held half a second at 10 a second: 000 to 009.
+    let frame = |i: u32| std::fs::read(dir.path().join(format!("anim/frame-{i:03}.png")));
+    for i in 0..10 {
+        let bytes = frame(i).unwrap_or_else(|e| panic!("frame {i}: {e}"));
+        let image = image::load_from_memory(&bytes).unwrap();
+        assert_eq!((image.width(), image.height()), (200, 150));
+    }
+    assert!(frame(10).is_err(), "no more");
+    assert_eq!(
+        frame(5).unwrap(),
+        frame(9).unwrap(),
+        "the hold is the still figure"
+    );
+    assert_ne!(frame(0).unwrap(), frame(5).unwrap());
+    let player = std::fs::read_to_string(dir.path().join("anim/animation.tex")).unwrap();
+    assert!(
+        player.contains(
+            "\\animategraphics[loop,controls,autoplay,width=\\linewidth]{10}{anim/frame-}{000}{009}"
+        ),
+        "{player}"
+    );
+    let (Some(pdflatex), Some(pdfinfo)) = (
+        common::outside_tool("pdflatex", "texlive-latex-extra"),
+        common::outside_tool("pdfinfo", "poppler-utils"),
+    ) else {
+        return;
+    };
+    std::fs::write(
+        dir.path().join("slides.tex"),
+        "\\documentclass{beamer}\n\\usepackage{animate}\n\\begin{document}\n\\begin{frame}{The construction}\n\\input{anim/animation.tex}\n\\end{frame}\n\\end{document}\n",
+    )
+    .unwrap();
+    // The animate package settles its page on the second run.
+    for _ in 0..2 {
+        common::run_tool(
+            pdflatex,
+            &["-interaction=nonstopmode", "-halt-on-error", "slides.tex"],
+            dir.path(),
+        );
+    }
+    let info = common::stdout(&common::run_tool(pdfinfo, &["slides.pdf"], dir.path()));
+    assert!(
+        info.contains("JavaScript:      yes"),
+        "the player's script: {info}"
+    );
+    assert!(
+        info.lines()
+            .any(|l| l.starts_with("Pages:") && l.ends_with(" 1")),
+        "one slide: {info}"
+    );
 }

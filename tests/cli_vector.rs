@@ -111,7 +111,7 @@ fn scene_files_take_formats_at_the_top_and_per_figure() {
 fn bad_formats_and_animation_flags_are_one_line_and_leave_no_file() {
     let dir = tempfile::tempdir().unwrap();
     // Each case's output file is named relative to `dir` (or is absolute).
-    let cases: [(&[&str], &str); 14] = [
+    let cases: [(&[&str], &str); 19] = [
         (
             &["-o", "f.jpg"],
             "-o: unknown extension '.jpg' (known: .png, .svg, .pdf, .tex, .gif",
@@ -157,6 +157,26 @@ fn bad_formats_and_animation_flags_are_one_line_and_leave_no_file() {
             &["-o", "f.png", "--frames", "10"],
             "--frames: goes with --animate",
         ),
+        (
+            &["-o", "f.gif", "--animate", "construction", "--hold", "-1"],
+            "--hold: -1 is out of range: give 0 to 60 seconds",
+        ),
+        (
+            &["-o", "f.gif", "--animate", "construction", "--hold", "nan"],
+            "--hold",
+        ),
+        (
+            &["-o", "f.gif", "--animate", "construction", "--loops", "-2"],
+            "--loops: -2 is out of range: give 1 to 1000, or 0 for ever",
+        ),
+        (
+            &["-o", "f.png", "--loops", "2"],
+            "--loops: goes with --animate",
+        ),
+        (
+            &["-o", "f.png", "--hold", "1"],
+            "--hold: goes with --animate",
+        ),
         (&["-o", "f.png", "--frames", "ten"], "--frames"),
         (
             &["-o", "f.svg", "--tikz-standalone"],
@@ -173,6 +193,44 @@ fn bad_formats_and_animation_flags_are_one_line_and_leave_no_file() {
         all.extend(&args[2..]);
         assert_bad_input(&all, needle);
     }
+    // --frames-dir: with --animate only, PNG only, and not beside -o.
+    let frames = dir.path().join("frames").to_string_lossy().into_owned();
+    for (args, needle) in [
+        (
+            vec!["render", "--frames-dir", &frames],
+            "--frames-dir: goes with --animate",
+        ),
+        (
+            vec![
+                "render",
+                "--animate",
+                "construction",
+                "--format",
+                "svg",
+                "--frames-dir",
+                &frames,
+            ],
+            "the frames are PNG",
+        ),
+        (
+            vec![
+                "render",
+                "--animate",
+                "construction",
+                "-o",
+                "a.png",
+                "--frames-dir",
+                &frames,
+            ],
+            "--frames-dir",
+        ),
+    ] {
+        assert_bad_input(&args, needle);
+    }
+    assert!(
+        !dir.path().join("frames/animation.tex").exists(),
+        "nothing written"
+    );
     assert_eq!(
         std::fs::read_dir(dir.path()).unwrap().count(),
         0,

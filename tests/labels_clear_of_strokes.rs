@@ -105,6 +105,8 @@ fn animation_moments(size: [u32; 2], scale: f32) -> Vec<(String, Params, Caption
             kind,
             frames: 60,
             fps: 20,
+            hold: 2.0,
+            loops: 0,
         };
         let band = animation_band(&spec.params, &animation, size, scale);
         for index in [6, 25, 40, 52] {
@@ -170,6 +172,8 @@ fn window_views(size: [u32; 2], scale: f32) -> Vec<(String, Params, Scene, bool)
             kind,
             frames: 60,
             fps: 20,
+            hold: 2.0,
+            loops: 0,
         };
         let mut band = CaptionBand::default();
         let still = Params::default();

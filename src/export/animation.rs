@@ -6,12 +6,43 @@
 //! count as much as the large pale areas.
 
 use super::frame_diff::{PixelRect, changed_rect, crop};
-use super::png::encode_frames;
+use super::png::{ApngTiming, encode_frames};
+use crate::figure_format::Timing;
 use image::RgbaImage;
 
 /// The APNG's frame delay for `fps` frames a second: exactly 1/fps seconds.
 pub fn apng_delay(fps: u32) -> (u16, u16) {
     (1, fps.clamp(1, 60) as u16)
+}
+
+/// The APNG's timing: 1/fps a frame, the last held `hold` seconds (in milliseconds; never
+/// shorter than a frame), played `loops` times.
+pub fn apng_timing(timing: Timing) -> ApngTiming {
+    let frame = 1.0 / f64::from(timing.fps.clamp(1, 60));
+    let last_ms = (timing.hold.max(frame) * 1000.0).round().min(65535.0) as u16;
+    ApngTiming {
+        delay: apng_delay(timing.fps),
+        last: (last_ms, 1000),
+        plays: timing.loops,
+    }
+}
+
+/// The GIF's delay for its last frame, in hundredths of a second: `hold`, never shorter
+/// than a frame.
+fn gif_last_delay(timing: Timing) -> u16 {
+    ((timing.hold * 100.0).round() as u16).max(gif_delay(timing.fps))
+}
+
+/// GIF's loop count: NETSCAPE's number is the plays after the first (0 for ever), and a GIF
+/// played once has none.
+fn gif_repeat(loops: u32) -> Option<gif::Repeat> {
+    match loops {
+        0 => Some(gif::Repeat::Infinite),
+        1 => None,
+        n => Some(gif::Repeat::Finite(
+            u16::try_from(n - 1).unwrap_or(u16::MAX),
+        )),
+    }
 }
 
 /// The GIF's frame delay for `fps`, in hundredths of a second (GIF's unit), at least 2:
@@ -165,12 +196,13 @@ pub enum GifError {
     Encode(#[from] gif::EncodingError),
 }
 
-/// The frames as a GIF that loops for ever (one frame: a still GIF), with `key_colors`
-/// exactly in its palette (learned from all the frames).
+/// The frames as a GIF timed by `timing` (one frame: a still GIF), with `key_colors`
+/// exactly in its palette (learned from all the frames), and `description` as its comment.
 pub fn encode_gif(
     frames: &[RgbaImage],
-    fps: u32,
+    timing: Timing,
     key_colors: &[[u8; 3]],
+    description: Option<&str>,
 ) -> Result<Vec<u8>, GifError> {
     let mut out = Vec::new();
     let Some(first) = frames.first() else {
@@ -178,28 +210,41 @@ pub fn encode_gif(
     };
     let palette = Palette::learn(&frames.iter().collect::<Vec<_>>(), key_colors);
     let size = [first.width(), first.height()];
-    encode_gif_frames(frames.iter().cloned(), size, fps, palette, &mut out)?;
+    encode_gif_frames(
+        frames.iter().cloned(),
+        size,
+        timing,
+        palette,
+        description,
+        &mut out,
+    )?;
     Ok(out)
 }
 
 /// Frames of `size` into `out` as a GIF in `palette`, each written as it arrives, each after
-/// the first as the rectangle that changed; more than one loops for ever.
+/// the first as the rectangle that changed; more than one timed by `timing`. The figure's
+/// `description` goes in a comment extension, where GIF keeps text.
 pub fn encode_gif_frames(
     frames: impl IntoIterator<Item = RgbaImage>,
     size: [u32; 2],
-    fps: u32,
+    timing: Timing,
     mut palette: Palette,
+    description: Option<&str>,
     out: &mut Vec<u8>,
 ) -> Result<(), GifError> {
     let (Ok(width), Ok(height)) = (u16::try_from(size[0]), u16::try_from(size[1])) else {
         return Err(GifError::TooLarge(size[0], size[1]));
     };
     let mut encoder = gif::Encoder::new(out, width, height, &palette.rgb())?;
+    if let Some(text) = description {
+        encoder.write_raw_extension(gif::Extension::Comment.into(), &[text.as_bytes()])?;
+    }
     let mut frames = frames.into_iter().peekable();
     let mut previous: Option<RgbaImage> = None;
     while let Some(frame) = frames.next() {
-        if previous.is_none() && frames.peek().is_some() {
-            encoder.set_repeat(gif::Repeat::Infinite)?;
+        let last = frames.peek().is_none();
+        if let (None, false, Some(repeat)) = (&previous, last, gif_repeat(timing.loops)) {
+            encoder.set_repeat(repeat)?;
         }
         let rect = match &previous {
             None => PixelRect {
@@ -225,7 +270,11 @@ pub fn encode_gif_frames(
         );
         (out.left, out.top) = (rect.x as u16, rect.y as u16);
         out.dispose = gif::DisposalMethod::Keep;
-        out.delay = gif_delay(fps);
+        out.delay = if last && previous.is_some() {
+            gif_last_delay(timing)
+        } else {
+            gif_delay(timing.fps)
+        };
         encoder.write_frame(&out)?;
         previous = Some(frame);
     }
@@ -238,10 +287,11 @@ pub enum FrameFormat {
         text: Vec<(&'static str, String)>,
     },
     /// A GIF whose palette is learned (on the encoder's thread) from `still` and keeps
-    /// `key_colors`.
+    /// `key_colors`, with the figure's description as its comment.
     Gif {
         still: RgbaImage,
         key_colors: Vec<[u8; 3]>,
+        description: String,
     },
 }
 
@@ -251,16 +301,20 @@ pub fn encode_animation(
     frames: impl IntoIterator<Item = RgbaImage>,
     count: u32,
     size: [u32; 2],
-    fps: u32,
+    timing: Timing,
     out: &mut Vec<u8>,
 ) -> Result<(), super::ExportError> {
     match format {
         FrameFormat::Apng { text } => {
-            encode_frames(frames, count, size, Some(apng_delay(fps)), &text, out)?
+            encode_frames(frames, count, size, Some(apng_timing(timing)), &text, out)?
         }
-        FrameFormat::Gif { still, key_colors } => {
+        FrameFormat::Gif {
+            still,
+            key_colors,
+            description,
+        } => {
             let palette = Palette::learn(&[&still], &key_colors);
-            encode_gif_frames(frames, size, fps, palette, out)?
+            encode_gif_frames(frames, size, timing, palette, Some(&description), out)?
         }
     }
     Ok(())
@@ -289,24 +343,79 @@ mod tests {
             .collect()
     }
 
+    fn timing(fps: u32, hold: f64, loops: u32) -> Timing {
+        Timing { fps, hold, loops }
+    }
+
     #[test]
-    fn apng_has_the_frames_and_delay_asked_for() {
+    fn apng_has_the_frames_delay_hold_and_plays_asked_for() {
         let mut bytes = Vec::new();
         let format = FrameFormat::Apng { text: Vec::new() };
-        encode_animation(format, frames(), 3, [64, 48], 12, &mut bytes).unwrap();
+        encode_animation(
+            format,
+            frames(),
+            3,
+            [64, 48],
+            timing(12, 2.5, 3),
+            &mut bytes,
+        )
+        .unwrap();
         let decoder = png::Decoder::new(std::io::Cursor::new(&bytes));
-        let reader = decoder.read_info().unwrap();
+        let mut reader = decoder.read_info().unwrap();
         let control = reader.info().animation_control.unwrap();
         assert_eq!(control.num_frames, 3);
-        assert_eq!(control.num_plays, 0);
-        let fc = reader.info().frame_control.unwrap();
-        assert_eq!((fc.delay_num, fc.delay_den), (1, 12));
+        assert_eq!(control.num_plays, 3);
+        let mut delays = Vec::new();
+        let mut buffer = vec![0; reader.output_buffer_size().unwrap()];
+        while reader.next_frame(&mut buffer).is_ok() {
+            let fc = reader.info().frame_control.unwrap();
+            delays.push((fc.delay_num, fc.delay_den));
+        }
+        assert_eq!(
+            delays,
+            [(1, 12), (1, 12), (2500, 1000)],
+            "the last frame held 2.5 s"
+        );
+        // A hold shorter than a frame is a frame.
+        assert_eq!(apng_timing(timing(10, 0.0, 0)).last, (100, 1000));
+    }
+
+    #[test]
+    fn gif_holds_its_last_frame_plays_as_often_as_asked_and_says_what_it_shows() {
+        let frames = frames();
+        let gif = |t: Timing| encode_gif(&frames, t, &[], Some("A test figure")).unwrap();
+        let read = |bytes: &[u8]| {
+            let mut options = gif::DecodeOptions::new();
+            options.set_color_output(gif::ColorOutput::RGBA);
+            let mut decoder = options.read_info(std::io::Cursor::new(bytes)).unwrap();
+            let mut delays = Vec::new();
+            while let Some(frame) = decoder.read_next_frame().unwrap() {
+                delays.push(frame.delay);
+            }
+            (delays, decoder.repeat())
+        };
+        let (delays, repeat) = read(&gif(timing(10, 2.0, 0)));
+        assert_eq!(delays, [10, 10, 200]);
+        assert_eq!(repeat, gif::Repeat::Infinite);
+        assert_eq!(
+            read(&gif(timing(10, 2.0, 3))).1,
+            gif::Repeat::Finite(2),
+            "3 plays"
+        );
+        assert_eq!(
+            read(&gif(timing(10, 2.0, 1))).1,
+            gif::Repeat::Finite(0),
+            "once"
+        );
+        let bytes = gif(timing(10, 2.0, 0));
+        let comment = bytes.windows(13).any(|w| w == b"A test figure");
+        assert!(comment, "the description is in the GIF");
     }
 
     #[test]
     fn gif_keeps_its_frames_and_colours() {
         let frames = frames();
-        let bytes = encode_gif(&frames, 10, &[[213, 94, 0]]).unwrap();
+        let bytes = encode_gif(&frames, timing(10, 0.0, 0), &[[213, 94, 0]], None).unwrap();
         let mut options = gif::DecodeOptions::new();
         options.set_color_output(gif::ColorOutput::RGBA);
         let mut decoder = options.read_info(std::io::Cursor::new(&bytes)).unwrap();
@@ -338,7 +447,7 @@ mod tests {
                 [200, 10, 10, 255]
             })
         });
-        let bytes = encode_gif(&[frame], 10, &[]).unwrap();
+        let bytes = encode_gif(&[frame], timing(10, 0.0, 0), &[], None).unwrap();
         let mut options = gif::DecodeOptions::new();
         options.set_color_output(gif::ColorOutput::RGBA);
         let mut decoder = options.read_info(std::io::Cursor::new(&bytes)).unwrap();

@@ -214,6 +214,7 @@ pub fn render_figure(
                 OutputFormat::Gif => FrameFormat::Gif {
                     still: still.image.clone(),
                     key_colors: colors,
+                    description: described(&provenance),
                 },
                 _ => FrameFormat::Apng {
                     text: provenance.text_chunks(),
@@ -229,7 +230,7 @@ pub fn render_figure(
                 format,
                 animation.frames,
                 size,
-                animation.fps,
+                animation.timing(),
                 |send| {
                     for params in moments {
                         let figure =
@@ -255,7 +256,7 @@ fn encode_while_rendering(
     format: FrameFormat,
     count: u32,
     size: [u32; 2],
-    fps: u32,
+    timing: crate::figure_format::Timing,
     render: impl FnOnce(&mut dyn FnMut(image::RgbaImage) -> bool) -> Result<(), RenderError>,
 ) -> Result<Vec<u8>, ExportError> {
     let mut bytes = Vec::new();
@@ -263,7 +264,7 @@ fn encode_while_rendering(
     std::thread::scope(|scope| {
         let (to_encoder, received) = std::sync::mpsc::sync_channel(2);
         let encoder =
-            scope.spawn(move || encode_animation(format, received, count, size, fps, out));
+            scope.spawn(move || encode_animation(format, received, count, size, timing, out));
         let rendered = render(&mut |frame| to_encoder.send(frame).is_ok());
         drop(to_encoder);
         let encoded = encoder.join().unwrap_or(Err(ExportError::EncoderStopped));
@@ -271,6 +272,14 @@ fn encode_while_rendering(
         encoded
     })?;
     Ok(bytes)
+}
+
+/// The figure's description, as a GIF's comment carries it (its title, then its text).
+fn described(provenance: &Provenance) -> String {
+    provenance
+        .description
+        .as_ref()
+        .map_or_else(String::new, |d| format!("{}. {}", d.title, d.text))
 }
 
 /// The colours a figure draws solid: its background, lines, markers and text, in sRGB.
@@ -296,7 +305,19 @@ impl FinishedFigure {
         Ok(match (&self.content, self.format) {
             (Content::Bytes(bytes), _) => bytes.into(),
             (Content::Still(image, colors), OutputFormat::Gif) => {
-                encode_gif(std::slice::from_ref(image), 1, colors)?.into()
+                let still = crate::figure_format::Timing {
+                    fps: 1,
+                    hold: 0.0,
+                    loops: 0,
+                };
+                let description = described(&self.provenance);
+                encode_gif(
+                    std::slice::from_ref(image),
+                    still,
+                    colors,
+                    Some(&description),
+                )?
+                .into()
             }
             (Content::Still(image, _), _) => {
                 encode_png(image, &self.provenance.text_chunks())?.into()

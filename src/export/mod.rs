@@ -9,6 +9,7 @@ pub mod batch;
 pub mod color_names;
 pub mod figure;
 pub mod frame_diff;
+pub mod frames;
 pub mod notebook;
 pub mod pdf;
 pub mod png;

@@ -51,26 +51,42 @@ pub fn encode_png(
     Ok(bytes)
 }
 
+/// How an animated PNG's frames are timed, in seconds as numerator and denominator: each
+/// `delay`, the last `last`, the whole played `plays` times (0: for ever).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ApngTiming {
+    pub delay: (u16, u16),
+    pub last: (u16, u16),
+    pub plays: u32,
+}
+
 /// `count` frames of `size` into `out` as PNG, each written as it arrives: one frame is a
-/// still PNG; more, with `delay` (seconds as numerator and denominator), an animated PNG
-/// (APNG) that loops for ever, each frame after the first stored as the rectangle that
-/// changed. Viewers without APNG show the first frame.
+/// still PNG; more, with a `timing`, an animated PNG (APNG), each frame after the first
+/// stored as the rectangle that changed. Viewers without APNG show the first frame.
 pub fn encode_frames<Frame: std::borrow::Borrow<image::RgbaImage>>(
     frames: impl IntoIterator<Item = Frame>,
     count: u32,
     size: [u32; 2],
-    delay: Option<(u16, u16)>,
+    timing: Option<ApngTiming>,
     text: &[(&str, String)],
     out: &mut Vec<u8>,
 ) -> Result<(), EncodeError> {
     let mut encoder = png::Encoder::new(out, size[0], size[1]);
     encoder.set_color(png::ColorType::Rgba);
     encoder.set_depth(png::BitDepth::Eight);
-    encoder.set_compression(png::Compression::Fast);
+    // An animation's frames are written while the next one renders, so Balanced costs it
+    // little and makes it smaller (docs/performance.md, the animations' sizes); a still
+    // figure keeps Fast, whose time the figure benchmarks count.
+    encoder.set_compression(if count > 1 {
+        png::Compression::Balanced
+    } else {
+        png::Compression::Fast
+    });
     encoder.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
-    if let (true, Some((numerator, denominator))) = (count > 1, delay) {
-        encoder.set_animated(count, 0)?;
-        encoder.set_frame_delay(numerator, denominator)?;
+    let timing = timing.filter(|_| count > 1);
+    if let Some(timing) = timing {
+        encoder.set_animated(count, timing.plays)?;
+        encoder.set_frame_delay(timing.delay.0, timing.delay.1)?;
     }
     for (key, value) in text {
         if *key == DESCRIPTION_KEY {
@@ -85,6 +101,9 @@ pub fn encode_frames<Frame: std::borrow::Borrow<image::RgbaImage>>(
     for frame in frames.into_iter().take(count as usize) {
         if frame.borrow().dimensions() != (size[0], size[1]) {
             return Err(EncodeError::FrameSize);
+        }
+        if let (Some(timing), true) = (timing, written + 1 == count) {
+            writer.set_frame_delay(timing.last.0, timing.last.1)?;
         }
         match &previous {
             None => writer.write_image_data(frame.borrow().as_raw())?,

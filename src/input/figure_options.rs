@@ -5,7 +5,8 @@ use super::print_width::PrintWidth;
 use super::rotation::{AngleUnit, RotationArgs, parse_numbers};
 use super::{InputError, Origin, shown_number};
 use crate::figure_format::{
-    AnimationSpec, DEFAULT_FPS, DEFAULT_FRAMES, MAX_FRAMES, OutputFormat, parse_animation_kind,
+    AnimationSpec, DEFAULT_FPS, DEFAULT_FRAMES, DEFAULT_HOLD_SECONDS, MAX_FRAMES, MAX_HOLD_SECONDS,
+    OutputFormat, parse_animation_kind,
 };
 use crate::scene::{Background, Camera, Construction, ElementSet, Params, Projection, camera};
 use serde::{Deserialize, Deserializer, Serialize};
@@ -76,6 +77,12 @@ pub struct FigureOptions {
     /// Frames per second of the animation, 1 to 60 [default: 20]
     #[arg(long, value_name = "F", allow_negative_numbers = true)]
     pub fps: Option<i64>,
+    /// Seconds the animation's last frame (the still figure, where its point is) stays before it starts over, 0 to 60 [default: 2]
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub hold: Option<f64>,
+    /// How many times the animation plays, 1 to 1000, or 0 for ever [default: 0]
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    pub loops: Option<i64>,
     /// Where the interpolation element's paths start, one rotation as SEQ:A,B,C (ZYZ:30,45,60), matrix:…, axis-angle:… or quaternion:…; shows the interpolation [default: the identity]
     #[arg(long, value_name = "SPEC", allow_hyphen_values = true)]
     pub from: Option<String>,
@@ -111,6 +118,8 @@ impl FigureOptions {
             ("animate", self.animate.is_some()),
             ("frames", self.frames.is_some()),
             ("fps", self.fps.is_some()),
+            ("hold", self.hold.is_some()),
+            ("loops", self.loops.is_some()),
         ]
         .into_iter()
         .find_map(|(key, given)| given.then_some(key))
@@ -294,6 +303,8 @@ impl FigureOptions {
             animate: given(&self.animate, &defaults.animate),
             frames: self.frames.or(defaults.frames),
             fps: self.fps.or(defaults.fps),
+            hold: self.hold.or(defaults.hold),
+            loops: self.loops.or(defaults.loops),
             from: given(&self.from, &defaults.from),
             to: given(&self.to, &defaults.to),
             body: given(&self.body, &defaults.body),
@@ -544,6 +555,8 @@ impl FigureOptions {
             for (key, given) in [
                 ("frames", self.frames.is_some()),
                 ("fps", self.fps.is_some()),
+                ("hold", self.hold.is_some()),
+                ("loops", self.loops.is_some()),
             ] {
                 if given {
                     return Err(InputError::invalid(
@@ -568,10 +581,32 @@ impl FigureOptions {
                     )
                 })
         };
+        let hold = self.hold.unwrap_or(DEFAULT_HOLD_SECONDS);
+        if !(0.0..=MAX_HOLD_SECONDS).contains(&hold) {
+            return Err(InputError::invalid(
+                origin.name("hold"),
+                format!(
+                    "{} is out of range: give 0 to {MAX_HOLD_SECONDS} seconds",
+                    crate::shown::shown_number(hold)
+                ),
+            ));
+        }
+        let loops = self.loops.unwrap_or(0);
+        let loops = u32::try_from(loops)
+            .ok()
+            .filter(|n| *n <= MAX_FRAMES)
+            .ok_or_else(|| {
+                InputError::invalid(
+                    origin.name("loops"),
+                    format!("{loops} is out of range: give 1 to {MAX_FRAMES}, or 0 for ever"),
+                )
+            })?;
         Ok(Some(AnimationSpec {
             kind,
             frames: count("frames", self.frames, DEFAULT_FRAMES, MAX_FRAMES)?,
             fps: count("fps", self.fps, DEFAULT_FPS, 60)?,
+            hold,
+            loops,
         }))
     }
 }

@@ -118,6 +118,8 @@ impl CaptionBand {
                 kind,
                 frames: DEFAULT_FRAMES,
                 fps: DEFAULT_FPS,
+                hold: 2.0,
+                loops: 0,
             };
             let aspect = f64::from(size[0]) / f64::from(size[1]);
             self.animation = Some((run, kind, animation_notes(&run, &spec, aspect)));
@@ -200,6 +202,8 @@ mod tests {
                 kind,
                 frames: DEFAULT_FRAMES,
                 fps: DEFAULT_FPS,
+                hold: 2.0,
+                loops: 0,
             };
             let whole = crate::render::view3d::animation_band(&params, &spec, SIZE, 1.0);
             assert!(whole > 0.02, "{kind:?}: {whole}");
