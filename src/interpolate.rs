@@ -1,7 +1,7 @@
 //! `eulerlab interpolate`: the orientations from one rotation to another by one method, each
 //! as a matrix, ZYZ and ZYX angles and a quaternion, as text or as one JSON object.
 
-use crate::input::rotation::resolve_spec;
+use crate::input::rotation::resolve_spec_as_typed;
 use crate::input::{AngleUnit, InputError};
 use crate::math::quaternion::quaternion_from_matrix;
 use crate::math::{Interpolation, Method, Sequence, rows_of};
@@ -53,13 +53,24 @@ pub fn check_steps(steps: usize) -> Result<usize, InputError> {
 impl InterpolateReport {
     pub fn new(path: &Interpolation, steps: usize, unit: AngleUnit) -> InterpolateReport {
         let angle = |a: f64| unit.from_radians(a);
+        // The method's own sequence shows the angles the path moves (at a lock, those typed);
+        // the other is read back from R.
+        let angles = |sequence: Sequence, t: f64, r: &DMat3| {
+            let [p, m, s] = if path.method.sequence() == Some(sequence) {
+                path.euler_angles_at(t)
+            } else {
+                sequence.decompose(r).angles
+            };
+            let full = crate::math::wrap_full_turn;
+            [full(p), m, full(s)].map(angle)
+        };
         let step = |(t, r): (f64, DMat3)| {
             let q = quaternion_from_matrix(&r);
             Step {
                 t,
                 matrix: rows_of(&r),
-                zyz: Sequence::ZYZ.decompose(&r).angles.map(angle),
-                zyx: Sequence::ZYX.decompose(&r).angles.map(angle),
+                zyz: angles(Sequence::ZYZ, t, &r),
+                zyx: angles(Sequence::ZYX, t, &r),
                 quaternion: [q.w, q.x, q.y, q.z],
             }
         };
@@ -127,10 +138,18 @@ pub fn interpolate_output(
     unit: AngleUnit,
     json: bool,
 ) -> Result<String, InputError> {
-    let a = resolve_spec("--from", from, unit)?;
-    let b = resolve_spec("--to", to, unit)?;
+    let a = resolve_spec_as_typed("--from", from, unit)?;
+    let b = resolve_spec_as_typed("--to", to, unit)?;
     let steps = check_steps(steps)?;
-    let report = InterpolateReport::new(&Interpolation::new(a, b, method), steps, unit);
+    // An Euler method starts and ends on the angles typed in its own sequence (at a lock,
+    // the φ and ψ written, not the ψ = 0 member R fixes).
+    let typed = |r: &crate::input::rotation::ResolvedRotation| {
+        r.typed
+            .filter(|t| Some(t.construction.sequence()) == method.sequence())
+            .map(|t| t.angles)
+    };
+    let path = Interpolation::with_angles(a.matrix, b.matrix, method, [typed(&a), typed(&b)]);
+    let report = InterpolateReport::new(&path, steps, unit);
     Ok(if json {
         report.to_json() + "\n"
     } else {

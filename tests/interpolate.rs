@@ -273,3 +273,33 @@ fn render_draws_the_interpolation_and_the_gimbal_and_rejects_bad_ends() {
     );
     assert!(!std::path::Path::new(bad).exists());
 }
+
+#[test]
+fn an_euler_path_from_a_lock_starts_on_the_angles_typed() {
+    // ZYZ:30,0,60 is the lock's R = Rz(90°); the path moves φ from 30° and ψ from 60°, not
+    // from the ψ = 0 member (90°, 0°, 0°) read back.
+    let r = report("ZYZ:30,0,60", "ZYZ:90,90,0", 3, Method::Zyz);
+    let first = &r["steps"][0]["zyz"];
+    let degrees: Vec<f64> = (0..3).map(|i| first[i].as_f64().unwrap()).collect();
+    assert!(
+        (degrees[0] - 30.0).abs() < 1e-9 && (degrees[2] - 60.0).abs() < 1e-9,
+        "{first}"
+    );
+    let middle = &r["steps"][1]["zyz"];
+    assert!(
+        (middle[0].as_f64().unwrap() - 60.0).abs() < 1e-9,
+        "φ halfway: {middle}"
+    );
+    assert!(
+        (middle[2].as_f64().unwrap() - 30.0).abs() < 1e-9,
+        "ψ halfway: {middle}"
+    );
+    // Both ends are still exactly the rotations asked for.
+    let start = matrix_of(&r["steps"][0]);
+    let lock = eulerlab::math::rotation::rz(90f64.to_radians());
+    for (row, want) in start.iter().zip(eulerlab::math::rows_of(&lock)) {
+        for (a, b) in row.iter().zip(want) {
+            assert!((a - b).abs() < 1e-12);
+        }
+    }
+}

@@ -105,8 +105,9 @@ fn the_notebook_runs_in_jupyter_fails_as_written_and_passes_when_solved() {
     let dir = tempfile::tempdir().unwrap();
     let (path, notebook) = write_notebook(dir.path());
     let cases = cases(&notebook);
-    assert_eq!(cases.len(), 30);
-    for wanted in ["lock", "half-turn", "no-turn", "pole"] {
+    // Thirty problems of the set, and three only the notebook has, next to singular places.
+    assert_eq!(cases.len(), 33);
+    for wanted in ["lock", "half-turn", "no-turn", "pole", "near"] {
         assert!(
             cases.iter().any(|(_, c)| c.as_deref() == Some(wanted)),
             "{wanted}: {cases:?}"
@@ -134,7 +135,7 @@ fn the_notebook_runs_in_jupyter_fails_as_written_and_passes_when_solved() {
     named.sort();
     assert_eq!(
         named,
-        (1..=30).collect::<Vec<_>>(),
+        (1..=33).collect::<Vec<_>>(),
         "every problem is named once"
     );
 
@@ -151,6 +152,7 @@ fn the_notebook_runs_in_jupyter_fails_as_written_and_passes_when_solved() {
             let case = cases.iter().find(|(n, _)| *n == number).unwrap().1.clone();
             let case = case.unwrap_or_else(|| panic!("a usual problem failed: {line}"));
             let why = match case.as_str() {
+                "near" => "keeps only some digits",
                 "lock" => "atan2(0, 0) decides nothing",
                 "half-turn" => "the off-diagonal differences vanish",
                 "no-turn" => "every axis is right",
@@ -160,6 +162,12 @@ fn the_notebook_runs_in_jupyter_fails_as_written_and_passes_when_solved() {
             failed_cases.push(case);
         }
     }
+    // Next to a singular place, acos and asin lose the small angle every time.
+    assert_eq!(
+        failed_cases.iter().filter(|c| *c == "near").count(),
+        3,
+        "{failed_cases:?}"
+    );
     for case in ["lock", "half-turn"] {
         assert!(
             failed_cases.iter().any(|c| c == case),

@@ -57,7 +57,16 @@ ADVICE = {
     "all 0, so k from them is 0/0).",
     "pole": "At θ = 0 or 180° Q = ±N whatever φ is; Q = (cos φ sin θ, sin φ sin θ, cos θ) "
     "gives it without a special case.",
+    ("near", "ZYZ"): "Next to the lock acos(R33) keeps only some digits of a small θ (its slope "
+    "1/sin θ magnifies R33's rounding): θ = atan2(√(R13² + R23²), R33) keeps them all.",
+    ("near", "ZYX"): "Next to the lock asin(-R31) keeps only some digits of 90° - |θ| (its slope "
+    "1/cos θ magnifies R31's rounding): θ = atan2(-R31, √(R11² + R21²)) keeps them all.",
+    ("near", None): "Next to the half turn acos((tr R - 1)/2) keeps only some digits of 180° - "
+    "θk: θk = atan2(‖(R32 - R23, R13 - R31, R21 - R12)‖/2, (tr R - 1)/2) keeps them all.",
 }
+
+# How close the small angle of a "near" problem must come, relative to itself.
+NEAR_RELATIVE = 1e-6
 
 
 def _where(p):
@@ -69,6 +78,8 @@ def _advice(p):
     if p["case"] == "lock":
         key = ("lock", p["convention"], p["lock"])
         return " " + ADVICE[key]
+    if p["case"] == "near":
+        return " " + ADVICE[("near", p.get("convention"))]
     if p["case"] in ADVICE:
         return " " + ADVICE[p["case"]]
     return ""
@@ -93,6 +104,15 @@ def _report(name, tried, failures):
             f"{name}: {len(failures)} of {tried} problems fail\n" + "\n".join(failures)
         )
     print(f"{name}: all {tried} problems pass")
+
+
+def _near(p, gap, name):
+    """A near problem's small angle (`gap`, the student's) to NEAR_RELATIVE of the truth."""
+    error = abs(gap - p["small"]) / p["small"]
+    if error <= NEAR_RELATIVE:
+        return None
+    return (f"{_where(p)}: the small angle comes out {gap:.9g}° for {p['small']:g}°, "
+            f"{error:.2g} of itself off.{_advice(p)}")
 
 
 def _run(name, function, problems, arguments, judge):
@@ -133,6 +153,9 @@ def check_angles(function, convention):
         off = angle_between(product(phi, theta, psi), p["R"])
         if off > TOLERANCE_DEG:
             return f"{_where(p)}: your angles give a rotation {off:.3g}° from R.{_advice(p)}"
+        if p["case"] == "near":
+            gap = min(theta, 180 - theta) if convention == "ZYZ" else 90 - abs(theta)
+            return _near(p, gap, "θ")
         return None
 
     _run(f"{function.__name__} ({convention})", function, _of("find-angles", convention),
@@ -158,6 +181,8 @@ def check_axis_angle(function):
         off = angle_between(rodrigues(k, theta_k), p["R"])
         if off > TOLERANCE_DEG:
             return f"{_where(p)}: θk and k give a rotation {off:.3g}° from R.{_advice(p)}"
+        if p["case"] == "near":
+            return _near(p, 180 - theta_k, "θk")
         return None
 
     _run(function.__name__, function, _of("read-matrix"), lambda p: (p["R"],), judge)

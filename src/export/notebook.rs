@@ -122,6 +122,46 @@ fn python_string(text: Option<&str>) -> String {
     })
 }
 
+/// Problems only the notebook has: a millionth of a degree from a singular place, where the
+/// lecture's acos and asin keep only some digits of the small angle and atan2 keeps them all
+/// (the checks hold that angle to 1e−6 of itself). (kind, convention, what, R, small angle
+/// in degrees.)
+fn conditioning() -> Vec<(
+    &'static str,
+    Option<&'static str>,
+    &'static str,
+    glam::DMat3,
+    f64,
+)> {
+    use crate::math::Sequence;
+    let deg = f64::to_radians;
+    let small = 1e-6;
+    let k = glam::DVec3::new(1.0, 2.0, 2.0) / 3.0;
+    vec![
+        (
+            "find-angles",
+            Some("ZYZ"),
+            "θ = 1e−6°, next to the lock",
+            Sequence::ZYZ.compose([deg(30.0), deg(small), deg(60.0)]),
+            small,
+        ),
+        (
+            "find-angles",
+            Some("ZYX"),
+            "θ = 90° − 1e−6°, next to the lock",
+            Sequence::ZYX.compose([deg(40.0), deg(90.0 - small), deg(20.0)]),
+            small,
+        ),
+        (
+            "read-matrix",
+            None,
+            "θₖ = 180° − 1e−6°, next to the half turn",
+            crate::math::axis_angle::rodrigues(k, deg(180.0 - small)),
+            small,
+        ),
+    ]
+}
+
 /// The problems as Python data, one dict a problem.
 fn problems_cell(problems: &[Exercise]) -> String {
     let mut lines = vec![
@@ -159,6 +199,21 @@ fn problems_cell(problems: &[Exercise]) -> String {
         }
         lines.push(format!("    dict({}),", fields.join(", ")));
     }
+    lines.push("    # Only in the notebook: a millionth of a degree from a singular place.".into());
+    for (i, (kind, convention, about, m, small)) in conditioning().into_iter().enumerate() {
+        let mut fields = vec![
+            format!("number={}", problems.len() + i + 1),
+            format!("kind={}", python_string(Some(kind))),
+            "case=\"near\"".into(),
+            format!("about={}", python_string(Some(about))),
+            format!("small={}", float(small)),
+        ];
+        if let Some(name) = convention {
+            fields.push(format!("convention={}", python_string(Some(name))));
+        }
+        fields.push(format!("R={}", matrix(&m)));
+        lines.push(format!("    dict({}),", fields.join(", ")));
+    }
     lines.push("]".into());
     lines.join("\n")
 }
@@ -193,9 +248,10 @@ pub fn notebook(sheet: &Worksheet) -> String {
         markdown(
             "title",
             &format!(
-                "# Euler angles and Euler's theorem in code (ME/SE 740, lecture 9)\n\n{count} problems, seed {seed}: `{command}` writes this notebook again, and `eulerlab practice --seed {seed}` gives the same exercises in the window.\n\nRun the two cells below first. Then, for each section, write the function in its cell and run the check under it: it runs your function on every problem of that kind and says which fail and why. Some problems are degenerate on purpose (a gimbal lock, a half turn, no turn, Q at a pole), where the lecture's formulas break.",
+                "# Euler angles and Euler's theorem in code (ME/SE 740, lecture 9)\n\n{count} problems, seed {seed}, and {extra} more a millionth of a degree from a singular place: `{command}` writes this notebook again, and `eulerlab practice --seed {seed}` gives the same exercises in the window.\n\nRun the two cells below first. Then, for each section, write the function in its cell and run the check under it: it runs your function on every problem of that kind and says which fail and why. Some problems are degenerate on purpose (a gimbal lock, a half turn, no turn, Q at a pole), where the lecture's formulas break.",
                 count = problems.len(),
                 seed = sheet.seed,
+                extra = conditioning().len(),
             ),
         ),
         code("given", CHECKS.trim_end(), &["given"]),
@@ -253,7 +309,7 @@ mod tests {
             .iter()
             .map(|l| l.as_str().unwrap())
             .collect::<String>();
-        assert_eq!(data.matches("dict(").count(), 30);
+        assert_eq!(data.matches("dict(").count(), 30 + conditioning().len());
         for case in [
             "case=\"lock\"",
             "case=\"half-turn\"",

@@ -510,6 +510,53 @@ mod tests {
     }
 
     #[test]
+    fn step_12_s_accuracy_claims_are_measured_against_32_digit_arithmetic() {
+        let lesson = Lesson::built_in();
+        let step = lesson
+            .steps
+            .iter()
+            .find(|s| s.title.starts_with("Recovering"))
+            .unwrap();
+        let params = step.params(Params::default(), &Params::default());
+        let lines = numbers::live_numbers(
+            &step.numbers,
+            &numbers::OnScreen::of(&params, None),
+            AngleUnit::Degrees,
+        );
+        let against = lines
+            .iter()
+            .find(|l| l.starts_with("against 32-digit arithmetic"))
+            .unwrap_or_else(|| panic!("{lines:#?}"));
+        // What the truth says of each method, recomputed here from the same entries.
+        let rec = crate::math::lecture::recovery(&params.rotation);
+        let truth = crate::math::double_double::gap_from_end(&params.rotation, true).unwrap();
+        let digits = |approximation: f64| {
+            let error = (approximation - truth).abs();
+            (error != 0.0).then(|| (truth / error).log10().floor())
+        };
+        let pi = std::f64::consts::PI;
+        assert_eq!(digits(pi - rec.theta_acos), Some(4.0), "{against}");
+        let subtracted = digits(pi - rec.theta).unwrap();
+        assert!((9.0..=10.0).contains(&subtracted), "{subtracted}");
+        assert!(digits(rec.from_end).is_none_or(|d| d >= 15.0), "{against}");
+        assert!(
+            against.contains("acos gets 4 significant digits"),
+            "{against}"
+        );
+        assert!(
+            against.contains(&format!("minus it, {subtracted} significant digits")),
+            "{against}"
+        );
+        // And the matrix's own limit is said, not hidden behind "every digit".
+        assert!(
+            lines
+                .iter()
+                .any(|l| l.contains("the matrix holds only about 10 digits")),
+            "{lines:#?}"
+        );
+    }
+
+    #[test]
     fn the_lesson_s_numbers_follow_the_frame_on_screen() {
         // Step 7 (gimbal lock) at the moment its animation holds θ at 0: the panel says ZYZ is
         // locked, with the family's sum, and that the pair on screen is as right as ψ = 0.

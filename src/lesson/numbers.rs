@@ -2,7 +2,7 @@
 //! named in the lesson file by a key. Pure: lines of text from a `Readout`.
 
 use crate::formula::Expr;
-use crate::math::axis_angle::{frame_with_third_column, rodrigues};
+use crate::math::axis_angle::{frame_with_third_column, rodrigues, skew_vector};
 use crate::math::max_abs_difference;
 use crate::math::rotation::{ry, rz};
 use crate::math::{Readout, rows_of};
@@ -20,6 +20,9 @@ pub struct OnScreen {
     pub construction: Construction,
     /// The rotation the step is about, whatever moment an animation is at.
     pub whole: Readout,
+    /// Its angles as the sliders hold them (at a lock, the φ and ψ typed, not those read
+    /// back from R).
+    pub whole_angles: [f64; 3],
     /// While a reading of the product plays: the angles each reading has turned so far
     /// (the moving axes' first, then the fixed axes'), as the product's three angles.
     pub so_far: Vec<(&'static str, [f64; 3])>,
@@ -55,6 +58,7 @@ impl OnScreen {
             angles,
             construction: params.construction,
             whole: Readout::of(&params.rotation),
+            whole_angles: params.angles,
             so_far,
         }
     }
@@ -64,6 +68,7 @@ impl OnScreen {
         let readout = Readout::of(rotation);
         OnScreen {
             angles: readout.zyz.angles,
+            whole_angles: readout.zyz.angles,
             whole: readout.clone(),
             readout,
             construction: Construction::Zyz,
@@ -195,21 +200,39 @@ fn recovery_lines(readout: &Readout) -> Vec<String> {
             from_end(rec.theta)
         ));
         lines.push(agreement(rec.theta_acos, rec.theta));
-        let acos_digits = digits_of(distance_from_end(rec.theta_acos), rec.from_end);
         if near_half_turn {
-            // The reference is the gap formed directly from the matrix's sine and cosine
-            // parts; tests hold it to 30-digit arithmetic on the same entries.
             lines.push(format!(
                 "directly: {end} = atan2(‖vee(X − Xᵀ)‖/2, −(tr X − 1)/2) = {}",
                 gap(rec.from_end)
             ));
+        }
+        // The yardstick: the same gap in 32-digit arithmetic on the same entries, not one
+        // of the formulas it measures.
+        if let Some(truth) =
+            crate::math::double_double::gap_from_end(&readout.rotation, near_half_turn)
+        {
+            let of = |approximation: f64| digits_of(approximation, truth);
+            let mut against = format!(
+                "against 32-digit arithmetic on these entries ({end} = {}): acos gets {}, atan2's θₖ{} {}",
+                gap(truth),
+                of(distance_from_end(rec.theta_acos)),
+                if near_half_turn {
+                    ", then 180° minus it,"
+                } else {
+                    ""
+                },
+                of(distance_from_end(rec.theta)),
+            );
+            if near_half_turn {
+                against += &format!(", atan2 formed directly {}", of(rec.from_end));
+            }
+            lines.push(against);
+            // What the matrix itself holds: each entry is rounded to about 1.1e−16, which
+            // moves the angle by as much, so of a small gap only so many digits are the
+            // rotation's the matrix was made from.
+            let held = (truth / f64::EPSILON).log10().round().max(0.0);
             lines.push(format!(
-                "measured against it, acos gets {acos_digits} of {end}; atan2's θₖ, then 180° minus it, gets {} (θₖ ≈ 180° is rounded first)",
-                digits_of(distance_from_end(rec.theta), rec.from_end)
-            ));
-        } else {
-            lines.push(format!(
-                "of θₖ itself acos gets {acos_digits}; atan2 forms the small angle directly and keeps them"
+                "the entries are rounded to 16 digits, which moves the angle by about 1e−16 rad: of {end} the matrix holds only about {held} digits of the rotation it was made from, whatever the formula"
             ));
         }
     } else {
@@ -237,12 +260,45 @@ fn recovery_lines(readout: &Readout) -> Vec<String> {
             "k = {axis} from the differences, as used up to 90°"
         ));
     }
+    lines.extend(the_two_ends(readout));
     lines
 }
 
+/// The cases at the two ends of [0°, 180°], made now from this rotation's axis: the half
+/// turn, whose differences vanish, and a tiny turn, whose axis an entry's rounding moves.
+fn the_two_ends(readout: &Readout) -> Vec<String> {
+    use crate::math::AxisAngle;
+    let k = if readout.axis_angle.axis_defined {
+        readout.axis_angle.axis
+    } else {
+        DVec3::Z
+    };
+    let half = DMat3::from_cols(k * k.x, k * k.y, k * k.z) * 2.0 - DMat3::IDENTITY;
+    let read = AxisAngle::from_matrix(&half);
+    let tiny_angle = 1e-4f64.to_radians();
+    let mut tiny = rodrigues(k, tiny_angle);
+    tiny.y_axis.x += 1e-9;
+    let moved = AxisAngle::from_matrix(&tiny)
+        .axis
+        .dot(k)
+        .clamp(-1.0, 1.0)
+        .acos();
+    vec![
+        format!(
+            "at 180° about the same k: X = 2 k kᵀ − I, the differences {}, k = {} from (X + I)/2, −k as right",
+            small_vector(skew_vector(&half)),
+            vector(read.axis)
+        ),
+        format!(
+            "at 0.0001° about it, one entry off by 1e−9 moves k by {}: near θₖ = 0 an error ε moves k by about ε/θₖ",
+            crate::shown::degrees_label(moved)
+        ),
+    ]
+}
+
 /// The keys whose lines read the ZYZ angles back from R (the isotropy step says it in its
-/// own first line).
-const READ_BACK: [&str; 2] = ["orders", "zyz-recovery"];
+/// own first line; the orders step takes the sliders' angles).
+const READ_BACK: [&str; 1] = ["zyz-recovery"];
 
 /// At a ZYZ lock the angles read back from R are one member of a family: said wherever they
 /// are, so that a φ, ψ that differ from the sliders' do not look like an error.
@@ -457,7 +513,12 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
             // The rotation the step is about, not a moment of the readings' animation: mid-run
             // its ψ is 0 and the check is empty.
             let whole = &on_screen.whole;
-            let [phi, theta, psi] = whole.zyz.angles;
+            // The sliders' angles where they are ZYZ's: at a lock they, not the ψ = 0 member
+            // read back, are what the identity is checked on.
+            let [phi, theta, psi] = match on_screen.construction {
+                Construction::Zyz => on_screen.whole_angles,
+                Construction::Zyx => whole.zyz.angles,
+            };
             let q = whole.north_pole_image;
             let product = whole.rotation;
             let third_way = rodrigues(q, psi) * rz(phi) * ry(theta);
@@ -578,6 +639,24 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
                     near.steady.between("φ", "ψ")
                 ));
             }
+            // Every lock, with the φ, ψ on screen: each family's matrix checked, live.
+            let (zyz, zyx) = (crate::math::Sequence::ZYZ, crate::math::Sequence::ZYX);
+            let half = std::f64::consts::FRAC_PI_2;
+            let off = |a: DMat3, b: DMat3| residual(max_abs_difference(&a, &b));
+            lines.push(format!(
+                "ZYZ θ = 0: Rz(φ) Rz(ψ) = Rz(φ + ψ) = Rz({}), off by {}; θ = 180°: Rz(φ) Ry(180°) Rz(ψ) = Rz(φ − ψ) Ry(180°) = Rz({}) Ry(180°), off by {}",
+                a(crate::math::wrap_full_turn(p + q)),
+                off(zyz.compose([p, 0.0, q]), rz(p + q)),
+                a(crate::math::wrap_full_turn(p - q)),
+                off(zyz.compose([p, std::f64::consts::PI, q]), rz(p - q) * ry(std::f64::consts::PI)),
+            ));
+            lines.push(format!(
+                "ZYX θ = −90°: only φ + ψ = {} is fixed, off by {}; θ = +90°: only φ − ψ = {}, off by {}",
+                a(crate::math::wrap_full_turn(p + q)),
+                off(zyx.compose([p, -half, q]), zyx.compose([p + q, -half, 0.0])),
+                a(crate::math::wrap_full_turn(p - q)),
+                off(zyx.compose([p, half, q]), zyx.compose([p - q, half, 0.0])),
+            ));
             let j = crate::math::lecture::angle_rate_matrix(sequence, on_screen.angles);
             let third = sequence.axes[2].letter();
             lines.push(format!(

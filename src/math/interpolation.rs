@@ -94,12 +94,24 @@ pub fn angle_between(a: &DMat3, b: &DMat3) -> f64 {
 
 impl Interpolation {
     pub fn new(from: DMat3, to: DMat3, method: Method) -> Interpolation {
+        Interpolation::with_angles(from, to, method, [None, None])
+    }
+
+    /// The same, an Euler method starting or ending at the angles given (`typed`, in the
+    /// method's sequence) rather than those read back from the matrix: at a lock only those
+    /// keep the φ and ψ the user wrote.
+    pub fn with_angles(
+        from: DMat3,
+        to: DMat3,
+        method: Method,
+        typed: [Option<[f64; 3]>; 2],
+    ) -> Interpolation {
         let turn = short_turn(&(from.transpose() * to));
         let angles = match method.sequence() {
             None => ([0.0; 3], [0.0; 3]),
             Some(sequence) => {
-                let a = sequence.decompose(&from).angles;
-                let b = sequence.decompose(&to).angles;
+                let a = typed[0].unwrap_or_else(|| sequence.decompose(&from).angles);
+                let b = typed[1].unwrap_or_else(|| sequence.decompose(&to).angles);
                 let change = [short_way(a[0], b[0]), b[1] - a[1], short_way(a[2], b[2])];
                 (a, change)
             }

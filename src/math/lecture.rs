@@ -217,99 +217,6 @@ mod tests {
         assert!((r.theta_acos - 1e-9).abs() > 1e-10);
     }
 
-    /// A double-double number (hi + lo, about 32 significant digits): an independent truth
-    /// for the gap 180° − θₖ, computed from the same float entries without forming θₖ.
-    #[derive(Clone, Copy)]
-    struct Dd(f64, f64);
-
-    impl Dd {
-        fn of(a: f64) -> Dd {
-            Dd(a, 0.0)
-        }
-        fn two_sum(a: f64, b: f64) -> Dd {
-            let s = a + b;
-            let bb = s - a;
-            Dd(s, (a - (s - bb)) + (b - bb))
-        }
-        fn add(self, o: Dd) -> Dd {
-            let Dd(s, e) = Dd::two_sum(self.0, o.0);
-            let Dd(hi, lo) = Dd::two_sum(s, e + self.1 + o.1);
-            Dd(hi, lo)
-        }
-        fn neg(self) -> Dd {
-            Dd(-self.0, -self.1)
-        }
-        fn mul(self, o: Dd) -> Dd {
-            let p = self.0 * o.0;
-            let e = self.0.mul_add(o.0, -p) + self.0 * o.1 + self.1 * o.0;
-            Dd::two_sum(p, e)
-        }
-        fn div(self, o: Dd) -> Dd {
-            let q = self.0 / o.0;
-            // One Newton step: q + (self − q o)/o.
-            let r = self.add(Dd::of(q).mul(o).neg());
-            Dd::of(q).add(Dd::of(r.0 / o.0))
-        }
-        fn sqrt(self) -> Dd {
-            let y = self.0.sqrt();
-            let r = self.add(Dd::of(y).mul(Dd::of(y)).neg());
-            Dd::of(y).add(Dd::of(r.0 / (2.0 * y)))
-        }
-    }
-
-    /// atan2(s, −c) for a small ratio, in double-double: atan t = t − t³/3 + t⁵/5 − …
-    fn gap_from_half_turn_dd(x: &DMat3) -> f64 {
-        let e = |row: usize, col: usize| x.col(col)[row];
-        let difference = |a: f64, b: f64| Dd::two_sum(a, -b);
-        let d = [
-            difference(e(2, 1), e(1, 2)),
-            difference(e(0, 2), e(2, 0)),
-            difference(e(1, 0), e(0, 1)),
-        ];
-        let norm = d[0]
-            .mul(d[0])
-            .add(d[1].mul(d[1]))
-            .add(d[2].mul(d[2]))
-            .sqrt();
-        let half_sin = norm.mul(Dd::of(0.5));
-        let trace = Dd::of(e(0, 0)).add(Dd::of(e(1, 1))).add(Dd::of(e(2, 2)));
-        let minus_cos = trace.add(Dd::of(-1.0)).mul(Dd::of(-0.5));
-        let t = half_sin.div(minus_cos);
-        assert!(t.0 < 1e-3, "the series is for a small gap");
-        let t2 = t.mul(t);
-        let mut term = t;
-        let mut sum = t;
-        for n in 1..8 {
-            term = term.mul(t2).neg();
-            sum = sum.add(term.mul(Dd::of(1.0 / (2 * n + 1) as f64)));
-        }
-        sum.0 + sum.1
-    }
-
-    #[test]
-    fn the_rate_map_gives_the_angular_velocity_and_loses_rank_at_the_lock() {
-        // ω from the derivative of R itself, Ṙ Rᵀ = [ω]×, by central differences.
-        for sequence in [Sequence::ZYZ, Sequence::ZYX] {
-            let angles = [0.7, 0.4, -1.1];
-            let rates = DVec3::new(0.3, -0.8, 0.5);
-            let h = 1e-6;
-            let at = |t: f64| sequence.compose([0, 1, 2].map(|i| angles[i] + t * rates[i]));
-            let derivative = (at(h) - at(-h)) * (0.5 / h);
-            let omega = skew_vector(&(derivative * at(0.0).transpose())) * 0.5;
-            let j = angle_rate_matrix(sequence, angles);
-            assert!((j * rates - omega).length() < 1e-8, "{sequence}");
-            let det = j.determinant();
-            let want = if sequence == Sequence::ZYZ {
-                -angles[1].sin()
-            } else {
-                -angles[1].cos()
-            };
-            assert!((det - want).abs() < 1e-14, "{sequence}: {det}");
-        }
-        let locked = angle_rate_matrix(Sequence::ZYZ, [0.7, 0.0, 0.2]);
-        assert!(locked.determinant().abs() < 1e-15);
-    }
-
     #[test]
     fn the_gap_from_a_half_turn_keeps_every_digit_against_double_double() {
         // Step 12's rotation, and others near the half turn.
@@ -319,7 +226,7 @@ mod tests {
             (DVec3::new(0.6, 0.0, 0.8), 179.999999),
         ] {
             let x = rodrigues(k, f64::to_radians(degrees));
-            let truth = gap_from_half_turn_dd(&x);
+            let truth = crate::math::double_double::gap_from_end(&x, true).unwrap();
             let r = recovery(&x);
             let relative = |g: f64| ((g - truth) / truth).abs();
             assert!(

@@ -4,6 +4,7 @@
 //! every angle is in radians.
 
 pub mod axis_angle;
+pub mod double_double;
 pub mod euler;
 pub mod interpolation;
 pub mod lecture;

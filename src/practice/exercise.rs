@@ -34,6 +34,12 @@ pub enum Gives {
     TurnAngle(Expr),
     /// A vector along k (of any length; scaled to unit length it is k or −k).
     Axis(VectorExpr),
+    /// A vector along ±k (`column`), to be turned, where it points against `sign`, the
+    /// other way: k from the symmetric part above 90°, its sign from the differences.
+    SignedAxis {
+        column: VectorExpr,
+        sign: VectorExpr,
+    },
     /// The point Q.
     Point(VectorExpr),
 }
@@ -110,7 +116,7 @@ fn half_turn_hint(r: &DMat3, decimals: usize) -> Hint {
         + 1;
     let column = VectorExpr([half(1, j), half(2, j), half(3, j)]);
     let text = format!(
-        "sin θₖ = 0, so the off-diagonal differences are all 0 and say nothing. Use the symmetric part: (R + I)/2 = k kᵀ. Its diagonal ({}, {}, {}) gives only kx², ky², kz², not their signs; each column is a multiple of k. Take column {j}, the one with the largest diagonal entry: {} = {}, and scale it to unit length. k and −k are both right.",
+        "sin θₖ = 0, so the off-diagonal differences are all 0 and say nothing. Use the symmetric part: (R + I)/2 = k kᵀ. Its diagonal ({}, {}, {}) gives only kx², ky², kz², not their signs; each column is a multiple of k. Take column {j}, the one with the largest diagonal entry (any of them where two tie): {} = {}, and scale it to unit length. k and −k are both right.",
         shown_to(diagonal[0], decimals),
         shown_to(diagonal[1], decimals),
         shown_to(diagonal[2], decimals),
@@ -158,6 +164,54 @@ fn turn_angle_hint(r: &DMat3, decimals: usize) -> Hint {
             sin.symbols(),
         ),
     )
+}
+
+/// The off-diagonal differences, 2 sin θₖ k.
+fn differences() -> VectorExpr {
+    VectorExpr([
+        entry(3, 2).minus(entry(2, 3)),
+        entry(1, 3).minus(entry(3, 1)),
+        entry(2, 1).minus(entry(1, 2)),
+    ])
+}
+
+/// Above 90° (tr R < 1) the differences 2 sin θₖ k shrink and their rounding grows in k:
+/// k from the symmetric part, (R + Rᵀ)/2 − cos θₖ I = (1 − cos θₖ) k kᵀ, whose column with
+/// the largest diagonal entry is a multiple of k; its sign from the differences.
+fn symmetric_axis_hint(r: &DMat3, decimals: usize) -> Hint {
+    let cos = || Expr::Trace.minus(number(1.0)).over(number(2.0));
+    let part = |row: usize, col: usize| {
+        if row == col {
+            entry(row, col).minus(cos())
+        } else {
+            entry(row, col).plus(entry(col, row)).over(number(2.0))
+        }
+    };
+    let diagonal = [1, 2, 3].map(|i| part(i, i).eval(r));
+    let j = (0..3)
+        .max_by(|a, b| diagonal[*a].total_cmp(&diagonal[*b]))
+        .unwrap_or(0)
+        + 1;
+    let column = VectorExpr([part(1, j), part(2, j), part(3, j)]);
+    let sign = differences();
+    let text = format!(
+        "Above 90° the differences 2 sin θₖ k are small and their rounding grows in k: take k from the symmetric part, (R + Rᵀ)/2 − cos θₖ I = (1 − cos θₖ) k kᵀ. Its column {j}, the one with the largest diagonal entry (any of them where two tie), is a multiple of k: {} = {}. Scale it to unit length and, if it points against the differences {} = {}, turn it round: that is k.",
+        column.symbols(),
+        column.numbers_to(r, decimals),
+        sign.symbols(),
+        sign.numbers_to(r, decimals),
+    );
+    Hint::gives(Gives::SignedAxis { column, sign }, text)
+}
+
+/// A half turn's axis as its hint finds it: the column of (R + I)/2 with the largest
+/// diagonal entry, scaled to unit length.
+fn half_turn_column(r: &DMat3) -> DVec3 {
+    let half = (*r + DMat3::IDENTITY) * 0.5;
+    let j = (0..3)
+        .max_by(|a, b| half.col(*a)[*a].total_cmp(&half.col(*b)[*b]))
+        .unwrap_or(0);
+    half.col(j).normalize()
 }
 
 /// What the student is asked to do.
@@ -259,6 +313,9 @@ pub struct Feedback {
     /// R_targetᵀ R).
     pub error: Option<f64>,
 }
+
+/// Within this of a lock (and not at it) the hints take ψ from φ and the fixed combination.
+pub const NEAR_LOCK_DEG: f64 = 5.0;
 
 /// Decimals of a matrix on a worksheet, and in the window's practice panel.
 pub const PAPER_DECIMALS: usize = 3;
@@ -440,8 +497,10 @@ impl Exercise {
                     hints.push(Hint::angle(0, zyz_angles().phi, at, |f, v| {
                         format!("φ from the third column: φ = {f} = {v}{FULL_TURN}.")
                     }));
-                    hints.push(Hint::angle(2, zyz_angles().psi, at, |f, v| {
-                        format!("ψ from the third row: ψ = {f} = {v}{FULL_TURN}.")
+                    hints.push(self.near_lock_psi(at).unwrap_or_else(|| {
+                        Hint::angle(2, zyz_angles().psi, at, |f, v| {
+                            format!("ψ from the third row: ψ = {f} = {v}{FULL_TURN}.")
+                        })
                     }));
                 }
                 hints
@@ -461,8 +520,10 @@ impl Exercise {
                     hints.push(Hint::angle(0, zyx_angles().phi, at, |f, v| {
                         format!("φ from the first column: φ = {f} = {v}{FULL_TURN}.")
                     }));
-                    hints.push(Hint::angle(2, zyx_angles().psi, at, |f, v| {
-                        format!("ψ from the third row: ψ = {f} = {v}{FULL_TURN}.")
+                    hints.push(self.near_lock_psi(at).unwrap_or_else(|| {
+                        Hint::angle(2, zyx_angles().psi, at, |f, v| {
+                            format!("ψ from the third row: ψ = {f} = {v}{FULL_TURN}.")
+                        })
                     }));
                 }
                 hints
@@ -474,6 +535,9 @@ impl Exercise {
                         "cos θₖ = 1: θₖ = 0, R = I turns nothing, and every axis k is right.",
                     )),
                     Some(Degenerate::HalfTurn) => hints.push(half_turn_hint(&r, decimals)),
+                    _ if Expr::Trace.eval(&r) < 1.0 => {
+                        hints.push(symmetric_axis_hint(&r, decimals))
+                    }
                     _ => {
                         let differences = VectorExpr([
                             entry(3, 2).minus(entry(2, 3)),
@@ -547,6 +611,47 @@ impl Exercise {
         )
     }
 
+    /// Near a lock (θ within `NEAR_LOCK_DEG` of it, as the printed entries give θ), the
+    /// entries that give φ and ψ are small and their rounding moves each by degrees, while
+    /// φ ± ψ comes from large ones: ψ from φ and that combination, as at the lock itself.
+    fn near_lock_psi(&self, (r, decimals): (&DMat3, usize)) -> Option<Hint> {
+        let Exercise::FindAngles { construction, .. } = self else {
+            return None;
+        };
+        let sequence = construction.sequence();
+        let theta = match construction {
+            Construction::Zyz => zyz_angles().theta,
+            Construction::Zyx => zyx_angles().theta,
+        }
+        .eval(r);
+        let lock = sequence
+            .lock_angles()
+            .into_iter()
+            .find(|l| (theta - l).abs().to_degrees() < NEAR_LOCK_DEG)?;
+        // atan2(−R₁₂, R₂₂) is φ + ψ next to ZYZ θ = 0 and ZYX θ = −90°, φ − ψ next to ZYZ
+        // θ = 180° and ZYX θ = +90°.
+        let sum = lock <= 0.0;
+        let phi = match construction {
+            Construction::Zyz => zyz_angles().phi,
+            Construction::Zyx => zyx_angles().phi,
+        };
+        let combination = lock_combination();
+        let (formula, which) = if sum {
+            (combination.clone().minus(phi), "φ + ψ")
+        } else {
+            (phi.minus(combination.clone()), "φ − ψ")
+        };
+        let text = format!(
+            "θ is within {NEAR_LOCK_DEG}° of the lock at {}: the entries φ and ψ come from are small, and their rounding moves each by degrees, while {which} = {} = {} comes from large ones and barely moves. So take ψ from φ and that: ψ = {} = {}{FULL_TURN}.",
+            degrees_label(lock),
+            combination.symbols(),
+            combination.numbers_to(r, decimals),
+            formula.symbols(),
+            formula.numbers_to(r, decimals),
+        );
+        Some(Hint::gives(Gives::Angle { index: 2, formula }, text))
+    }
+
     fn construction_sequence(&self) -> crate::math::Sequence {
         match self {
             Exercise::FindAngles { construction, .. } => construction.sequence(),
@@ -580,6 +685,9 @@ impl Exercise {
                 match degenerate {
                     Some(Degenerate::NoTurn) => "θₖ = 0°: R = I, and any axis k is right.".into(),
                     Some(Degenerate::HalfTurn) => {
+                        // The sign the hint's column gives, so that key and hint agree.
+                        let column = half_turn_column(&r);
+                        let k = column.to_array().map(shown).join(", ");
                         format!("θₖ = 180° about k = ({k}); −k is just as right.")
                     }
                     _ => format!("θₖ = {} about k = ({k}).", degrees_label(aa.angle)),
@@ -671,12 +779,15 @@ fn past_half_turn(truth: &AxisAngle, angle: f64, axis: DVec3) -> Option<String> 
     let within = |k: DVec3, candidate: DVec3| {
         k.dot(candidate).clamp(-1.0, 1.0).acos().to_degrees() < AXIS_TOLERANCE_DEG
     };
+    let written = |v: DVec3| v.to_array().map(shown).join(", ");
     Some(match axis.try_normalize() {
         Some(k) if within(k, -truth.axis) => format!(
-            "θₖ = {typed} about your k is this rotation the long way round: the same turn as {in_range} about −k. Euler's theorem takes θₖ in [0°, 180°]: give {in_range} and −k (your k reversed)."
+            "θₖ = {typed} about your k is this rotation the long way round: the same turn as {in_range} about −k. Euler's theorem takes θₖ in [0°, 180°]: give {in_range} and your k reversed, ({}).",
+            written(-k)
         ),
         Some(k) if within(k, truth.axis) => format!(
-            "θₖ = {typed} about your k is the same turn as {in_range} about −k, which turns the other way from R (its inverse, Rᵀ). R turns {in_range} about your k: give {in_range} and keep k."
+            "θₖ = {typed} about your k is the same turn as {in_range} about −k, which turns the other way from R (its inverse, Rᵀ). R turns {in_range} about your k: give {in_range} and keep k = ({}).",
+            written(k)
         ),
         _ => format!(
             "Euler's theorem takes θₖ in [0°, 180°], and {typed} is past 180°: the turn by {typed} about k is the turn by 360° − {typed} = {in_range} about −k. Give the angle in range, then check k."

@@ -16,6 +16,13 @@ use std::f64::consts::PI;
 /// problems of all three kinds has each kind's hardest case, the half turn first.
 pub const DEGENERATE_EVERY: u64 = 4;
 pub const FIRST_DEGENERATE: u64 = 2;
+/// And the one before each of those is near a singular place, not at it (θ = 1° or 179°,
+/// ZYX θ = ±89°, θₖ = 1° or 179°): where acos and asin of the printed entries miss by a
+/// degree and the hints' atan2 does not.
+pub const FIRST_NEAR: u64 = 1;
+
+/// How far from a singular place a near one is.
+pub const NEAR_DEG: f64 = 1.0;
 
 /// SplitMix64: a tiny generator whose sequence is fixed by this code, not by a crate's
 /// version, so a seed gives the same exercises everywhere and for ever.
@@ -51,6 +58,17 @@ pub fn exercise(kinds: &[Kind], seed: u64, index: u64) -> Exercise {
     let of_its_kind = index / kinds.len() as u64;
     let special = (of_its_kind % DEGENERATE_EVERY == FIRST_DEGENERATE)
         .then_some(of_its_kind / DEGENERATE_EVERY);
+    let near =
+        (of_its_kind % DEGENERATE_EVERY == FIRST_NEAR).then_some(of_its_kind / DEGENERATE_EVERY);
+    // Near an end of [low, high]: the n-th near case alternates between the two ends.
+    let near_end = |n: u64, low: f64, high: f64| {
+        let near = NEAR_DEG.to_radians();
+        if n.is_multiple_of(2) {
+            low + near
+        } else {
+            high - near
+        }
+    };
     match kind {
         Kind::FindAngles => {
             let construction = if rng.next().is_multiple_of(2) {
@@ -59,17 +77,23 @@ pub fn exercise(kinds: &[Kind], seed: u64, index: u64) -> Exercise {
                 Construction::Zyx
             };
             let (phi, psi) = (rng.angle(0, 355), rng.angle(0, 355));
-            let theta = match (special, construction) {
-                (Some(n), Construction::Zyz) => [0.0, PI][(n % 2) as usize],
-                (Some(n), Construction::Zyx) => [90f64, -90.0][(n % 2) as usize].to_radians(),
-                (None, Construction::Zyz) => rng.angle(15, 165),
-                (None, Construction::Zyx) => rng.angle(-75, 75),
+            let (low, high) = construction.sequence().middle_range();
+            let theta = match (special, near, construction) {
+                (Some(n), _, Construction::Zyz) => [0.0, PI][(n % 2) as usize],
+                (Some(n), _, Construction::Zyx) => [90f64, -90.0][(n % 2) as usize].to_radians(),
+                (None, Some(n), _) => near_end(n, low, high),
+                (None, None, Construction::Zyz) => rng.angle(15, 165),
+                (None, None, Construction::Zyx) => rng.angle(-75, 75),
             };
             let angles = [phi, theta, psi];
+            let target = match special {
+                Some(_) => at_the_lock(construction, angles),
+                None => construction.sequence().compose(angles),
+            };
             Exercise::FindAngles {
                 construction,
                 angles,
-                target: construction.sequence().compose(angles),
+                target,
                 degenerate: special.map(|_| Degenerate::GimbalLock),
             }
         }
@@ -78,7 +102,10 @@ pub fn exercise(kinds: &[Kind], seed: u64, index: u64) -> Exercise {
             let (angle, degenerate) = match special {
                 Some(n) if n % 2 == 0 => (180f64.to_radians(), Some(Degenerate::HalfTurn)),
                 Some(_) => (0.0, Some(Degenerate::NoTurn)),
-                None => (rng.angle(20, 170), None),
+                None => match near {
+                    Some(n) => (near_end(n + 1, 0.0, PI), None),
+                    None => (rng.angle(20, 170), None),
+                },
             };
             // A half turn is exactly symmetric, 2 k kᵀ − I: Rodrigues' formula would leave
             // sin π ≈ 1.2e−16 in its off-diagonal differences, and k readable from them.
@@ -92,13 +119,28 @@ pub fn exercise(kinds: &[Kind], seed: u64, index: u64) -> Exercise {
         }
         Kind::PredictQ => {
             let phi = rng.angle(0, 355);
-            let theta = match special {
-                Some(n) => [0.0, PI][(n % 2) as usize],
-                None => rng.angle(10, 170),
+            let theta = match (special, near) {
+                (Some(n), _) => [0.0, PI][(n % 2) as usize],
+                (None, Some(n)) => near_end(n, 0.0, PI),
+                (None, None) => rng.angle(10, 170),
             };
             Exercise::PredictQ { phi, theta }
         }
     }
+}
+
+/// A gimbal-lock target as the lock makes it: the middle turn's cosine or sine exactly 0
+/// (cos 90° and sin 180° in floating point are 6e−17 and 1.2e−16, from which atan2 would
+/// read the angles that a lock does not fix).
+fn at_the_lock(construction: Construction, [phi, theta, psi]: [f64; 3]) -> glam::DMat3 {
+    use crate::math::rotation::{elementary, rz};
+    let (c, s) = (theta.cos().round(), theta.sin().round());
+    let middle = glam::DMat3::from_cols(
+        glam::DVec3::new(c, 0.0, -s),
+        glam::DVec3::Y,
+        glam::DVec3::new(s, 0.0, c),
+    );
+    rz(phi) * middle * elementary(construction.sequence().axes[2], psi)
 }
 
 /// A unit axis with small whole-number components (so it can be recognised when read off).

@@ -261,6 +261,10 @@ fn follow_the_printed_hints(e: &Exercise, decimals: usize) -> Answer {
             }
             Some(Gives::TurnAngle(formula)) => turn = Some(formula.eval(&r)),
             Some(Gives::Axis(v)) => axis = Some(v.eval(&r).normalize()),
+            Some(Gives::SignedAxis { column, sign }) => {
+                let k = column.eval(&r).normalize();
+                axis = Some(if k.dot(sign.eval(&r)) < 0.0 { -k } else { k });
+            }
             Some(Gives::Point(v)) => return Answer::Point(v.eval(&r)),
             None => {}
         }
@@ -556,6 +560,50 @@ fn a_ten_problem_sheet_of_all_kinds_has_each_kinds_hard_case() {
                 exercise(&[*kind], seed, 2).degenerate().is_some(),
                 "{kind:?}"
             );
+        }
+    }
+}
+
+#[test]
+fn lock_targets_are_exact_and_near_ones_defeat_acos_on_paper() {
+    for seed in 0..30 {
+        for index in 0..24 {
+            let e = exercise(&[Kind::FindAngles], seed, index);
+            let Exercise::FindAngles {
+                construction,
+                angles,
+                target,
+                degenerate,
+            } = &e
+            else {
+                panic!()
+            };
+            let r = |row: usize, col: usize| target.col(col - 1)[row - 1];
+            let composed = construction.sequence().compose(*angles);
+            assert!(crate::math::max_abs_difference(target, &composed) < 1e-15);
+            if degenerate.is_some() {
+                // The entries the lock makes zero are zero, not 1e−16 that atan2 would read.
+                let zeros = match construction {
+                    Construction::Zyz => [r(1, 3), r(2, 3), r(3, 1), r(3, 2)],
+                    Construction::Zyx => [r(1, 1), r(2, 1), r(3, 2), r(3, 3)],
+                };
+                assert_eq!(zeros, [0.0; 4], "{e:?}");
+            }
+            let (low, high) = construction.sequence().middle_range();
+            let theta = angles[1];
+            let near = [low, high]
+                .iter()
+                .any(|end| ((theta - end).abs().to_degrees() - NEAR_DEG).abs() < 1e-9);
+            if index % DEGENERATE_EVERY == FIRST_NEAR {
+                assert!(near, "{e:?}");
+                // The lecture's acos (asin for ZYX) of the entry as printed misses by ≥ 1°.
+                let printed = crate::formula::printed(target, 3);
+                let naive = match construction {
+                    Construction::Zyz => printed.z_axis.z.clamp(-1.0, 1.0).acos(),
+                    Construction::Zyx => (-printed.x_axis.z).clamp(-1.0, 1.0).asin(),
+                };
+                assert!((naive - theta).abs().to_degrees() >= 0.999, "{e:?}");
+            }
         }
     }
 }
