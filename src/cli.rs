@@ -360,6 +360,7 @@ fn render_one(args: &RenderArgs) -> Result<(), Failure> {
 
 /// `render --animate KIND --frames-dir DIR`: the frames as PNG files and the LaTeX that
 /// plays them; everything checked before the first file is written.
+#[cfg(not(target_arch = "wasm32"))]
 fn render_frames(
     spec: &crate::input::figure_options::FigureSpec,
     dir: &std::path::Path,
@@ -504,6 +505,9 @@ pub fn view_state(
     let mut spec = figure.resolve()?;
     spec.warnings.extend(onto_the_sliders(&mut spec.params));
     let mut state = crate::ui::PanelState::new(spec.params);
+    if let Some(given) = figure.rotation.text(Origin::CommandLine)? {
+        state.editor.open_on(&given, &mut state.params);
+    }
     if let Some(size) = &figure.size {
         state.screenshot_size = size.clone();
     }
@@ -708,6 +712,7 @@ fn practice(args: &PracticeArgs) -> Result<(), Failure> {
 
 /// `practice --worksheet` or `--notebook`: every input checked before anything is written,
 /// then the set written whole, or nothing.
+#[cfg(not(target_arch = "wasm32"))]
 fn write_problems(
     args: &PracticeArgs,
     kinds: &[crate::practice::Kind],

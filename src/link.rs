@@ -98,6 +98,10 @@ fn command_of(pairs: &[(String, String)]) -> (&'static str, Vec<String>) {
 /// `false`.
 pub fn command_line(query: &str) -> Result<Vec<String>, String> {
     let pairs = query_pairs(query)?;
+    let has = |key: &str| pairs.iter().any(|(k, _)| k == key);
+    if has("lesson") && has("practice") {
+        return Err("lesson and practice: a link opens one of them; leave the other out".into());
+    }
     let (name, mut mode_args) = command_of(&pairs);
     let cli = Cli::command();
     let command = cli
@@ -254,6 +258,19 @@ mod tests {
         assert!(practice.practice.is_some());
         // θ past the slider's 180°: the same rotation as the lecture's triple, said in one
         // line, so that the slider and the figure agree.
+        // A link in another convention opens the input it names.
+        use crate::ui::rotation_editor::InputMode;
+        for (query, mode) in [
+            ("axis-angle=1,0,1,180", InputMode::AxisAngle),
+            ("euler=ZXZ:30,45,60", InputMode::Sequence),
+            ("matrix=1 0 0; 0 1 0; 0 0 1", InputMode::Matrix),
+            ("zyx=30,20,10", InputMode::Zyx),
+        ] {
+            let state = state_of_query(query, 1).unwrap();
+            assert_eq!(state.editor.mode, mode, "{query}");
+        }
+        let zxz = state_of_query("euler=ZXZ:30,45,60", 1).unwrap();
+        assert_eq!(zxz.editor.sequence.name(), "ZXZ");
         let past = state_of_query("zyz=30,200,60", 1).unwrap();
         let degrees = past.params.angles.map(|a| a.to_degrees().round());
         assert_eq!(degrees, [210.0, 160.0, 240.0]);
@@ -279,6 +296,7 @@ mod tests {
             ("lesson=0", "lesson"),
             ("window-size=10x10", "window-size"),
             // Only render has a use for these: refused, not dropped.
+            ("lesson=3&practice", "leave the other out"),
             ("scale=2", "scale"),
             ("msaa=4", "msaa"),
             ("width=8cm", "width"),

@@ -117,6 +117,32 @@ impl RotationEditor {
         self.message = None;
     }
 
+    /// Opens on the input the rotation was given in (an axis and angle, a matrix, another
+    /// Euler sequence), so that the panel shows what the command line or the link named.
+    pub fn open_on(&mut self, given: &crate::input::rotation::RotationText, params: &mut Params) {
+        use crate::input::rotation::RotationText;
+        let mode = match given {
+            RotationText::AxisAngle(_) => InputMode::AxisAngle,
+            RotationText::Matrix(_) => InputMode::Matrix,
+            RotationText::Euler(spec) => {
+                let name = spec.split_once(':').map_or(spec.as_str(), |(name, _)| name);
+                match name.trim().parse::<Sequence>() {
+                    Ok(s) if s == Sequence::ZYZ => InputMode::Zyz,
+                    Ok(s) if s == Sequence::ZYX => InputMode::Zyx,
+                    Ok(s) => {
+                        self.sequence = s;
+                        InputMode::Sequence
+                    }
+                    Err(_) => return,
+                }
+            }
+            // The ZYZ and ZYX flags already set the construction; a quaternion has no input
+            // of its own, and shows as the ZYZ angles.
+            RotationText::Zyz(_) | RotationText::Zyx(_) | RotationText::Quaternion(_) => return,
+        };
+        self.set_mode(mode, params);
+    }
+
     /// Changes the mode, keeping the rotation.
     pub fn set_mode(&mut self, mode: InputMode, params: &mut Params) {
         self.mode = mode;
