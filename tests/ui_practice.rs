@@ -303,3 +303,20 @@ fn find_the_angles_gives_the_target_in_numbers_too() {
         }
     }
 }
+
+#[test]
+fn a_field_with_bad_input_is_marked_invalid_with_its_error() {
+    use egui_kittest::kittest::NodeT;
+    let mut harness = harness(Kind::PredictQ, 1);
+    type_into(&mut harness, "Q", "1, two, 3");
+    harness.get_by_label("Check").click();
+    harness.run();
+    let field = harness.get_by_role_and_label(Role::TextInput, "Q");
+    let node = field.accesskit_node();
+    assert_eq!(node.data().invalid(), Some(egui::accesskit::Invalid::True));
+    assert!(
+        node.description().is_some_and(|d| d.contains("two")),
+        "{:?}",
+        node.description()
+    );
+}

@@ -607,3 +607,26 @@ fn lock_targets_are_exact_and_near_ones_defeat_acos_on_paper() {
         }
     }
 }
+
+#[test]
+fn a_seed_gives_these_exercises_everywhere_and_for_ever() {
+    // Pinned: seed 2024's first six, as a class was handed them. A change to the generator
+    // that moves them breaks every sheet already printed: it must be deliberate, and this
+    // table updated with it.
+    let pinned: [(Kind, [f64; 3]); 6] = [
+        (Kind::FindAngles, [-0.604023, -0.697130, -0.386220]),
+        (Kind::ReadMatrix, [0.213212, 0.579228, -0.786788]),
+        (Kind::PredictQ, [0.212012, -0.965926, -0.148453]),
+        (Kind::FindAngles, [-0.766052, -0.642777, -0.001521]),
+        (Kind::ReadMatrix, [-0.777642, -0.432776, -0.456046]),
+        (Kind::PredictQ, [0.906170, 0.422618, 0.015817]),
+    ];
+    for (i, (kind, first_row)) in pinned.into_iter().enumerate() {
+        let e = exercise(&[], 2024, i as u64);
+        assert_eq!(e.kind(), kind, "no. {i}");
+        let row = crate::math::rows_of(&e.rotation())[0];
+        for (got, want) in row.iter().zip(first_row) {
+            assert!((got - want).abs() < 5e-7, "no. {i}: {row:?}");
+        }
+    }
+}

@@ -171,19 +171,35 @@ pub fn practice_ui(
             ui.label("R =");
             matrix_grid(ui, "practice matrix", matrix, true);
             // The example follows the panel's unit: 120° is 2.094 rad.
+            let wrong = practice.input_error.clone();
+            let example = angle_example(editor.unit);
             typed_field(
                 ui,
                 "θₖ",
                 &mut practice.angle_text,
-                angle_example(editor.unit),
+                example,
+                wrong.as_deref(),
             );
-            typed_field(ui, "k", &mut practice.axis_text, "e.g. 1, 1, 0");
+            typed_field(
+                ui,
+                "k",
+                &mut practice.axis_text,
+                "e.g. 1, 1, 0",
+                wrong.as_deref(),
+            );
             if ui.button("Check").clicked() {
                 practice.check_typed(editor.unit);
             }
         }
         Exercise::PredictQ { .. } => {
-            typed_field(ui, "Q", &mut practice.point_text, "x, y, z");
+            let wrong = practice.input_error.clone();
+            typed_field(
+                ui,
+                "Q",
+                &mut practice.point_text,
+                "x, y, z",
+                wrong.as_deref(),
+            );
             if ui.button("Check").clicked() {
                 practice.check_typed(editor.unit);
             }
@@ -237,14 +253,23 @@ pub fn angle_example(unit: AngleUnit) -> &'static str {
     }
 }
 
-fn typed_field(ui: &mut egui::Ui, name: &str, text: &mut String, hint: &str) {
+/// A labelled field; where `error` names it ("k: …"), it is marked invalid for a screen
+/// reader, its error its description (WCAG 3.3.1).
+fn typed_field(ui: &mut egui::Ui, name: &str, text: &mut String, hint: &str, error: Option<&str>) {
     ui.horizontal(|ui| {
         let label = ui.label(name);
-        ui.add(
-            egui::TextEdit::singleline(text)
-                .hint_text(hint)
-                .desired_width(FIELD_WIDTH),
-        )
-        .labelled_by(label.id);
+        let field = ui
+            .add(
+                egui::TextEdit::singleline(text)
+                    .hint_text(hint)
+                    .desired_width(FIELD_WIDTH),
+            )
+            .labelled_by(label.id);
+        if let Some(error) = error.filter(|e| e.starts_with(&format!("{name}:"))) {
+            ui.ctx().accesskit_node_builder(field.id, |node| {
+                node.set_invalid(egui::accesskit::Invalid::True);
+                node.set_description(error.to_string());
+            });
+        }
     });
 }
