@@ -99,3 +99,31 @@ fn every_control_of_every_kind_of_practice_has_a_name() {
         );
     }
 }
+
+#[test]
+fn sliders_say_their_value_with_its_unit_combo_boxes_their_choice_sections_their_state() {
+    let harness = harness(PanelState::default());
+    let value_of = |role: Role, name: &str| {
+        harness
+            .query_all(By::new().role(role))
+            .map(|n| n.accesskit_node())
+            .find(|n| n.label().as_deref() == Some(name))
+            .and_then(|n| n.value())
+    };
+    // The θ slider says "45.00°", not 45 (nor 44.99999999999999).
+    assert_eq!(value_of(Role::Slider, "θ").as_deref(), Some("45.00°"));
+    // The animation's time slider says seconds.
+    let time = value_of(Role::Slider, "time").unwrap_or_default();
+    assert!(time.ends_with(" s of 6.00 s"), "{time}");
+    // The rotation's input says which it is.
+    assert_eq!(
+        value_of(Role::ComboBox, "input").as_deref(),
+        Some("ZYZ Euler angles")
+    );
+    // A section says whether it is open.
+    let sections: Vec<_> = harness
+        .query_all(By::new().label_contains("From A to B"))
+        .map(|n| n.accesskit_node().data().is_expanded())
+        .collect();
+    assert!(sections.contains(&Some(false)), "{sections:?}");
+}
