@@ -146,3 +146,36 @@ fn a_focused_slider_takes_the_arrows_and_esc_lets_it_go() {
         "Esc lets the focus go"
     );
 }
+
+#[test]
+fn the_3d_view_s_tab_stop_is_named_and_shows_its_focus() {
+    use eulerlab::app::view_input::{VIEW_CONTROLS, view_area_input};
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(400.0, 300.0))
+        .build_ui_state(
+            |ui, state: &mut PanelState| {
+                let rect = ui.max_rect();
+                view_area_input(state, ui, rect);
+            },
+            PanelState::default(),
+        );
+    harness.run();
+    let view = harness.get_by_label(VIEW_CONTROLS);
+    assert_eq!(view.accesskit_node().role(), Role::Canvas);
+    let strokes = |harness: &Harness<'_, PanelState>| {
+        harness
+            .output()
+            .shapes
+            .iter()
+            .filter(|s| matches!(s.shape, egui::Shape::Rect(ref r) if r.stroke.width >= 3.0))
+            .count()
+    };
+    assert_eq!(strokes(&harness), 0, "no ring without the focus");
+    harness.key_press(egui::Key::Tab);
+    harness.run();
+    assert!(
+        harness.get_by_label(VIEW_CONTROLS).is_focused(),
+        "Tab reaches the view"
+    );
+    assert_eq!(strokes(&harness), 1, "a ring shows it has the focus");
+}

@@ -320,3 +320,43 @@ fn a_field_with_bad_input_is_marked_invalid_with_its_error() {
         node.description()
     );
 }
+
+#[test]
+fn the_focus_stays_where_the_student_is_after_return_check_and_next() {
+    let mut harness = harness(Kind::PredictQ, 1);
+    // Return in the field checks the answer and keeps the focus there.
+    type_into(&mut harness, "Q", "0, 0, 1");
+    harness.key_press(egui::Key::Enter);
+    harness.run();
+    assert!(
+        harness
+            .state()
+            .practice
+            .as_ref()
+            .unwrap()
+            .session
+            .feedback
+            .is_some(),
+        "Return checked it"
+    );
+    assert!(
+        harness
+            .get_by_role_and_label(Role::TextInput, "Q")
+            .is_focused(),
+        "the focus stays in the field"
+    );
+    // Check and Next pressed from the keyboard keep the focus, though the texts around
+    // them change (the feedback, the next exercise's prompt).
+    for button in ["Check", "Next", "Next"] {
+        harness.get_by_label(button).focus();
+        harness.run();
+        harness.key_press(egui::Key::Enter);
+        harness.run();
+        harness.run();
+        assert!(
+            harness.get_by_label(button).is_focused(),
+            "{button} keeps the focus"
+        );
+    }
+    assert_eq!(harness.state().practice.as_ref().unwrap().session.index, 2);
+}

@@ -4,6 +4,9 @@
 
 use crate::ui::PanelState;
 
+/// The 3D view's name as a control.
+pub const VIEW_CONTROLS: &str = "3D view: drag or Shift+arrows to orbit, wheel or pinch to zoom";
+
 /// Degrees of orbit per point of drag.
 const ORBIT_DEG_PER_POINT: f64 = 0.4;
 
@@ -66,6 +69,14 @@ pub fn pinch_zoom(state: &mut PanelState, factor: f32) {
 /// fingers pinch to zoom (a whiteboard) without orbiting as the first of them moves.
 pub fn view_area_input(state: &mut PanelState, ui: &mut egui::Ui, rect: egui::Rect) {
     let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
+    // Its Tab stop is named for what it does, and shows that it has the focus (WCAG 2.4.7,
+    // 4.1.2): Shift+arrows orbit from the keyboard.
+    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, VIEW_CONTROLS));
+    if response.has_focus() {
+        let stroke = egui::Stroke::new(3.0, ui.visuals().selection.stroke.color);
+        ui.painter()
+            .rect_stroke(rect.shrink(3.0), 0.0, stroke, egui::StrokeKind::Inside);
+    }
     let pinch = ui
         .input(|i| i.multi_touch())
         .filter(|t| rect.contains(t.center_pos))

@@ -173,34 +173,25 @@ pub fn practice_ui(
             // The example follows the panel's unit: 120° is 2.094 rad.
             let wrong = practice.input_error.clone();
             let example = angle_example(editor.unit);
-            typed_field(
-                ui,
-                "θₖ",
-                &mut practice.angle_text,
-                example,
-                wrong.as_deref(),
-            );
-            typed_field(
-                ui,
-                "k",
-                &mut practice.axis_text,
-                "e.g. 1, 1, 0",
-                wrong.as_deref(),
-            );
-            if ui.button("Check").clicked() {
+            let wrong = wrong.as_deref();
+            let entered = [
+                typed_field(ui, "θₖ", &mut practice.angle_text, example, wrong),
+                typed_field(ui, "k", &mut practice.axis_text, "e.g. 1, 1, 0", wrong),
+            ];
+            if check_button(ui) || entered.contains(&true) {
                 practice.check_typed(editor.unit);
             }
         }
         Exercise::PredictQ { .. } => {
             let wrong = practice.input_error.clone();
-            typed_field(
+            let entered = typed_field(
                 ui,
                 "Q",
                 &mut practice.point_text,
                 "x, y, z",
                 wrong.as_deref(),
             );
-            if ui.button("Check").clicked() {
+            if check_button(ui) || entered {
                 practice.check_typed(editor.unit);
             }
         }
@@ -226,20 +217,42 @@ pub fn practice_ui(
     if practice.session.revealed {
         ui.strong(format!("Answer: {}", exercise.solution()));
     }
-    ui.horizontal(|ui| {
-        let more = practice.session.hints_shown < hints.len();
-        let label = format!("Hint ({} of {})", practice.session.hints_shown, hints.len());
-        if ui.add_enabled(more, egui::Button::new(label)).clicked() {
-            practice.session.hint();
-        }
-        if ui.button("Reveal").clicked() {
-            practice.session.reveal();
-        }
-        if ui.button("Next").clicked() {
-            practice.next(params, editor);
-        }
+    // A fixed id for the row, so that the button pressed keeps the focus while the texts
+    // above it come and go (a hint, the feedback, the next exercise's prompt).
+    stable(ui, "practice buttons", |ui| {
+        ui.horizontal(|ui| {
+            let more = practice.session.hints_shown < hints.len();
+            let label = format!("Hint ({} of {})", practice.session.hints_shown, hints.len());
+            if ui.add_enabled(more, egui::Button::new(label)).clicked() {
+                practice.session.hint();
+            }
+            if ui.button("Reveal").clicked() {
+                practice.session.reveal();
+            }
+            if ui.button("Next").clicked() {
+                practice.next(params, editor);
+            }
+        })
     });
     ui.label(practice.session.score_text());
+}
+
+/// `add` in a child whose widgets' ids stay the same whatever was drawn before it (egui's
+/// push_id salts its child with the parent's running count of widgets), so that the focus
+/// stays on a button or field while the texts around it come and go.
+fn stable<R>(
+    ui: &mut egui::Ui,
+    salt: impl std::hash::Hash + std::fmt::Debug,
+    add: impl FnOnce(&mut egui::Ui) -> R,
+) -> R {
+    let id = egui::Id::unique("eulerlab: practice").with(salt);
+    ui.scope_builder(egui::UiBuilder::new().scope_id(id), add)
+        .inner
+}
+
+/// Check, with an id that stays while the feedback above and below it changes.
+fn check_button(ui: &mut egui::Ui) -> bool {
+    stable(ui, "practice check", |ui| ui.button("Check").clicked())
 }
 
 /// How wide a typed field is: its example fits whole (a test measures it).
@@ -255,21 +268,37 @@ pub fn angle_example(unit: AngleUnit) -> &'static str {
 
 /// A labelled field; where `error` names it ("k: …"), it is marked invalid for a screen
 /// reader, its error its description (WCAG 3.3.1).
-fn typed_field(ui: &mut egui::Ui, name: &str, text: &mut String, hint: &str, error: Option<&str>) {
-    ui.horizontal(|ui| {
-        let label = ui.label(name);
-        let field = ui
-            .add(
-                egui::TextEdit::singleline(text)
-                    .hint_text(hint)
-                    .desired_width(FIELD_WIDTH),
-            )
-            .labelled_by(label.id);
-        if let Some(error) = error.filter(|e| e.starts_with(&format!("{name}:"))) {
-            ui.ctx().accesskit_node_builder(field.id, |node| {
-                node.set_invalid(egui::accesskit::Invalid::True);
-                node.set_description(error.to_string());
-            });
-        }
-    });
+/// Returns whether Return was pressed in it: the answer is checked and the focus stays in
+/// the field (egui would let it go).
+fn typed_field(
+    ui: &mut egui::Ui,
+    name: &str,
+    text: &mut String,
+    hint: &str,
+    error: Option<&str>,
+) -> bool {
+    stable(ui, ("practice field", name), |ui| {
+        ui.horizontal(|ui| {
+            let label = ui.label(name);
+            let field = ui
+                .add(
+                    egui::TextEdit::singleline(text)
+                        .hint_text(hint)
+                        .desired_width(FIELD_WIDTH),
+                )
+                .labelled_by(label.id);
+            if let Some(error) = error.filter(|e| e.starts_with(&format!("{name}:"))) {
+                ui.ctx().accesskit_node_builder(field.id, |node| {
+                    node.set_invalid(egui::accesskit::Invalid::True);
+                    node.set_description(error.to_string());
+                });
+            }
+            let entered = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+            if entered {
+                field.request_focus();
+            }
+            entered
+        })
+        .inner
+    })
 }
