@@ -105,8 +105,9 @@ fn the_notebook_runs_in_jupyter_fails_as_written_and_passes_when_solved() {
     let dir = tempfile::tempdir().unwrap();
     let (path, notebook) = write_notebook(dir.path());
     let cases = cases(&notebook);
-    // Thirty problems of the set, and three only the notebook has, next to singular places.
-    assert_eq!(cases.len(), 33);
+    // Thirty problems of the set; then each degenerate case (eight), and three next to
+    // singular places, which only the notebook has.
+    assert_eq!(cases.len(), 41);
     for wanted in ["lock", "half-turn", "no-turn", "pole", "near"] {
         assert!(
             cases.iter().any(|(_, c)| c.as_deref() == Some(wanted)),
@@ -135,7 +136,7 @@ fn the_notebook_runs_in_jupyter_fails_as_written_and_passes_when_solved() {
     named.sort();
     assert_eq!(
         named,
-        (1..=33).collect::<Vec<_>>(),
+        (1..=41).collect::<Vec<_>>(),
         "every problem is named once"
     );
 
@@ -168,7 +169,7 @@ fn the_notebook_runs_in_jupyter_fails_as_written_and_passes_when_solved() {
         3,
         "{failed_cases:?}"
     );
-    for case in ["lock", "half-turn"] {
+    for case in ["lock", "half-turn", "no-turn"] {
         assert!(
             failed_cases.iter().any(|c| c == case),
             "the naive formulas fail at a {case}: {failed_cases:?}"

@@ -53,8 +53,8 @@ ADVICE = {
     "half-turn": "At θk = 180° sin θk = 0: the off-diagonal differences vanish, and k from them "
     "is 0/0. Take k from the symmetric part, (R + I)/2 = k kᵀ: its column with the largest "
     "diagonal entry, scaled to unit length; k and -k are both right.",
-    "no-turn": "At θk = 0, R = I and every axis is right: return θk = 0 (the differences are "
-    "all 0, so k from them is 0/0).",
+    "no-turn": "At θk = 0, R = I and every axis is right: return θk = 0 and any unit k (the "
+    "differences are all 0, so k from them is 0/0).",
     "pole": "At θ = 0 or 180° Q = ±N whatever φ is; Q = (cos φ sin θ, sin φ sin θ, cos θ) "
     "gives it without a special case.",
     ("near", "ZYZ"): "Next to the lock acos(R33) keeps only some digits of a small θ (its slope "
@@ -172,9 +172,12 @@ def check_axis_angle(function):
         if not -1e-9 <= theta_k <= 180 + 1e-9:
             return (f"{_where(p)}: θk = {theta_k:.6g}° is outside [0°, 180°]; a turn by θ about "
                     "k is the turn by 360° - θ about -k.")
+        unit = np.all(np.isfinite(k)) and abs(np.linalg.norm(k) - 1) <= 1e-9
         if p["case"] == "no-turn":
             if abs(theta_k) > TOLERANCE_DEG:
                 return f"{_where(p)}: θk = {theta_k:.6g}°, but R = I.{_advice(p)}"
+            if not unit:
+                return f"{_where(p)}: k = {k}: any unit vector is right here, but not that.{_advice(p)}"
             return None
         if not np.all(np.isfinite(k)) or abs(np.linalg.norm(k) - 1) > 1e-9:
             return f"{_where(p)}: k = {k} is not a unit vector.{_advice(p)}"

@@ -162,6 +162,46 @@ fn conditioning() -> Vec<(
     ]
 }
 
+/// Every degenerate case, after the set's problems, so that every notebook has each of them
+/// whatever its seed and count: the ZYZ locks at 0° and 180°, ZYX's at ±90°, the half turn,
+/// no turn, and Q at either pole.
+fn every_case() -> Vec<Exercise> {
+    use crate::practice::at_the_lock;
+    let deg = |d: [f64; 3]| d.map(f64::to_radians);
+    let lock = |construction, angles: [f64; 3]| {
+        let angles = deg(angles);
+        Exercise::FindAngles {
+            construction,
+            angles,
+            target: at_the_lock(construction, angles),
+            degenerate: Some(Degenerate::GimbalLock),
+        }
+    };
+    let k = glam::DVec3::new(1.0, -2.0, 2.0) / 3.0;
+    vec![
+        lock(Construction::Zyz, [30.0, 0.0, 60.0]),
+        lock(Construction::Zyz, [100.0, 180.0, 20.0]),
+        lock(Construction::Zyx, [130.0, 90.0, 310.0]),
+        lock(Construction::Zyx, [40.0, -90.0, 20.0]),
+        Exercise::ReadMatrix {
+            matrix: glam::DMat3::from_cols(k * k.x, k * k.y, k * k.z) * 2.0 - glam::DMat3::IDENTITY,
+            degenerate: Some(Degenerate::HalfTurn),
+        },
+        Exercise::ReadMatrix {
+            matrix: glam::DMat3::IDENTITY,
+            degenerate: Some(Degenerate::NoTurn),
+        },
+        Exercise::PredictQ {
+            phi: 30f64.to_radians(),
+            theta: 0.0,
+        },
+        Exercise::PredictQ {
+            phi: 210f64.to_radians(),
+            theta: std::f64::consts::PI,
+        },
+    ]
+}
+
 /// The problems as Python data, one dict a problem.
 fn problems_cell(problems: &[Exercise]) -> String {
     let mut lines = vec![
@@ -170,7 +210,12 @@ fn problems_cell(problems: &[Exercise]) -> String {
         "# full precision; `case` names a degenerate case, put in on purpose.".into(),
         "PROBLEMS = [".into(),
     ];
-    for (i, e) in problems.iter().enumerate() {
+    let cases = every_case();
+    for (i, e) in problems.iter().chain(&cases).enumerate() {
+        if i == problems.len() {
+            lines
+                .push("    # Only in the notebook: each degenerate case, whatever the set.".into());
+        }
         let (case, about, lock) = case(e);
         let mut fields = vec![
             format!("number={}", i + 1),
@@ -202,7 +247,7 @@ fn problems_cell(problems: &[Exercise]) -> String {
     lines.push("    # Only in the notebook: a millionth of a degree from a singular place.".into());
     for (i, (kind, convention, about, m, small)) in conditioning().into_iter().enumerate() {
         let mut fields = vec![
-            format!("number={}", problems.len() + i + 1),
+            format!("number={}", problems.len() + cases.len() + i + 1),
             format!("kind={}", python_string(Some(kind))),
             "case=\"near\"".into(),
             format!("about={}", python_string(Some(about))),
@@ -248,10 +293,10 @@ pub fn notebook(sheet: &Worksheet) -> String {
         markdown(
             "title",
             &format!(
-                "# Euler angles and Euler's theorem in code (ME/SE 740, lecture 9)\n\n{count} problems, seed {seed}, and {extra} more a millionth of a degree from a singular place: `{command}` writes this notebook again, and `eulerlab practice --seed {seed}` gives the same exercises in the window.\n\nRun the two cells below first. Then, for each section, write the function in its cell and run the check under it: it runs your function on every problem of that kind and says which fail and why. Some problems are degenerate on purpose (a gimbal lock, a half turn, no turn, Q at a pole), where the lecture's formulas break.",
+                "# Euler angles and Euler's theorem in code (ME/SE 740, lecture 9)\n\n{count} problems, seed {seed}, then {extra} more: each degenerate case, and three a millionth of a degree from a singular place: `{command}` writes this notebook again, and `eulerlab practice --seed {seed}` gives the same exercises in the window.\n\nRun the two cells below first. Then, for each section, write the function in its cell and run the check under it: it runs your function on every problem of that kind and says which fail and why. Some problems are degenerate on purpose (a gimbal lock, a half turn, no turn, Q at a pole), where the lecture's formulas break.",
                 count = problems.len(),
                 seed = sheet.seed,
-                extra = conditioning().len(),
+                extra = every_case().len() + conditioning().len(),
             ),
         ),
         code("given", CHECKS.trim_end(), &["given"]),
@@ -309,7 +354,8 @@ mod tests {
             .iter()
             .map(|l| l.as_str().unwrap())
             .collect::<String>();
-        assert_eq!(data.matches("dict(").count(), 30 + conditioning().len());
+        let extras = every_case().len() + conditioning().len();
+        assert_eq!(data.matches("dict(").count(), 30 + extras);
         for case in [
             "case=\"lock\"",
             "case=\"half-turn\"",

@@ -551,7 +551,7 @@ mod tests {
         assert!(
             lines
                 .iter()
-                .any(|l| l.contains("the matrix holds only about 10 digits")),
+                .any(|l| l.contains("the matrix holds about 10 digits")),
             "{lines:#?}"
         );
     }

@@ -212,8 +212,17 @@ fn recovery_lines(readout: &Readout) -> Vec<String> {
             crate::math::double_double::gap_from_end(&readout.rotation, near_half_turn)
         {
             let of = |approximation: f64| digits_of(approximation, truth);
+            // What the matrix itself holds: its entries are rounded to about 1.1e−16, which
+            // leaves the small angle uncertain by as much whatever the formula (acos, asin
+            // and atan2 of exact entries differ by that much, as the matrix is not quite
+            // orthogonal).
+            let held = (truth / f64::EPSILON).log10().round().max(0.0);
+            lines.push(format!(
+                "the entries are rounded to 16 digits, which leaves {end} uncertain in its {}th digit whatever the formula: the matrix holds about {held} digits of it",
+                held + 1.0
+            ));
             let mut against = format!(
-                "against 32-digit arithmetic on these entries ({end} = {}): acos gets {}, atan2's θₖ{} {}",
+                "against 32-digit arithmetic on these entries ({end} = {}, to within that): acos gets {}, atan2's θₖ{} {}",
                 gap(truth),
                 of(distance_from_end(rec.theta_acos)),
                 if near_half_turn {
@@ -227,13 +236,6 @@ fn recovery_lines(readout: &Readout) -> Vec<String> {
                 against += &format!(", atan2 formed directly {}", of(rec.from_end));
             }
             lines.push(against);
-            // What the matrix itself holds: each entry is rounded to about 1.1e−16, which
-            // moves the angle by as much, so of a small gap only so many digits are the
-            // rotation's the matrix was made from.
-            let held = (truth / f64::EPSILON).log10().round().max(0.0);
-            lines.push(format!(
-                "the entries are rounded to 16 digits, which moves the angle by about 1e−16 rad: of {end} the matrix holds only about {held} digits of the rotation it was made from, whatever the formula"
-            ));
         }
     } else {
         lines.push(format!("acos:  θₖ = {}", deg(rec.theta_acos)));
@@ -290,8 +292,9 @@ fn the_two_ends(readout: &Readout) -> Vec<String> {
             vector(read.axis)
         ),
         format!(
-            "at 0.0001° about it, one entry off by 1e−9 moves k by {}: near θₖ = 0 an error ε moves k by about ε/θₖ",
-            crate::shown::degrees_label(moved)
+            "at 0.0001° about it, R₁₂ off by 1e−9 moves k by {:.3}°: near θₖ = 0 an error ε in an entry moves k by up to about ε/θₖ = {:.3}°",
+            moved.to_degrees(),
+            (1e-9 / tiny_angle).to_degrees()
         ),
     ]
 }
@@ -677,6 +680,13 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
                     "J⁻¹ carries 1/det J, the gain near the lock"
                 }
             ));
+            if j.determinant().abs() >= 1e-9 {
+                // The angles' rates for a wanted ω: (φ̇, θ̇, ψ̇)ᵀ = J⁻¹ ω.
+                lines.push(format!(
+                    "(φ̇, θ̇, ψ̇)ᵀ = J⁻¹ ω, J⁻¹ = [{}]",
+                    matrix(&j.inverse())
+                ));
+            }
             let own = sequence.decompose(&readout.rotation);
             if own.gimbal_lock.is_some() {
                 lines.push(format!(

@@ -162,11 +162,18 @@ impl Interpolation {
     /// together along it (its length in the rotation group). Slerp's is the angle of
     /// `Aᵀ B`, the least any path can turn.
     pub fn total_angle(&self) -> f64 {
+        // The turns between neighbouring samples fall short of a curved path's length by a
+        // part in h²; two sample counts and Richardson's step cancel that term, leaving h⁴
+        // (better than 1e−9 of the length; slerp's one turn is exact either way).
         const PIECES: usize = 720;
-        self.samples(PIECES + 1)
-            .windows(2)
-            .map(|w| angle_between(&w[0].1, &w[1].1))
-            .sum()
+        let chords = |pieces: usize| -> f64 {
+            self.samples(pieces + 1)
+                .windows(2)
+                .map(|w| angle_between(&w[0].1, &w[1].1))
+                .sum()
+        };
+        let (coarse, fine) = (chords(PIECES), chords(2 * PIECES));
+        (4.0 * fine - coarse) / 3.0
     }
 }
 
@@ -175,6 +182,26 @@ mod tests {
     use super::*;
     use crate::math::max_abs_difference;
     use crate::math::rotation::{rx, ry, rz};
+
+    #[test]
+    fn an_euler_path_s_length_is_right_to_its_printed_decimals() {
+        // Against 200 000 chords, whose shortfall (a part in h²) is below 1e−10 rad.
+        let path = Interpolation::new(
+            Sequence::ZYZ.compose([30f64, 0.0, 60.0].map(f64::to_radians)),
+            Sequence::ZYZ.compose([90f64, 90.0, 0.0].map(f64::to_radians)),
+            Method::Zyz,
+        );
+        let fine: f64 = path
+            .samples(200_001)
+            .windows(2)
+            .map(|w| angle_between(&w[0].1, &w[1].1))
+            .sum();
+        assert!(
+            (path.total_angle() - fine).abs().to_degrees() < 5e-7,
+            "{}",
+            fine.to_degrees()
+        );
+    }
 
     fn lecture() -> DMat3 {
         Sequence::ZYZ.compose([30f64, 45.0, 60.0].map(f64::to_radians))

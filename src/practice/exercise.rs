@@ -130,6 +130,8 @@ fn half_turn_hint(r: &DMat3, decimals: usize) -> Hint {
 /// slope 1/sin θₖ magnifies the printing's rounding there (a half turn about (1, 1, 1)/√3
 /// printed to three decimals gives acos(−0.9995) = 178.2°).
 const NEAR_AN_END_COS: f64 = 0.99;
+/// `1 − NEAR_AN_END_COS`, as the hint says it.
+const NEAR_ONE: &str = "0.01";
 
 /// θₖ from the trace, as the lecture takes it; near 0° and 180° with the sine from the
 /// off-diagonal differences too.
@@ -158,10 +160,11 @@ fn turn_angle_hint(r: &DMat3, decimals: usize) -> Hint {
     Hint::gives(
         Gives::TurnAngle(Expr::atan2(sin.clone(), cos.clone())),
         format!(
-            "The trace gives cos θₖ: tr R = 1 + 2 cos θₖ, so cos θₖ = {} = {} = {cos_value}. That is within the printing's rounding of ±1, where acos magnifies every rounding; take the sine from the off-diagonal differences as well: sin θₖ = {} = {sin_value}, and θₖ = atan2(sin θₖ, cos θₖ) = atan2({sin_value}, {cos_value}), in [0°, 180°].",
+            "The trace gives cos θₖ: tr R = 1 + 2 cos θₖ, so cos θₖ = {} = {} = {cos_value}. That is within {NEAR_ONE} of ±1, where acos's slope 1/sin θₖ (here about {slope}) magnifies the printed entries' rounding that many times; take the sine from the off-diagonal differences as well: sin θₖ = {} = {sin_value}, and θₖ = atan2(sin θₖ, cos θₖ) = atan2({sin_value}, {cos_value}), in [0°, 180°].",
             cos.symbols(),
             cos.numbers_to(r, decimals),
             sin.symbols(),
+            slope = (1.0 / sin.eval(r).max(1e-3)).round(),
         ),
     )
 }
@@ -195,7 +198,7 @@ fn symmetric_axis_hint(r: &DMat3, decimals: usize) -> Hint {
     let column = VectorExpr([part(1, j), part(2, j), part(3, j)]);
     let sign = differences();
     let text = format!(
-        "Above 90° the differences 2 sin θₖ k are small and their rounding grows in k: take k from the symmetric part, (R + Rᵀ)/2 − cos θₖ I = (1 − cos θₖ) k kᵀ. Its column {j}, the one with the largest diagonal entry (any of them where two tie), is a multiple of k: {} = {}. Scale it to unit length and, if it points against the differences {} = {}, turn it round: that is k.",
+        "Above 90° the differences 2 sin θₖ k shrink toward 0 as θₖ nears 180° (where they vanish), so their rounding weighs more and more in k; the symmetric part stays accurate all the way: (R + Rᵀ)/2 − cos θₖ I = (1 − cos θₖ) k kᵀ. Its column {j}, the one with the largest diagonal entry (any of them where two tie), is a multiple of k: {} = {}. Scale it to unit length and, if it points against the differences {} = {}, turn it round: that is k.",
         column.symbols(),
         column.numbers_to(r, decimals),
         sign.symbols(),
@@ -641,9 +644,16 @@ impl Exercise {
         } else {
             (phi.minus(combination.clone()), "φ − ψ")
         };
+        // The entries that give φ and ψ are about sin θ (cos θ for ZYX) in size; a rounding
+        // of half a unit in the last printed decimal turns them by up to this much.
+        let small = (theta - lock).abs().sin();
+        let spread = (0.5 * 10f64.powi(-(decimals as i32)) / small).atan();
         let text = format!(
-            "θ is within {NEAR_LOCK_DEG}° of the lock at {}: the entries φ and ψ come from are small, and their rounding moves each by degrees, while {which} = {} = {} comes from large ones and barely moves. So take ψ from φ and that: ψ = {} = {}{FULL_TURN}.",
+            "θ is {} from the lock at {}: the entries φ and ψ come from are only about {} in size, and their printed rounding can move each by up to {}, while {which} = {} = {} comes from entries near 1 and barely moves. So take ψ from φ and that: ψ = {} = {}{FULL_TURN}. Near the lock the rotation depends mostly on {which}: a φ and ψ apart from the key's by equal and opposite amounts give nearly the same R.",
+            degrees_label((theta - lock).abs()),
             degrees_label(lock),
+            shown_to(small, 3),
+            degrees_label(spread),
             combination.symbols(),
             combination.numbers_to(r, decimals),
             formula.symbols(),
@@ -782,11 +792,11 @@ fn past_half_turn(truth: &AxisAngle, angle: f64, axis: DVec3) -> Option<String> 
     let written = |v: DVec3| v.to_array().map(shown).join(", ");
     Some(match axis.try_normalize() {
         Some(k) if within(k, -truth.axis) => format!(
-            "θₖ = {typed} about your k is this rotation the long way round: the same turn as {in_range} about −k. Euler's theorem takes θₖ in [0°, 180°]: give {in_range} and your k reversed, ({}).",
+            "θₖ = {typed} about your k is this rotation the long way round: the same turn as {in_range} about your k reversed. Euler's theorem takes θₖ in [0°, 180°]: give {in_range} and ({}).",
             written(-k)
         ),
         Some(k) if within(k, truth.axis) => format!(
-            "θₖ = {typed} about your k is the same turn as {in_range} about −k, which turns the other way from R (its inverse, Rᵀ). R turns {in_range} about your k: give {in_range} and keep k = ({}).",
+            "θₖ = {typed} about your k is the same turn as {in_range} about your k reversed, which turns the other way from R (its inverse, Rᵀ). R turns {in_range} about your k: give {in_range} and keep k = ({}).",
             written(k)
         ),
         _ => format!(

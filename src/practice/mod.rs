@@ -132,7 +132,7 @@ pub fn exercise(kinds: &[Kind], seed: u64, index: u64) -> Exercise {
 /// A gimbal-lock target as the lock makes it: the middle turn's cosine or sine exactly 0
 /// (cos 90° and sin 180° in floating point are 6e−17 and 1.2e−16, from which atan2 would
 /// read the angles that a lock does not fix).
-fn at_the_lock(construction: Construction, [phi, theta, psi]: [f64; 3]) -> glam::DMat3 {
+pub(crate) fn at_the_lock(construction: Construction, [phi, theta, psi]: [f64; 3]) -> glam::DMat3 {
     use crate::math::rotation::{elementary, rz};
     let (c, s) = (theta.cos().round(), theta.sin().round());
     let middle = glam::DMat3::from_cols(

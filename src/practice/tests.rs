@@ -456,7 +456,9 @@ fn an_angle_past_180_degrees_is_explained_as_the_turn_the_other_way() {
     });
     assert!(!f.solved);
     assert!(
-        f.message.contains("same turn as 100° about −k") && f.message.contains("[0°, 180°]"),
+        f.message
+            .contains("same turn as 100° about your k reversed")
+            && f.message.contains("[0°, 180°]"),
         "{}",
         f.message
     );
