@@ -86,8 +86,7 @@ pub fn convention_words(construction: Construction) -> (&'static str, &'static s
 }
 
 /// What a hint adds after an angle that atan2 gives: φ and ψ are given over [0°, 360°).
-const FULL_TURN: &str =
-    " (add 360° if it comes out negative: φ and ψ are given from 0° to 360°, as the sliders run)";
+const FULL_TURN: &str = " (add 360° if it comes out negative: φ and ψ are given from 0° to 360°)";
 
 fn sum_or_difference(combination: Combination) -> &'static str {
     if combination.sign() == '+' {

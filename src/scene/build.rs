@@ -152,6 +152,7 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
                 None,
             );
             if let Some(text) = &axis_labels.texts[i] {
+                let color = label_color(text, color, b.theme.ink);
                 b.label(Element::Axes, axis * (AXIS_LENGTH + 0.1), text, color, 18.0);
             }
         }
@@ -186,6 +187,7 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
                 );
             }
             if let Some(text) = &axis_labels.texts[3 + i] {
+                let color = label_color(text, color, b.theme.ink);
                 b.label(
                     Element::Frame,
                     column * (FRAME_LENGTH + 0.1),
@@ -422,6 +424,24 @@ impl AxisLabels {
                 *text = parts.join(" = ");
             }
         }
+    }
+}
+
+/// A label's colour: its axis's, or the ink where it names axes of different colours ("a = x"
+/// in the order figure: a is coloured as z, x as itself), so that no colour claims both.
+fn label_color(text: &str, axis: super::Rgba, ink: super::Rgba) -> super::Rgba {
+    let hue = |name: &str| match name.trim_end_matches('′') {
+        "x" | "n" => 0,
+        "y" | "o" => 1,
+        "z" | "a" => 2,
+        _ => 3,
+    };
+    let mut hues = text.split(" = ").map(hue);
+    let first = hues.next();
+    if hues.all(|h| Some(h) == first) {
+        axis
+    } else {
+        ink
     }
 }
 
@@ -1000,6 +1020,50 @@ mod tests {
     use crate::math::lecture::north_pole_image;
     use crate::scene::Polyline;
     use std::f64::consts::PI;
+
+    #[test]
+    fn a_label_naming_axes_of_two_colours_is_in_ink_and_one_colour_keeps_it() {
+        use crate::scene::order::Order;
+        let deg = f64::to_radians;
+        let order = Order {
+            a: crate::math::rotation::rz(deg(90.0)),
+            b: crate::math::rotation::ry(deg(90.0)),
+        };
+        let mut params = Params::from_matrix(order.ba());
+        params.compose = Some(order);
+        let scene = build_scene(&params, 4.0 / 3.0);
+        let mixed: Vec<_> = scene
+            .labels
+            .iter()
+            .filter(|l| {
+                ["a = x", "n = y", "o = z", "x = a", "y = n", "z = o"].contains(&l.text.as_str())
+            })
+            .collect();
+        assert!(
+            !mixed.is_empty(),
+            "{:?}",
+            scene.labels.iter().map(|l| &l.text).collect::<Vec<_>>()
+        );
+        let grey = |c: crate::scene::Rgba| c[0] == c[1] && c[1] == c[2];
+        for label in mixed {
+            assert!(grey(label.color), "{}: {:?}", label.text, label.color);
+        }
+        // At gimbal lock "a = z" names one colour: it keeps z's.
+        let mut locked = Params::from_angles(Construction::Zyz, [deg(30.0), 0.0, deg(60.0)]);
+        locked.show.set(Element::EulerAxis, false);
+        let scene = build_scene(&locked, 4.0 / 3.0);
+        let az = scene
+            .labels
+            .iter()
+            .find(|l| l.text == "a = z" || l.text == "z = a")
+            .unwrap_or_else(|| {
+                panic!(
+                    "{:?}",
+                    scene.labels.iter().map(|l| &l.text).collect::<Vec<_>>()
+                )
+            });
+        assert!(!grey(az.color), "{:?}", az.color);
+    }
 
     #[test]
     fn both_readings_draw_the_fixed_axes_frame_primed_and_name_shared_axes_once() {
