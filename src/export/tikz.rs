@@ -82,6 +82,7 @@ pub fn latex(text: &str, math: bool) -> String {
         Some(match c {
             'θ' => "\\theta",
             'ₖ' => "_k",
+            'ₜ' => "_t",
             'φ' | 'ϕ' => "\\phi",
             'ψ' => "\\psi",
             '°' => "^\\circ",

@@ -349,7 +349,7 @@ impl Exercise {
             Exercise::FindAngles { construction, .. } => {
                 let (name, product) = convention_words(*construction);
                 format!(
-                    "Move the {name} sliders (R = {product}) until the frame n, o, a lies on the faint target frame n′, o′, a′."
+                    "Move the {name} sliders (R = {product}) until the frame n, o, a lies on the faint target frame nₜ, oₜ, aₜ."
                 )
             }
             Exercise::ReadMatrix { .. } => {

@@ -252,7 +252,8 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
         super::interpolation_paths::interpolation(&mut b, from, to, moment);
     }
     if let Some(target) = params.ghost {
-        ghost_frame(&mut b, &target);
+        // Practice's target: its own mark, t, where primes mean another product or reading.
+        ghost_frame_axes(&mut b, &target, [true; 3], TARGET_NAMES);
     }
     // Order matters: A·B beside B·A (the frame), and both products' axis and angle; only
     // while the rotation is B·A (a student who turns the frame has left the comparison).
@@ -455,7 +456,7 @@ fn reading_ghost(b: &mut Builder, primed: &glam::DMat3, r: glam::DMat3) {
     ]
     .map(|(p, own)| !super::view_choice::same_direction(p, own));
     name_primed_points(b, primed);
-    ghost_frame_axes(b, primed, apart);
+    ghost_frame_axes(b, primed, apart, PRIMED_NAMES);
 }
 
 /// The tips of a primed frame's arrows, named n′, o′, a′ for the annotations.
@@ -534,18 +535,22 @@ fn steps_done(b: &mut Builder, frames: &[glam::DMat3]) {
     }
 }
 
-/// A target orientation as a ghost frame: faint, thin and finely dashed, labelled with
-/// primes (n′, o′, a′) so it is not taken for the frame itself.
+/// The order figure's other product as a ghost frame: faint, thin and finely dashed,
+/// labelled with primes (n′, o′, a′) so it is not taken for the frame itself.
 fn ghost_frame(b: &mut Builder, target: &glam::DMat3) {
-    ghost_frame_axes(b, target, [true; 3]);
+    ghost_frame_axes(b, target, [true; 3], PRIMED_NAMES);
 }
 
-/// The ghost frame's axes where `drawn` says so.
-fn ghost_frame_axes(b: &mut Builder, target: &glam::DMat3, drawn: [bool; 3]) {
+/// The names of a primed frame's axes, and of practice's target's.
+const PRIMED_NAMES: [&str; 3] = ["n′", "o′", "a′"];
+pub const TARGET_NAMES: [&str; 3] = ["nₜ", "oₜ", "aₜ"];
+
+/// A ghost frame's axes where `drawn` says so, named `names`.
+fn ghost_frame_axes(b: &mut Builder, target: &glam::DMat3, drawn: [bool; 3], names: [&str; 3]) {
     for (_, (name, column, hex)) in [
-        ("n′", target.x_axis, palette::X),
-        ("o′", target.y_axis, palette::Y),
-        ("a′", target.z_axis, palette::Z),
+        (names[0], target.x_axis, palette::X),
+        (names[1], target.y_axis, palette::Y),
+        (names[2], target.z_axis, palette::Z),
     ]
     .into_iter()
     .enumerate()

@@ -77,7 +77,7 @@ pub enum Primed {
 /// The primed frame's line, after the frame's.
 pub fn primed_legend(out: &mut Vec<LegendEntry>, primed: Primed, theme: &Theme) {
     let text = match primed {
-        Primed::Target => "n′, o′, a′ (faint, fine dashes): the target frame to reach",
+        Primed::Target => "nₜ, oₜ, aₜ (faint, fine dashes): the target frame to reach",
         Primed::OtherOrder => {
             "n′, o′, a′ (faint, fine dashes): A·B, B then A; n, o, a: B·A, A then B"
         }

@@ -157,7 +157,7 @@ pub fn practice_ui(
         Exercise::FindAngles { target, .. } => {
             // The same task without sight: the target frame's axes as numbers, the columns
             // of its matrix, as a worksheet gives them.
-            egui::CollapsingHeader::new("The target in numbers: its matrix [n′ o′ a′]")
+            egui::CollapsingHeader::new("The target in numbers: its matrix [nₜ oₜ aₜ]")
                 .default_open(false)
                 .show(ui, |ui| {
                     ui.label("R_target =");
