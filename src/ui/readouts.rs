@@ -49,6 +49,8 @@ pub fn whole_parts(text: &str) -> String {
     let mut previous = ' ';
     // For each open parenthesis, whether it opens a function's arguments (a name before it).
     let mut open: Vec<bool> = Vec::new();
+    // The letters and digits of the word just before ("C" and "tr" are symbols, not words).
+    let mut word = 0;
     let chars: Vec<char> = text.chars().collect();
     chars
         .iter()
@@ -58,7 +60,12 @@ pub fn whole_parts(text: &str) -> String {
             let after_part = matches!(previous, ',' | ':' | ';') && !in_call;
             // After a call only before an "=": a product such as C Rz(θₖ) Cᵀ stays whole.
             let after_call = previous == ')' && open.is_empty() && chars.get(i + 1) == Some(&'=');
-            let breakable = c != ' ' || after_part || after_call;
+            // Between two words of prose ("significant digits"), as text breaks.
+            let between_words = word >= 3
+                && open.is_empty()
+                && chars.get(i + 1).is_some_and(|next| next.is_alphabetic());
+            word = if c.is_alphanumeric() { word + 1 } else { 0 };
+            let breakable = c != ' ' || after_part || after_call || between_words;
             match c {
                 '(' => open.push(previous.is_alphanumeric()),
                 ')' => {
@@ -296,6 +303,11 @@ mod tests {
         assert_eq!(
             whole_parts("C Rz(θₖ) Cᵀ − X"),
             format!("C{nb}Rz(θₖ){nb}Cᵀ{nb}−{nb}X")
+        );
+        // Prose breaks between its words, never inside one.
+        assert_eq!(
+            whole_parts("acos and atan2 agree to 10 significant digits"),
+            format!("acos and atan2 agree to{nb}10{nb}significant digits")
         );
     }
 }
