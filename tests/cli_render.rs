@@ -303,12 +303,14 @@ fn the_docs_render_examples_work() {
         all.extend(args.iter().cloned());
         let out = common::eulerlab_in(dir.path(), &all);
         assert!(out.status.success(), "{args:?}: {}", stderr(&out));
-        let png = args
-            .iter()
-            .skip_while(|a| *a != "-o")
-            .nth(1)
-            .expect("-o FILE");
-        assert!(dir.path().join(png).is_file(), "{args:?} wrote {png}");
+        // What it writes: -o FILE, or --frames-dir DIR's frames and their player.
+        let written = |flag: &str| args.iter().skip_while(|a| *a != flag).nth(1);
+        let file = match (written("-o"), written("--frames-dir")) {
+            (Some(file), _) => dir.path().join(file),
+            (None, Some(frames)) => dir.path().join(frames).join("animation.tex"),
+            (None, None) => panic!("{args:?} writes neither -o FILE nor --frames-dir DIR"),
+        };
+        assert!(file.is_file(), "{args:?} wrote {}", file.display());
     }
 }
 
