@@ -20,6 +20,9 @@ pub struct Heard {
     typed_error: Option<String>,
     /// The animation on screen and whether it plays: (its name, playing, finished).
     animation: Option<(&'static str, bool, bool)>,
+    /// Its caption now: it changes a few times a run (each turn of the story), which is the
+    /// rate a screen reader can follow.
+    caption: Option<String>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -72,12 +75,19 @@ impl Heard {
                 state.animation.t >= 1.0,
             )
         });
+        // The turn under way ("1. about y by θ"), not how far it has come, which changes
+        // every frame.
+        let caption = state.animation.frame().map(|frame| {
+            let caption = frame.evaluate(&state.params).caption;
+            caption.split(": ").next().unwrap_or_default().to_string()
+        });
         Heard {
             params: state.params,
             step,
             practice,
             typed_error: state.editor.message.clone(),
             animation,
+            caption,
         }
     }
 }
@@ -126,6 +136,13 @@ pub fn news(before: &Heard, after: &Heard) -> Option<String> {
             return Some(format!("finished: {name}"));
         }
         _ => {}
+    }
+    // While a story plays, each new caption (never in practice, where the story is hidden).
+    let playing = after.animation.is_some_and(|(_, playing, _)| playing);
+    if let Some(caption) = new(&before.caption, &after.caption).filter(|_| playing) {
+        if !caption.is_empty() && after.practice.is_none() {
+            return Some(caption);
+        }
     }
     let hidden = after.practice.as_ref().is_some_and(|p| p.kept_back);
     if hidden {
@@ -244,6 +261,19 @@ mod tests {
             news(&before, &Heard::of(&state)).as_deref(),
             Some("playing: construction")
         );
+        // Its captions as they change, a few times a run.
+        let mut said = Vec::new();
+        for _ in 0..120 {
+            let before = Heard::of(&state);
+            state.animation.advance(0.05);
+            if state.animation.t < 1.0 {
+                said.extend(news(&before, &Heard::of(&state)));
+            }
+        }
+        assert!((2..=8).contains(&said.len()), "{said:?}");
+        state
+            .animation
+            .play(&[crate::scene::AnimationKind::Construction], false);
         let before = Heard::of(&state);
         state.animation.advance(100.0);
         assert_eq!(
