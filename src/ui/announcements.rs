@@ -139,10 +139,10 @@ pub fn news(before: &Heard, after: &Heard) -> Option<String> {
     }
     // While a story plays, each new caption (never in practice, where the story is hidden).
     let playing = after.animation.is_some_and(|(_, playing, _)| playing);
-    if let Some(caption) = new(&before.caption, &after.caption).filter(|_| playing) {
-        if !caption.is_empty() && after.practice.is_none() {
-            return Some(caption);
-        }
+    let said = new(&before.caption, &after.caption)
+        .filter(|caption| playing && !caption.is_empty() && after.practice.is_none());
+    if said.is_some() {
+        return said;
     }
     let hidden = after.practice.as_ref().is_some_and(|p| p.kept_back);
     if hidden {
