@@ -156,9 +156,9 @@ fn switching_modes_in_the_panel_keeps_the_rotation() {
     }
 }
 
-#[test]
-fn keyboard_shortcuts_drive_the_state() {
-    let mut harness = Harness::builder()
+/// The shortcuts alone on the default state; a quit is written into the status.
+fn shortcuts_harness() -> Harness<'static, PanelState> {
+    Harness::builder()
         .with_context_setup(eulerlab::render::fonts::install)
         .with_size(egui::vec2(400.0, 300.0))
         .build_ui_state(
@@ -170,7 +170,12 @@ fn keyboard_shortcuts_drive_the_state() {
                 }
             },
             PanelState::default(),
-        );
+        )
+}
+
+#[test]
+fn keyboard_shortcuts_drive_the_state() {
+    let mut harness = shortcuts_harness();
     harness.key_press(egui::Key::Space);
     harness.run();
     assert!(harness.state().animation.playing);
@@ -240,16 +245,7 @@ fn keyboard_shortcuts_drive_the_state() {
 
 #[test]
 fn single_key_shortcuts_can_be_turned_off_and_a_reset_undone() {
-    let mut harness = Harness::builder()
-        .with_context_setup(eulerlab::render::fonts::install)
-        .with_size(egui::vec2(400.0, 300.0))
-        .build_ui_state(
-            |ui, state: &mut PanelState| {
-                let ctx = ui.ctx().clone();
-                eulerlab::app::view_input::shortcuts(state, &ctx);
-            },
-            PanelState::default(),
-        );
+    let mut harness = shortcuts_harness();
     // A student's own rotation, then a stray R: Ctrl+Z brings it back.
     harness.key_press(egui::Key::ArrowRight);
     harness.run();

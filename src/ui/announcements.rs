@@ -205,28 +205,20 @@ mod tests {
             .current
             .rotation()
             .z_axis;
-        let practice = state.practice.as_mut().unwrap();
-        practice.point_text = format!("{}, {}, {}", q.x, q.y, q.z);
-        let before = Heard::of(&state);
-        state
-            .practice
-            .as_mut()
-            .unwrap()
-            .check_typed(AngleUnit::Degrees);
-        let said = news(&before, &Heard::of(&state)).unwrap();
+        // What is said when `typed` is checked.
+        let checked = |state: &mut PanelState, typed: String| {
+            let before = Heard::of(state);
+            let practice = state.practice.as_mut().unwrap();
+            practice.point_text = typed;
+            practice.check_typed(AngleUnit::Degrees);
+            news(&before, &Heard::of(state)).unwrap()
+        };
+        let said = checked(&mut state, format!("{}, {}, {}", q.x, q.y, q.z));
         assert!(
             said.starts_with("Solved") && said.contains("Score: 1 solved of 1"),
             "{said}"
         );
-        let practice = state.practice.as_mut().unwrap();
-        practice.point_text = "1, two, 3".into();
-        let before = Heard::of(&state);
-        state
-            .practice
-            .as_mut()
-            .unwrap()
-            .check_typed(AngleUnit::Degrees);
-        let said = news(&before, &Heard::of(&state)).unwrap();
+        let said = checked(&mut state, "1, two, 3".into());
         assert!(said.contains("two"), "the input error: {said}");
         // Find the angles: solved is news, each slider step's distance is not.
         let mut state = practising(Kind::FindAngles, 2);
