@@ -662,10 +662,11 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
             ));
             let j = crate::math::lecture::angle_rate_matrix(sequence, on_screen.angles);
             let third = sequence.axes[2].letter();
+            // The rates as d/dt: a combining dot over φ is lost in the panel's monospace font.
             lines.push(format!(
-                "ω = J (φ̇, θ̇, ψ̇)ᵀ, J = [ẑ  Rz(φ) ŷ  Rz(φ) Ry(θ) {third}̂] = [{}]",
-                matrix(&j)
+                "ω = J (dφ/dt, dθ/dt, dψ/dt)ᵀ, J's columns z, Rz(φ) y, Rz(φ) Ry(θ) {third}:"
             ));
+            lines.push(format!("J = [{}]", matrix(&j)));
             lines.push(format!(
                 "det J = {} = {}: {}",
                 if third == 'z' {
@@ -683,7 +684,7 @@ fn lines_for(key: &str, on_screen: &OnScreen, unit: AngleUnit) -> Vec<String> {
             if j.determinant().abs() >= 1e-9 {
                 // The angles' rates for a wanted ω: (φ̇, θ̇, ψ̇)ᵀ = J⁻¹ ω.
                 lines.push(format!(
-                    "(φ̇, θ̇, ψ̇)ᵀ = J⁻¹ ω, J⁻¹ = [{}]",
+                    "(dφ/dt, dθ/dt, dψ/dt)ᵀ = J⁻¹ ω, J⁻¹ = [{}]",
                     matrix(&j.inverse())
                 ));
             }
