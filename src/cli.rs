@@ -519,12 +519,10 @@ pub fn view_state(
 /// in the sliders' ranges, with a line that says so: the sliders and the figure then agree.
 fn onto_the_sliders(params: &mut crate::scene::Params) -> Option<String> {
     let sequence = params.construction.sequence();
-    let (low, high) = sequence.middle_range();
-    let turn = 0.0..=std::f64::consts::TAU;
-    let [phi, theta, psi] = params.angles;
-    if turn.contains(&phi) && turn.contains(&psi) && (low..=high).contains(&theta) {
+    if crate::input::rotation::on_the_sliders(sequence, params.angles) {
         return None;
     }
+    let (low, high) = sequence.middle_range();
     let typed = params.angles.map(crate::shown::degrees_label).join(", ");
     *params = params.with_matrix(params.rotation);
     let names = ["φ", "θ", "ψ"];

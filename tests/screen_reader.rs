@@ -265,7 +265,7 @@ fn the_studios_tree_has_the_view_in_words_and_says_what_changed() {
     let (_, live) = node_named(&tree, Role::Status, "θ = 51°").expect("the live region");
     assert_eq!(live.label(), Some(change.as_str()));
     assert_eq!(live.live(), Some(Live::Polite));
-    assert_eq!(studio.change.as_deref(), Some(change.as_str()));
+    assert_eq!(studio.announcer.said.as_deref(), Some(change.as_str()));
     // The view, drawn before the keys are read, says it from the next frame on.
     let tree = frame(&mut studio, Vec::new());
     let (_, node) = node_named(&tree, Role::Image, "3D view").unwrap();

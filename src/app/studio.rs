@@ -2,8 +2,8 @@
 //! shortcuts) and its painting onto any texture view. The window paints it onto its surface;
 //! the frame benchmark and the window screenshot onto offscreen textures.
 //!
-//! For a screen reader the studio keeps what the last change of the rotation did (a slider
-//! moved, a key pressed, an assistive technology's value set) in a polite live region, and
+//! For a screen reader the studio keeps each frame's news (what a change of the rotation
+//! did, practice's feedback, a lesson step, `ui::announcements`) in a polite live region, and
 //! the view describes itself (`ViewPane`).
 
 use super::view_input::{shortcuts, view_area_input};
@@ -13,7 +13,7 @@ use crate::figure_format::OutputFormat;
 use crate::input::figure_options::{FigureOptions, FigureSpec, parse_size};
 use crate::render::egui_painter::{EguiPainter, Screen};
 use crate::render::{FigureRenderer, GpuContext};
-use crate::ui::announcements::{Heard, news};
+use crate::ui::announcements::Announcer;
 use crate::ui::view_words::announce;
 use crate::ui::{PanelState, help_window, panel};
 use std::path::PathBuf;
@@ -86,9 +86,9 @@ pub struct Studio {
     last_time: Option<f64>,
     /// Where the screenshot button writes (the current directory by default).
     pub screenshot_dir: PathBuf,
-    /// What the last change of the rotation did, in words ("θ = 46°; Q moves to (0.62, 0.36,
-    /// 0.69)"): the live region's text.
-    pub change: Option<String>,
+    /// The live region: what it heard last frame and the last news ("θ = 46°; Q moves to
+    /// (0.62, 0.36, 0.69)").
+    pub announcer: Announcer,
 }
 
 /// The window's fonts and looks, light (the default) and dark (presenter mode's), on `ctx`:
@@ -172,16 +172,15 @@ pub fn before_frame(
 
 /// A frame's egui content, on the window and on the web page alike: the panel, the 3D view
 /// (`under_view` paints first in its rectangle: the web page's picture of it), the help,
-/// the shortcuts, and the live region saying what the last change did. Returns whether the
+/// the shortcuts, and the live region saying the frame's news. Returns whether the
 /// user asked to quit.
 pub fn studio_ui(
     state: &mut PanelState,
     pane: &mut ViewPane,
-    change: &mut Option<String>,
+    announcer: &mut Announcer,
     ui: &mut egui::Ui,
     under_view: impl FnOnce(&egui::Painter, egui::Rect),
 ) -> bool {
-    let before = Heard::of(state);
     if !state.presenter.panel_hidden {
         // Presenter mode's panel has its own width, in its larger points: about two
         // fifths of a 1280-pixel screen at the presenter's scale.
@@ -207,10 +206,7 @@ pub fn studio_ui(
     help_window(&ctx, &mut state.show_help, in_page);
     let quit = shortcuts(state, &ctx).quit;
     // After the keys, so that the region says this frame's news in this frame.
-    if let Some(words) = news(&before, &Heard::of(state)) {
-        *change = Some(words);
-    }
-    if let Some(text) = change.as_deref() {
+    if let Some(text) = announcer.hear(state) {
         announce(&ctx, text);
     }
     quit
@@ -232,7 +228,7 @@ impl Studio {
             pane,
             last_time: None,
             screenshot_dir: PathBuf::from("."),
-            change: None,
+            announcer: Announcer::default(),
         }
     }
 
@@ -244,10 +240,10 @@ impl Studio {
             &mut self.last_time,
             raw_input.time,
         );
-        let (state, pane, change) = (&mut self.state, &mut self.pane, &mut self.change);
+        let (state, pane, announcer) = (&mut self.state, &mut self.pane, &mut self.announcer);
         let mut quit = false;
         let output = self.ctx.run_ui(raw_input, |ui| {
-            quit = studio_ui(state, pane, change, ui, |_, _| {});
+            quit = studio_ui(state, pane, announcer, ui, |_, _| {});
         });
         if std::mem::take(&mut self.state.screenshot_requested) {
             self.state.status = Some(match self.screenshot() {

@@ -184,7 +184,7 @@ fn every_case() -> Vec<Exercise> {
         lock(Construction::Zyx, [130.0, 90.0, 310.0]),
         lock(Construction::Zyx, [40.0, -90.0, 20.0]),
         Exercise::ReadMatrix {
-            matrix: glam::DMat3::from_cols(k * k.x, k * k.y, k * k.z) * 2.0 - glam::DMat3::IDENTITY,
+            matrix: crate::math::axis_angle::half_turn(k),
             degenerate: Some(Degenerate::HalfTurn),
         },
         Exercise::ReadMatrix {

@@ -239,7 +239,7 @@ impl RotationText {
 
 /// Whether the sliders hold these angles as they are: φ and ψ in [0°, 360°], the middle
 /// angle in the sequence's range.
-fn on_the_sliders(sequence: Sequence, [first, middle, last]: [f64; 3]) -> bool {
+pub fn on_the_sliders(sequence: Sequence, [first, middle, last]: [f64; 3]) -> bool {
     let (low, high) = sequence.middle_range();
     let turn = 0.0..=std::f64::consts::TAU;
     turn.contains(&first) && turn.contains(&last) && (low..=high).contains(&middle)

@@ -275,7 +275,7 @@ fn the_two_ends(readout: &Readout) -> Vec<String> {
     } else {
         DVec3::Z
     };
-    let half = DMat3::from_cols(k * k.x, k * k.y, k * k.z) * 2.0 - DMat3::IDENTITY;
+    let half = crate::math::axis_angle::half_turn(k);
     let read = AxisAngle::from_matrix(&half);
     let tiny_angle = 1e-4f64.to_radians();
     let mut tiny = rodrigues(k, tiny_angle);

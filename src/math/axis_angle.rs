@@ -112,6 +112,12 @@ impl AxisAngle {
     }
 }
 
+/// The half turn about the unit axis `k`, exactly symmetric: 2 k kᵀ − I (Rodrigues' formula
+/// would leave sin π ≈ 1.2e−16 in its off-diagonal differences).
+pub fn half_turn(k: DVec3) -> DMat3 {
+    DMat3::from_cols(k * k.x, k * k.y, k * k.z) * 2.0 - DMat3::IDENTITY
+}
+
 /// Rodrigues' formula, entry by entry as the lecture writes it:
 /// `X_ij = k_i k_j (1 − cos θ) + δ_ij cos θ − ε_ijl k_l sin θ`. `k` must be a unit vector.
 pub fn rodrigues(k: DVec3, angle: f64) -> DMat3 {

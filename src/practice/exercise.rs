@@ -541,11 +541,7 @@ impl Exercise {
                         hints.push(symmetric_axis_hint(&r, decimals))
                     }
                     _ => {
-                        let differences = VectorExpr([
-                            entry(3, 2).minus(entry(2, 3)),
-                            entry(1, 3).minus(entry(3, 1)),
-                            entry(2, 1).minus(entry(1, 2)),
-                        ]);
+                        let differences = differences();
                         hints.push(Hint::gives(
                             Gives::Axis(differences.clone()),
                             format!(

@@ -107,11 +107,9 @@ pub fn exercise(kinds: &[Kind], seed: u64, index: u64) -> Exercise {
                     None => (rng.angle(20, 170), None),
                 },
             };
-            // A half turn is exactly symmetric, 2 k kᵀ − I: Rodrigues' formula would leave
-            // sin π ≈ 1.2e−16 in its off-diagonal differences, and k readable from them.
+            // The half turn exact: Rodrigues' sin π would leave k readable from its differences.
             let matrix = if degenerate == Some(Degenerate::HalfTurn) {
-                glam::DMat3::from_cols(axis * axis.x, axis * axis.y, axis * axis.z) * 2.0
-                    - glam::DMat3::IDENTITY
+                crate::math::axis_angle::half_turn(axis)
             } else {
                 rodrigues(axis, angle)
             };

@@ -92,6 +92,28 @@ impl Heard {
     }
 }
 
+/// What the live region says, kept from frame to frame: the state as last heard, and the
+/// last news. It compares whole frames, so that what happens between them (an animation
+/// reaching its end as time moves on, before the panel is drawn) is heard too.
+#[derive(Clone, Debug, Default)]
+pub struct Announcer {
+    heard: Option<Heard>,
+    /// The live region's text: the last news.
+    pub said: Option<String>,
+}
+
+impl Announcer {
+    /// Hears `state` at the end of a frame; the live region's text, if there is any yet.
+    pub fn hear(&mut self, state: &PanelState) -> Option<&str> {
+        let now = Heard::of(state);
+        if let Some(words) = self.heard.as_ref().and_then(|before| news(before, &now)) {
+            self.said = Some(words);
+        }
+        self.heard = Some(now);
+        self.said.as_deref()
+    }
+}
+
 /// The news between `before` and `after`, most pressing first: an input error, practice's
 /// feedback or a new exercise, a lesson step, the animation, then what the rotation did.
 pub fn news(before: &Heard, after: &Heard) -> Option<String> {
@@ -165,6 +187,26 @@ mod tests {
     fn next(state: &mut PanelState) {
         let practice = state.practice.as_mut().unwrap();
         practice.next(&mut state.params, &mut state.editor);
+    }
+
+    #[test]
+    fn the_announcer_hears_what_happens_between_frames() {
+        // The window moves the animation on before it draws the panel: a story's end comes
+        // between two frames, and is heard.
+        let mut state = PanelState::default();
+        let mut announcer = Announcer::default();
+        assert_eq!(announcer.hear(&state), None, "nothing to say at first");
+        state
+            .animation
+            .play(&[crate::scene::AnimationKind::Construction], false);
+        assert_eq!(announcer.hear(&state), Some("playing: construction"));
+        state.animation.advance(100.0);
+        assert_eq!(announcer.hear(&state), Some("finished: construction"));
+        assert_eq!(
+            announcer.hear(&state),
+            Some("finished: construction"),
+            "kept"
+        );
     }
 
     #[test]

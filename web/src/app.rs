@@ -70,7 +70,7 @@ fn gpu_of(state: &egui_wgpu::RenderState) -> GpuContext {
 pub struct WebApp {
     state: PanelState,
     pane: ViewPane,
-    change: Option<String>,
+    announcer: eulerlab::ui::announcements::Announcer,
     last_time: Option<f64>,
     gpu: GpuContext,
     render_state: egui_wgpu::RenderState,
@@ -121,7 +121,7 @@ impl WebApp {
         Ok(WebApp {
             state,
             pane,
-            change: None,
+            announcer: Default::default(),
             last_time: None,
             gpu,
             figures: PageFigures {
@@ -272,7 +272,7 @@ impl eframe::App for WebApp {
         studio_ui(
             &mut self.state,
             &mut self.pane,
-            &mut self.change,
+            &mut self.announcer,
             ui,
             |painter, rect| {
                 let whole = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
