@@ -5,7 +5,7 @@
 //! is missing, and fails then under `EULERLAB_REQUIRE_TOOLS=1`.
 
 mod common;
-use common::{eulerlab, outside_tool, run_tool, stderr, stdout};
+use common::{eulerlab, outside_tool, pdf_string, run_tool, stderr, stdout};
 use std::path::Path;
 
 /// The figures checked: the lecture's example, a Tait–Bryan one and the gimbal lock.
@@ -56,44 +56,6 @@ fn info_line<'a>(info: &'a str, key: &str) -> Option<&'a str> {
     info.lines()
         .find_map(|l| l.strip_prefix(key)?.strip_prefix(':'))
         .map(str::trim)
-}
-
-/// A PDF string object at the start of `text` (`<FEFF…>` in hex or `(…)` literal), decoded:
-/// UTF-16BE after a byte order mark, else PDFDocEncoding (ASCII here).
-fn pdf_string(text: &str) -> String {
-    let bytes: Vec<u8> = if let Some(hex) = text.strip_prefix('<') {
-        let hex: String = hex[..hex.find('>').expect("a closed hex string")]
-            .chars()
-            .filter(|c| !c.is_whitespace())
-            .collect();
-        (0..hex.len())
-            .step_by(2)
-            .map(|i| u8::from_str_radix(&hex[i..(i + 2).min(hex.len())], 16).unwrap())
-            .collect()
-    } else if let Some(literal) = text.strip_prefix('(') {
-        let mut out = Vec::new();
-        let mut chars = literal.bytes();
-        while let Some(b) = chars.next() {
-            match b {
-                b')' => break,
-                b'\\' => out.push(chars.next().expect("an escape")),
-                _ => out.push(b),
-            }
-        }
-        out
-    } else {
-        panic!("not a PDF string: {}", &text[..text.len().min(40)]);
-    };
-    match bytes.strip_prefix(&[0xFE, 0xFF]) {
-        Some(utf16) => {
-            let units: Vec<u16> = utf16
-                .chunks(2)
-                .map(|c| u16::from_be_bytes([c[0], c[1]]))
-                .collect();
-            String::from_utf16(&units).expect("UTF-16")
-        }
-        None => bytes.iter().map(|&b| char::from(b)).collect(),
-    }
 }
 
 /// The alternate text of the PDF's one Figure structure element, read from the file (the

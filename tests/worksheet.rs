@@ -1,12 +1,13 @@
 //! `eulerlab practice --worksheet`: the LaTeX sheet compiles in pdflatex with every kind,
 //! with and without its answer key, and pdftotext finds the seed and every problem's text in
-//! order; the JSON's answers rebuild the given matrices and points; a seed gives the same
+//! order; the PDF is tagged (headings, a section per problem, each formula and figure with
+//! its alternate text, the figure's the description its TikZ file carries); the JSON's answers rebuild the given matrices and points; a seed gives the same
 //! bytes, the window's exercises in the window's order; bad input is one line, status 2,
 //! and no file. The tests with outside programs skip (saying why) where those are missing,
 //! and fail then under `EULERLAB_REQUIRE_TOOLS=1`, as in CI.
 
 mod common;
-use common::{assert_bad_input, eulerlab, outside_tool, run_tool, stderr};
+use common::{assert_bad_input, eulerlab, outside_tool, pdf_string, run_tool, stderr, stdout};
 use eulerlab::math::axis_angle::rodrigues;
 use eulerlab::math::rotation::{ry, rz};
 use eulerlab::math::{Sequence, from_rows, max_abs_difference};
@@ -134,6 +135,141 @@ fn latex_sheets_compile_for_every_kind_and_show_the_seed_and_every_problem() {
                 }
             }
         }
+    }
+}
+
+/// The `/Alt` texts of the PDF's structure elements of type `tag`, in the file's order (the
+/// PDF written with `\pdfobjcompresslevel=0`, so that the structure tree is plain text).
+fn alt_texts(pdf: &[u8], tag: &str) -> Vec<String> {
+    let text = String::from_utf8_lossy(pdf);
+    let mut found: Vec<(u32, String)> = text
+        .split("endobj")
+        .filter(|object| object.contains("/StructElem") && object.contains(&format!("/S /{tag} ")))
+        .map(|object| {
+            let number: u32 = object.split_whitespace().next().unwrap().parse().unwrap();
+            let (_, alt) = object.split_once("/Alt").expect("the element has /Alt");
+            (number, pdf_string(alt.trim_start()))
+        })
+        .collect();
+    found.sort();
+    found.into_iter().map(|(_, alt)| alt).collect()
+}
+
+#[test]
+fn the_sheet_is_tagged_pdf_with_every_formula_and_figure_described() {
+    let Some(pdflatex) = outside_tool("pdflatex", "texlive-latex-base texlive-pictures") else {
+        return;
+    };
+    let Some(pdfinfo) = outside_tool("pdfinfo", "poppler-utils") else {
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let count = 6u64;
+    let tex = dir.path().join("sheet.tex");
+    sheet(
+        &tex,
+        &["--seed", "3", "--count", &count.to_string(), "--answers"],
+    );
+    let source = std::fs::read_to_string(&tex).unwrap();
+    // Twice: the structure's parent tree is read back from the first run's aux file.
+    for _ in 0..2 {
+        run_tool(
+            pdflatex,
+            &[
+                "-interaction=nonstopmode",
+                "-halt-on-error",
+                "\\pdfobjcompresslevel=0\\input{sheet.tex}",
+            ],
+            dir.path(),
+        );
+    }
+    let log = std::fs::read_to_string(dir.path().join("sheet.log")).unwrap();
+    assert!(
+        !log.contains("tagpdf Warning") && !log.contains("tagpdf Error"),
+        "{log}"
+    );
+    let info = stdout(&run_tool(pdfinfo, &["sheet.pdf"], dir.path()));
+    assert!(info.contains("Tagged:          yes"), "{info}");
+
+    let problems: Vec<_> = (0..count).map(|i| exercise(&[], 3, i)).collect();
+    let figures = problems
+        .iter()
+        .filter(|e| e.kind() == Kind::FindAngles)
+        .count();
+    let tree = stdout(&run_tool(pdfinfo, &["-struct", "sheet.pdf"], dir.path()));
+    let top: Vec<&str> = tree
+        .lines()
+        .filter_map(|l| l.strip_prefix("  ")?.split_whitespace().next())
+        .filter(|l| !l.is_empty())
+        .collect();
+    // The title, the header's paragraphs, a section per problem; the key's heading, its
+    // paragraph and a section per answer.
+    let sections = top.iter().filter(|t| **t == "Sect").count();
+    assert_eq!(sections as u64, 2 * count, "{tree}");
+    assert_eq!(top[0], "H1", "{tree}");
+    assert_eq!(top.iter().filter(|t| **t == "H1").count(), 2, "{tree}");
+    for (tag, expected) in [
+        ("H2", 2 * count as usize),
+        ("Figure", figures),
+        ("Formula", count as usize),
+        ("LI", problems.iter().map(|e| e.hints().len()).sum()),
+    ] {
+        let seen = tree
+            .lines()
+            .filter(|l| l.trim_start().starts_with(tag))
+            .count();
+        assert_eq!(seen, expected, "{tag}: {tree}");
+    }
+
+    // Each figure's alternate text is the description its TikZ comment carries; each
+    // formula's says the numbers it prints.
+    let pdf = std::fs::read(dir.path().join("sheet.pdf")).unwrap();
+    let described: Vec<String> = source
+        .lines()
+        .filter_map(|l| l.strip_prefix("% Description: "))
+        .map(str::to_string)
+        .collect();
+    assert_eq!(described.len(), figures);
+    assert_eq!(alt_texts(&pdf, "Figure"), described);
+    let formulas = alt_texts(&pdf, "Formula");
+    for (e, alt) in problems.iter().zip(&formulas) {
+        match e {
+            eulerlab::practice::Exercise::FindAngles { target: m, .. }
+            | eulerlab::practice::Exercise::ReadMatrix { matrix: m, .. } => {
+                let entry = |v: f64| format!("{v:.3}").replace("-0.000", "0.000");
+                let rows: Vec<String> = (0..3)
+                    .map(|r| {
+                        let row = m.row(r);
+                        format!("({}, {}, {})", entry(row.x), entry(row.y), entry(row.z))
+                    })
+                    .collect();
+                assert_eq!(*alt, format!("R, row by row: {}", rows.join(", ")));
+            }
+            eulerlab::practice::Exercise::PredictQ { phi, .. } => {
+                assert!(alt.starts_with("phi = "), "{alt}");
+                assert!(
+                    alt.contains(&format!("{} degrees", phi.to_degrees().round())),
+                    "{alt}"
+                );
+            }
+        }
+    }
+    for (alt, e) in described
+        .iter()
+        .zip(problems.iter().filter(|e| e.kind() == Kind::FindAngles))
+    {
+        let eulerlab::practice::Exercise::FindAngles { target, .. } = e else {
+            unreachable!()
+        };
+        let a = target.z_axis;
+        assert!(
+            alt.contains(&format!("a along ({:.3}, {:.3}, {:.3})", a.x, a.y, a.z)),
+            "the figure's words give its axes as the matrix prints them: {alt}"
+        );
+        assert!(
+            !alt.contains("φ") && !alt.contains("phi"),
+            "no angle given away: {alt}"
+        );
     }
 }
 

@@ -10,6 +10,7 @@ use crate::math::{AxisAngle, rows_of};
 use crate::practice::{Degenerate, Exercise, Kind, exercise};
 use crate::projected::project;
 use crate::render::view3d::{Captions, scene_for};
+use crate::scene::describe::Description;
 use crate::scene::{Construction, Element, ElementSet, Params};
 use crate::shown::fixed;
 use glam::DMat3;
@@ -634,7 +635,13 @@ fn short(value: f64) -> String {
 /// The find-the-angles figure: the target rotation as the frame n, o, a on the sphere, with
 /// the grid and the base axes; nothing that would give the angles away (no path, no Q, no
 /// captions).
-pub fn target_figure(target: &DMat3, construction: Construction, number: u64, seed: u64) -> String {
+pub fn target_figure(
+    target: &DMat3,
+    construction: Construction,
+    number: u64,
+    description: &Description,
+    seed: u64,
+) -> String {
     let mut params = Params::from_matrix(*target).with_construction(construction);
     let mut show = ElementSet::none();
     for e in [
@@ -661,20 +668,29 @@ pub fn target_figure(target: &DMat3, construction: Construction, number: u64, se
             "show": params.show.names(),
         })
         .to_string(),
-        description: None,
+        description: Some(description.clone()),
     };
     tikz_picture(&flat, &provenance, false, TikzWidth::Natural)
 }
 
-const PREAMBLE: &str = r"\documentclass[11pt,a4paper]{article}
+/// The document's head. It is tagged PDF (the LaTeX kernel's `\DocumentMetadata` with
+/// tagpdf, as TeX Live 2022 has them), tagged by hand: the automatic paragraph tagging of
+/// that release breaks on TikZ's nodes and nested minipages, and a sheet's blocks are few and
+/// known. Each block is one structure element holding one marked-content run (`\tagbegin`,
+/// `\tagend`); every block sits in a minipage or on one line, so no run crosses a page.
+const PREAMBLE: &str = r"\DocumentMetadata{testphase=tagpdf,lang=en}
+\documentclass[11pt,a4paper]{article}
 \usepackage[utf8]{inputenc}
 \usepackage[margin=2.2cm]{geometry}
 \usepackage{amsmath}
 \usepackage{amssymb}
 \usepackage{tikz}
+\tagpdfsetup{paratagging=false}
+\newcommand{\tagbegin}[2][]{\tagstructbegin{tag=#2,#1}\tagmcbegin{tag=#2}}
+\newcommand{\tagend}{\tagmcend\tagstructend}
 \setlength{\parindent}{0pt}
 \setlength{\parskip}{0.4\baselineskip}
-\newcommand{\problemhead}[2]{\par\medskip\textbf{Problem #1}\quad\textit{#2}\par\nopagebreak}
+\newcommand{\problemhead}[2]{\par\medskip\tagbegin{H2}\textbf{Problem #1}\quad\textit{#2}\tagend\par\nopagebreak}
 ";
 
 impl Worksheet {
@@ -696,10 +712,10 @@ impl Worksheet {
             self.problem(&mut out, e, number);
         }
         if self.answers {
-            out.push_str("\n\\clearpage\n\\section*{Answer key}\n");
+            out.push_str("\n\\clearpage\n\\tagbegin{H1}\\section*{Answer key}\\tagend\n");
             writeln!(
                 out,
-                "Seed {}, {} problems. Each answer, then the hints the practice window gives, in order.\n",
+                "\\tagbegin{{P}}Seed {}, {} problems. Each answer, then the hints the practice window gives, in order.\\tagend\\par\n",
                 self.seed, self.count
             )
             .ok();
@@ -726,32 +742,32 @@ impl Worksheet {
         };
         writeln!(
             out,
-            "\\begin{{center}}\n{{\\Large\\bfseries {title}}}\\\\[3pt]\nME/SE 740, lecture 9: Euler angles, Tait--Bryan angles, Euler's theorem\n\\end{{center}}"
+            "\\begin{{center}}\n\\tagbegin{{H1}}{{\\Large\\bfseries {title}}}\\tagend\\\\[3pt]\n\\tagbegin{{P}}ME/SE 740, lecture 9: Euler angles, Tait--Bryan angles, Euler's theorem\\tagend\n\\end{{center}}"
         )
         .ok();
         writeln!(
             out,
-            "\\textbf{{Seed}} {} \\hfill \\textbf{{Kind}} {}{kinds} \\hfill \\textbf{{Problems}} {}\\par\n{{\\small\\raggedright Regenerate with \\texttt{{{}}}\\par}}",
+            "\\tagbegin{{P}}\\textbf{{Seed}} {} \\hfill \\textbf{{Kind}} {}{kinds} \\hfill \\textbf{{Problems}} {}\\tagend\\par\n{{\\small\\raggedright \\tagbegin{{P}}Regenerate with \\texttt{{{}}}\\tagend\\par}}",
             self.seed,
             self.kind_flag(),
             self.count,
             self.command("FILE.tex")
         )
         .ok();
-        out.push_str("\\medskip Name: \\rule{7cm}{0.4pt}\\par\n");
+        out.push_str("\\medskip \\tagbegin{P}Name: \\rule{7cm}{0.4pt}\\tagend\\par\n");
         out.push_str(concat!(
-            "{\\small\\textbf{Conventions.} Column vectors, $v' = R\\,v$. ",
+            "{\\small\\tagbegin{P}\\textbf{Conventions.} Column vectors, $v' = R\\,v$. ",
             "ZYZ: $R = R_z(\\phi)\\,R_y(\\theta)\\,R_z(\\psi)$, $\\theta \\in [0^\\circ, 180^\\circ]$; ",
             "ZYX: $R = R_z(\\phi)\\,R_y(\\theta)\\,R_x(\\psi)$, $\\theta \\in [-90^\\circ, 90^\\circ]$; ",
             "$\\phi, \\psi \\in [0^\\circ, 360^\\circ)$. ",
             "Euler's theorem: $R$ is one turn by $\\theta_k \\in [0^\\circ, 180^\\circ]$ about a unit axis $\\mathbf{k}$. ",
-            "$N = (0, 0, 1)^{\\mathsf{T}}$, $Q = R\\,N$.}\\par\n",
+            "$N = (0, 0, 1)^{\\mathsf{T}}$, $Q = R\\,N$.\\tagend}\\par\n",
         ));
     }
 
     fn problem(&self, out: &mut String, e: &Exercise, number: u64) {
         // One problem never splits across pages.
-        out.push_str("\n\\noindent\\begin{minipage}{\\linewidth}\n");
+        out.push_str("\n\\tagstructbegin{tag=Sect}\\noindent\\begin{minipage}{\\linewidth}\n");
         writeln!(out, "\\problemhead{{{number}}}{{{}}}", e.kind().title()).ok();
         match e {
             Exercise::FindAngles {
@@ -763,64 +779,143 @@ impl Worksheet {
                 // On paper there are no sliders: the window's prompt gives way to the task.
                 writeln!(
                     out,
-                    "{}\n\\[ R = {} \\]",
-                    prose(&e.paper_prompt()),
-                    pmatrix(target)
+                    "{}\n{}",
+                    tagged("P", None, &prose(&e.paper_prompt())),
+                    matrix_formula(target)
                 )
                 .ok();
                 out.push_str("\\end{minipage}\\hfill\n");
                 out.push_str("\\begin{minipage}[t]{0.44\\linewidth}\\vspace{0pt}\\centering\n");
-                out.push_str(&target_figure(target, *construction, number, self.seed));
-                out.push_str(
-                    "\\\\[2pt]{\\footnotesize The target frame (n, o, a), the base axes x, y, z.}\n\\end{minipage}\n",
-                );
+                let description = target_description(target, number);
+                let figure = target_figure(target, *construction, number, &description, self.seed);
+                writeln!(
+                    out,
+                    "{}",
+                    tagged("Figure", Some(&description.text), &figure)
+                )
+                .ok();
+                writeln!(
+                    out,
+                    "\\\\[2pt]{{\\footnotesize {}}}\n\\end{{minipage}}",
+                    tagged(
+                        "Caption",
+                        None,
+                        "The target frame (n, o, a), the base axes x, y, z."
+                    )
+                )
+                .ok();
             }
             Exercise::ReadMatrix { matrix, .. } => {
                 writeln!(
                     out,
-                    "{}\n\\[ R = {} \\]",
-                    prose(&e.prompt()),
-                    pmatrix(matrix)
+                    "{}\n{}",
+                    tagged("P", None, &prose(&e.prompt())),
+                    matrix_formula(matrix)
                 )
                 .ok();
             }
             Exercise::PredictQ { phi, theta } => {
+                let (phi, theta) = (short(phi.to_degrees()), short(theta.to_degrees()));
+                let formula = format!(
+                    "\\phi = {phi}^\\circ, \\qquad \\theta = {theta}^\\circ, \\qquad N = (0, 0, 1)^{{\\mathsf{{T}}}}, \\qquad Q = R_z(\\phi)\\,R_y(\\theta)\\,N = \\;?"
+                );
+                let words = format!(
+                    "phi = {phi} degrees, theta = {theta} degrees, N = (0, 0, 1); Q = Rz(phi) Ry(theta) N = ?"
+                );
                 writeln!(
                     out,
-                    "{}\n\\[ \\phi = {}^\\circ, \\qquad \\theta = {}^\\circ, \\qquad N = (0, 0, 1)^{{\\mathsf{{T}}}}, \\qquad Q = R_z(\\phi)\\,R_y(\\theta)\\,N = \\;? \\]",
-                    prose(&e.prompt()),
-                    short(phi.to_degrees()),
-                    short(theta.to_degrees())
+                    "{}\n{}",
+                    tagged("P", None, &prose(&e.prompt())),
+                    display(&words, &formula)
                 )
                 .ok();
             }
         }
-        out.push_str("\\end{minipage}\\par\\bigskip\n");
+        out.push_str("\\end{minipage}\\par\\bigskip\\tagstructend\n");
+    }
+}
+
+/// One tagged block: the structure element `tag` (with its alternate text, which a formula
+/// and a figure need) holding `body` as one marked-content run.
+fn tagged(tag: &str, alt: Option<&str>, body: &str) -> String {
+    match alt {
+        Some(alt) => format!(
+            "\\tagbegin[alt={{{}}}]{{{tag}}}{body}\\tagend",
+            alt_value(alt)
+        ),
+        None => format!("\\tagbegin{{{tag}}}{body}\\tagend"),
+    }
+}
+
+/// `text` as a key's value that TeX reads back as the same characters: ASCII without the
+/// characters TeX gives a meaning (the texts written here have none of them to lose).
+fn alt_value(text: &str) -> String {
+    text.chars()
+        .map(|c| match c {
+            '−' => '-',
+            c if c.is_ascii_alphanumeric() || " .,;:()=+-?'/".contains(c) => c,
+            _ => ' ',
+        })
+        .collect()
+}
+
+/// `math` displayed, tagged as a formula whose alternate text is `words`; the tags go inside
+/// the display, so that no empty line follows it.
+fn display(words: &str, math: &str) -> String {
+    format!("\\[ {} \\]", tagged("Formula", Some(words), math))
+}
+
+/// A matrix as displayed math, tagged as a formula read out row by row.
+fn matrix_formula(m: &DMat3) -> String {
+    let rows = rows_of(m)
+        .map(|row| format!("({})", row.map(|v| fixed(v, 3)).join(", ")))
+        .join(", ");
+    let words = format!("R, row by row: {rows}");
+    display(&words, &format!("R = {}", pmatrix(m)))
+}
+
+/// The find-the-angles figure in words: what a sighted student reads off it, which is the
+/// target's axes (the matrix's columns, as printed), and nothing the figure does not show.
+fn target_description(target: &DMat3, number: u64) -> Description {
+    let [n, o, a] = [target.x_axis, target.y_axis, target.z_axis]
+        .map(|c| format!("({}, {}, {})", fixed(c.x, 3), fixed(c.y, 3), fixed(c.z, 3)));
+    Description {
+        title: format!("Problem {number}: the target frame"),
+        text: format!(
+            "The target frame n, o, a drawn on the unit sphere with its grid and the base axes x, y, z. \
+             n points along {n}, o along {o}, a along {a}: the columns of R."
+        ),
     }
 }
 
 fn answer(out: &mut String, e: &Exercise, number: u64) {
-    out.push_str("\n\\noindent\\begin{minipage}{\\linewidth}\n");
+    out.push_str("\n\\tagstructbegin{tag=Sect}\\noindent\\begin{minipage}{\\linewidth}\n");
     writeln!(out, "\\problemhead{{{number}}}{{{}}}", e.kind().title()).ok();
-    writeln!(out, "\\textbf{{Answer.}} {}", prose(&e.solution())).ok();
+    let mut solution = format!("\\textbf{{Answer.}} {}", prose(&e.solution()));
     if let Some(d) = e.degenerate() {
-        writeln!(
-            out,
+        write!(
+            solution,
             " \\emph{{(A degenerate case on purpose: {}.)}}",
             degenerate_name(d).replace('-', " ")
         )
         .ok();
     }
-    out.push_str("\\par\n");
+    writeln!(out, "{}\\par", tagged("P", None, &solution)).ok();
     let hints = e.hints();
     if !hints.is_empty() {
-        out.push_str("\\textbf{Hints.}\n\\begin{enumerate}\\setlength{\\itemsep}{1pt}\n");
+        writeln!(out, "{}", tagged("P", None, "\\textbf{Hints.}")).ok();
+        out.push_str("\\tagstructbegin{tag=L}\\begin{enumerate}\\setlength{\\itemsep}{1pt}\n");
         for hint in hints {
-            writeln!(out, "\\item {}", prose(&hint.text)).ok();
+            writeln!(
+                out,
+                "\\tagstructbegin{{tag=LI}}\\item {}\\tagstructend",
+                tagged("LBody", None, &prose(&hint.text))
+            )
+            .ok();
         }
-        out.push_str("\\end{enumerate}\n");
+        out.push_str("\\end{enumerate}\\tagstructend\n");
     }
-    out.push_str("\\end{minipage}\\par\\medskip\n");
+    out.push_str("\\end{minipage}\\par\\medskip\\tagstructend\n");
 }
 
 #[cfg(test)]
@@ -947,7 +1042,7 @@ mod tests {
     fn the_document_is_ascii_and_whole() {
         let tex = Worksheet::new(&[], 7, 9, true).to_latex();
         assert!(tex.is_ascii());
-        assert!(tex.starts_with("\\documentclass") && tex.ends_with("\\end{document}\n"));
+        assert!(tex.starts_with("\\DocumentMetadata") && tex.ends_with("\\end{document}\n"));
         assert_eq!(tex.matches("\\begin{tikzpicture}").count(), 3);
         assert!(tex.contains("--seed 7 --answers"));
         assert!(tex.contains("\\section*{Answer key}"));

@@ -310,3 +310,41 @@ pub fn assert_panel_and_sphere(image: &image::RgbaImage, panel_width: u32, centr
         "sphere tint (blue over red) in the view's middle: {tinted:?}"
     );
 }
+
+/// A PDF string object at the start of `text` (`<FEFF…>` in hex or `(…)` literal), decoded:
+/// UTF-16BE after a byte order mark, else PDFDocEncoding (ASCII here).
+pub fn pdf_string(text: &str) -> String {
+    let bytes: Vec<u8> = if let Some(hex) = text.strip_prefix('<') {
+        let hex: String = hex[..hex.find('>').expect("a closed hex string")]
+            .chars()
+            .filter(|c| !c.is_whitespace())
+            .collect();
+        (0..hex.len())
+            .step_by(2)
+            .map(|i| u8::from_str_radix(&hex[i..(i + 2).min(hex.len())], 16).unwrap())
+            .collect()
+    } else if let Some(literal) = text.strip_prefix('(') {
+        let mut out = Vec::new();
+        let mut chars = literal.bytes();
+        while let Some(b) = chars.next() {
+            match b {
+                b')' => break,
+                b'\\' => out.push(chars.next().expect("an escape")),
+                _ => out.push(b),
+            }
+        }
+        out
+    } else {
+        panic!("not a PDF string: {}", &text[..text.len().min(40)]);
+    };
+    match bytes.strip_prefix(&[0xFE, 0xFF]) {
+        Some(utf16) => {
+            let units: Vec<u16> = utf16
+                .chunks(2)
+                .map(|c| u16::from_be_bytes([c[0], c[1]]))
+                .collect();
+            String::from_utf16(&units).expect("UTF-16")
+        }
+        None => bytes.iter().map(|&b| char::from(b)).collect(),
+    }
+}
