@@ -1,7 +1,8 @@
 //! What a screen reader is told of the panel: every control the panel draws, in the free
 //! mode, every lesson step and every kind of practice, has a role and a non-empty name
-//! (egui's AccessKit tree, read through egui_kittest), and the sliders carry their values with
-//! their units.
+//! (egui's AccessKit tree, read through egui_kittest), the sliders carry their values with
+//! their units, a matrix is a table (its columns headed n, o, a where they are a frame's),
+//! the mode's and the step's titles are headings, and a formula is one text.
 
 mod common;
 
@@ -126,4 +127,101 @@ fn sliders_say_their_value_with_its_unit_combo_boxes_their_choice_sections_their
         .map(|n| n.accesskit_node().data().is_expanded())
         .collect();
     assert!(sections.contains(&Some(false)), "{sections:?}");
+}
+
+/// The node of `role` named `name` (its label, or a label's text).
+fn named<'t>(
+    harness: &'t Harness<'_, PanelState>,
+    role: Role,
+    name: &str,
+) -> egui_kittest::Node<'t> {
+    harness
+        .query_all(By::new().role(role))
+        .find(|n| {
+            let node = n.accesskit_node();
+            node.label().or(node.value()).as_deref() == Some(name)
+        })
+        .unwrap_or_else(|| panic!("no {role:?} named {name}"))
+}
+
+/// A table's rows as a screen reader walks them: each row's cells, with their roles.
+fn table_rows(table: &egui_kittest::Node<'_>) -> Vec<Vec<(Role, String)>> {
+    table
+        .accesskit_node()
+        .children()
+        .filter(|row| row.role() == Role::Row)
+        .map(|row| {
+            row.children()
+                .map(|cell| (cell.role(), cell.label().unwrap_or_default()))
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn r_is_a_table_headed_by_n_o_a_and_the_titles_are_headings() {
+    use eulerlab::shown::{fixed, true_minus};
+    let free = harness(PanelState::default());
+    let heading = named(&free, Role::Heading, "Rotation");
+    assert_eq!(heading.accesskit_node().level(), Some(1));
+
+    let rows = table_rows(&named(&free, Role::Table, "R"));
+    assert_eq!(rows.len(), 4, "a header row and three rows: {rows:?}");
+    let headers: Vec<(Role, String)> = ["n", "o", "a"]
+        .map(|h| (Role::ColumnHeader, h.to_string()))
+        .into();
+    assert_eq!(rows[0], headers);
+    let r = free.state().params.rotation;
+    for (i, row) in rows[1..].iter().enumerate() {
+        let expected: Vec<(Role, String)> = (0..3)
+            .map(|j| (Role::Cell, true_minus(&fixed(r.col(j)[i], 4))))
+            .collect();
+        assert_eq!(*row, expected, "row {}", i + 1);
+    }
+    // A matrix that is not a rotation's frame has no column headers.
+    let plain = table_rows(&named(&free, Role::Table, "T"));
+    assert_eq!(plain.len(), 3);
+    assert!(plain.iter().flatten().all(|(role, _)| *role == Role::Cell));
+
+    // A lesson step's title is a heading below the lesson's; its formula is one text.
+    let lesson = Lesson::built_in();
+    for index in [0, 6] {
+        let step_panel = harness(state_at(&lesson, index));
+        let step = &lesson.steps[index];
+        let title = named(&step_panel, Role::Heading, &step.title);
+        assert_eq!(title.accesskit_node().level(), Some(2));
+        let parts = eulerlab::ui::lesson::formula_parts(&step.formula);
+        let whole = parts.join(" ");
+        let formula = named(&step_panel, Role::Label, &whole);
+        assert_eq!(formula.accesskit_node().children().count(), 0);
+        for part in parts.iter().filter(|p| **p != whole) {
+            assert!(
+                step_panel.query_all(By::new().role(Role::Label)).all(|n| n
+                    .accesskit_node()
+                    .value()
+                    .as_deref()
+                    != Some(*part)),
+                "step {}: the part '{part}' is read only as part of the formula",
+                index + 1
+            );
+        }
+    }
+    // Practice's heading, and the target of find the angles as a table headed nₜ, oₜ, aₜ.
+    let state = PanelState::practising(PracticeState::new(&[Kind::FindAngles], 7));
+    let mut practice = harness(state);
+    assert!(practice.query_all(By::new().role(Role::Heading)).any(|n| {
+        n.accesskit_node()
+            .label()
+            .unwrap_or_default()
+            .starts_with("Practice: ")
+    }));
+    practice
+        .get_by_label_contains("The target in numbers")
+        .click();
+    practice.run();
+    let rows = table_rows(&named(&practice, Role::Table, "R_target"));
+    assert_eq!(
+        rows[0].iter().map(|(_, h)| h.as_str()).collect::<Vec<_>>(),
+        ["nₜ", "oₜ", "aₜ"]
+    );
 }

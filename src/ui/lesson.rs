@@ -3,6 +3,7 @@
 //! entering it (elements, camera, its rotation, its animation).
 
 use super::AnimationState;
+use super::readouts::Columns;
 use super::rotation_editor::{InputMode, RotationEditor};
 use crate::lesson::numbers::{NumberLine, OnScreen, live_lines};
 use crate::lesson::{Lesson, Step};
@@ -112,26 +113,34 @@ const SMALLEST_FORMULA_SIZE: f32 = 13.0;
 fn formula_ui(ui: &mut egui::Ui, formula: &str) {
     let width = ui.available_width().max(1.0);
     let color = ui.visuals().strong_text_color();
-    ui.horizontal_wrapped(|ui| {
+    let parts = formula_parts(formula);
+    super::structure::formula(ui, &parts.join(" "), |ui| {
         ui.spacing_mut().item_spacing.x = FORMULA_SIZE;
-        for part in formula_parts(formula) {
-            let natural = ui.ctx().fonts_mut(|fonts| {
-                fonts
-                    .layout_no_wrap(
+        for part in parts {
+            let layout = |size: f32, wrap: f32| {
+                ui.ctx().fonts_mut(|fonts| {
+                    fonts.layout(
                         part.to_string(),
-                        egui::FontId::proportional(FORMULA_SIZE),
+                        egui::FontId::proportional(size),
                         color,
+                        wrap,
                     )
-                    .size()
-                    .x
-            });
+                })
+            };
+            let natural = layout(FORMULA_SIZE, f32::INFINITY).size().x;
             let size = (FORMULA_SIZE * (width / natural).min(1.0)).max(SMALLEST_FORMULA_SIZE);
-            let label = egui::Label::new(RichText::new(part).size(size).strong());
-            ui.add(if size > SMALLEST_FORMULA_SIZE {
-                label.extend()
-            } else {
-                label.wrap()
-            });
+            // Wrapped inside the part only at the smallest size; painted, since the whole
+            // formula is one text to a screen reader.
+            let galley = layout(
+                size,
+                if size > SMALLEST_FORMULA_SIZE {
+                    f32::INFINITY
+                } else {
+                    width
+                },
+            );
+            let (rect, _) = ui.allocate_exact_size(galley.size(), egui::Sense::hover());
+            ui.painter().galley(rect.min, galley, color);
         }
     });
 }
@@ -201,7 +210,7 @@ pub fn lesson_ui(
         }
     });
     let step = lesson.step().clone();
-    ui.heading(&step.title);
+    super::structure::heading(ui, &step.title, 2);
     // Every line wraps to the panel, so a narrow panel (presenter mode) stays narrow.
     ui.add(egui::Label::new(RichText::new(&step.text).size(LESSON_TEXT_SIZE)).wrap());
     if let Some(details) = &step.details {
@@ -228,7 +237,12 @@ pub fn lesson_ui(
             // A matrix as the free panel sets it: a 3×3 grid, R's columns in n, o, a's colours.
             NumberLine::Matrix { name, matrix } => {
                 ui.label(RichText::new(format!("{name} =")).monospace());
-                super::readouts::matrix_grid(ui, name, &matrix, name == "R");
+                let columns = if name == "R" {
+                    Columns::NOA
+                } else {
+                    Columns::Plain
+                };
+                super::readouts::matrix_grid(ui, name, &matrix, columns);
             }
         }
     }

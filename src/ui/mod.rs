@@ -12,6 +12,7 @@ pub mod presenter;
 pub mod readouts;
 pub mod reproduce;
 pub mod rotation_editor;
+pub mod structure;
 pub mod view_words;
 
 pub use animation::AnimationState;
@@ -251,7 +252,7 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                     state.presenter.on,
                 ),
                 (None, None) => {
-                    ui.heading("Rotation");
+                    structure::heading(ui, "Rotation", 1);
                     state.editor.ui(ui, &mut state.params);
                     ui.separator();
                     let readout = crate::math::Readout::of(&state.params.rotation);

@@ -3,7 +3,7 @@
 //! with their matrices and axis-angle, and a checkbox to draw both in the view.
 
 use super::RotationEditor;
-use super::readouts::matrix_grid;
+use super::readouts::{Columns, matrix_grid};
 use crate::input::rotation::resolve_spec;
 use crate::math::AxisAngle;
 use crate::scene::Params;
@@ -89,20 +89,22 @@ fn order_ui(
         return;
     };
     let order = Order { a, b };
-    for (name, id, m) in [
+    for (name, table, columns, m) in [
         (
             "BA = A then B about the fixed axes (n, o, a)",
-            "order BA",
+            "BA",
+            Columns::NOA,
             order.ba(),
         ),
         (
             "AB = A then B about the moving axes (n′, o′, a′)",
-            "order AB",
+            "AB",
+            Columns::Frame(["n′", "o′", "a′"]),
             order.ab(),
         ),
     ] {
         ui.label(name);
-        matrix_grid(ui, id, &m, true);
+        matrix_grid(ui, table, &m, columns);
         ui.label(axis_angle_text(&AxisAngle::from_matrix(&m)));
     }
     ui.label(if order.commutes() {

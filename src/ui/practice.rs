@@ -2,7 +2,7 @@
 //! feedback, hints one at a time, Reveal, Next and the score; and the scene each exercise
 //! shows (the ghost target, Q hidden until it is found).
 
-use super::readouts::matrix_grid;
+use super::readouts::{Columns, matrix_grid};
 use super::rotation_editor::{InputMode, RotationEditor};
 use crate::input::InputError;
 use crate::input::rotation::{AngleUnit, parse_numbers};
@@ -146,7 +146,7 @@ pub fn practice_ui(
     let exercise = practice.session.current.clone();
     // The set and number on a line of their own, so that a narrow panel does not leave
     // "1)" alone under the heading.
-    ui.heading(format!("Practice: {}", exercise.kind().title()));
+    super::structure::heading(ui, format!("Practice: {}", exercise.kind().title()), 1);
     ui.label(format!(
         "set {}, no. {}",
         practice.session.seed,
@@ -161,7 +161,7 @@ pub fn practice_ui(
                 .default_open(false)
                 .show(ui, |ui| {
                     ui.label("R_target =");
-                    matrix_grid(ui, "practice target", target, true);
+                    matrix_grid(ui, "R_target", target, Columns::Frame(["nₜ", "oₜ", "aₜ"]));
                 });
             editor.ui(ui, params);
             // Feedback follows the sliders, live.
@@ -169,7 +169,7 @@ pub fn practice_ui(
         }
         Exercise::ReadMatrix { matrix, .. } => {
             ui.label("R =");
-            matrix_grid(ui, "practice matrix", matrix, true);
+            matrix_grid(ui, "R", matrix, Columns::NOA);
             // The example follows the panel's unit: 120° is 2.094 rad.
             let wrong = practice.input_error.clone();
             let example = angle_example(editor.unit);

@@ -2,11 +2,13 @@
 //! representations) and the lecture's steps with their numbers, saying where a formula
 //! breaks (θ = 0, θ = 180°, gimbal lock) and what holds instead.
 
+use super::structure;
 use crate::math::euler::EulerAngles;
 use crate::math::lecture::RecoveryCase;
 use crate::math::{Readout, Sequence, rows_of};
 use crate::scene::palette;
 use crate::shown::{AngleUnit, fixed, residual, true_minus};
+use egui::accesskit::Role;
 use egui::{Color32, RichText};
 
 /// A palette hue as text on the panel: in the tone the figures' labels take on the panel's
@@ -79,16 +81,42 @@ pub fn whole_parts(text: &str) -> String {
         .collect()
 }
 
-/// A 3×3 matrix as a grid, its columns in the colours of n, o, a when `coloured`.
-pub fn matrix_grid(ui: &mut egui::Ui, id: &str, m: &glam::DMat3, coloured: bool) {
-    let columns = [palette::X, palette::Y, palette::Z].map(|hex| color(ui, hex));
-    egui::Grid::new(id).spacing([10.0, 2.0]).show(ui, |ui| {
-        for row in rows_of(m) {
-            for (value, c) in row.iter().zip(columns) {
-                let text = mono(format!("{:>8}", fixed(*value, 4)));
-                ui.label(if coloured { text.color(c) } else { text });
-            }
-            ui.end_row();
+/// What a matrix's columns are: that decides their colours and their headers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Columns {
+    /// A rotation's columns, the frame's axes: in x, y, z's colours, headed by their names.
+    Frame([&'static str; 3]),
+    /// Any other matrix's: plain, without headers.
+    Plain,
+}
+
+impl Columns {
+    /// R's columns, the rotated frame n, o, a.
+    pub const NOA: Columns = Columns::Frame(["n", "o", "a"]);
+}
+
+/// A 3×3 matrix to four decimals, aligned in columns: a table named `name` to a screen
+/// reader, its columns headed by the frame's axes where they are those.
+pub fn matrix_grid(ui: &mut egui::Ui, name: &str, m: &glam::DMat3, columns: Columns) {
+    let colours = [palette::X, palette::Y, palette::Z].map(|hex| color(ui, hex));
+    let cell = |text: String, c: Color32| match columns {
+        Columns::Frame(_) => mono(format!("{text:>8}")).color(c),
+        Columns::Plain => mono(format!("{text:>8}")),
+    };
+    structure::table(ui, name, |ui| {
+        if let Columns::Frame(names) = columns {
+            let headers = names
+                .iter()
+                .zip(colours)
+                .map(|(name, c)| cell(name.to_string(), c));
+            structure::row(ui, Role::ColumnHeader, headers);
+        }
+        for values in rows_of(m) {
+            let cells = values
+                .iter()
+                .zip(colours)
+                .map(|(v, c)| cell(fixed(*v, 4), c));
+            structure::row(ui, Role::Cell, cells);
         }
     });
 }
@@ -143,14 +171,9 @@ fn near_lock_notice(ui: &mut egui::Ui, readout: &Readout, sequence: Sequence, un
 /// R, Q and the other representations.
 pub fn readouts(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
     let r = readout.rotation;
-    ui.horizontal(|ui| {
-        ui.label("R = [");
-        for (name, hex) in [("n", palette::X), ("o", palette::Y), ("a", palette::Z)] {
-            ui.label(RichText::new(name).strong().color(color(ui, hex)));
-        }
-        ui.label("]");
-    });
-    matrix_grid(ui, "rotation", &r, true);
+    // Its columns, the frame n, o, a, are the table's headers.
+    ui.label(mono("R ="));
+    matrix_grid(ui, "R", &r, Columns::NOA);
     ui.label(mono(format!(
         "Q = R N = {}",
         vector(readout.north_pole_image)
@@ -191,7 +214,7 @@ pub fn isotropy_step(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
         angle(unit, iso.phi),
         angle(unit, iso.theta)
     )));
-    matrix_grid(ui, "isotropy", &iso.t, false);
+    matrix_grid(ui, "T", &iso.t, Columns::Plain);
     ui.label(mono(format!(
         "T N = N, so T = Rz(ψ): ψ = {}, max |T − Rz(ψ)| = {}",
         angle(unit, iso.psi),
@@ -257,13 +280,13 @@ pub fn euler_theorem_steps(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit
                 "θₖ = 180°: sin θₖ = 0, the off-diagonal formulas read 0 = 0. The symmetric part gives k kᵀ = (X + I)/2, k up to sign (shown: first non-zero component positive).",
             );
             if let Some(kkt) = rec.outer_product {
-                matrix_grid(ui, "kkt", &kkt, false);
+                matrix_grid(ui, "k kᵀ", &kkt, Columns::Plain);
             }
             ui.label(mono(format!("k = {}", vector(rec.k.unwrap_or_default()))));
         }
     }
     ui.label(mono("C has k as its third column; X = C Rz(θₖ) Cᵀ:"));
-    matrix_grid(ui, "frame-c", &rec.c, false);
+    matrix_grid(ui, "C", &rec.c, Columns::Plain);
     ui.label(mono(format!(
         "max |C Rz(θₖ) Cᵀ − X| = {}",
         residual(rec.c_residual)
