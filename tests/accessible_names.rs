@@ -127,6 +127,34 @@ fn sliders_say_their_value_with_its_unit_combo_boxes_their_choice_sections_their
         .map(|n| n.accesskit_node().data().is_expanded())
         .collect();
     assert!(sections.contains(&Some(false)), "{sections:?}");
+    // Where AT-SPI drops those (AccessKit's Linux adapter keeps neither a combo box's value
+    // nor a section's expanded state), the choice is the description too, and the state the
+    // toggle button's pressed state.
+    let combos: Vec<_> = harness
+        .query_all(By::new().role(Role::ComboBox))
+        .map(|n| n.accesskit_node())
+        .map(|n| (n.value(), n.description()))
+        .collect();
+    assert!(combos.len() >= 2, "{combos:?}");
+    assert!(combos.iter().all(|(v, d)| v.is_some() && v == d), "{combos:?}");
+    let states: Vec<_> = harness
+        .query_all(By::new().role(Role::DisclosureTriangle))
+        .map(|n| n.accesskit_node().data().clone())
+        .map(|n| (n.is_expanded(), n.toggled()))
+        .collect();
+    let toggled = |open: bool| {
+        Some(if open {
+            egui::accesskit::Toggled::True
+        } else {
+            egui::accesskit::Toggled::False
+        })
+    };
+    assert!(states.len() >= 8, "{states:?}");
+    assert!(
+        states.iter().all(|(open, t)| *t == toggled(open.unwrap_or(false))),
+        "{states:?}"
+    );
+    assert!(states.iter().any(|(open, _)| *open == Some(true)));
 }
 
 /// The node of `role` named `name` (its label, or a label's text).

@@ -146,7 +146,7 @@ impl AnimationState {
         // Its name above it: beside a box as wide as its longest story, the panel squeezed
         // "story" into "stor y". The box is named by it for a screen reader.
         let name = ui.label("story");
-        egui::ComboBox::from_id_salt("story")
+        let combo = egui::ComboBox::from_id_salt("story")
             .selected_text(kind.title(construction))
             .show_ui(ui, |ui| {
                 for k in AnimationKind::ALL {
@@ -158,6 +158,7 @@ impl AnimationState {
             })
             .response
             .labelled_by(name.id);
+        super::structure::say_choice(ui, &combo, &kind.title(construction));
         if kind != self.kind {
             self.kind = kind;
             self.t = 0.0;

@@ -5,6 +5,7 @@
 use super::AnimationState;
 use super::readouts::Columns;
 use super::rotation_editor::{InputMode, RotationEditor};
+use super::structure::section;
 use crate::lesson::numbers::{NumberLine, OnScreen, live_lines};
 use crate::lesson::{Lesson, Step};
 use crate::scene::{Construction, Params};
@@ -168,14 +169,16 @@ fn errata_ui(ui: &mut egui::Ui, step: &crate::lesson::Step) {
     if cited.is_empty() {
         return;
     }
-    egui::CollapsingHeader::new("The lecture's errata cited here")
-        .default_open(false)
-        .show(ui, |ui| {
+    section(
+        ui,
+        egui::CollapsingHeader::new("The lecture's errata cited here").default_open(false),
+        |ui| {
             for erratum in cited {
                 let text = format!("ERRATA {}: {}", erratum.number, erratum.text);
                 ui.add(egui::Label::new(RichText::new(text).size(LESSON_TEXT_SIZE)).wrap());
             }
-        });
+        },
+    );
 }
 
 /// The Lesson section of the panel. In presenter mode (`presenting`) a step's argument in
@@ -214,12 +217,15 @@ pub fn lesson_ui(
     // Every line wraps to the panel, so a narrow panel (presenter mode) stays narrow.
     ui.add(egui::Label::new(RichText::new(&step.text).size(LESSON_TEXT_SIZE)).wrap());
     if let Some(details) = &step.details {
-        egui::CollapsingHeader::new(DETAILS_HEADING)
-            .id_salt(("lesson details", presenting))
-            .default_open(!presenting)
-            .show(ui, |ui| {
+        section(
+            ui,
+            egui::CollapsingHeader::new(DETAILS_HEADING)
+                .id_salt(("lesson details", presenting))
+                .default_open(!presenting),
+            |ui| {
                 ui.add(egui::Label::new(RichText::new(details).size(LESSON_TEXT_SIZE)).wrap());
-            });
+            },
+        );
     }
     errata_ui(ui, &step);
     ui.add_space(4.0);

@@ -21,6 +21,11 @@ pub use rotation_editor::{InputMode, RotationEditor};
 use crate::input::rotation::AngleUnit;
 use crate::scene::camera::{Camera, TEXTBOOK_AZIMUTH_DEG, TEXTBOOK_ELEVATION_DEG};
 use crate::scene::{Element, Params};
+use structure::section;
+
+/// What turning the single-key shortcuts off leaves.
+const SINGLE_KEYS_OFF: &str =
+    "Off: only keys with Ctrl, the arrows, Page and F keys act; the buttons do the rest";
 
 /// The preset views: name, azimuth, elevation (degrees).
 pub const PRESET_VIEWS: [(&str, f64, f64); 4] = [
@@ -210,7 +215,7 @@ fn body_choice(ui: &mut egui::Ui, params: &mut Params) {
     use crate::scene::BodyModel;
     let mut chosen = params.show.contains(Element::Body).then_some(params.body);
     let name = |m: Option<BodyModel>| m.map_or("none", BodyModel::name);
-    egui::ComboBox::from_label("body")
+    let combo = egui::ComboBox::from_label("body")
         .selected_text(name(chosen))
         .show_ui(ui, |ui| {
             ui.selectable_value(&mut chosen, None, "none");
@@ -220,6 +225,7 @@ fn body_choice(ui: &mut egui::Ui, params: &mut Params) {
         })
         .response
         .on_hover_text(Element::Body.description());
+    structure::say_choice(ui, &combo, name(chosen));
     params.show.set(Element::Body, chosen.is_some());
     if let Some(model) = chosen {
         params.body = model;
@@ -258,17 +264,18 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                     let readout = crate::math::Readout::of(&state.params.rotation);
                     readouts::readouts(ui, &readout, state.editor.unit);
                     ui.separator();
-                    egui::CollapsingHeader::new("The isotropy step, with numbers")
-                        .default_open(true)
-                        .show(ui, |ui| {
-                            readouts::isotropy_step(ui, &readout, state.editor.unit)
-                        });
+                    section(
+                        ui,
+                        egui::CollapsingHeader::new("The isotropy step, with numbers")
+                            .default_open(true),
+                        |ui| readouts::isotropy_step(ui, &readout, state.editor.unit),
+                    );
                     // Euler's theorem's numbers come with its frame C drawn in the view.
-                    let theorem = egui::CollapsingHeader::new(EULER_THEOREM_SECTION)
-                        .default_open(false)
-                        .show(ui, |ui| {
-                            readouts::euler_theorem_steps(ui, &readout, state.editor.unit)
-                        });
+                    let theorem = section(
+                        ui,
+                        egui::CollapsingHeader::new(EULER_THEOREM_SECTION).default_open(false),
+                        |ui| readouts::euler_theorem_steps(ui, &readout, state.editor.unit),
+                    );
                     let open = theorem.openness > 0.0;
                     if open != state.euler_theorem_open {
                         state.euler_theorem_open = open;
@@ -293,25 +300,31 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                     "Animation and From A to B come back once this exercise is solved or revealed.",
                 );
             } else {
-                egui::CollapsingHeader::new("Animation")
-                    .default_open(true)
-                    .show(ui, |ui| {
+                section(
+                    ui,
+                    egui::CollapsingHeader::new("Animation").default_open(true),
+                    |ui| {
                         let comparing = state.params.compose.is_some();
                         state.animation.ui(ui, state.params.construction, comparing);
-                    });
-                egui::CollapsingHeader::new("From A to B: slerp and Euler angles")
-                    .default_open(false)
-                    .show(ui, |ui| {
+                    },
+                );
+                section(
+                    ui,
+                    egui::CollapsingHeader::new("From A to B: slerp and Euler angles")
+                        .default_open(false),
+                    |ui| {
                         interpolation::interpolation_ui(
                             ui,
                             &mut state.params,
                             &mut state.animation,
                         );
-                    });
+                    },
+                );
             }
-            egui::CollapsingHeader::new("Show")
-                .default_open(false)
-                .show(ui, |ui| {
+            section(
+                ui,
+                egui::CollapsingHeader::new("Show").default_open(false),
+                |ui| {
                     for &element in Element::ALL {
                         let mut shown = state.params.show.contains(element);
                         if ui
@@ -323,10 +336,12 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                         }
                     }
                     body_choice(ui, &mut state.params);
-                });
-            egui::CollapsingHeader::new("View")
-                .default_open(false)
-                .show(ui, |ui| {
+                },
+            );
+            section(
+                ui,
+                egui::CollapsingHeader::new("View").default_open(false),
+                |ui| {
                     ui.horizontal_wrapped(|ui| {
                         for (i, (name, _, _)) in PRESET_VIEWS.iter().enumerate() {
                             if ui.button(format!("{} {name}", i + 1)).clicked() {
@@ -344,10 +359,13 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                             .text("elevation °"),
                     );
                     ui.add(egui::Slider::new(&mut camera.distance, 3.0..=20.0).text("distance"));
-                });
-            egui::CollapsingHeader::new("For the notes: the render command")
-                .default_open(false)
-                .show(ui, |ui| {
+                },
+            );
+            section(
+                ui,
+                egui::CollapsingHeader::new("For the notes: the render command")
+                    .default_open(false),
+                |ui| {
                     let command = reproduce::render_command_as_typed(
                         &state.params,
                         &state.screenshot_size,
@@ -362,7 +380,8 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                     if let Some(page) = state.page.clone() {
                         page::link_row(state, &page, ui);
                     }
-                });
+                },
+            );
             ui.separator();
             ui.horizontal(|ui| {
                 if ui.button("Reset (R)").clicked() {
@@ -379,7 +398,7 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                 &mut state.single_keys,
                 "Single-key shortcuts (R, S, P, H, 1–4, Space, Comma, Period)",
             )
-            .on_hover_text("Off: only keys with Ctrl, the arrows, Page and F keys act; the buttons do the rest");
+            .on_hover_text(SINGLE_KEYS_OFF);
             if state.page.is_some() {
                 page::download_row(state, ui);
             } else {

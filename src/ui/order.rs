@@ -4,6 +4,7 @@
 
 use super::RotationEditor;
 use super::readouts::{Columns, matrix_grid};
+use super::structure::section;
 use crate::input::rotation::resolve_spec;
 use crate::math::AxisAngle;
 use crate::scene::Params;
@@ -48,9 +49,11 @@ pub fn order_section(
     {
         params.compose = None;
     }
-    egui::CollapsingHeader::new(ORDER_SECTION)
-        .default_open(false)
-        .show(ui, |ui| order_ui(ui, state, params, editor));
+    section(
+        ui,
+        egui::CollapsingHeader::new(ORDER_SECTION).default_open(false),
+        |ui| order_ui(ui, state, params, editor),
+    );
 }
 
 fn order_ui(

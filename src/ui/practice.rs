@@ -4,6 +4,7 @@
 
 use super::readouts::{Columns, matrix_grid};
 use super::rotation_editor::{InputMode, RotationEditor};
+use super::structure::section;
 use crate::input::InputError;
 use crate::input::rotation::{AngleUnit, parse_numbers};
 use crate::practice::{Answer, Exercise, Kind, Session};
@@ -157,12 +158,15 @@ pub fn practice_ui(
         Exercise::FindAngles { target, .. } => {
             // The same task without sight: the target frame's axes as numbers, the columns
             // of its matrix, as a worksheet gives them.
-            egui::CollapsingHeader::new("The target in numbers: its matrix [nₜ oₜ aₜ]")
-                .default_open(false)
-                .show(ui, |ui| {
+            section(
+                ui,
+                egui::CollapsingHeader::new("The target in numbers: its matrix [nₜ oₜ aₜ]")
+                    .default_open(false),
+                |ui| {
                     ui.label("R_target =");
                     matrix_grid(ui, "R_target", target, Columns::Frame(["nₜ", "oₜ", "aₜ"]));
-                });
+                },
+            );
             editor.ui(ui, params);
             // Feedback follows the sliders, live.
             practice.session.check(&Answer::Rotation(params.rotation));

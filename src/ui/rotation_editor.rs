@@ -228,13 +228,14 @@ impl RotationEditor {
     /// The editor's widgets; changes go straight into `params`.
     pub fn ui(&mut self, ui: &mut egui::Ui, params: &mut Params) {
         let mut mode = self.mode;
-        egui::ComboBox::from_label("input")
+        let combo = egui::ComboBox::from_label("input")
             .selected_text(mode.title())
             .show_ui(ui, |ui| {
                 for m in InputMode::ALL {
                     ui.selectable_value(&mut mode, m, m.title());
                 }
             });
+        super::structure::say_choice(ui, &combo.response, mode.title());
         if mode != self.mode {
             self.set_mode(mode, params);
         }
@@ -303,13 +304,14 @@ impl RotationEditor {
         let names = match self.mode {
             InputMode::Sequence => {
                 let mut sequence = self.sequence;
-                egui::ComboBox::from_label("sequence")
+                let combo = egui::ComboBox::from_label("sequence")
                     .selected_text(sequence.name())
                     .show_ui(ui, |ui| {
                         for s in Sequence::all() {
                             ui.selectable_value(&mut sequence, s, s.name());
                         }
                     });
+                super::structure::say_choice(ui, &combo.response, &sequence.name());
                 if sequence != self.sequence {
                     self.sequence = sequence;
                     self.sync_from(params);

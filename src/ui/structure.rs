@@ -79,3 +79,31 @@ pub fn formula(ui: &mut egui::Ui, text: &str, add_parts: impl FnOnce(&mut egui::
     });
     give_bounds(ui, &scope.response);
 }
+
+/// A collapsing section, shown as egui shows it, that also says whether it is open where
+/// AT-SPI reads it: AccessKit's Linux adapter maps a disclosure triangle to a toggle button
+/// and drops its expanded state, so the state is given as the button's pressed state too.
+pub fn section<R>(
+    ui: &mut egui::Ui,
+    header: egui::CollapsingHeader,
+    add_body: impl FnOnce(&mut egui::Ui) -> R,
+) -> egui::CollapsingResponse<R> {
+    let shown = header.show(ui, add_body);
+    let open = !shown.fully_closed();
+    ui.ctx()
+        .accesskit_node_builder(shown.header_response.id, |node| {
+            node.set_toggled(if open {
+                egui::accesskit::Toggled::True
+            } else {
+                egui::accesskit::Toggled::False
+            });
+        });
+    shown
+}
+
+/// Says a combo box's choice where AT-SPI reads it: AccessKit's Linux adapter drops a combo
+/// box's value, so the choice is its description too.
+pub fn say_choice(ui: &egui::Ui, combo: &Response, choice: &str) {
+    ui.ctx()
+        .accesskit_node_builder(combo.id, |node| node.set_description(choice));
+}
