@@ -136,7 +136,10 @@ fn sliders_say_their_value_with_its_unit_combo_boxes_their_choice_sections_their
         .map(|n| (n.value(), n.description()))
         .collect();
     assert!(combos.len() >= 2, "{combos:?}");
-    assert!(combos.iter().all(|(v, d)| v.is_some() && v == d), "{combos:?}");
+    assert!(
+        combos.iter().all(|(v, d)| v.is_some() && v == d),
+        "{combos:?}"
+    );
     let states: Vec<_> = harness
         .query_all(By::new().role(Role::DisclosureTriangle))
         .map(|n| n.accesskit_node().data().clone())
@@ -151,7 +154,9 @@ fn sliders_say_their_value_with_its_unit_combo_boxes_their_choice_sections_their
     };
     assert!(states.len() >= 8, "{states:?}");
     assert!(
-        states.iter().all(|(open, t)| *t == toggled(open.unwrap_or(false))),
+        states
+            .iter()
+            .all(|(open, t)| *t == toggled(open.unwrap_or(false))),
         "{states:?}"
     );
     assert!(states.iter().any(|(open, _)| *open == Some(true)));

@@ -182,11 +182,13 @@ impl AnimationState {
         if time.changed() {
             self.active = true;
         }
-        ui.add(
+        let speed = ui.add(
             egui::Slider::new(&mut self.speed, 0.1..=4.0)
                 .logarithmic(true)
                 .text("speed"),
         );
+        let said = format!("{:.2} times, a run in {run:.2} s", self.speed);
+        super::view_words::say_value(ui, &speed, said);
         let mut reduced = self.reduced_motion;
         if ui
             .checkbox(&mut reduced, "Reduced motion: nothing plays by itself")

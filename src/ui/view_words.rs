@@ -88,10 +88,13 @@ pub fn describe_view(ui: &mut egui::Ui, rect: egui::Rect, description: &Descript
 }
 
 /// Gives a control its value as text ("30.00°", "2.10 s of 6.00 s"): a screen reader says
-/// that, with its unit, rather than the bare number (29.999999999999996).
+/// that, with its unit, rather than the bare number (29.999999999999996). AccessKit's Linux
+/// adapter passes only the number on (AT-SPI's Value), so the text is the description too.
 pub fn say_value(ui: &egui::Ui, response: &egui::Response, text: String) {
-    ui.ctx()
-        .accesskit_node_builder(response.id, |node| node.set_value(text));
+    ui.ctx().accesskit_node_builder(response.id, |node| {
+        node.set_description(text.clone());
+        node.set_value(text);
+    });
 }
 
 /// The polite live region with `text`, what the last change did: a screen reader reads it out
