@@ -158,7 +158,7 @@ impl AnimationState {
             })
             .response
             .labelled_by(name.id);
-        super::structure::say_choice(ui, &combo, &kind.title(construction));
+        super::structure::say_choice(ui, &combo, kind.title(construction));
         if kind != self.kind {
             self.kind = kind;
             self.t = 0.0;
