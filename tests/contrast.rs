@@ -177,7 +177,7 @@ fn every_text_of_the_panel_meets_wcag_aa_in_both_themes() {
 fn controls_keep_3_to_1_against_the_panel_in_both_themes() {
     // WCAG 1.4.11: an unchecked box, an unchecked radio button and a slider's rail are
     // painted in the widgets' bg_fill; what marks them (the tick, the handle's ring) in
-    // their fg_stroke.
+    // their fg_stroke; a text field is told by its outline.
     let ctx = egui::Context::default();
     eulerlab::app::studio::set_up_style(&ctx);
     for theme in [egui::Theme::Light, egui::Theme::Dark] {
@@ -194,6 +194,22 @@ fn controls_keep_3_to_1_against_the_panel_in_both_themes() {
             assert!(ratio >= 3.0, "{theme:?} {state}: a control at {ratio:.2}:1");
             let mark = contrast_ratio(rgb(w.fg_stroke.color), rgb(w.bg_fill));
             assert!(mark >= 3.0, "{theme:?} {state}: its mark at {mark:.2}:1");
+        }
+        // A text field's boundary: its outline against the panel and against its own fill,
+        // unfocused and (the selection's stroke) focused.
+        let field = rgb(visuals.text_edit_bg_color());
+        for (state, stroke) in [
+            ("unfocused", visuals.widgets.inactive.bg_stroke),
+            ("focused", visuals.selection.stroke),
+        ] {
+            assert!(stroke.width >= 1.0, "{theme:?}: a {state} field's outline");
+            for (against, under) in [("panel", panel), ("field", field)] {
+                let ratio = contrast_ratio(rgb(stroke.color), under);
+                assert!(
+                    ratio >= 3.0,
+                    "{theme:?}: a {state} field's outline at {ratio:.2}:1 against the {against}"
+                );
+            }
         }
     }
 }

@@ -302,6 +302,51 @@ fn the_studios_tree_has_the_view_in_words_and_says_what_changed() {
     assert_eq!(node.description(), Some(description.as_str()));
 }
 
+/// A Python with Pillow, for the keyboard walk's screenshots (its `ImageGrab` reads the X
+/// screen).
+fn python_with_pillow() -> Option<&'static str> {
+    ["python3", "/usr/bin/python3"].into_iter().find(|python| {
+        Command::new(python)
+            .args(["-c", "from PIL import ImageGrab"])
+            .output()
+            .is_ok_and(|o| o.status.success())
+    })
+}
+
+/// Of the pixels in a band 3 px either side of a control's edge, how many the focus changes
+/// to something that stands 3:1 against the panel, and the length of the edge: a ring one
+/// pixel wide all round changes about as many pixels as the edge is long (fewer at rounded
+/// corners).
+fn focus_ring(focused: &Path, unfocused: &Path, [x, y, w, h]: [i64; 4]) -> (usize, usize) {
+    use eulerlab::scene::palette::contrast_ratio;
+    let (a, b) = (
+        image::open(focused).unwrap().to_rgb8(),
+        image::open(unfocused).unwrap().to_rgb8(),
+    );
+    let inside = |px: i64, py: i64, grow: i64| {
+        px >= x - grow && px < x + w + grow && py >= y - grow && py < y + h + grow
+    };
+    let band: Vec<(u32, u32)> = (y - 3..y + h + 3)
+        .flat_map(|py| (x - 3..x + w + 3).map(move |px| (px, py)))
+        .filter(|&(px, py)| inside(px, py, 3) && !inside(px, py, -3))
+        .map(|(px, py)| (px as u32, py as u32))
+        .collect();
+    // The panel: the commonest colour of the band without the focus.
+    let mut counts = std::collections::HashMap::new();
+    for &(px, py) in &band {
+        *counts.entry(b.get_pixel(px, py).0).or_insert(0) += 1;
+    }
+    let panel = counts.into_iter().max_by_key(|(_, n)| *n).unwrap().0;
+    let changed = band
+        .iter()
+        .filter(|&&(px, py)| {
+            let (now, was) = (a.get_pixel(px, py).0, b.get_pixel(px, py).0);
+            now != was && contrast_ratio(now, panel) >= 3.0
+        })
+        .count();
+    (changed, (2 * (w + h)) as usize)
+}
+
 /// A number as the practice window's fields take it: four decimals, an ASCII minus.
 fn typed(v: f64) -> String {
     format!("{v:.4}")
@@ -425,6 +470,23 @@ fn a_screen_reader_user_solves_each_kind_pages_the_lesson_and_keeps_the_window()
         },
         { "name": "focus", "command": window(&["view"]), "tab_to": tab_to },
     ]});
+    let Some(pillow) = python_with_pillow() else {
+        return common::skip_or_fail(
+            "no python3 with Pillow for the screenshots (pip install pillow)",
+        );
+    };
+    let shots = tempfile::tempdir().unwrap();
+    let mut plan = plan;
+    plan["scenarios"]
+        .as_array_mut()
+        .unwrap()
+        .push(serde_json::json!({
+            "name": "keyboard",
+            "command": window(&["practice", "--seed", &seed.to_string()]),
+            "exercises": plans,
+            "out": shots.path(),
+            "screenshot_python": pillow,
+        }));
     let dir = tempfile::tempdir().unwrap();
     let plan_path = dir.path().join("plan.json");
     std::fs::write(&plan_path, plan.to_string()).unwrap();
@@ -497,6 +559,18 @@ fn a_screen_reader_user_solves_each_kind_pages_the_lesson_and_keeps_the_window()
     // Tab brings each control below the window's edge into view as it takes the focus.
     let focus = scenario("focus");
     assert_eq!(focus["not_reached"], serde_json::json!([]), "{text}");
+    // The window and the 3D view have names.
+    let frame_name = focus["frame"].as_str().unwrap_or_default();
+    assert!(
+        frame_name.starts_with("eulerlab"),
+        "the window: {frame_name:?}"
+    );
+    assert!(
+        focus["view"]
+            .as_str()
+            .is_some_and(|v| v.starts_with("3D view: ZYZ Euler angles")),
+        "{text}"
+    );
     let frame: Vec<i64> = serde_json::from_value(focus["window"].clone()).unwrap();
     let reached = focus["controls"].as_array().unwrap();
     assert_eq!(reached.len(), tab_to.len());
@@ -534,4 +608,34 @@ fn a_screen_reader_user_solves_each_kind_pages_the_lesson_and_keeps_the_window()
     };
     assert!(pressed("The isotropy step, with numbers"), "open: {text}");
     assert!(!pressed("Order matters"), "closed: {text}");
+
+    // The keyboard alone solves one exercise of each kind (Tab, typing, Return; Tab to Next
+    // and Space), and each control it types in shows a focus ring all round.
+    let keyboard = scenario("keyboard");
+    let solved = keyboard["exercises"].as_array().unwrap();
+    assert_eq!(solved.len(), 3, "{text}");
+    for (step, e) in solved.iter().zip(&exercises) {
+        assert_eq!(step["heading"], format!("Practice: {}", e.kind().title()));
+        assert!(
+            strings(&step["solved"])
+                .iter()
+                .any(|a| a.starts_with("Solved")),
+            "{text}"
+        );
+        println!("{}: {} Tab presses", e.kind().title(), step["tabs"]);
+    }
+    for ring in keyboard["rings"].as_array().unwrap() {
+        let at = |key: &str| Path::new(ring[key].as_str().unwrap()).to_path_buf();
+        let extents: [i64; 4] = serde_json::from_value(ring["extents"].clone()).unwrap();
+        let (changed, edge) = focus_ring(&at("focused"), &at("unfocused"), extents);
+        println!(
+            "{}: the focus changes {changed} px round an edge of {edge} px",
+            ring["name"]
+        );
+        assert!(
+            changed * 5 >= edge * 4,
+            "{}: a focus ring of {changed} px round an edge of {edge} px",
+            ring["name"]
+        );
+    }
 }

@@ -136,6 +136,15 @@ pub fn set_up_style(ctx: &egui::Context) {
             widgets.active.bg_fill = egui::Color32::from_gray(active);
         });
     }
+    // A text field is painted in the text-edit colour, 1.05:1 against the panel, with no
+    // outline until it has the focus: its boundary gets an outline of 3:1 and more (the
+    // buttons, which share the style, get it too).
+    for (theme, outline) in [(egui::Theme::Light, 118), (egui::Theme::Dark, 130)] {
+        ctx.style_mut_of(theme, |style| {
+            style.visuals.widgets.inactive.bg_stroke =
+                egui::Stroke::new(1.0, egui::Color32::from_gray(outline));
+        });
+    }
     // The dark theme is presenter mode's: near-white text, not egui's grey, for contrast
     // on a projector.
     ctx.style_mut_of(egui::Theme::Dark, |style| {
@@ -174,6 +183,9 @@ pub fn before_frame(
 /// (`under_view` paints first in its rectangle: the web page's picture of it), the help,
 /// the shortcuts, and the live region saying the frame's news. Returns whether the
 /// user asked to quit.
+/// The window's title, in its title bar and to a screen reader.
+pub const WINDOW_TITLE: &str = "eulerlab — Euler angles and Euler's theorem (ME/SE 740, lecture 9)";
+
 pub fn studio_ui(
     state: &mut PanelState,
     pane: &mut ViewPane,
@@ -181,6 +193,11 @@ pub fn studio_ui(
     ui: &mut egui::Ui,
     under_view: impl FnOnce(&egui::Painter, egui::Rect),
 ) -> bool {
+    // The window's node in the accessibility tree is named as its title bar is.
+    ui.ctx()
+        .accesskit_node_builder(egui::accesskit_root_id(), |node| {
+            node.set_label(WINDOW_TITLE)
+        });
     if !state.presenter.panel_hidden {
         // Presenter mode's panel has its own width, in its larger points: about two
         // fifths of a 1280-pixel screen at the presenter's scale.

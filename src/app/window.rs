@@ -133,7 +133,7 @@ impl Running {
         // first shown.
         let attributes = Window::default_attributes()
             .with_visible(false)
-            .with_title("eulerlab — Euler angles and Euler's theorem (ME/SE 740, lecture 9)")
+            .with_title(super::studio::WINDOW_TITLE)
             .with_inner_size(winit::dpi::LogicalSize::new(options.size.0, options.size.1))
             .with_min_inner_size(winit::dpi::LogicalSize::new(640, 400));
         let window = Arc::new(

@@ -256,7 +256,10 @@ impl RotationEditor {
     fn angle_slider(&mut self, ui: &mut egui::Ui, index: usize, label: &str) -> bool {
         let unit = self.unit;
         let (lo, hi) = self.ranges()[index];
-        let mut value = unit.from_radians(self.angles[index]);
+        // To a nanodegree: a typed −6 comes back from radians as −6.000000000000001, and a
+        // value that differs from the one its field was typing makes egui throw the typed
+        // text away ("−6" then "0" gave −6.00°0, not −60). Only a change is written back.
+        let mut value = (unit.from_radians(self.angles[index]) * 1e9).round() / 1e9;
         let shown = move |v: f64| {
             crate::shown::true_minus(&match unit {
                 AngleUnit::Degrees => format!("{v:.2}°"),

@@ -18,6 +18,8 @@ the window's command:
   focus     Tab pressed until each named control has the focus; where it then is on the screen
             against the window. Also the combo boxes' and sections' names, descriptions and
             states, and the sliders' descriptions (their value texts).
+  keyboard  practice with xdotool's keys alone (Tab, typing, Return, Space): each exercise
+            solved and Next pressed, with screenshots of a control with and without the focus.
 
 It writes one JSON object (to the file after --report): per scenario what it saw, and "ok",
 or "error" with the reason; it exits 0 when every scenario ran, else 1.
@@ -96,7 +98,7 @@ class Window:
 
     def type(self, text):
         subprocess.run(
-            ["xdotool", "type", "--delay", "30", "--window", self.xid, text], check=True, timeout=60
+            ["xdotool", "type", "--delay", "30", "--window", self.xid, "--", text], check=True, timeout=60
         )
 
 
@@ -238,7 +240,9 @@ def focus(pyatspi, scenario):
     window = Window(pyatspi, scenario["command"])
     try:
         frame = window.find("frame")
-        seen = {"window": extents(pyatspi, frame), "controls": []}
+        seen = {"window": extents(pyatspi, frame), "frame": probe.name_of(frame), "controls": []}
+        view = window.find("image", prefix="3D view")
+        seen["view"] = probe.name_of(view)
         targets = list(scenario["tab_to"])
         presses = 0
         while targets and presses < 150:
@@ -281,7 +285,87 @@ def focus(pyatspi, scenario):
         window.close()
 
 
-SCENARIOS = {"practice": practice, "lesson": lesson, "escape": escape, "focus": focus}
+def focused_node(pyatspi, window):
+    for node in window.nodes():
+        if focused(pyatspi, node) and probe.role_name(node) not in ("frame", "application"):
+            return node
+    return None
+
+
+def tab_to(pyatspi, window, role, name, limit=150):
+    """Presses Tab until the control of `role` named `name` has the focus; it and the presses."""
+    for presses in range(1, limit + 1):
+        window.key("Tab")
+        time.sleep(0.12)
+        probe.pump_events()
+        node = focused_node(pyatspi, window)
+        if node is not None and probe.role_name(node) == role and probe.name_of(node) == name:
+            time.sleep(0.4)  # scrolled to and drawn with its focus ring
+            return node, presses
+    raise TimeoutError(f"Tab never reached the {role} {name}")
+
+
+def screenshot(scenario, name):
+    """The whole X screen as a PNG (through Pillow, in the Python the plan names)."""
+    path = os.path.join(scenario["out"], f"{name}.png")
+    grab = "import os, sys; from PIL import ImageGrab; ImageGrab.grab(xdisplay=os.environ['DISPLAY']).save(sys.argv[1])"
+    subprocess.run([scenario["screenshot_python"], "-c", grab, path], check=True, timeout=30)
+    return path
+
+
+def keyboard(pyatspi, scenario):
+    """Practice with the keyboard alone: Tab to each field, type, Return; Tab to Next, Space.
+    AT-SPI only watches (the focus, what is heard). Screenshots of a control with the focus
+    and of the same control once Tab has moved on, for the focus ring."""
+    window = Window(pyatspi, scenario["command"])
+    seen, rings = [], []
+    try:
+        for number, exercise in enumerate(scenario["exercises"]):
+            mark = len(probe.ANNOUNCEMENTS)
+            heading = probe.name_of(window.find("heading", name=exercise["heading"]))
+            fields = (
+                [("spin button", n, f"{v:.4f}") for n, v in exercise["sliders"].items()]
+                if "sliders" in exercise
+                else [("entry", field, text) for field, text in exercise["right"]]
+            )
+            presses = 0
+            for i, (role, name, text) in enumerate(fields):
+                node, n = tab_to(pyatspi, window, role, name)
+                presses += n
+                if i == 0:
+                    ring = {"name": f"{role} {name}", "extents": extents(pyatspi, node)}
+                    ring["focused"] = screenshot(scenario, f"{number}-focused")
+                window.key("ctrl+a")
+                window.type(text)
+                if role == "spin button":
+                    window.key("Return")
+                if i == 0:
+                    # The next control takes the focus; this one is drawn without it.
+                    window.key("Tab")
+                    time.sleep(0.4)
+                    ring["unfocused"] = screenshot(scenario, f"{number}-unfocused")
+                    rings.append(ring)
+            if fields[-1][0] == "entry":
+                window.key("Return")
+            solved = wait_heard(mark, "Solved", f"{heading}: not solved from the keyboard")
+            mark = len(probe.ANNOUNCEMENTS)
+            node, n = tab_to(pyatspi, window, "push button", "Next")
+            presses += n
+            window.key("space")
+            nxt = wait_heard(mark, "Exercise ", "Next from the keyboard")
+            seen.append({"heading": heading, "tabs": presses, "solved": solved, "next": nxt})
+        return {"exercises": seen, "rings": rings}
+    finally:
+        window.close()
+
+
+SCENARIOS = {
+    "practice": practice,
+    "lesson": lesson,
+    "escape": escape,
+    "focus": focus,
+    "keyboard": keyboard,
+}
 
 
 def main():
