@@ -23,6 +23,9 @@ pub struct FigureRenderer {
     waits: bool,
     /// The figure whose pixels are on their way back, where it does not wait.
     pending: Option<(FigureRequest, super::offscreen::Readback)>,
+    /// What puts the 3D image into the label pass's texture where the device cannot view
+    /// one texture as two formats (GL), made on first use.
+    label_copy: Option<super::blit::Blit>,
 }
 
 /// What `render_scene` was asked for, to know the same figure asked for again.
@@ -52,6 +55,7 @@ impl FigureRenderer {
             labels,
             waits: true,
             pending: None,
+            label_copy: None,
         }
     }
 
@@ -155,7 +159,12 @@ impl FigureRenderer {
         let GpuContext { device, queue, .. } = &self.gpu;
         let scene = self.view.scene().expect("just drawn").clone();
         let target = self.view.target_mut().expect("just drawn");
-        target.copy_for_labels(&mut encoder);
+        if target.needs_label_copy() {
+            let blit = self.label_copy.get_or_insert_with(|| {
+                super::blit::Blit::new(device, super::PLAIN_FORMAT, false)
+            });
+            target.copy_for_labels(device, &mut encoder, blit);
+        }
         if with_texts {
             self.labels.draw(
                 device,

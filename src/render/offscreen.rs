@@ -139,20 +139,45 @@ impl OffscreenTarget {
         super::passes::clearing_pass(encoder, color, resolve, Some(&self.depth_view), background)
     }
 
-    /// Records the copy of the 3D image into the label pass's texture, where it has one.
-    pub fn copy_for_labels(&self, encoder: &mut wgpu::CommandEncoder) {
-        let Some(labelled) = &self.labelled else {
+    /// Whether the label pass draws into a texture of its own, which the 3D image is first
+    /// put into (`copy_for_labels`).
+    pub fn needs_label_copy(&self) -> bool {
+        self.labelled.is_some()
+    }
+
+    /// Records the 3D image put into the label pass's texture, where it has one: drawn by
+    /// `blit` (made for `PLAIN_FORMAT`, encoding as it stores), byte for byte. Not a texture
+    /// copy: WebGL2 refuses one from an sRGB texture into a plain one (glCopyTexSubImage2D's
+    /// "invalid copy texture format combination"), which left a page's PNG with only its
+    /// labels.
+    pub fn copy_for_labels(
+        &self,
+        device: &wgpu::Device,
+        encoder: &mut wgpu::CommandEncoder,
+        blit: &super::blit::Blit,
+    ) {
+        if self.labelled.is_none() {
             return;
-        };
-        encoder.copy_texture_to_texture(
-            self.resolved.as_image_copy(),
-            labelled.as_image_copy(),
-            wgpu::Extent3d {
-                width: self.width,
-                height: self.height,
-                depth_or_array_layers: 1,
-            },
-        );
+        }
+        let source = blit.source(device, &self.resolved_view);
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("3d image for the labels"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &self.labelled_view,
+                resolve_target: None,
+                depth_slice: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        let size = [self.width, self.height];
+        blit.draw(&mut pass, &source, [0, 0], size, [0, 0, size[0], size[1]]);
     }
 
     /// Copies the labelled image back: RGBA8, sRGB-encoded, rows top to bottom.
