@@ -193,6 +193,23 @@ fn the_page_works_in_headless_chromium() {
         "the page still works: {after:?}"
     );
 
+    // The address bar says the view in use once it has settled, with no new history entry,
+    // and a reload opens it again: the angles and the view's direction.
+    let address = &report["address_bar"];
+    no_errors(&report, "address_bar");
+    let url = address["url"].as_str().unwrap();
+    assert!(url.contains("?zyz=30,50,60&view="), "{url}");
+    assert_eq!(address["history_added"], 0, "replaced, not pushed");
+    let (reloaded, before) = (&address["reloaded"], &address["before"]);
+    assert!(
+        near(angles(reloaded), angles(before), 1e-6),
+        "a reload keeps the angles: {reloaded} after {before}"
+    );
+    for i in 0..2 {
+        let [now, was] = [reloaded, before].map(|s| s["view"][i].as_f64().unwrap());
+        assert!((now - was).abs() < 1e-6, "a reload keeps the view: {now} after {was}");
+    }
+
     // The SVG download is what `render` writes for the same view and size.
     let downloads = &report["downloads"];
     no_errors(&report, "downloads");
@@ -232,6 +249,36 @@ fn the_page_works_in_headless_chromium() {
     assert_eq!((picture.width(), picture.height()), (1600, 1200));
     let colours: std::collections::HashSet<[u8; 4]> = picture.pixels().map(|p| p.0).collect();
     assert!(colours.len() > 100, "not blank: {} colours", colours.len());
+    // It is the figure, on its white ground (WebGL2 once refused the copy of the 3D image
+    // into the label pass: the PNG held only its labels, 99.8 % transparent), and the
+    // figure `render` draws for the same view, to within the rasterisers' differences.
+    let clear = picture.pixels().filter(|p| p.0[3] < 255).count();
+    assert_eq!(clear, 0, "{clear} pixels not opaque");
+    let native_png = dir.path().join("figure.png");
+    let rendered = common::eulerlab(&[
+        "render",
+        "--size",
+        "1600x1200",
+        "-o",
+        native_png.to_str().unwrap(),
+    ]);
+    assert!(rendered.status.success(), "{}", common::stderr(&rendered));
+    let native = image(&native_png);
+    let differing = picture
+        .pixels()
+        .zip(native.pixels())
+        .filter(|(a, b)| a.0.iter().zip(b.0.iter()).any(|(x, y)| x.abs_diff(*y) > 48))
+        .count();
+    let share = differing as f64 / f64::from(picture.width() * picture.height());
+    println!(
+        "the page's PNG and render's: {:.3} % of pixels differ",
+        share * 100.0
+    );
+    assert!(
+        share < 0.01,
+        "the page's PNG and render's differ in {:.2} % of pixels",
+        share * 100.0
+    );
 
     // No WebGL, no WebGPU: a sentence where the canvas would be.
     let none = &report["no_webgl"];

@@ -160,9 +160,9 @@ impl FigureRenderer {
         let scene = self.view.scene().expect("just drawn").clone();
         let target = self.view.target_mut().expect("just drawn");
         if target.needs_label_copy() {
-            let blit = self.label_copy.get_or_insert_with(|| {
-                super::blit::Blit::new(device, super::PLAIN_FORMAT, false)
-            });
+            let blit = self
+                .label_copy
+                .get_or_insert_with(|| super::blit::Blit::new(device, super::PLAIN_FORMAT, false));
             target.copy_for_labels(device, &mut encoder, blit);
         }
         if with_texts {

@@ -32,13 +32,67 @@ pub fn download_name(format: OutputFormat) -> String {
 pub fn link(state: &PanelState, address: &str) -> String {
     let mut parts = match (&state.lesson, &state.practice) {
         (Some(lesson), _) => vec![format!("lesson={}", lesson.index + 1)],
-        (None, Some(_)) => vec!["practice=1".to_string()],
+        // The set, so that a reload gives the same exercises.
+        (None, Some(practice)) => {
+            let kinds = match practice.session.kinds.as_slice() {
+                [one] => one.name(),
+                _ => "1",
+            };
+            vec![format!("practice={kinds}&seed={}", practice.session.seed)]
+        }
         (None, None) => vec![super::reproduce::link_query(&state.params)],
     };
     if state.presenter.on {
         parts.push("presenter=1".into());
     }
     format!("{address}?{}", parts.join("&"))
+}
+
+/// How long the view holds still before the address bar follows it: a slider dragged or a
+/// key held changes the link every frame, and the address is rewritten once, after.
+pub const SETTLE_SECONDS: f64 = 0.4;
+
+/// The address bar kept on the link of what the page shows, so that a reload, a bookmark
+/// or a phone's Share gives the view in use: the link it says, and one waiting to settle.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct AddressBar {
+    pub shown: String,
+    waiting: Option<(String, f64)>,
+}
+
+impl AddressBar {
+    /// The address bar as the page opened, saying `shown`.
+    pub fn new(shown: String) -> AddressBar {
+        AddressBar {
+            shown,
+            waiting: None,
+        }
+    }
+
+    /// The page shows `link` at `now` (seconds): the address to write now, if the link has
+    /// held still for `SETTLE_SECONDS`, and when to look again if it is still settling.
+    pub fn follow(&mut self, link: String, now: f64) -> (Option<String>, Option<f64>) {
+        if link == self.shown {
+            self.waiting = None;
+            return (None, None);
+        }
+        match &self.waiting {
+            Some((waiting, since)) if *waiting == link => {
+                let held = now - since;
+                if held >= SETTLE_SECONDS {
+                    self.waiting = None;
+                    self.shown = link.clone();
+                    (Some(link), None)
+                } else {
+                    (None, Some(SETTLE_SECONDS - held))
+                }
+            }
+            _ => {
+                self.waiting = Some((link, now));
+                (None, Some(SETTLE_SECONDS))
+            }
+        }
+    }
 }
 
 /// The notes section's link, with its Copy button.
@@ -105,5 +159,41 @@ mod tests {
                 "{query}"
             );
         }
+    }
+
+    #[test]
+    fn the_address_bar_follows_a_link_once_it_has_held_still() {
+        let mut bar = AddressBar::new("p?zyz=30,45,60".into());
+        assert_eq!(bar.follow("p?zyz=30,45,60".into(), 0.0), (None, None));
+        // A slider dragged: a new link each frame, never written while it moves.
+        for (i, theta) in (46..=50).enumerate() {
+            let (write, again) = bar.follow(format!("p?zyz=30,{theta},60"), 0.1 * i as f64);
+            assert_eq!(write, None);
+            assert_eq!(again, Some(SETTLE_SECONDS));
+        }
+        let (write, again) = bar.follow("p?zyz=30,50,60".into(), 0.5);
+        assert_eq!(write, None);
+        assert!(again.is_some_and(|t| (t - 0.3).abs() < 1e-9), "{again:?}");
+        assert_eq!(
+            bar.follow("p?zyz=30,50,60".into(), 0.8),
+            (Some("p?zyz=30,50,60".into()), None)
+        );
+        assert_eq!(bar.shown, "p?zyz=30,50,60");
+        assert_eq!(bar.follow("p?zyz=30,50,60".into(), 5.0), (None, None));
+    }
+
+    #[test]
+    fn a_practice_link_keeps_its_set() {
+        use crate::ui::practice::PracticeState;
+        let one = PracticeState::new(&[crate::practice::Kind::ReadMatrix], 7);
+        let state = PanelState::practising(one);
+        assert_eq!(link(&state, "p"), "p?practice=read-matrix&seed=7");
+        let opened = crate::link::state_of_query("practice=read-matrix&seed=7", 1).unwrap();
+        assert_eq!(
+            opened.practice.unwrap().session,
+            state.practice.unwrap().session
+        );
+        let all = PanelState::practising(PracticeState::new(&[], 3));
+        assert_eq!(link(&all, "p"), "p?practice=1&seed=3");
     }
 }

@@ -166,6 +166,19 @@ def probe(site, out):
         report["shift_key"] = {"state": frames_after(driver, 2), "errors": errors(driver)}
         driver.save_screenshot(os.path.join(out, "web-keys.png"))
 
+        # The address bar follows the view once it holds still (no new history entry), and a
+        # reload opens what was shown.
+        history = driver.execute_script("return history.length")
+        time.sleep(1.0)
+        frames_after(driver, 2)
+        address = {"url": driver.current_url, "before": state(driver),
+                   "history_added": driver.execute_script("return history.length") - history}
+        driver.refresh()
+        wait_for(driver, lambda s: s.get("first_frame_ms") is not None and s.get("frames", 0) >= 3)
+        address["reloaded"] = frames_after(driver, 2)
+        address["errors"] = errors(driver)
+        report["address_bar"] = address
+
         # A slider dragged: θ's rail, from its handle, 30 pixels to the right.
         now = state(driver)
         rail = now["slider_rails"][1]

@@ -88,6 +88,8 @@ pub struct WebApp {
     made_ms: f64,
     /// The last frame's egui pass and its 3D view's drawing (ms of the page's thread).
     timings: [f64; 2],
+    /// The address bar, kept on the link of what the page shows.
+    address_bar: eulerlab::ui::page::AddressBar,
 }
 
 impl WebApp {
@@ -135,6 +137,7 @@ impl WebApp {
             first_frame_ms: None,
             made_ms: browser::now_ms(),
             timings: [0.0; 2],
+            address_bar: eulerlab::ui::page::AddressBar::new(browser::href()),
         })
     }
 
@@ -165,6 +168,22 @@ impl WebApp {
                     id,
                 );
             self.picture = (id, drawn.generation);
+        }
+    }
+
+    /// The address bar says the link of what the page shows, once it has held still: a
+    /// reload, a bookmark or a phone's Share then gives the view in use.
+    fn follow_in_the_address_bar(&mut self, ctx: &egui::Context, now: f64) {
+        let Some(page) = &self.state.page else {
+            return;
+        };
+        let link = eulerlab::ui::page::link(&self.state, &page.address);
+        let (write, again) = self.address_bar.follow(link, now);
+        if let Some(url) = write {
+            browser::replace_address(&url);
+        }
+        if let Some(seconds) = again {
+            ctx.request_repaint_after(std::time::Duration::from_secs_f64(seconds));
         }
     }
 
@@ -283,6 +302,7 @@ impl eframe::App for WebApp {
         self.draw_view(&ctx);
         self.timings = [drawing - began, browser::now_ms() - drawing];
         self.downloads(&ctx);
+        self.follow_in_the_address_bar(&ctx, now);
         if self.state.animation.playing {
             ctx.request_repaint();
         }

@@ -1,5 +1,5 @@
-//! The page around the canvas: its address and query, the note line above the canvas, the
-//! browser's full screen, downloads, and its clock.
+//! The page around the canvas: its address and query (and the address bar kept on the view),
+//! the note line above the canvas, the browser's full screen, downloads, and its clock.
 
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
@@ -37,6 +37,21 @@ pub fn address() -> String {
             ))
         })
         .unwrap_or_default()
+}
+
+/// The page's whole address as the address bar shows it.
+pub fn href() -> String {
+    web_sys::window()
+        .and_then(|w| w.location().href().ok())
+        .unwrap_or_default()
+}
+
+/// Puts `url` in the address bar in place of the page's address (`history.replaceState`):
+/// no new history entry, no reload.
+pub fn replace_address(url: &str) {
+    if let Some(history) = web_sys::window().and_then(|w| w.history().ok()) {
+        let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(url));
+    }
 }
 
 /// Milliseconds since the page began (`performance.now()`).
