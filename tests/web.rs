@@ -207,7 +207,10 @@ fn the_page_works_in_headless_chromium() {
     );
     for i in 0..2 {
         let [now, was] = [reloaded, before].map(|s| s["view"][i].as_f64().unwrap());
-        assert!((now - was).abs() < 1e-6, "a reload keeps the view: {now} after {was}");
+        assert!(
+            (now - was).abs() < 1e-6,
+            "a reload keeps the view: {now} after {was}"
+        );
     }
 
     // The SVG download is what `render` writes for the same view and size.

@@ -223,13 +223,12 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
         .animation
         .is_some_and(|a| a.kind == AnimationKind::Construction);
     if show.contains(Element::Path) {
-        path(
-            &mut b,
-            construction,
-            phi,
-            theta,
-            !(constructing && phi == 0.0),
-        );
+        // At gimbal lock the latitude through P is the pole itself, and φ is drawn where it
+        // turns, at the pole with ψ (`spin`): marked at the origin too, it would be named
+        // twice.
+        let phi_shown = !(constructing && phi == 0.0)
+            && !(show.contains(Element::Spin) && at_lock(construction, theta));
+        path(&mut b, construction, phi, theta, phi_shown);
     }
     if show.contains(Element::Spin) && !(constructing && psi == 0.0) {
         spin(&mut b, construction, phi, theta, psi);
@@ -797,11 +796,7 @@ fn spin(b: &mut Builder, construction: Construction, phi: f64, theta: f64, psi: 
     let carried = rz(phi) * ry(theta);
     let axis = carried * construction.carried_axis().unit();
     let before = carried * construction.spin_reference().unit();
-    let locked = construction
-        .sequence()
-        .lock_angles()
-        .iter()
-        .any(|lock| (theta - lock).abs() < 1e-9);
+    let locked = at_lock(construction, theta);
     // At gimbal lock the spin and the first turn share the pole, and both are drawn there,
     // on the sphere, where the lock happens.
     let (center, radius) = if locked {
@@ -846,9 +841,11 @@ fn spin(b: &mut Builder, construction: Construction, phi: f64, theta: f64, psi: 
     b.labelled_turn(Element::Spin, spin, "ψ", color, radius + 0.09);
     if locked {
         // Gimbal lock: the axis carried here is ±z, so the first turn (φ about z) turns about
-        // it too. Drawn inside the spin, the two arcs are seen to add (or cancel).
+        // it too. Drawn on the spin's own circle, from the axis it starts at to where the
+        // spin takes over, the two arcs are seen to add (or cancel) into one turn; its name
+        // goes inside the circle, ψ's outside.
         let phi_color = b.theme.hue(palette::PHI);
-        let inner = radius * 0.6;
+        let inner = radius;
         let reference = ry(theta) * construction.spin_reference().unit();
         let first = spin_curl(DVec3::Z, reference, toward_eye);
         let first_turn = Turn {
@@ -858,8 +855,18 @@ fn spin(b: &mut Builder, construction: Construction, phi: f64, theta: f64, psi: 
             radius: inner,
             angle: phi,
         };
-        b.labelled_turn(Element::Spin, first_turn, "φ", phi_color, inner - 0.08);
+        b.labelled_turn(Element::Spin, first_turn, "φ", phi_color, inner - 0.12);
     }
+}
+
+/// Whether θ is at one of the construction's gimbal locks, where the first and last turns
+/// are about one axis.
+fn at_lock(construction: Construction, theta: f64) -> bool {
+    construction
+        .sequence()
+        .lock_angles()
+        .iter()
+        .any(|lock| (theta - lock).abs() < 1e-9)
 }
 
 /// How far out along its axis the spin's curl is drawn: past the sphere, below the head of
@@ -1520,5 +1527,30 @@ mod tests {
             }
         }
         assert!(negative, "the figures show negative numbers");
+    }
+
+    #[test]
+    fn at_gimbal_lock_each_angle_is_named_once() {
+        for (construction, angles) in [
+            (Construction::Zyz, [30.0, 0.0, 60.0]),
+            (Construction::Zyz, [30.0, 180.0, 60.0]),
+            (Construction::Zyx, [30.0, 90.0, 60.0]),
+            (Construction::Zyx, [30.0, -90.0, 60.0]),
+            (Construction::Zyz, [30.0, 45.0, 60.0]),
+        ] {
+            let params = Params::from_angles(construction, angles.map(f64::to_radians));
+            let scene = build_scene(&params, 4.0 / 3.0);
+            let mut texts: Vec<&str> = scene.labels.iter().map(|l| l.text.as_str()).collect();
+            texts.sort_unstable();
+            let all = texts.len();
+            texts.dedup();
+            assert_eq!(texts.len(), all, "{construction:?} {angles:?}: {texts:?}");
+            for name in ["φ = ", "θ = ", "ψ = "] {
+                assert!(
+                    texts.iter().any(|t| t.starts_with(name)),
+                    "{construction:?} {angles:?}: {name} shown: {texts:?}"
+                );
+            }
+        }
     }
 }
