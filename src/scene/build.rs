@@ -226,8 +226,9 @@ fn build_scene_with_grid(params: &Params, aspect: f64, grid_step_deg: f64) -> Sc
         // At gimbal lock the latitude through P is the pole itself, and φ is drawn where it
         // turns, at the pole with ψ (`spin`): marked at the origin too, it would be named
         // twice.
-        let phi_shown = !(constructing && phi == 0.0)
-            && !(show.contains(Element::Spin) && at_lock(construction, theta));
+        let not_yet = constructing && phi == 0.0;
+        let at_the_spin = show.contains(Element::Spin) && at_lock(construction, theta);
+        let phi_shown = !(not_yet || at_the_spin);
         path(&mut b, construction, phi, theta, phi_shown);
     }
     if show.contains(Element::Spin) && !(constructing && psi == 0.0) {
