@@ -10,6 +10,7 @@
 
 mod common;
 
+use common::{node_named, studio_frame};
 use eulerlab::lesson::Lesson;
 use eulerlab::math::AxisAngle;
 use eulerlab::math::lecture::NORTH_POLE;
@@ -187,52 +188,6 @@ fn a_screen_reader_reads_the_theta_slider_and_the_view_as_they_change() {
     );
 }
 
-/// A node's name as a screen reader has it: its label, or the text of the nodes that label
-/// it (a slider is labelled by its text).
-fn name_in(update: &egui::accesskit::TreeUpdate, node: &egui::accesskit::Node) -> String {
-    if let Some(label) = node.label() {
-        return label.to_string();
-    }
-    node.labelled_by()
-        .iter()
-        .filter_map(|id| update.nodes.iter().find(|(n, _)| n == id))
-        .filter_map(|(_, n)| n.label().or(n.value()))
-        .collect::<Vec<_>>()
-        .join(" ")
-}
-
-/// The node of `role` whose name starts with `name`, in a frame's AccessKit tree.
-fn node_named<'a>(
-    update: &'a egui::accesskit::TreeUpdate,
-    role: egui::accesskit::Role,
-    name: &str,
-) -> Option<(egui::accesskit::NodeId, &'a egui::accesskit::Node)> {
-    update
-        .nodes
-        .iter()
-        .find(|(_, n)| n.role() == role && name_in(update, n).starts_with(name))
-        .map(|(id, n)| (*id, n))
-}
-
-/// One frame of the studio with these input events; its whole AccessKit tree.
-fn frame(
-    studio: &mut eulerlab::app::Studio,
-    events: Vec<egui::Event>,
-) -> egui::accesskit::TreeUpdate {
-    let size = egui::vec2(1024.0, 640.0);
-    let input = egui::RawInput {
-        screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, size)),
-        events,
-        ..Default::default()
-    };
-    let mut frame = studio.run_ui(input, [1024, 640]);
-    frame
-        .platform_output
-        .accesskit_update
-        .take()
-        .expect("a tree each frame while AccessKit is on")
-}
-
 /// The same tree without a platform in between: the studio's frames, AccessKit on as the
 /// window turns it on when a screen reader asks, an action request and a key press as the
 /// window passes them on. Needs an adapter (Mesa's software ones do), not AT-SPI.
@@ -246,7 +201,7 @@ fn the_studios_tree_has_the_view_in_words_and_says_what_changed() {
         eulerlab::ui::PanelState::default(),
     );
     studio.ctx.enable_accesskit();
-    let tree = frame(&mut studio, Vec::new());
+    let tree = studio_frame(&mut studio, [1024.0, 640.0], Vec::new());
     let (_, view, description) = words_for([30.0, 45.0, 60.0]);
     let (_, node) = node_named(&tree, Role::Image, "3D view").expect("the view's node");
     assert_eq!(node.label(), Some(view.as_str()));
@@ -272,8 +227,8 @@ fn the_studios_tree_has_the_view_in_words_and_says_what_changed() {
         target_node: slider,
         data: Some(ActionData::NumericValue(50.0)),
     });
-    frame(&mut studio, vec![set]);
-    let tree = frame(&mut studio, Vec::new());
+    studio_frame(&mut studio, [1024.0, 640.0], vec![set]);
+    let tree = studio_frame(&mut studio, [1024.0, 640.0], Vec::new());
     let (_, view, description) = words_for([30.0, 50.0, 60.0]);
     let (_, node) = node_named(&tree, Role::Image, "3D view").unwrap();
     assert_eq!(node.label(), Some(view.as_str()));
@@ -287,7 +242,7 @@ fn the_studios_tree_has_the_view_in_words_and_says_what_changed() {
         repeat: false,
         modifiers: egui::Modifiers::NONE,
     };
-    let tree = frame(&mut studio, vec![right]);
+    let tree = studio_frame(&mut studio, [1024.0, 640.0], vec![right]);
     let (before, ..) = words_for([30.0, 50.0, 60.0]);
     let (after, view, description) = words_for([30.0, 51.0, 60.0]);
     let change = change_words(&before, &after).unwrap();
@@ -296,7 +251,7 @@ fn the_studios_tree_has_the_view_in_words_and_says_what_changed() {
     assert_eq!(live.live(), Some(Live::Polite));
     assert_eq!(studio.announcer.said.as_deref(), Some(change.as_str()));
     // The view, drawn before the keys are read, says it from the next frame on.
-    let tree = frame(&mut studio, Vec::new());
+    let tree = studio_frame(&mut studio, [1024.0, 640.0], Vec::new());
     let (_, node) = node_named(&tree, Role::Image, "3D view").unwrap();
     assert_eq!(node.label(), Some(view.as_str()));
     assert_eq!(node.description(), Some(description.as_str()));

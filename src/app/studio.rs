@@ -198,7 +198,10 @@ pub fn studio_ui(
         .accesskit_node_builder(egui::accesskit_root_id(), |node| {
             node.set_label(WINDOW_TITLE)
         });
-    if !state.presenter.panel_hidden {
+    let screen = ui.max_rect();
+    if is_upright(screen.size()) {
+        panel_below(state, ui, screen.height());
+    } else if !state.presenter.panel_hidden {
         // Presenter mode's panel has its own width, in its larger points: about two
         // fifths of a 1280-pixel screen at the presenter's scale.
         let (id, width) = if state.presenter.on {
@@ -227,6 +230,48 @@ pub fn studio_ui(
         announce(&ctx, text);
     }
     quit
+}
+
+/// Below this width (in points), on a screen taller than it is wide, the panel goes under
+/// the view: a phone held upright, where a panel beside the view left no room for it.
+pub const UPRIGHT_WIDTH: f32 = 700.0;
+
+/// The share of an upright screen the panel takes at most: the view keeps the rest.
+pub const UPRIGHT_PANEL_SHARE: f32 = 0.45;
+
+/// The buttons that show and hide the panel under the view.
+pub const HIDE_PANEL: &str = "▾ Hide the panel";
+pub const SHOW_PANEL: &str = "▴ Show the panel";
+
+/// Whether a screen of `size` points is laid out upright: the view on top, the panel below.
+pub fn is_upright(size: egui::Vec2) -> bool {
+    size.x < UPRIGHT_WIDTH && size.y > size.x
+}
+
+/// The panel on an upright screen: under the view, at most `UPRIGHT_PANEL_SHARE` of its
+/// `height`, scrolled on its own (a drag there never moves the view), with a button that
+/// shows and hides it (F9, which does the same, needs a keyboard).
+fn panel_below(state: &mut PanelState, ui: &mut egui::Ui, height: f32) {
+    let open = !state.presenter.panel_hidden;
+    // Two panels, so that the open one keeps the size it was dragged to while hidden.
+    let bar = if open {
+        egui::Panel::bottom("panel (upright)")
+            .resizable(true)
+            .default_size(height * UPRIGHT_PANEL_SHARE)
+            .size_range(80.0..=height * UPRIGHT_PANEL_SHARE)
+    } else {
+        let button = ui.spacing().interact_size.y;
+        egui::Panel::bottom("panel (upright, hidden)").exact_size(button + 12.0)
+    };
+    bar.show(ui, |ui| {
+        let label = if open { HIDE_PANEL } else { SHOW_PANEL };
+        if ui.button(label).clicked() {
+            state.presenter.panel_hidden = open;
+        }
+        if open {
+            panel(state, ui);
+        }
+    });
 }
 
 impl Studio {

@@ -348,3 +348,51 @@ pub fn pdf_string(text: &str) -> String {
         None => bytes.iter().map(|&b| char::from(b)).collect(),
     }
 }
+
+/// A node's name as a screen reader has it: its label, or the text of the nodes that label
+/// it (a slider is labelled by its text).
+pub fn name_in(update: &egui::accesskit::TreeUpdate, node: &egui::accesskit::Node) -> String {
+    if let Some(label) = node.label() {
+        return label.to_string();
+    }
+    node.labelled_by()
+        .iter()
+        .filter_map(|id| update.nodes.iter().find(|(n, _)| n == id))
+        .filter_map(|(_, n)| n.label().or(n.value()))
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// The node of `role` whose name starts with `name`, in a frame's AccessKit tree.
+pub fn node_named<'a>(
+    update: &'a egui::accesskit::TreeUpdate,
+    role: egui::accesskit::Role,
+    name: &str,
+) -> Option<(egui::accesskit::NodeId, &'a egui::accesskit::Node)> {
+    update
+        .nodes
+        .iter()
+        .find(|(_, n)| n.role() == role && name_in(update, n).starts_with(name))
+        .map(|(id, n)| (*id, n))
+}
+
+/// One frame of the studio on a screen of `size` points, with these input events; its whole
+/// AccessKit tree.
+pub fn studio_frame(
+    studio: &mut eulerlab::app::Studio,
+    size: [f32; 2],
+    events: Vec<egui::Event>,
+) -> egui::accesskit::TreeUpdate {
+    let size = egui::vec2(size[0], size[1]);
+    let input = egui::RawInput {
+        screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, size)),
+        events,
+        ..Default::default()
+    };
+    let mut frame = studio.run_ui(input, [size.x as u32, size.y as u32]);
+    frame
+        .platform_output
+        .accesskit_update
+        .take()
+        .expect("a tree each frame while AccessKit is on")
+}

@@ -1,0 +1,88 @@
+//! A phone held upright: below `UPRIGHT_WIDTH` points on a screen taller than wide, the 3D
+//! view comes first, over at least half the screen, and the panel lies under it with a button
+//! that hides and shows it; a wide screen keeps the panel beside the view. Read from the
+//! studio's AccessKit tree, frame by frame (an adapter needed: Mesa's software ones do).
+
+mod common;
+
+use common::{node_named, studio_frame};
+use egui::accesskit::{Action, ActionRequest, Role, TreeId, TreeUpdate};
+use eulerlab::app::studio::{HIDE_PANEL, SHOW_PANEL};
+
+/// The view's bounds, and whether the θ slider is in the tree.
+fn view_and_slider(tree: &TreeUpdate) -> (egui::accesskit::Rect, bool) {
+    let (_, view) = node_named(tree, Role::Image, "3D view").expect("the view's node");
+    let slider = node_named(tree, Role::Slider, "θ").is_some();
+    (view.bounds().expect("the view's bounds"), slider)
+}
+
+fn studio() -> eulerlab::app::Studio {
+    let gpu = eulerlab::render::GpuContext::headless().expect("an adapter");
+    let studio = eulerlab::app::Studio::new(
+        gpu,
+        wgpu::TextureFormat::Rgba8Unorm,
+        eulerlab::ui::PanelState::default(),
+    );
+    studio.ctx.enable_accesskit();
+    studio
+}
+
+#[test]
+fn an_upright_phone_shows_the_view_first_and_the_panel_below_it() {
+    for [w, h] in [[390.0, 844.0], [360.0, 640.0], [600.0, 800.0]] {
+        let mut studio = studio();
+        studio_frame(&mut studio, [w, h], Vec::new());
+        let tree = studio_frame(&mut studio, [w, h], Vec::new());
+        let (view, slider) = view_and_slider(&tree);
+        let (width, height) = (view.x1 - view.x0, view.y1 - view.y0);
+        assert!(
+            width >= f64::from(w) - 1.0,
+            "{w}×{h}: the view {width} wide"
+        );
+        assert!(
+            height >= 0.5 * f64::from(h),
+            "{w}×{h}: the view {height} high"
+        );
+        assert!(view.y0 < 1.0, "{w}×{h}: the view on top, from {}", view.y0);
+        assert!(slider, "{w}×{h}: the panel is there, under the view");
+        let (_, slider) = node_named(&tree, Role::Slider, "θ").unwrap();
+        let below = slider.bounds().unwrap();
+        assert!(below.y0 >= view.y1, "{w}×{h}: the panel under the view");
+
+        // Its button hides the panel: the view takes the screen but the button's bar.
+        let (hide, _) = node_named(&tree, Role::Button, HIDE_PANEL).expect("the button");
+        let click = egui::Event::AccessKitActionRequest(ActionRequest {
+            action: Action::Click,
+            target_tree: TreeId::ROOT,
+            target_node: hide,
+            data: None,
+        });
+        studio_frame(&mut studio, [w, h], vec![click]);
+        let tree = studio_frame(&mut studio, [w, h], Vec::new());
+        let (view, slider) = view_and_slider(&tree);
+        assert!(!slider, "{w}×{h}: hidden");
+        assert!(view.y1 - view.y0 >= 0.9 * f64::from(h), "{w}×{h}: {view:?}");
+        let (show, _) = node_named(&tree, Role::Button, SHOW_PANEL).expect("the button");
+        let click = egui::Event::AccessKitActionRequest(ActionRequest {
+            action: Action::Click,
+            target_tree: TreeId::ROOT,
+            target_node: show,
+            data: None,
+        });
+        studio_frame(&mut studio, [w, h], vec![click]);
+        let tree = studio_frame(&mut studio, [w, h], Vec::new());
+        assert!(view_and_slider(&tree).1, "{w}×{h}: shown again");
+    }
+}
+
+#[test]
+fn a_wide_screen_keeps_the_panel_beside_the_view() {
+    for [w, h] in [[1280.0, 800.0], [844.0, 390.0]] {
+        let mut studio = studio();
+        studio_frame(&mut studio, [w, h], Vec::new());
+        let tree = studio_frame(&mut studio, [w, h], Vec::new());
+        let (view, slider) = view_and_slider(&tree);
+        assert!(slider && view.x0 > 150.0, "{w}×{h}: {view:?}");
+        assert!(node_named(&tree, Role::Button, HIDE_PANEL).is_none());
+    }
+}
