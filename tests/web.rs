@@ -283,6 +283,25 @@ fn the_page_works_in_headless_chromium() {
         share * 100.0
     );
 
+    // An upright phone: the sphere in the top half of the page, where the view is.
+    no_errors(&report, "phone");
+    let phone = image(&figures.join("web-phone.png"));
+    let (w, h) = (phone.width(), phone.height());
+    let tinted = (h / 8..h / 2)
+        .flat_map(|y| (0..w).map(move |x| (x, y)))
+        .filter(|&(x, y)| {
+            let [r, _, b, _] = phone.get_pixel(x, y).0;
+            b >= r.saturating_add(3) && b > 150
+        })
+        .count();
+    let share = tinted as f64 / f64::from(w * (h / 2 - h / 8));
+    assert!(
+        share > 0.2,
+        "the sphere's tint over {:.1} % of the phone's top half ({:?})",
+        share * 100.0,
+        report["phone"]["inner"]
+    );
+
     // No WebGL, no WebGPU: a sentence where the canvas would be.
     let none = &report["no_webgl"];
     let sentence = none["note"].as_str().unwrap();

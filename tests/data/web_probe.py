@@ -219,6 +219,14 @@ def probe(site, out):
         press(driver, Keys.ARROW_RIGHT)
         report["bad_link"]["after_a_key"] = state(driver)
         driver.save_screenshot(os.path.join(out, "web-bad-link.png"))
+
+        # A phone held upright: the view first, the panel below it.
+        driver.set_window_size(390, 844)
+        seen, _ = open_page(driver, base)
+        frames_after(driver, 3)
+        report["phone"] = {"state": state(driver), "errors": errors(driver),
+                           "inner": driver.execute_script("return [innerWidth, innerHeight]")}
+        driver.save_screenshot(os.path.join(out, "web-phone.png"))
     finally:
         driver.quit()
 
