@@ -23,12 +23,12 @@ use std::path::Path;
 use std::process::Command;
 use std::time::{Duration, Instant};
 
-/// The Python that has pyatspi (Debian's, which a pyenv or venv `python3` on the PATH may not
-/// be).
-fn python_with_pyatspi() -> Option<&'static str> {
-    ["/usr/bin/python3", "python3"].into_iter().find(|python| {
+/// The first of these Pythons that can run `import` (Debian's has pyatspi, which a pyenv or
+/// venv `python3` on the PATH may not; that one may have Pillow, which Debian's lacks).
+fn python_that_imports(pythons: [&'static str; 2], import: &str) -> Option<&'static str> {
+    pythons.into_iter().find(|python| {
         Command::new(python)
-            .args(["-c", "import pyatspi"])
+            .args(["-c", import])
             .output()
             .is_ok_and(|o| o.status.success())
     })
@@ -58,7 +58,8 @@ fn run_probe(script: &str, args: &[&std::ffi::OsStr]) -> Option<(serde_json::Val
     ) else {
         return None;
     };
-    let Some(python) = python_with_pyatspi() else {
+    let Some(python) = python_that_imports(["/usr/bin/python3", "python3"], "import pyatspi")
+    else {
         common::skip_or_fail("python3 cannot import pyatspi (apt-get install python3-pyatspi)");
         return None;
     };
@@ -257,17 +258,6 @@ fn the_studios_tree_has_the_view_in_words_and_says_what_changed() {
     assert_eq!(node.description(), Some(description.as_str()));
 }
 
-/// A Python with Pillow, for the keyboard walk's screenshots (its `ImageGrab` reads the X
-/// screen).
-fn python_with_pillow() -> Option<&'static str> {
-    ["python3", "/usr/bin/python3"].into_iter().find(|python| {
-        Command::new(python)
-            .args(["-c", "from PIL import ImageGrab"])
-            .output()
-            .is_ok_and(|o| o.status.success())
-    })
-}
-
 /// Of the pixels in a band 3 px either side of a control's edge, how many the focus changes
 /// to something that stands 3:1 against the panel, and the length of the edge: a ring one
 /// pixel wide all round changes about as many pixels as the edge is long (fewer at rounded
@@ -425,7 +415,9 @@ fn a_screen_reader_user_solves_each_kind_pages_the_lesson_and_keeps_the_window()
         },
         { "name": "focus", "command": window(&["view"]), "tab_to": tab_to },
     ]});
-    let Some(pillow) = python_with_pillow() else {
+    // Pillow's ImageGrab reads the X screen, for the screenshots of the focus ring.
+    let pillow = python_that_imports(["python3", "/usr/bin/python3"], "from PIL import ImageGrab");
+    let Some(pillow) = pillow else {
         return common::skip_or_fail(
             "no python3 with Pillow for the screenshots (pip install pillow)",
         );
@@ -439,6 +431,7 @@ fn a_screen_reader_user_solves_each_kind_pages_the_lesson_and_keeps_the_window()
             "name": "keyboard",
             "command": window(&["practice", "--seed", &seed.to_string()]),
             "exercises": plans,
+            "rings": [["toggle button", "The target in numbers: its matrix [nₜ oₜ aₜ]"]],
             "out": shots.path(),
             "screenshot_python": pillow,
         }));
@@ -578,6 +571,13 @@ fn a_screen_reader_user_solves_each_kind_pages_the_lesson_and_keeps_the_window()
             "{text}"
         );
         println!("{}: {} Tab presses", e.kind().title(), step["tabs"]);
+        // Return in a slider's number field leaves the focus there.
+        let kept = &step["focus_kept_after_return"];
+        assert!(
+            kept.as_array().unwrap().iter().all(|k| k == true),
+            "{}: the focus after Return: {kept}",
+            e.kind().title()
+        );
     }
     for ring in keyboard["rings"].as_array().unwrap() {
         let at = |key: &str| Path::new(ring[key].as_str().unwrap()).to_path_buf();

@@ -16,6 +16,25 @@ fn view_and_slider(tree: &TreeUpdate) -> (egui::accesskit::Rect, bool) {
     (view.bounds().expect("the view's bounds"), slider)
 }
 
+/// The button named `name` in `tree` pressed (an AccessKit click, as a screen reader or a
+/// touch gives it); the tree a frame after.
+fn click(
+    studio: &mut eulerlab::app::Studio,
+    size: [f32; 2],
+    tree: &TreeUpdate,
+    name: &str,
+) -> TreeUpdate {
+    let (button, _) = node_named(tree, Role::Button, name).expect("the button");
+    let click = egui::Event::AccessKitActionRequest(ActionRequest {
+        action: Action::Click,
+        target_tree: TreeId::ROOT,
+        target_node: button,
+        data: None,
+    });
+    studio_frame(studio, size, vec![click]);
+    studio_frame(studio, size, Vec::new())
+}
+
 fn studio() -> eulerlab::app::Studio {
     let gpu = eulerlab::render::GpuContext::headless().expect("an adapter");
     let studio = eulerlab::app::Studio::new(
@@ -50,27 +69,11 @@ fn an_upright_phone_shows_the_view_first_and_the_panel_below_it() {
         assert!(below.y0 >= view.y1, "{w}×{h}: the panel under the view");
 
         // Its button hides the panel: the view takes the screen but the button's bar.
-        let (hide, _) = node_named(&tree, Role::Button, HIDE_PANEL).expect("the button");
-        let click = egui::Event::AccessKitActionRequest(ActionRequest {
-            action: Action::Click,
-            target_tree: TreeId::ROOT,
-            target_node: hide,
-            data: None,
-        });
-        studio_frame(&mut studio, [w, h], vec![click]);
-        let tree = studio_frame(&mut studio, [w, h], Vec::new());
+        let tree = click(&mut studio, [w, h], &tree, HIDE_PANEL);
         let (view, slider) = view_and_slider(&tree);
         assert!(!slider, "{w}×{h}: hidden");
         assert!(view.y1 - view.y0 >= 0.9 * f64::from(h), "{w}×{h}: {view:?}");
-        let (show, _) = node_named(&tree, Role::Button, SHOW_PANEL).expect("the button");
-        let click = egui::Event::AccessKitActionRequest(ActionRequest {
-            action: Action::Click,
-            target_tree: TreeId::ROOT,
-            target_node: show,
-            data: None,
-        });
-        studio_frame(&mut studio, [w, h], vec![click]);
-        let tree = studio_frame(&mut studio, [w, h], Vec::new());
+        let tree = click(&mut studio, [w, h], &tree, SHOW_PANEL);
         assert!(view_and_slider(&tree).1, "{w}×{h}: shown again");
     }
 }

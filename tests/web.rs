@@ -218,15 +218,7 @@ fn the_page_works_in_headless_chromium() {
     no_errors(&report, "downloads");
     let svg = PathBuf::from(downloads["svg"].as_str().expect("the SVG was downloaded"));
     let dir = tempfile::tempdir().unwrap();
-    let native = dir.path().join("figure.svg");
-    let rendered = common::eulerlab(&[
-        "render",
-        "--size",
-        "1600x1200",
-        "-o",
-        native.to_str().unwrap(),
-    ]);
-    assert!(rendered.status.success(), "{}", common::stderr(&rendered));
+    let native = rendered_as(dir.path(), "figure.svg");
     let (page_svg, render_svg) = (
         std::fs::read_to_string(&svg).unwrap(),
         std::fs::read_to_string(&native).unwrap(),
@@ -257,16 +249,7 @@ fn the_page_works_in_headless_chromium() {
     // figure `render` draws for the same view, to within the rasterisers' differences.
     let clear = picture.pixels().filter(|p| p.0[3] < 255).count();
     assert_eq!(clear, 0, "{clear} pixels not opaque");
-    let native_png = dir.path().join("figure.png");
-    let rendered = common::eulerlab(&[
-        "render",
-        "--size",
-        "1600x1200",
-        "-o",
-        native_png.to_str().unwrap(),
-    ]);
-    assert!(rendered.status.success(), "{}", common::stderr(&rendered));
-    let native = image(&native_png);
+    let native = image(&rendered_as(dir.path(), "figure.png"));
     let differing = picture
         .pixels()
         .zip(native.pixels())
@@ -307,6 +290,20 @@ fn the_page_works_in_headless_chromium() {
     let sentence = none["note"].as_str().unwrap();
     assert!(sentence.contains("WebGPU or WebGL2"), "{none}");
     assert_eq!(none["canvas_shown"], false, "{none}");
+}
+
+/// The page's default view as `render` writes it at the downloads' size, to `dir/name`.
+fn rendered_as(dir: &Path, name: &str) -> PathBuf {
+    let path = dir.join(name);
+    let rendered = common::eulerlab(&[
+        "render",
+        "--size",
+        "1600x1200",
+        "-o",
+        path.to_str().unwrap(),
+    ]);
+    assert!(rendered.status.success(), "{}", common::stderr(&rendered));
+    path
 }
 
 /// An SVG without its provenance's record of the flags as given (the page gives none; the

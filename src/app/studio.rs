@@ -222,6 +222,7 @@ pub fn studio_ui(
         pane.show(ui, rect, &state.shown());
     });
     let ctx = ui.ctx().clone();
+    ring_the_focus(&ctx);
     let in_page = state.page.is_some();
     help_window(&ctx, &mut state.show_help, in_page);
     let quit = shortcuts(state, &ctx).quit;
@@ -230,6 +231,29 @@ pub fn studio_ui(
         announce(&ctx, text);
     }
     quit
+}
+
+/// An outline round whatever has the keyboard's focus (WCAG 2.4.7), over egui's own marks:
+/// a section's header only darkened its text (1.9:1), the panel's splitter showed nothing.
+/// In the selection's stroke, 3:1 and more against the panel in both themes, two points out.
+fn ring_the_focus(ctx: &egui::Context) {
+    let Some(focused) = ctx.memory(|m| m.focused()) else {
+        return;
+    };
+    let Some(response) = ctx.read_response(focused) else {
+        return;
+    };
+    let rect = response.interact_rect;
+    if !rect.is_positive() {
+        return;
+    }
+    let stroke = ctx.global_style().visuals.selection.stroke;
+    let stroke = egui::Stroke::new(stroke.width.max(2.0), stroke.color);
+    ctx.layer_painter(egui::LayerId::new(
+        egui::Order::Foreground,
+        egui::Id::unique("focus ring"),
+    ))
+    .rect_stroke(rect.expand(2.0), 3.0, stroke, egui::StrokeKind::Outside);
 }
 
 /// Below this width (in points), on a screen taller than it is wide, the panel goes under

@@ -280,6 +280,11 @@ impl RotationEditor {
                     .ok()
             });
         let response = ui.add(slider);
+        // Return in the number field ends the typing there, and egui lets the focus go with
+        // it: the next Tab would start again from the panel's top. The field keeps it.
+        if response.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
+            response.request_focus();
+        }
         // Said with its unit: "30.00°", "0.5236 rad".
         let decimals = match unit {
             AngleUnit::Degrees => 2,

@@ -188,8 +188,8 @@ def listen_for_announcements(pyatspi):
     pyatspi.Registry.registerEventListener(heard, "object:announcement")
 
 
-def press_right(window_pid):
-    """Right arrow on the window, through XTEST (as a keyboard would)."""
+def focus_window(window_pid):
+    """The X window of the process `window_pid`, given the keyboard's focus; its id."""
     ids = subprocess.run(
         ["xdotool", "search", "--sync", "--pid", str(window_pid)],
         capture_output=True,
@@ -200,6 +200,12 @@ def press_right(window_pid):
         raise RuntimeError("xdotool found no window of the application")
     subprocess.run(["xdotool", "windowfocus", "--sync", ids[-1]], check=True, timeout=20)
     time.sleep(0.3)
+    return ids[-1]
+
+
+def press_right(window_pid):
+    """Right arrow on the window, through XTEST (as a keyboard would)."""
+    focus_window(window_pid)
     subprocess.run(["xdotool", "key", "Right"], check=True, timeout=20)
 
 

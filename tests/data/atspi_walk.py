@@ -53,17 +53,7 @@ class Window:
                 time.sleep(0.2)
         if self.app is None:
             raise TimeoutError(f"{command[1:3]} never showed on the AT-SPI bus")
-        ids = subprocess.run(
-            ["xdotool", "search", "--sync", "--pid", str(self.process.pid)],
-            capture_output=True,
-            text=True,
-            timeout=20,
-        ).stdout.split()
-        if not ids:
-            raise RuntimeError("xdotool found no window of the application")
-        self.xid = ids[-1]
-        subprocess.run(["xdotool", "windowfocus", "--sync", self.xid], check=True, timeout=20)
-        time.sleep(0.3)
+        self.xid = probe.focus_window(self.process.pid)
 
     def close(self):
         if self.process.poll() is None:
@@ -320,6 +310,15 @@ def keyboard(pyatspi, scenario):
     window = Window(pyatspi, scenario["command"])
     seen, rings = [], []
     try:
+        # A section's header, which egui marks only by darker text.
+        for role, name in scenario.get("rings", []):
+            node, _ = tab_to(pyatspi, window, role, name)
+            ring = {"name": f"{role} {name}", "extents": extents(pyatspi, node)}
+            ring["focused"] = screenshot(scenario, f"{role}-focused")
+            window.key("Tab")
+            time.sleep(0.4)
+            ring["unfocused"] = screenshot(scenario, f"{role}-unfocused")
+            rings.append(ring)
         for number, exercise in enumerate(scenario["exercises"]):
             mark = len(probe.ANNOUNCEMENTS)
             heading = probe.name_of(window.find("heading", name=exercise["heading"]))
@@ -329,6 +328,7 @@ def keyboard(pyatspi, scenario):
                 else [("entry", field, text) for field, text in exercise["right"]]
             )
             presses = 0
+            step_kept = []
             for i, (role, name, text) in enumerate(fields):
                 node, n = tab_to(pyatspi, window, role, name)
                 presses += n
@@ -339,6 +339,10 @@ def keyboard(pyatspi, scenario):
                 window.type(text)
                 if role == "spin button":
                     window.key("Return")
+                    time.sleep(0.3)
+                    probe.pump_events()
+                    kept = focused_node(pyatspi, window)
+                    step_kept.append(kept is not None and probe.name_of(kept) == name)
                 if i == 0:
                     # The next control takes the focus; this one is drawn without it.
                     window.key("Tab")
@@ -353,7 +357,8 @@ def keyboard(pyatspi, scenario):
             presses += n
             window.key("space")
             nxt = wait_heard(mark, "Exercise ", "Next from the keyboard")
-            seen.append({"heading": heading, "tabs": presses, "solved": solved, "next": nxt})
+            seen.append({"heading": heading, "tabs": presses, "solved": solved, "next": nxt,
+                         "focus_kept_after_return": step_kept})
         return {"exercises": seen, "rings": rings}
     finally:
         window.close()
