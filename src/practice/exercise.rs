@@ -725,10 +725,16 @@ fn check_axis_angle(matrix: &DMat3, angle: f64, axis: DVec3) -> Feedback {
         } else {
             "too small"
         };
+        // How far, in bands: the exact distance, added to what was typed, would be the
+        // answer.
+        let by = match angle_off.to_degrees() {
+            d if d < 10.0 => "by less than 10°",
+            d if d < 45.0 => "by 10° to 45°",
+            _ => "by more than 45°",
+        };
         return not_right(format!(
-            "θₖ = {} is {hint}: it is {} off.",
-            degrees_label(angle),
-            degrees_label(angle_off)
+            "θₖ = {} is {hint}, {by}.",
+            degrees_label(angle)
         ));
     }
     if !truth.axis_defined {

@@ -129,7 +129,10 @@ fn read_the_matrix_checks_theta_and_k() {
         angle: aa.angle + 0.2,
         axis: aa.axis,
     };
-    assert!(e.check(&wrong_angle).message.contains("too large"));
+    let said = e.check(&wrong_angle).message;
+    assert!(said.contains("too large"), "{said}");
+    // Never by exactly how much, which, added to what was typed, is the answer.
+    assert!(said.ends_with("by 10° to 45°."), "{said}");
     let flipped = Answer::AxisAngle {
         angle: aa.angle,
         axis: -aa.axis,

@@ -1,7 +1,7 @@
 //! What a screen reader hears without moving the focus (WCAG 2.1, 4.1.3 status messages):
 //! each frame's news, found by comparing what the panel says before and after it, said once
-//! in the polite live region. Practice feedback and the score, an exercise's prompt, a
-//! lesson step, an input error, an animation starting and ending, and what a change of the
+//! in the polite live region. Practice feedback and the score, a hint or the answer asked
+//! for, an exercise's prompt, a lesson step, an input error, an animation starting and ending, and what a change of the
 //! rotation did; never what a sighted student cannot see (in practice, the rotation that is
 //! the answer).
 
@@ -38,6 +38,10 @@ struct PracticeHeard {
     kept_back: bool,
     /// Whether the student's own sliders make the rotation (find the angles).
     sliders: bool,
+    /// The hints shown ("Hint 2: …", as the panel shows them) and the answer, once Reveal
+    /// has shown it: asked for, so no secret.
+    hints: Vec<String>,
+    answer: Option<String>,
 }
 
 impl Heard {
@@ -58,6 +62,17 @@ impl Heard {
                 input_error: p.input_error.clone(),
                 kept_back: p.answer_kept_back(),
                 sliders: matches!(exercise, crate::practice::Exercise::FindAngles { .. }),
+                hints: exercise
+                    .hints_as_printed(crate::practice::exercise::WINDOW_DECIMALS)
+                    .iter()
+                    .take(p.session.hints_shown)
+                    .enumerate()
+                    .map(|(i, hint)| format!("Hint {}: {hint}", i + 1))
+                    .collect(),
+                answer: p
+                    .session
+                    .revealed
+                    .then(|| format!("Answer: {}", exercise.solution())),
             }
         });
         let step = state.lesson.as_ref().map(|l| {
@@ -134,6 +149,15 @@ pub fn news(before: &Heard, after: &Heard) -> Option<String> {
             return Some(format!("{} {}", practice.prompt, practice.score));
         }
         let was = was.expect("the same exercise");
+        // A hint or the answer asked for, with the score that now counts it.
+        if practice.hints.len() > was.hints.len()
+            && let Some(hint) = practice.hints.last()
+        {
+            return Some(format!("{hint} {}", practice.score));
+        }
+        if let Some(answer) = new(&was.answer, &practice.answer) {
+            return Some(format!("{answer} {}", practice.score));
+        }
         // Find the angles checks on every slider move: its feedback is news when it turns
         // to solved; a checked answer's feedback always is.
         let checked = !practice.sliders && new(&was.feedback, &practice.feedback).is_some();
@@ -232,6 +256,26 @@ mod tests {
                 state.params.camera.azimuth_deg += 10.0;
                 assert_eq!(news(&before, &Heard::of(&state)), None);
             }
+        }
+    }
+
+    #[test]
+    fn a_hint_and_the_answer_asked_for_are_announced_with_the_score() {
+        for kind in Kind::ALL.iter().copied() {
+            let mut state = practising(kind, 5);
+            let before = Heard::of(&state);
+            state.practice.as_mut().unwrap().session.hint();
+            let said = news(&before, &Heard::of(&state)).expect("the hint heard");
+            let first = state.practice.as_ref().unwrap().session.current.hints_as_printed(
+                crate::practice::exercise::WINDOW_DECIMALS,
+            )[0]
+            .clone();
+            assert_eq!(said, format!("Hint 1: {first} Score: 0 solved of 1 (1 hints)"));
+            let before = Heard::of(&state);
+            state.practice.as_mut().unwrap().session.reveal();
+            let said = news(&before, &Heard::of(&state)).expect("the answer heard");
+            let solution = state.practice.as_ref().unwrap().session.current.solution();
+            assert!(said.starts_with(&format!("Answer: {solution}")), "{kind:?}: {said}");
         }
     }
 
