@@ -190,6 +190,10 @@ fn the_sheet_is_tagged_pdf_with_every_formula_and_figure_described() {
     );
     let info = stdout(&run_tool(pdfinfo, &["sheet.pdf"], dir.path()));
     assert!(info.contains("Tagged:          yes"), "{info}");
+    assert!(
+        info.contains("Title:           3D rotations: problem set, with answer key"),
+        "the PDF's title: {info}"
+    );
 
     let problems: Vec<_> = (0..count).map(|i| exercise(&[], 3, i)).collect();
     let figures = problems

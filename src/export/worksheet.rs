@@ -685,6 +685,7 @@ const PREAMBLE: &str = r"\DocumentMetadata{testphase=tagpdf,lang=en}
 \usepackage{amsmath}
 \usepackage{amssymb}
 \usepackage{tikz}
+\usepackage{hyperref}
 \tagpdfsetup{paratagging=false}
 \newcommand{\tagbegin}[2][]{\tagstructbegin{tag=#2,#1}\tagmcbegin{tag=#2}}
 \newcommand{\tagend}{\tagmcend\tagstructend}
@@ -703,6 +704,13 @@ impl Worksheet {
             "% Written by {}: {}",
             software(),
             self.command("FILE.tex")
+        )
+        .ok();
+        // The PDF's title, which a reader's window and a screen reader give (WCAG 2.4.2).
+        writeln!(
+            out,
+            "\\hypersetup{{pdftitle={{{}}}, pdfdisplaydoctitle=true}}",
+            self.title()
         )
         .ok();
         out.push_str("\\begin{document}\n");
@@ -727,6 +735,15 @@ impl Worksheet {
         out
     }
 
+    /// The sheet's title, at its top and as the PDF's title.
+    fn title(&self) -> &'static str {
+        if self.answers {
+            "3D rotations: problem set, with answer key"
+        } else {
+            "3D rotations: problem set"
+        }
+    }
+
     fn header(&self, out: &mut String) {
         let kinds = match self.kinds.as_slice() {
             [_] => String::new(),
@@ -735,11 +752,7 @@ impl Worksheet {
                 all.iter().map(|k| k.name()).collect::<Vec<_>>().join(", ")
             ),
         };
-        let title = if self.answers {
-            "3D rotations: problem set, with answer key"
-        } else {
-            "3D rotations: problem set"
-        };
+        let title = self.title();
         writeln!(
             out,
             "\\begin{{center}}\n\\tagbegin{{H1}}{{\\Large\\bfseries {title}}}\\tagend\\\\[3pt]\n\\tagbegin{{P}}ME/SE 740, lecture 9: Euler angles, Tait--Bryan angles, Euler's theorem\\tagend\n\\end{{center}}"

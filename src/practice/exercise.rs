@@ -732,10 +732,7 @@ fn check_axis_angle(matrix: &DMat3, angle: f64, axis: DVec3) -> Feedback {
             d if d < 45.0 => "by 10° to 45°",
             _ => "by more than 45°",
         };
-        return not_right(format!(
-            "θₖ = {} is {hint}, {by}.",
-            degrees_label(angle)
-        ));
+        return not_right(format!("θₖ = {} is {hint}, {by}.", degrees_label(angle)));
     }
     if !truth.axis_defined {
         return Feedback {

@@ -266,16 +266,26 @@ mod tests {
             let before = Heard::of(&state);
             state.practice.as_mut().unwrap().session.hint();
             let said = news(&before, &Heard::of(&state)).expect("the hint heard");
-            let first = state.practice.as_ref().unwrap().session.current.hints_as_printed(
-                crate::practice::exercise::WINDOW_DECIMALS,
-            )[0]
-            .clone();
-            assert_eq!(said, format!("Hint 1: {first} Score: 0 solved of 1 (1 hints)"));
+            let first = state
+                .practice
+                .as_ref()
+                .unwrap()
+                .session
+                .current
+                .hints_as_printed(crate::practice::exercise::WINDOW_DECIMALS)[0]
+                .clone();
+            assert_eq!(
+                said,
+                format!("Hint 1: {first} Score: 0 solved of 1 (1 hints)")
+            );
             let before = Heard::of(&state);
             state.practice.as_mut().unwrap().session.reveal();
             let said = news(&before, &Heard::of(&state)).expect("the answer heard");
             let solution = state.practice.as_ref().unwrap().session.current.solution();
-            assert!(said.starts_with(&format!("Answer: {solution}")), "{kind:?}: {said}");
+            assert!(
+                said.starts_with(&format!("Answer: {solution}")),
+                "{kind:?}: {said}"
+            );
         }
     }
 
