@@ -270,6 +270,7 @@ fn the_page_works_in_headless_chromium() {
     no_errors(&report, "phone");
     let phone = image(&figures.join("web-phone.png"));
     let (w, h) = (phone.width(), phone.height());
+    assert_eq!((w, h), (390, 844), "the phone's page");
     let tinted = (h / 8..h / 2)
         .flat_map(|y| (0..w).map(move |x| (x, y)))
         .filter(|&(x, y)| {

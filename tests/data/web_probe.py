@@ -221,7 +221,9 @@ def probe(site, out):
         driver.save_screenshot(os.path.join(out, "web-bad-link.png"))
 
         # A phone held upright: the view first, the panel below it.
-        driver.set_window_size(390, 844)
+        driver.execute_cdp_cmd("Emulation.setDeviceMetricsOverride",
+                               {"width": 390, "height": 844, "deviceScaleFactor": 1,
+                                "mobile": False})
         seen, _ = open_page(driver, base)
         frames_after(driver, 3)
         report["phone"] = {"state": state(driver), "errors": errors(driver),
