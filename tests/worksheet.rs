@@ -8,6 +8,7 @@
 
 mod common;
 use common::{assert_bad_input, eulerlab, outside_tool, pdf_string, run_tool, stderr, stdout};
+use eulerlab::export::worksheet;
 use eulerlab::math::axis_angle::rodrigues;
 use eulerlab::math::rotation::{ry, rz};
 use eulerlab::math::{Sequence, from_rows, max_abs_difference};
@@ -141,13 +142,18 @@ fn latex_sheets_compile_for_every_kind_and_show_the_seed_and_every_problem() {
 /// The `/Alt` texts of the PDF's structure elements of type `tag`, in the file's order (the
 /// PDF written with `\pdfobjcompresslevel=0`, so that the structure tree is plain text).
 fn alt_texts(pdf: &[u8], tag: &str) -> Vec<String> {
+    struct_texts(pdf, tag, "/Alt")
+}
+
+/// The texts under `key` (`/Alt`, `/ActualText`) of the structure elements of type `tag`.
+fn struct_texts(pdf: &[u8], tag: &str, key: &str) -> Vec<String> {
     let text = String::from_utf8_lossy(pdf);
     let mut found: Vec<(u32, String)> = text
         .split("endobj")
         .filter(|object| object.contains("/StructElem") && object.contains(&format!("/S /{tag} ")))
         .map(|object| {
             let number: u32 = object.split_whitespace().next().unwrap().parse().unwrap();
-            let (_, alt) = object.split_once("/Alt").expect("the element has /Alt");
+            let (_, alt) = object.split_once(key).expect("the element has its text");
             (number, pdf_string(alt.trim_start()))
         })
         .collect();
@@ -258,6 +264,18 @@ fn the_sheet_is_tagged_pdf_with_every_formula_and_figure_described() {
             }
         }
     }
+    // Each hint's words as a screen reader says them, formulas written out.
+    let spoken: Vec<String> = problems
+        .iter()
+        .flat_map(|e| e.hints())
+        .map(|h| worksheet::alt_value(&worksheet::spoken(&h.text)))
+        .collect();
+    assert_eq!(struct_texts(&pdf, "LBody", "/ActualText"), spoken);
+    assert!(
+        spoken
+            .iter()
+            .any(|s| s.contains("squared") || s.contains("theta"))
+    );
     for (alt, e) in described
         .iter()
         .zip(problems.iter().filter(|e| e.kind() == Kind::FindAngles))

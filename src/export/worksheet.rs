@@ -793,7 +793,7 @@ impl Worksheet {
                 writeln!(
                     out,
                     "{}\n{}",
-                    tagged("P", None, &prose(&e.paper_prompt())),
+                    said("P", &e.paper_prompt()),
                     matrix_formula(target)
                 )
                 .ok();
@@ -822,7 +822,7 @@ impl Worksheet {
                 writeln!(
                     out,
                     "{}\n{}",
-                    tagged("P", None, &prose(&e.prompt())),
+                    said("P", &e.prompt()),
                     matrix_formula(matrix)
                 )
                 .ok();
@@ -838,7 +838,7 @@ impl Worksheet {
                 writeln!(
                     out,
                     "{}\n{}",
-                    tagged("P", None, &prose(&e.prompt())),
+                    said("P", &e.prompt()),
                     display(&words, &formula)
                 )
                 .ok();
@@ -852,24 +852,79 @@ impl Worksheet {
 /// and a figure need) holding `body` as one marked-content run.
 fn tagged(tag: &str, alt: Option<&str>, body: &str) -> String {
     match alt {
-        Some(alt) => format!(
-            "\\tagbegin[alt={{{}}}]{{{tag}}}{body}\\tagend",
-            alt_value(alt)
-        ),
+        Some(alt) => tagged_as(tag, &format!("alt={{{}}}", alt_value(alt)), body),
         None => format!("\\tagbegin{{{tag}}}{body}\\tagend"),
     }
 }
 
+/// `tagged` with the structure element's own keys (`alt=…`, `actualtext=…`).
+fn tagged_as(tag: &str, keys: &str, body: &str) -> String {
+    format!("\\tagbegin[{keys}]{{{tag}}}{body}\\tagend")
+}
+
+/// The program's `text` set as running text (`prose`) in the element `tag`, whose actual
+/// text is the same words as a screen reader can say them (`spoken`): set in type, a
+/// formula's scripts and roots stand apart, and √(R₁₁² + R₂₁²) extracts as "(R211 + R221)"
+/// with the root on the line above.
+fn said(tag: &str, text: &str) -> String {
+    let spoken = alt_value(&spoken(text));
+    tagged_as(tag, &format!("actualtext={{{spoken}}}"), &prose(text))
+}
+
+/// `text` in plain ASCII words: Greek letters and symbols by their names, scripts written
+/// out ("R₁₁²" is "R11 squared", "θₖ" is "theta k"), a true minus as a hyphen.
+pub fn spoken(text: &str) -> String {
+    let mut out = String::new();
+    for c in text.chars() {
+        let word = match c {
+            'θ' => "theta",
+            'φ' | 'ϕ' => "phi",
+            'ψ' => "psi",
+            'π' => "pi",
+            '°' => " degrees",
+            '√' => "square root of ",
+            '²' => " squared",
+            '³' => " cubed",
+            'ᵀ' => " transpose",
+            '′' => " prime",
+            '−' => "-",
+            '×' | '·' => " times ",
+            '∈' => " in ",
+            '≈' => " approximately ",
+            '±' => " plus or minus ",
+            '→' => " to ",
+            '–' | '—' => " - ",
+            'ₖ' => " k",
+            'ₜ' => " t",
+            '₀'..='₉' => {
+                out.push(char::from(b'0' + (c as u32 - '₀' as u32) as u8));
+                continue;
+            }
+            c if c.is_ascii() => {
+                out.push(c);
+                continue;
+            }
+            _ => " ",
+        };
+        out.push_str(word);
+    }
+    // One space between words, as TeX reads them back.
+    out.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
 /// `text` as a key's value that TeX reads back as the same characters: ASCII without the
 /// characters TeX gives a meaning (the texts written here have none of them to lose).
-fn alt_value(text: &str) -> String {
-    text.chars()
+pub fn alt_value(text: &str) -> String {
+    let kept: String = text
+        .chars()
         .map(|c| match c {
             '−' => '-',
-            c if c.is_ascii_alphanumeric() || " .,;:()=+-?'/".contains(c) => c,
+            c if c.is_ascii_alphanumeric() || " .,;:()=+-?'/[]|<>*".contains(c) => c,
             _ => ' ',
         })
-        .collect()
+        .collect();
+    // One space between words, as TeX reads them back.
+    kept.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
 /// `math` displayed, tagged as a formula whose alternate text is `words`; the tags go inside
@@ -905,15 +960,22 @@ fn answer(out: &mut String, e: &Exercise, number: u64) {
     out.push_str("\n\\tagstructbegin{tag=Sect}\\noindent\\begin{minipage}{\\linewidth}\n");
     writeln!(out, "\\problemhead{{{number}}}{{{}}}", e.kind().title()).ok();
     let mut solution = format!("\\textbf{{Answer.}} {}", prose(&e.solution()));
+    let mut heard = format!("Answer. {}", e.solution());
     if let Some(d) = e.degenerate() {
-        write!(
-            solution,
-            " \\emph{{(A degenerate case on purpose: {}.)}}",
+        let case = format!(
+            "(A degenerate case on purpose: {}.)",
             degenerate_name(d).replace('-', " ")
-        )
-        .ok();
+        );
+        write!(solution, " \\emph{{{case}}}").ok();
+        write!(heard, " {case}").ok();
     }
-    writeln!(out, "{}\\par", tagged("P", None, &solution)).ok();
+    let spoken = alt_value(&spoken(&heard));
+    writeln!(
+        out,
+        "{}\\par",
+        tagged_as("P", &format!("actualtext={{{spoken}}}"), &solution)
+    )
+    .ok();
     let hints = e.hints();
     if !hints.is_empty() {
         writeln!(out, "{}", tagged("P", None, "\\textbf{Hints.}")).ok();
@@ -922,7 +984,7 @@ fn answer(out: &mut String, e: &Exercise, number: u64) {
             writeln!(
                 out,
                 "\\tagstructbegin{{tag=LI}}\\item {}\\tagstructend",
-                tagged("LBody", None, &prose(&hint.text))
+                said("LBody", &hint.text)
             )
             .ok();
         }
@@ -994,6 +1056,32 @@ mod tests {
         let all: String = seen.iter().collect();
         let tex = prose(&all);
         assert!(tex.is_ascii() && !tex.contains("\\textbf{?}"), "{tex}");
+    }
+
+    #[test]
+    fn every_character_the_exercises_write_can_be_said() {
+        let mut unsaid = BTreeSet::new();
+        for seed in 0..40 {
+            for i in 0..24 {
+                let e = exercise(&[], seed * 7919, i);
+                let mut texts = vec![e.prompt(), e.paper_prompt(), e.solution()];
+                texts.extend(e.hints().into_iter().map(|h| h.text));
+                for c in texts.iter().flat_map(|t| t.chars()) {
+                    let said = alt_value(&spoken(&c.to_string()));
+                    if !c.is_whitespace() && said.trim().is_empty() {
+                        unsaid.insert(c);
+                    }
+                }
+            }
+        }
+        assert!(
+            unsaid.is_empty(),
+            "characters a screen reader is not told: {unsaid:?}"
+        );
+        assert_eq!(
+            spoken("θₖ = atan2(√(R₁₁² + R₂₁²), −0.5)"),
+            "theta k = atan2(square root of (R11 squared + R21 squared), -0.5)"
+        );
     }
 
     #[test]
