@@ -258,3 +258,22 @@ fn r_is_a_table_headed_by_n_o_a_and_the_titles_are_headings() {
         ["nₜ", "oₜ", "aₜ"]
     );
 }
+
+#[test]
+fn an_explanation_shows_to_the_keyboard_and_is_the_description() {
+    let mut harness = harness(PanelState::default());
+    let label = "Reduced motion: nothing plays by itself";
+    let explanation = "Space plays the story; , and . step it by a twelfth";
+    let check = harness.get_by_role_and_label(Role::CheckBox, label);
+    assert_eq!(
+        check.accesskit_node().description().as_deref(),
+        Some(explanation)
+    );
+    assert!(!common::shows(&harness, explanation), "not before the focus");
+    check.focus();
+    harness.run();
+    assert!(
+        common::shows(&harness, explanation),
+        "shown while the check box has the focus, as to a hovering pointer"
+    );
+}

@@ -190,11 +190,9 @@ impl AnimationState {
         let said = format!("{:.2} times, a run in {run:.2} s", self.speed);
         super::view_words::say_value(ui, &speed, said);
         let mut reduced = self.reduced_motion;
-        if ui
-            .checkbox(&mut reduced, "Reduced motion: nothing plays by itself")
-            .on_hover_text("Space plays the story; , and . step it by a twelfth")
-            .changed()
-        {
+        let check = ui.checkbox(&mut reduced, "Reduced motion: nothing plays by itself");
+        let keys = "Space plays the story; , and . step it by a twelfth";
+        if super::structure::explained(ui, check, keys).changed() {
             self.set_reduced_motion(reduced);
         }
     }

@@ -223,8 +223,8 @@ fn body_choice(ui: &mut egui::Ui, params: &mut Params) {
                 ui.selectable_value(&mut chosen, Some(model), model.name());
             }
         })
-        .response
-        .on_hover_text(Element::Body.description());
+        .response;
+    let combo = structure::explained(ui, combo, Element::Body.description());
     structure::say_choice(ui, &combo, name(chosen));
     params.show.set(Element::Body, chosen.is_some());
     if let Some(model) = chosen {
@@ -327,11 +327,9 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                 |ui| {
                     for &element in Element::ALL {
                         let mut shown = state.params.show.contains(element);
-                        if ui
-                            .checkbox(&mut shown, element.name())
-                            .on_hover_text(element.description_in(state.params.construction))
-                            .changed()
-                        {
+                        let check = ui.checkbox(&mut shown, element.name());
+                        let what = element.description_in(state.params.construction);
+                        if structure::explained(ui, check, &what).changed() {
                             state.params.show.set(element, shown);
                         }
                     }
@@ -394,11 +392,11 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                     state.show_help = !state.show_help;
                 }
             });
-            ui.checkbox(
+            let single_keys = ui.checkbox(
                 &mut state.single_keys,
                 "Single-key shortcuts (R, S, P, H, 1–4, Space, Comma, Period)",
-            )
-            .on_hover_text(SINGLE_KEYS_OFF);
+            );
+            structure::explained(ui, single_keys, SINGLE_KEYS_OFF);
             if state.page.is_some() {
                 page::download_row(state, ui);
             } else {

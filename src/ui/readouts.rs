@@ -183,10 +183,10 @@ pub fn readouts(ui: &mut egui::Ui, readout: &Readout, unit: AngleUnit) {
         if sequence == Sequence::ZYZ {
             ui.label(mono(format!("ZYZ: φ = {a}, θ = {b}, ψ = {c}")));
         } else {
-            ui.label(mono(format!(
+            let names = ui.label(mono(format!(
                 "ZYX: yaw φ = {a}, pitch θ = {b}, roll ψ = {c}"
-            )))
-            .on_hover_text(YAW_PITCH_ROLL);
+            )));
+            structure::explained(ui, names, YAW_PITCH_ROLL);
         }
         lock_notice(ui, e, unit, ["φ", "θ", "ψ"]);
         near_lock_notice(ui, readout, sequence, unit);

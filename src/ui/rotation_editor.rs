@@ -342,8 +342,9 @@ impl RotationEditor {
                 ["a", "b", "c"]
             }
             InputMode::Zyx => {
-                ui.label("R = Rz(φ) Ry(θ) Rx(ψ): yaw φ, pitch θ, roll ψ, θ in [−90°, 90°]")
-                    .on_hover_text(super::readouts::YAW_PITCH_ROLL);
+                let names =
+                    ui.label("R = Rz(φ) Ry(θ) Rx(ψ): yaw φ, pitch θ, roll ψ, θ in [−90°, 90°]");
+                super::structure::explained(ui, names, super::readouts::YAW_PITCH_ROLL);
                 ui.label(
                     "The lecture gives θ in [0°, 180°]; that misses every rotation with R₃₁ > 0, such as Ry(−30°) (ERRATA 3).",
                 );

@@ -107,3 +107,18 @@ pub fn say_choice(ui: &egui::Ui, combo: &Response, choice: &str) {
     ui.ctx()
         .accesskit_node_builder(combo.id, |node| node.set_description(choice));
 }
+
+/// A control's explanation, which egui shows only to a hovering pointer: shown also while
+/// the control has the keyboard's focus, and given to a screen reader as its description
+/// where it has none (a combo box's is its choice).
+pub fn explained(ui: &egui::Ui, response: Response, text: &str) -> Response {
+    if response.has_focus() {
+        response.show_tooltip_text(text);
+    }
+    ui.ctx().accesskit_node_builder(response.id, |node| {
+        if node.description().is_none() {
+            node.set_description(text);
+        }
+    });
+    response.on_hover_text(text)
+}
