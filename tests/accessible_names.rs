@@ -269,7 +269,10 @@ fn an_explanation_shows_to_the_keyboard_and_is_the_description() {
         check.accesskit_node().description().as_deref(),
         Some(explanation)
     );
-    assert!(!common::shows(&harness, explanation), "not before the focus");
+    assert!(
+        !common::shows(&harness, explanation),
+        "not before the focus"
+    );
     check.focus();
     harness.run();
     assert!(

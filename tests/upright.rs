@@ -1,6 +1,7 @@
 //! A phone held upright: below `UPRIGHT_WIDTH` points on a screen taller than wide, the 3D
 //! view comes first, over at least half the screen, and the panel lies under it with a button
-//! that hides and shows it; a wide screen keeps the panel beside the view. Read from the
+//! that hides and shows it; a wide screen keeps the panel beside the view, its splitter
+//! moved by the arrow keys once Tab reaches it. Read from the
 //! studio's AccessKit tree, frame by frame (an adapter needed: Mesa's software ones do).
 
 mod common;
@@ -88,4 +89,49 @@ fn a_wide_screen_keeps_the_panel_beside_the_view() {
         assert!(slider && view.x0 > 150.0, "{w}×{h}: {view:?}");
         assert!(node_named(&tree, Role::Button, HIDE_PANEL).is_none());
     }
+}
+
+/// A key pressed, as the window passes it on.
+fn key(key: egui::Key) -> Vec<egui::Event> {
+    vec![egui::Event::Key {
+        key,
+        physical_key: None,
+        pressed: true,
+        repeat: false,
+        modifiers: egui::Modifiers::NONE,
+    }]
+}
+
+#[test]
+fn the_arrows_move_the_panels_splitter_once_tab_reaches_it() {
+    let size = [1280.0, 800.0];
+    let mut studio = studio();
+    let mut tree = studio_frame(&mut studio, size, Vec::new());
+    let is_splitter = |tree: &TreeUpdate| {
+        tree.nodes
+            .iter()
+            .any(|(id, n)| tree.focus == *id && n.role() == Role::Splitter)
+    };
+    for _ in 0..200 {
+        if is_splitter(&tree) {
+            break;
+        }
+        studio_frame(&mut studio, size, key(egui::Key::Tab));
+        tree = studio_frame(&mut studio, size, Vec::new());
+    }
+    assert!(is_splitter(&tree), "Tab reaches the splitter");
+    let width = |tree: &TreeUpdate| {
+        let (_, view) = node_named(tree, Role::Image, "3D view").unwrap();
+        view.bounds().unwrap().x0
+    };
+    let before = width(&tree);
+    for _ in 0..3 {
+        studio_frame(&mut studio, size, key(egui::Key::ArrowRight));
+    }
+    let tree = studio_frame(&mut studio, size, Vec::new());
+    assert!(width(&tree) > before + 20.0, "{before} → {}", width(&tree));
+    assert!(is_splitter(&tree), "the focus stays on it");
+    studio_frame(&mut studio, size, key(egui::Key::ArrowLeft));
+    let narrower = studio_frame(&mut studio, size, Vec::new());
+    assert!(width(&narrower) < width(&tree), "Left narrows it");
 }

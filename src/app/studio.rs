@@ -209,6 +209,7 @@ pub fn studio_ui(
         } else {
             ("panel", 400.0)
         };
+        arrows_move_the_splitter(ui, id);
         egui::Panel::left(id)
             .resizable(true)
             .default_size(width)
@@ -256,6 +257,35 @@ fn ring_the_focus(ctx: &egui::Context) {
     .rect_stroke(rect.expand(2.0), 3.0, stroke, egui::StrokeKind::Outside);
 }
 
+/// The arrow keys move the splitter of the panel `id` (shown next in `ui`) while it has the
+/// focus: egui makes it a Tab stop that only a screen reader's increment and decrement
+/// move. Right and Up widen the panel, Left and Down narrow it, as those requests do.
+fn arrows_move_the_splitter(ui: &egui::Ui, id: &str) {
+    use egui::accesskit::{Action, ActionRequest, TreeId};
+    // egui's own naming of a panel's resize handle (`containers::panel`).
+    let splitter = ui.scope_id().with(id).with("__resize");
+    let ctx = ui.ctx();
+    if !ctx.memory(|m| m.has_focus(splitter)) {
+        return;
+    }
+    for (key, action) in [
+        (egui::Key::ArrowRight, Action::Increment),
+        (egui::Key::ArrowUp, Action::Increment),
+        (egui::Key::ArrowLeft, Action::Decrement),
+        (egui::Key::ArrowDown, Action::Decrement),
+    ] {
+        while ctx.input_mut(|i| i.consume_key(egui::Modifiers::NONE, key)) {
+            let request = ActionRequest {
+                action,
+                target_tree: TreeId::ROOT,
+                target_node: splitter.accesskit_id(),
+                data: None,
+            };
+            ctx.input_mut(|i| i.events.push(egui::Event::AccessKitActionRequest(request)));
+        }
+    }
+}
+
 /// Below this width (in points), on a screen taller than it is wide, the panel goes under
 /// the view: a phone held upright, where a panel beside the view left no room for it.
 pub const UPRIGHT_WIDTH: f32 = 700.0;
@@ -277,6 +307,7 @@ pub fn is_upright(size: egui::Vec2) -> bool {
 /// shows and hides it (F9, which does the same, needs a keyboard).
 fn panel_below(state: &mut PanelState, ui: &mut egui::Ui, height: f32) {
     let open = !state.presenter.panel_hidden;
+    arrows_move_the_splitter(ui, "panel (upright)");
     // Two panels, so that the open one keeps the size it was dragged to while hidden.
     let bar = if open {
         egui::Panel::bottom("panel (upright)")
