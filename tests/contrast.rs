@@ -195,6 +195,9 @@ fn controls_keep_3_to_1_against_the_panel_in_both_themes() {
             let mark = contrast_ratio(rgb(w.fg_stroke.color), rgb(w.bg_fill));
             assert!(mark >= 3.0, "{theme:?} {state}: its mark at {mark:.2}:1");
         }
+        // The splitter between the panel and the view (and the separators).
+        let line = contrast_ratio(rgb(visuals.widgets.noninteractive.bg_stroke.color), panel);
+        assert!(line >= 3.0, "{theme:?}: the splitter at {line:.2}:1");
         // A text field's boundary: its outline against the panel and against its own fill,
         // unfocused and (the selection's stroke) focused.
         let field = rgb(visuals.text_edit_bg_color());

@@ -1,6 +1,8 @@
 //! Keyboard only: Tab reaches every control of the panel (the free mode, a lesson step, each
 //! kind of practice), top to bottom, and the focused one is operated with the keys: the
-//! arrows move a focused slider and leave the angle shortcuts alone, Esc lets the focus go.
+//! arrows move a focused slider and leave the angle shortcuts alone, Esc lets the focus go;
+//! a button that turns off under the focus hands it on; the arrows never move a rotation an
+//! exercise gives.
 
 mod common;
 
@@ -178,4 +180,78 @@ fn the_3d_view_s_tab_stop_is_named_and_shows_its_focus() {
         "Tab reaches the view"
     );
     assert_eq!(strokes(&harness), 1, "a ring shows it has the focus");
+}
+
+/// The label of the control with the focus, if one has it.
+fn focused_label(harness: &Harness<'_, PanelState>) -> Option<String> {
+    let id = harness.ctx.memory(|m| m.focused())?.accesskit_id();
+    controls(harness)
+        .into_iter()
+        .find(|(node, _, _)| *node == id)
+        .map(|(_, label, _)| label)
+}
+
+#[test]
+fn a_button_that_turns_off_under_the_focus_hands_it_to_its_neighbour() {
+    // The lesson's Next, pressed at the last step but one; then End from Previous's side.
+    let lesson = Lesson::built_in();
+    let last = lesson.len() - 1;
+    let mut stepping = harness(PanelState::in_lesson(lesson, last - 1, Params::default()));
+    stepping.get_by_label("Next ▶").focus();
+    stepping.run();
+    stepping.key_press(egui::Key::Enter);
+    stepping.run();
+    assert_eq!(stepping.state().step_index(), Some(last));
+    assert_eq!(focused_label(&stepping).as_deref(), Some("◀ Previous"));
+    stepping.key_press(egui::Key::Home);
+    stepping.run();
+    assert_eq!(stepping.state().step_index(), Some(0));
+    assert_eq!(focused_label(&stepping).as_deref(), Some("Next ▶"));
+
+    // Hint, pressed until the last hint is shown: the focus goes on to Reveal.
+    let mut practice = harness(PanelState::practising(PracticeState::new(
+        &[Kind::ReadMatrix],
+        3,
+    )));
+    // The set's first exercise, which the panel shows.
+    let hints = eulerlab::practice::exercise(&[Kind::ReadMatrix], 3, 0)
+        .hints()
+        .len();
+    practice.get_by_label_contains("Hint (0 of").focus();
+    practice.run();
+    for _ in 0..hints {
+        practice.key_press(egui::Key::Enter);
+        practice.run();
+    }
+    assert_eq!(
+        practice
+            .state()
+            .practice
+            .as_ref()
+            .unwrap()
+            .session
+            .hints_shown,
+        hints
+    );
+    assert_eq!(focused_label(&practice).as_deref(), Some("Reveal"));
+}
+
+#[test]
+fn the_arrows_leave_a_given_rotation_alone_and_move_the_students_own() {
+    for (kind, moves) in [
+        (Kind::ReadMatrix, false),
+        (Kind::PredictQ, false),
+        (Kind::FindAngles, true),
+    ] {
+        let mut practice = harness(PanelState::practising(PracticeState::new(&[kind], 3)));
+        let before = practice.state().params.rotation;
+        practice.key_press(egui::Key::ArrowRight);
+        practice.run();
+        let after = practice.state().params.rotation;
+        let moved = eulerlab::math::max_abs_difference(&before, &after) > 1e-6;
+        assert_eq!(
+            moved, moves,
+            "{kind:?}: the arrow moved the rotation: {moved}"
+        );
+    }
 }

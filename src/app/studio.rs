@@ -139,10 +139,16 @@ pub fn set_up_style(ctx: &egui::Context) {
     // A text field is painted in the text-edit colour, 1.05:1 against the panel, with no
     // outline until it has the focus: its boundary gets an outline of 3:1 and more (the
     // buttons, which share the style, get it too).
-    for (theme, outline) in [(egui::Theme::Light, 118), (egui::Theme::Dark, 130)] {
+    // The line between the panel and the view is the splitter, a Tab stop: egui draws it,
+    // and the separators, in a grey of 1.75:1; 3:1 and more, as for any control's boundary.
+    for (theme, outline, line) in [
+        (egui::Theme::Light, 118, 140),
+        (egui::Theme::Dark, 130, 110),
+    ] {
         ctx.style_mut_of(theme, |style| {
-            style.visuals.widgets.inactive.bg_stroke =
-                egui::Stroke::new(1.0, egui::Color32::from_gray(outline));
+            let widgets = &mut style.visuals.widgets;
+            widgets.inactive.bg_stroke = egui::Stroke::new(1.0, egui::Color32::from_gray(outline));
+            widgets.noninteractive.bg_stroke.color = egui::Color32::from_gray(line);
         });
     }
     // The dark theme is presenter mode's: near-white text, not egui's grey, for contrast

@@ -214,7 +214,10 @@ pub fn shortcuts(state: &mut PanelState, ctx: &egui::Context) -> KeyActions {
         }
         return actions;
     }
-    if !arrows {
+    // In read the matrix and predict Q the rotation drawn is the exercise's own: a stray
+    // arrow would move it away from the numbers printed beside it.
+    let given = state.practice.as_ref().is_some_and(|p| !p.sliders_answer());
+    if !arrows || given {
         return actions;
     }
     // Every press counts, however close together (two in one frame are two degrees).

@@ -61,7 +61,7 @@ impl Heard {
                 score: p.session.score_text(),
                 input_error: p.input_error.clone(),
                 kept_back: p.answer_kept_back(),
-                sliders: matches!(exercise, crate::practice::Exercise::FindAngles { .. }),
+                sliders: p.sliders_answer(),
                 hints: exercise
                     .hints_as_printed(crate::practice::exercise::WINDOW_DECIMALS)
                     .iter()
@@ -194,7 +194,25 @@ pub fn news(before: &Heard, after: &Heard) -> Option<String> {
     if hidden {
         return None;
     }
-    change_words(&before.params, &after.params)
+    let change = change_words(&before.params, &after.params)?;
+    // Find the angles: what a slider did, and how far the frames now are, which the panel
+    // shows live (where Q went says nothing of the target).
+    if let Some(practice) = after.practice.as_ref().filter(|p| p.sliders)
+        && let Some(feedback) = &practice.feedback
+    {
+        let moved = change.split("; ").next().unwrap_or_default();
+        let apart = feedback.split(" (").next().unwrap_or(feedback);
+        return Some(format!("{moved}; {}", lower_first(apart)));
+    }
+    Some(change)
+}
+
+/// `text` with its first letter small, to follow a semicolon.
+fn lower_first(text: &str) -> String {
+    let mut chars = text.chars();
+    chars.next().map_or_else(String::new, |first| {
+        first.to_lowercase().chain(chars).collect()
+    })
 }
 
 #[cfg(test)]
@@ -257,6 +275,22 @@ mod tests {
                 assert_eq!(news(&before, &Heard::of(&state)), None);
             }
         }
+    }
+
+    #[test]
+    fn a_slider_moved_in_find_the_angles_says_how_far_the_frames_are() {
+        let mut state = practising(Kind::FindAngles, 3);
+        let before = Heard::of(&state);
+        let practice = state.practice.as_mut().unwrap();
+        let mut angles = state.params.angles;
+        angles[0] += 2f64.to_radians();
+        state.params =
+            Params::from_angles(state.params.construction, angles).keeping_view_of(&state.params);
+        let practice_check = crate::practice::Answer::Rotation(state.params.rotation);
+        practice.session.check(&practice_check);
+        let said = news(&before, &Heard::of(&state)).expect("the move heard");
+        assert!(said.starts_with("φ = 2°; the frames are "), "{said}");
+        assert!(said.ends_with("° apart"), "{said}");
     }
 
     #[test]

@@ -191,11 +191,11 @@ pub fn lesson_ui(
     animation: &mut AnimationState,
     presenting: bool,
 ) {
+    let focused = ui.memory(|m| m.focused());
     ui.horizontal(|ui| {
-        if ui
-            .add_enabled(lesson.index > 0, egui::Button::new("◀ Previous"))
-            .clicked()
-        {
+        let earlier = lesson.index > 0;
+        let previous = ui.add_enabled(earlier, egui::Button::new("◀ Previous"));
+        if previous.clicked() {
             lesson.previous(params, editor, animation);
         }
         // Read out as a screen reader should say it: "step 3 of 11: ZYZ Euler angles".
@@ -208,9 +208,14 @@ pub fn lesson_ui(
         ui.strong(lesson.position())
             .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, said.clone()));
         let more = lesson.index + 1 < lesson.lesson.len();
-        if ui.add_enabled(more, egui::Button::new("Next ▶")).clicked() {
+        let next = ui.add_enabled(more, egui::Button::new("Next ▶"));
+        if next.clicked() {
             lesson.next(params, editor, animation);
         }
+        // At the first or the last step the button that led there is off: the focus goes
+        // to the other one.
+        super::structure::keep_focus_near(focused, &next, more, &previous);
+        super::structure::keep_focus_near(focused, &previous, earlier, &next);
     });
     let step = lesson.step().clone();
     super::structure::heading(ui, &step.title, 2);

@@ -62,6 +62,12 @@ impl PracticeState {
         !done && !matches!(self.session.current, Exercise::FindAngles { .. })
     }
 
+    /// Whether the student answers with the rotation's sliders (find the angles); in the
+    /// other kinds the rotation is the exercise's, given.
+    pub fn sliders_answer(&self) -> bool {
+        matches!(self.session.current, Exercise::FindAngles { .. })
+    }
+
     /// The figure as the exercise shows it: the ghost target, and what would give the
     /// answer away hidden until it is solved or revealed.
     pub fn shown(&self, params: &Params) -> Params {
@@ -223,16 +229,21 @@ pub fn practice_ui(
     }
     // A fixed id for the row, so that the button pressed keeps the focus while the texts
     // above it come and go (a hint, the feedback, the next exercise's prompt).
+    let focused = ui.memory(|m| m.focused());
     stable(ui, "practice buttons", |ui| {
         ui.horizontal(|ui| {
             let more = practice.session.hints_shown < hints.len();
             let label = format!("Hint ({} of {})", practice.session.hints_shown, hints.len());
-            if ui.add_enabled(more, egui::Button::new(label)).clicked() {
+            let hint = ui.add_enabled(more, egui::Button::new(label));
+            if hint.clicked() {
                 practice.session.hint();
             }
-            if ui.button("Reveal").clicked() {
+            let reveal = ui.button("Reveal");
+            if reveal.clicked() {
                 practice.session.reveal();
             }
+            // The last hint shown, its button is off: the focus goes on to Reveal.
+            super::structure::keep_focus_near(focused, &hint, more, &reveal);
             if ui.button("Next").clicked() {
                 practice.next(params, editor);
             }

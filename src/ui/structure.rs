@@ -122,3 +122,18 @@ pub fn explained(ui: &egui::Ui, response: Response, text: &str) -> Response {
     });
     response.on_hover_text(text)
 }
+
+/// Where the button `off` is drawn disabled though it had the focus (`focused`, read before
+/// it was drawn: egui drops the focus as it draws a disabled widget) — the lesson's Next at
+/// its last step, Hint once the last hint is shown — the focus goes to `instead` beside it:
+/// egui lets it fall to the window, and the next Tab would start again from the top.
+pub fn keep_focus_near(
+    focused: Option<egui::Id>,
+    off: &Response,
+    enabled: bool,
+    instead: &Response,
+) {
+    if !enabled && focused == Some(off.id) {
+        instead.request_focus();
+    }
+}
