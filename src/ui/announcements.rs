@@ -9,6 +9,10 @@ use super::PanelState;
 use super::view_words::change_words;
 use crate::scene::Params;
 
+/// What is said as Help opens.
+pub const HELP_OPENED: &str =
+    "Help is open: the keys and the mouse, in a window over the view; Esc closes it";
+
 /// The part of the panel's state whose changes are news, taken before and after a frame.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Heard {
@@ -23,6 +27,9 @@ pub struct Heard {
     /// Its caption now: it changes a few times a run (each turn of the story), which is the
     /// rate a screen reader can follow.
     caption: Option<String>,
+    /// The status line ("wrote ./eulerlab-screenshot-001.png") and whether Help is open.
+    status: Option<String>,
+    help: bool,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -103,6 +110,8 @@ impl Heard {
             typed_error: state.editor.message.clone(),
             animation,
             caption,
+            status: state.status.clone(),
+            help: state.show_help,
         }
     }
 }
@@ -168,6 +177,12 @@ pub fn news(before: &Heard, after: &Heard) -> Option<String> {
     }
     if let Some(step) = new(&before.step, &after.step) {
         return Some(step);
+    }
+    if let Some(status) = new(&before.status, &after.status) {
+        return Some(status);
+    }
+    if after.help && !before.help {
+        return Some(format!("{HELP_OPENED}."));
     }
     match (before.animation, after.animation) {
         (Some((_, false, _)) | None, Some((name, true, _))) => {
@@ -291,6 +306,21 @@ mod tests {
         let said = news(&before, &Heard::of(&state)).expect("the move heard");
         assert!(said.starts_with("φ = 2°; the frames are "), "{said}");
         assert!(said.ends_with("° apart"), "{said}");
+    }
+
+    #[test]
+    fn the_status_line_and_help_are_announced() {
+        let mut state = PanelState::default();
+        let before = Heard::of(&state);
+        state.status = Some("wrote ./eulerlab-screenshot-001.png".into());
+        assert_eq!(
+            news(&before, &Heard::of(&state)).as_deref(),
+            Some("wrote ./eulerlab-screenshot-001.png")
+        );
+        let before = Heard::of(&state);
+        state.show_help = true;
+        let said = news(&before, &Heard::of(&state)).unwrap();
+        assert!(said.starts_with("Help is open"), "{said}");
     }
 
     #[test]
