@@ -119,6 +119,21 @@ fn the_page_works_in_headless_chromium() {
         "the view's words: {first}"
     );
     assert_panel_and_view(&figures.join("web-default.png"));
+    // While the program loads the page says what it is, with a bar of the download; once
+    // it runs, that line gives the view its room.
+    let page = std::fs::read_to_string(root().join("web/index.html")).unwrap();
+    assert!(page.contains("Loading the program"), "the loading line");
+    assert_eq!(
+        report["default"]["loading_hidden"], true,
+        "{}",
+        report["default"]
+    );
+    assert_eq!(
+        report["default"]["loaded"].as_f64(),
+        Some(1.0),
+        "the bar full: {}",
+        report["default"]
+    );
 
     // Five presses of Right turn θ (the angle the arrows move first) 45° → 50°, and Q moves.
     let keyed = &report["keys"]["state"];

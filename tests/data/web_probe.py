@@ -153,7 +153,11 @@ def probe(site, out):
     try:
         # The page as a student first sees it.
         seen, _ = open_page(driver, base)
-        report["default"] = {"state": seen, "note": note(driver), "errors": errors(driver)}
+        report["default"] = {"state": seen, "note": note(driver), "errors": errors(driver),
+                             "loading_hidden": driver.execute_script(
+                                 "return document.getElementById('loading').hidden"),
+                             "loaded": driver.execute_script(
+                                 "return document.getElementById('loaded').value")}
         driver.save_screenshot(os.path.join(out, "web-default.png"))
 
         # Keys: the view's arrows move the selected angle (θ, as the panel says), a degree a press.
