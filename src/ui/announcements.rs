@@ -1,9 +1,9 @@
 //! What a screen reader hears without moving the focus (WCAG 2.1, 4.1.3 status messages):
 //! each frame's news, found by comparing what the panel says before and after it, said once
 //! in the polite live region. Practice feedback and the score, a hint or the answer asked
-//! for, an exercise's prompt, a lesson step, an input error, an animation starting and ending, and what a change of the
-//! rotation did; never what a sighted student cannot see (in practice, the rotation that is
-//! the answer).
+//! for, an exercise's prompt, a lesson step, an input error, the status line, Help opening,
+//! an animation starting and ending, and what a change of the rotation did; never what a
+//! sighted student cannot see (in practice, the rotation that is the answer).
 
 use super::PanelState;
 use super::view_words::change_words;
@@ -74,7 +74,7 @@ impl Heard {
                     .iter()
                     .take(p.session.hints_shown)
                     .enumerate()
-                    .map(|(i, hint)| format!("Hint {}: {hint}", i + 1))
+                    .map(|(i, hint)| super::practice::hint_line(i, hint))
                     .collect(),
                 answer: p
                     .session

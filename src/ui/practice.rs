@@ -222,7 +222,7 @@ pub fn practice_ui(
     }
     let hints = exercise.hints_as_printed(crate::practice::exercise::WINDOW_DECIMALS);
     for (i, hint) in hints.iter().take(practice.session.hints_shown).enumerate() {
-        ui.label(format!("Hint {}: {hint}", i + 1));
+        ui.label(hint_line(i, hint));
     }
     if practice.session.revealed {
         ui.strong(format!("Answer: {}", exercise.solution()));
@@ -250,6 +250,11 @@ pub fn practice_ui(
         })
     });
     ui.label(practice.session.score_text());
+}
+
+/// Hint number `index + 1` as the panel shows it and the live region says it.
+pub fn hint_line(index: usize, hint: impl std::fmt::Display) -> String {
+    format!("Hint {}: {hint}", index + 1)
 }
 
 /// `add` in a child whose widgets' ids stay the same whatever was drawn before it (egui's

@@ -33,15 +33,18 @@ pub fn table(ui: &mut egui::Ui, name: &str, add_rows: impl FnOnce(&mut egui::Ui)
 /// Bounds for the node of a `Ui` made for its structure: egui gives them only to widgets
 /// and to what takes the focus, and a screen reader's review cursor needs them.
 fn give_bounds(ui: &egui::Ui, response: &Response) {
-    let rect = response.rect;
-    ui.ctx().accesskit_node_builder(response.id, |node| {
-        node.set_bounds(egui::accesskit::Rect {
-            x0: rect.min.x.into(),
-            y0: rect.min.y.into(),
-            x1: rect.max.x.into(),
-            y1: rect.max.y.into(),
-        });
-    });
+    ui.ctx()
+        .accesskit_node_builder(response.id, |node| node.set_bounds(bounds(response.rect)));
+}
+
+/// A rectangle of the panel (in points) as AccessKit's bounds.
+pub fn bounds(rect: egui::Rect) -> egui::accesskit::Rect {
+    egui::accesskit::Rect {
+        x0: rect.min.x.into(),
+        y0: rect.min.y.into(),
+        x1: rect.max.x.into(),
+        y1: rect.max.y.into(),
+    }
 }
 
 /// One row of a [`table`], its cells (`role` each: `Cell` or `ColumnHeader`) side by side.

@@ -78,12 +78,7 @@ pub fn describe_view(ui: &mut egui::Ui, rect: egui::Rect, description: &Descript
     );
     ui.ctx().accesskit_node_builder(child.unique_id(), |node| {
         node.set_description(description.text.clone());
-        node.set_bounds(egui::accesskit::Rect {
-            x0: rect.min.x.into(),
-            y0: rect.min.y.into(),
-            x1: rect.max.x.into(),
-            y1: rect.max.y.into(),
-        });
+        node.set_bounds(super::structure::bounds(rect));
     });
 }
 
