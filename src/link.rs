@@ -113,12 +113,19 @@ pub fn command_line(query: &str) -> Result<Vec<String>, String> {
         if key == "lesson" || key == "practice" {
             continue;
         }
-        let arg = command
+        let Some(arg) = command
             .get_arguments()
-            .find(|a| a.get_long() == Some(key.as_str()));
+            .find(|a| a.get_long() == Some(key.as_str()))
+        else {
+            // Said of the link, not of a command line the reader never typed.
+            return Err(format!(
+                "the link names {}, which the page does not know",
+                crate::shown::shown_text(&key)
+            ));
+        };
         // A flag alone (`--presenter`), or one whose value may be left out (`--ortho`, true).
-        let alone = arg.is_some_and(|a| !a.get_action().takes_values());
-        let optional = arg.is_some_and(|a| a.get_num_args().is_some_and(|n| n.min_values() == 0));
+        let alone = !arg.get_action().takes_values();
+        let optional = arg.get_num_args().is_some_and(|n| n.min_values() == 0);
         match (alone, optional, value.as_str()) {
             (true, _, "" | "1" | "true") | (_, true, "" | "1" | "true") => {
                 args.push(format!("--{key}"));
@@ -300,11 +307,23 @@ mod tests {
             ("scale=2", "scale"),
             ("msaa=4", "msaa"),
             ("width=8cm", "width"),
+            (
+                "unknownflag=1",
+                "the link names unknownflag, which the page does not know",
+            ),
         ] {
             let error = state_of_query(query, 1).unwrap_err();
             assert!(!error.contains('\n'), "{query}: {error}");
             assert!(error.contains(named), "{query}: {error}");
         }
+    }
+
+    #[test]
+    fn a_long_unknown_key_is_cut_as_a_long_value_is() {
+        let key = "x".repeat(500);
+        let error = state_of_query(&format!("{key}=1"), 1).unwrap_err();
+        assert!(error.contains("(500 characters)"), "{error}");
+        assert!(error.chars().count() < 120, "{error}");
     }
 
     #[test]

@@ -3,7 +3,10 @@
 //! and a dragged slider change the rotation; a link opens a lesson step in presenter mode,
 //! gimbal lock, or reports a bad value in one line while the page goes on working; the SVG
 //! download is what `render` writes for the same view, and rsvg-convert draws it; the PNG
-//! download is a PNG of the view; a browser with no WebGL gets a sentence, not a blank canvas.
+//! download is a PNG of the view; the address bar follows the view, and Back returns to the
+//! lesson step before; phones at a device scale of 3 with touch, upright and turned, show the
+//! view, orbit under one finger every time and scroll the panel by a swipe that starts on a
+//! slider; a browser with no WebGL gets a sentence, not a blank canvas.
 //!
 //! tests/data/web_probe.py drives the browser (Selenium, chromium-driver) and reports; this
 //! file judges. Without Chromium, Selenium or the built page the test says why and skips
@@ -281,31 +284,113 @@ fn the_page_works_in_headless_chromium() {
         share * 100.0
     );
 
-    // An upright phone: the sphere in the top half of the page, where the view is.
-    no_errors(&report, "phone");
-    let phone = image(&figures.join("web-phone.png"));
-    let (w, h) = (phone.width(), phone.height());
-    assert_eq!((w, h), (390, 844), "the phone's page");
-    let tinted = (h / 8..h / 2)
-        .flat_map(|y| (0..w).map(move |x| (x, y)))
-        .filter(|&(x, y)| {
-            let [r, _, b, _] = phone.get_pixel(x, y).0;
-            b >= r.saturating_add(3) && b > 150
-        })
-        .count();
-    let share = tinted as f64 / f64::from(w * (h / 2 - h / 8));
+    // A lesson step is its own history entry: Back goes to the step before.
+    let back = &report["back"];
+    no_errors(&report, "back");
+    assert_eq!(back["stepped"]["step"], 4, "PageDown: {back}");
     assert!(
-        share > 0.2,
-        "the sphere's tint over {:.1} % of the phone's top half ({:?})",
-        share * 100.0,
-        report["phone"]["inner"]
+        back["url"].as_str().unwrap().ends_with("?lesson=4"),
+        "{back}"
     );
+    assert_eq!(back["history_added"], 1, "one entry for the step: {back}");
+    assert_eq!(back["returned"]["step"], 3, "Back: {back}");
+    assert!(
+        back["url_returned"]
+            .as_str()
+            .unwrap()
+            .ends_with("?lesson=3"),
+        "{back}"
+    );
+
+    for name in ["phone", "phone-turned"] {
+        assert_phone(&report, name, &figures.join(format!("web-{name}.png")));
+    }
 
     // No WebGL, no WebGPU: a sentence where the canvas would be.
     let none = &report["no_webgl"];
     let sentence = none["note"].as_str().unwrap();
     assert!(sentence.contains("WebGPU or WebGL2"), "{none}");
     assert_eq!(none["canvas_shown"], false, "{none}");
+}
+
+/// A phone at a device scale of 3 with touch (`name` in the probe's report, its screenshot
+/// at `screenshot`): the canvas drawn at the screen's own pixels, the view on screen with
+/// the sphere in it, one finger orbiting every time (after resting too), and on θ's slider
+/// a swipe up that scrolls the panel and leaves θ, and a swipe along it that moves θ.
+fn assert_phone(report: &Value, name: &str, screenshot: &Path) {
+    let phone = &report[name];
+    no_errors(report, name);
+    let screen = &phone["screen"];
+    let number = |v: &Value, i: usize| v[i].as_f64().unwrap();
+    let (width, height) = (number(&screen["inner"], 0), number(&screen["inner"], 1));
+    assert_eq!(screen["ratio"].as_f64(), Some(3.0), "{name}: {screen}");
+    for i in 0..2 {
+        let css = number(&screen["css"], i);
+        let buffer = number(&screen["buffer"], i);
+        assert!(
+            (buffer - 3.0 * css).abs() <= 4.0,
+            "{name}: the canvas draws {buffer} pixels for {css} CSS pixels at 3 to 1: {screen}"
+        );
+    }
+    let state = &phone["state"];
+    let view = [0, 1, 2, 3].map(|i| number(&state["view_rect"], i));
+    assert!(
+        view[0] >= 0.0 && view[1] >= 0.0 && view[2] <= width + 0.5 && view[3] <= height + 0.5,
+        "{name}: the view {view:?} lies on the {width}×{height} screen"
+    );
+    let share = (view[2] - view[0]) * (view[3] - view[1]) / (width * height);
+    assert!(
+        share >= 0.45,
+        "{name}: the view takes {:.0} % of the screen",
+        share * 100.0
+    );
+    let image = image(screenshot);
+    assert_eq!(
+        (f64::from(image.width()), f64::from(image.height())),
+        (3.0 * width, 3.0 * height),
+        "{name}'s screenshot"
+    );
+    let pixels = |a: f64, b: f64| (3.0 * a) as u32..(3.0 * b) as u32;
+    let tinted = pixels(view[1], view[3])
+        .flat_map(|y| pixels(view[0], view[2]).map(move |x| (x, y)))
+        .filter(|&(x, y)| {
+            let [r, _, b, _] = image.get_pixel(x, y).0;
+            b >= r.saturating_add(3) && b > 150
+        })
+        .count();
+    let tint = tinted as f64 / (9.0 * (view[2] - view[0]) * (view[3] - view[1]));
+    assert!(
+        tint > 0.1,
+        "{name}: the sphere's tint over {:.1} % of the view",
+        tint * 100.0
+    );
+    let orbits = phone["orbits"].as_array().unwrap();
+    let orbited = orbits.iter().filter(|o| o.as_bool() == Some(true)).count();
+    assert_eq!(
+        orbited,
+        orbits.len(),
+        "{name}: one finger orbited {orbited} of {} times (the last ones rest a second first): {orbits:?}",
+        orbits.len()
+    );
+    let theta = |v: &Value| angles(v)[1];
+    let rail_top = |v: &Value| v["slider_rails"][1][1].as_f64().unwrap();
+    let up = &phone["swipe_up"];
+    assert_eq!(
+        theta(&up["state"]),
+        theta(&up["before"]),
+        "{name}: a swipe up on θ's slider left θ"
+    );
+    let scrolled = rail_top(&up["before"]) - rail_top(&up["state"]);
+    assert!(
+        scrolled > 40.0,
+        "{name}: the swipe up scrolled the panel {scrolled} CSS px"
+    );
+    let along = &phone["swipe_along"];
+    let moved = theta(&along["state"]) - theta(&along["before"]);
+    assert!(
+        moved > 5.0,
+        "{name}: a swipe along θ's slider moved θ {moved}°"
+    );
 }
 
 /// The page's default view as `render` writes it at the downloads' size, to `dir/name`.

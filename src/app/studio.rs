@@ -171,6 +171,7 @@ pub fn before_frame(
         state.animation.advance((now - before).clamp(0.0, 0.25));
     }
     *last_time = now;
+    crate::ui::touch::notice_fingers(ctx);
     if ctx.zoom_factor() != state.presenter.ui_scale {
         ctx.set_zoom_factor(state.presenter.ui_scale);
     }

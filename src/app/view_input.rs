@@ -66,9 +66,13 @@ pub fn pinch_zoom(state: &mut PanelState, factor: f32) {
 
 /// The 3D view's area `rect`: a drag with the left button or one finger orbits (egui-winit
 /// turns the first finger on a touch screen into the pointer), the wheel zooms, and two
-/// fingers pinch to zoom (a whiteboard) without orbiting as the first of them moves.
+/// fingers pinch to zoom (a whiteboard) without orbiting as the first of them moves. It
+/// senses drags and not clicks: egui turns a finger held still on a clickable widget into a
+/// press-and-hold (a context menu) and drops its drag, so a student who rests a finger before
+/// moving it would never orbit.
 pub fn view_area_input(state: &mut PanelState, ui: &mut egui::Ui, rect: egui::Rect) {
-    let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
+    let response = ui.allocate_rect(rect, egui::Sense::drag());
+    ui.ctx().data_mut(|d| d.insert_temp(view_area_id(), rect));
     // Its Tab stop is named for what it does, and shows that it has the focus (WCAG 2.4.7,
     // 4.1.2): Shift+arrows orbit from the keyboard.
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, VIEW_CONTROLS));
@@ -93,6 +97,16 @@ pub fn view_area_input(state: &mut PanelState, ui: &mut egui::Ui, rect: egui::Re
     if let Some(factor) = pinch.filter(|&f| f != 1.0) {
         pinch_zoom(state, factor);
     }
+}
+
+fn view_area_id() -> egui::Id {
+    egui::Id::unique("3D view area")
+}
+
+/// Where the 3D view was last laid out, in points: the web page tells its browser tests,
+/// which touch it as a student would.
+pub fn view_area(ctx: &egui::Context) -> Option<egui::Rect> {
+    ctx.data(|d| d.get_temp(view_area_id()))
 }
 
 /// What a frame's keys asked of the window itself.

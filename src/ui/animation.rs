@@ -176,17 +176,19 @@ impl AnimationState {
                 self.t = 0.0;
             }
         });
-        let time = ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("time"));
+        let (time, moved) = super::touch::slider(ui, &mut self.t, |t| {
+            egui::Slider::new(t, 0.0..=1.0).text("time")
+        });
         let run = RUN_SECONDS / self.speed;
         super::view_words::say_value(ui, &time, format!("{:.2} s of {run:.2} s", self.t * run));
-        if time.changed() {
+        if moved {
             self.active = true;
         }
-        let speed = ui.add(
-            egui::Slider::new(&mut self.speed, 0.1..=4.0)
+        let (speed, _) = super::touch::slider(ui, &mut self.speed, |s| {
+            egui::Slider::new(s, 0.1..=4.0)
                 .logarithmic(true)
-                .text("speed"),
-        );
+                .text("speed")
+        });
         let said = format!("{:.2} times, a run in {run:.2} s", self.speed);
         super::view_words::say_value(ui, &speed, said);
         let mut reduced = self.reduced_motion;

@@ -13,6 +13,7 @@ pub mod readouts;
 pub mod reproduce;
 pub mod rotation_editor;
 pub mod structure;
+pub mod touch;
 pub mod view_words;
 
 pub use animation::AnimationState;
@@ -348,15 +349,15 @@ pub fn panel(state: &mut PanelState, ui: &mut egui::Ui) {
                         }
                     });
                     let camera = &mut state.params.camera;
-                    ui.add(
-                        egui::Slider::new(&mut camera.azimuth_deg, -180.0..=180.0)
-                            .text("azimuth °"),
-                    );
-                    ui.add(
-                        egui::Slider::new(&mut camera.elevation_deg, -90.0..=90.0)
-                            .text("elevation °"),
-                    );
-                    ui.add(egui::Slider::new(&mut camera.distance, 3.0..=20.0).text("distance"));
+                    touch::slider(ui, &mut camera.azimuth_deg, |v| {
+                        egui::Slider::new(v, -180.0..=180.0).text("azimuth °")
+                    });
+                    touch::slider(ui, &mut camera.elevation_deg, |v| {
+                        egui::Slider::new(v, -90.0..=90.0).text("elevation °")
+                    });
+                    touch::slider(ui, &mut camera.distance, |v| {
+                        egui::Slider::new(v, 3.0..=20.0).text("distance")
+                    });
                 },
             );
             section(
@@ -495,25 +496,32 @@ pub const SHORTCUTS: [(&str, &str); 20] = [
 
 /// The help overlay.
 pub fn help_window(ctx: &egui::Context, open: &mut bool, in_page: bool) {
-    egui::Window::new("Keyboard and mouse")
-        .open(open)
-        .collapsible(false)
-        .show(ctx, |ui| {
-            egui::Grid::new("shortcuts").striped(true).show(ui, |ui| {
-                for (key, what) in SHORTCUTS
+    let touch = touch::is_touch_screen(ctx);
+    egui::Window::new(if touch {
+        "Touch, keyboard and mouse"
+    } else {
+        "Keyboard and mouse"
+    })
+    .open(open)
+    .collapsible(false)
+    .show(ctx, |ui| {
+        egui::Grid::new("shortcuts").striped(true).show(ui, |ui| {
+            let gestures = touch.then_some(touch::GESTURES).into_iter().flatten();
+            for (key, what) in gestures.chain(
+                SHORTCUTS
                     .into_iter()
-                    .filter_map(|(key, what)| shortcut_words(key, what, in_page))
-                {
-                    ui.strong(key);
-                    ui.label(what);
-                    ui.end_row();
-                }
-                ui.strong("Left drag");
-                ui.label("orbit the view");
+                    .filter_map(|(key, what)| shortcut_words(key, what, in_page)),
+            ) {
+                ui.strong(key);
+                ui.label(what);
                 ui.end_row();
-                ui.strong("Wheel");
-                ui.label("zoom");
-                ui.end_row();
-            });
+            }
+            ui.strong("Left drag");
+            ui.label("orbit the view");
+            ui.end_row();
+            ui.strong("Wheel");
+            ui.label("zoom");
+            ui.end_row();
         });
+    });
 }

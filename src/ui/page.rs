@@ -53,45 +53,69 @@ pub fn link(state: &PanelState, address: &str) -> String {
 pub const SETTLE_SECONDS: f64 = 0.4;
 
 /// The address bar kept on the link of what the page shows, so that a reload, a bookmark
-/// or a phone's Share gives the view in use: the link it says, and one waiting to settle.
+/// or a phone's Share gives the view in use: the link it says (and the lesson step it
+/// opens), and one waiting to settle.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct AddressBar {
     pub shown: String,
+    shown_step: Option<usize>,
     waiting: Option<(String, f64)>,
 }
 
+/// An address for the address bar, and whether it is a new entry of the browser's history
+/// (`history.pushState`, where Back returns to the one before) or replaces the one shown.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Address {
+    pub url: String,
+    pub new_entry: bool,
+}
+
 impl AddressBar {
-    /// The address bar as the page opened, saying `shown`.
-    pub fn new(shown: String) -> AddressBar {
+    /// The address bar as the page opened, saying `shown`, on lesson step `step` (0-based)
+    /// if it opened one.
+    pub fn new(shown: String, step: Option<usize>) -> AddressBar {
         AddressBar {
             shown,
+            shown_step: step,
             waiting: None,
         }
     }
 
-    /// The page shows `link` at `now` (seconds): the address to write now, if the link has
-    /// held still for `SETTLE_SECONDS`, and when to look again if it is still settling.
-    pub fn follow(&mut self, link: String, now: f64) -> (Option<String>, Option<f64>) {
+    /// The page shows `link` (on lesson step `step`) at `now` (seconds): the address to write
+    /// now, and when to look again if the link is still settling. A view's link is written
+    /// once it has held still for `SETTLE_SECONDS`, in place of the one shown; another lesson
+    /// step's at once, as a new history entry, so that Back goes to the step before.
+    pub fn follow(
+        &mut self,
+        link: String,
+        step: Option<usize>,
+        now: f64,
+    ) -> (Option<Address>, Option<f64>) {
         if link == self.shown {
             self.waiting = None;
             return (None, None);
         }
-        match &self.waiting {
-            Some((waiting, since)) if *waiting == link => {
-                let held = now - since;
-                if held >= SETTLE_SECONDS {
-                    self.waiting = None;
-                    self.shown = link.clone();
-                    (Some(link), None)
-                } else {
-                    (None, Some(SETTLE_SECONDS - held))
-                }
-            }
-            _ => {
-                self.waiting = Some((link, now));
-                (None, Some(SETTLE_SECONDS))
-            }
+        let new_step = step.is_some() && step != self.shown_step;
+        let held = match &self.waiting {
+            Some((waiting, since)) if *waiting == link => now - since,
+            _ => 0.0,
+        };
+        if new_step || held >= SETTLE_SECONDS {
+            self.waiting = None;
+            self.shown = link.clone();
+            self.shown_step = step;
+            return (
+                Some(Address {
+                    url: link,
+                    new_entry: new_step,
+                }),
+                None,
+            );
         }
+        if held == 0.0 {
+            self.waiting = Some((link, now));
+        }
+        (None, Some(SETTLE_SECONDS - held))
     }
 }
 
@@ -163,23 +187,48 @@ mod tests {
 
     #[test]
     fn the_address_bar_follows_a_link_once_it_has_held_still() {
-        let mut bar = AddressBar::new("p?zyz=30,45,60".into());
-        assert_eq!(bar.follow("p?zyz=30,45,60".into(), 0.0), (None, None));
+        let mut bar = AddressBar::new("p?zyz=30,45,60".into(), None);
+        assert_eq!(bar.follow("p?zyz=30,45,60".into(), None, 0.0), (None, None));
         // A slider dragged: a new link each frame, never written while it moves.
         for (i, theta) in (46..=50).enumerate() {
-            let (write, again) = bar.follow(format!("p?zyz=30,{theta},60"), 0.1 * i as f64);
+            let (write, again) = bar.follow(format!("p?zyz=30,{theta},60"), None, 0.1 * i as f64);
             assert_eq!(write, None);
             assert_eq!(again, Some(SETTLE_SECONDS));
         }
-        let (write, again) = bar.follow("p?zyz=30,50,60".into(), 0.5);
+        let (write, again) = bar.follow("p?zyz=30,50,60".into(), None, 0.5);
         assert_eq!(write, None);
         assert!(again.is_some_and(|t| (t - 0.3).abs() < 1e-9), "{again:?}");
+        let replaced = Address {
+            url: "p?zyz=30,50,60".into(),
+            new_entry: false,
+        };
         assert_eq!(
-            bar.follow("p?zyz=30,50,60".into(), 0.8),
-            (Some("p?zyz=30,50,60".into()), None)
+            bar.follow("p?zyz=30,50,60".into(), None, 0.8),
+            (Some(replaced), None)
         );
         assert_eq!(bar.shown, "p?zyz=30,50,60");
-        assert_eq!(bar.follow("p?zyz=30,50,60".into(), 5.0), (None, None));
+        assert_eq!(bar.follow("p?zyz=30,50,60".into(), None, 5.0), (None, None));
+    }
+
+    #[test]
+    fn a_lesson_step_is_a_new_history_entry_written_at_once() {
+        let mut bar = AddressBar::new("p?lesson=3".into(), Some(2));
+        let next = Address {
+            url: "p?lesson=4".into(),
+            new_entry: true,
+        };
+        assert_eq!(
+            bar.follow("p?lesson=4".into(), Some(3), 0.0),
+            (Some(next), None)
+        );
+        // Presenter mode on the same step: the same entry, once it has held still.
+        let (write, _) = bar.follow("p?lesson=4&presenter=1".into(), Some(3), 1.0);
+        assert_eq!(write, None);
+        let (write, _) = bar.follow("p?lesson=4&presenter=1".into(), Some(3), 1.5);
+        assert_eq!(write.map(|a| a.new_entry), Some(false));
+        // Leaving the lesson for a view replaces the entry: Back is for steps.
+        let (write, _) = bar.follow("p?zyz=30,45,60".into(), None, 2.0);
+        assert_eq!(write, None);
     }
 
     #[test]

@@ -266,20 +266,22 @@ impl RotationEditor {
                 AngleUnit::Radians => format!("{v:.4}"),
             })
         };
-        let slider = egui::Slider::new(&mut value, unit.from_radians(lo)..=unit.from_radians(hi))
-            .text(label)
-            // Shown rounded, kept exact: rounding the value itself would move the rotation.
-            // A true minus sign shown, and read back as typed either way.
-            .custom_formatter(move |v, _| shown(v))
-            .custom_parser(|text| {
-                text.trim()
-                    .trim_end_matches('°')
-                    .trim()
-                    .replace('−', "-")
-                    .parse()
-                    .ok()
-            });
-        let response = ui.add(slider);
+        let range = unit.from_radians(lo)..=unit.from_radians(hi);
+        let (response, moved) = super::touch::slider(ui, &mut value, |v| {
+            egui::Slider::new(v, range)
+                .text(label)
+                // Shown rounded, kept exact: rounding the value itself would move the
+                // rotation. A true minus sign shown, and read back as typed either way.
+                .custom_formatter(move |v, _| shown(v))
+                .custom_parser(|text| {
+                    text.trim()
+                        .trim_end_matches('°')
+                        .trim()
+                        .replace('−', "-")
+                        .parse()
+                        .ok()
+                })
+        });
         // Return in the number field ends the typing there, and egui lets the focus go with
         // it: the next Tab would start again from the panel's top. The field keeps it.
         if response.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
@@ -301,7 +303,7 @@ impl RotationEditor {
         if response.has_focus() || response.dragged() {
             self.selected = index;
         }
-        if response.changed() && value.is_finite() {
+        if moved && value.is_finite() {
             self.angles[index] = unit.to_radians(value);
             return true;
         }
@@ -359,10 +361,15 @@ impl RotationEditor {
         for (index, name) in names.iter().enumerate() {
             changed |= self.angle_slider(ui, index, name);
         }
-        ui.weak(format!(
-            "Left / Right nudge {} by 1°; Up / Down choose the angle",
-            names[self.selected]
-        ));
+        ui.weak(if super::touch::is_touch_screen(ui.ctx()) {
+            "A finger along a slider moves its angle; a swipe up or down scrolls the panel"
+                .to_string()
+        } else {
+            format!(
+                "Left / Right nudge {} by 1°; Up / Down choose the angle",
+                names[self.selected]
+            )
+        });
         if changed {
             self.apply_angles(params);
         }
@@ -385,9 +392,10 @@ impl RotationEditor {
         let unit = self.unit;
         let mut value = unit.from_radians(self.axis_angle);
         let max = unit.from_radians(std::f64::consts::PI);
-        if ui
-            .add(egui::Slider::new(&mut value, 0.0..=max).text("θₖ about k"))
-            .changed()
+        if super::touch::slider(ui, &mut value, |v| {
+            egui::Slider::new(v, 0.0..=max).text("θₖ about k")
+        })
+        .1
         {
             self.axis_angle = unit.to_radians(value);
             changed = true;

@@ -98,9 +98,38 @@ def frames_after(driver, count, seconds=60):
     return wait_for(driver, lambda s: s.get("frames", 0) >= start + count, seconds)
 
 
+def settled(driver, seconds=10):
+    """Waits until the page has drawn no frame for 0.3 s (it draws nothing while idle)."""
+    end = time.time() + seconds
+    seen, still = state(driver), 0
+    while time.time() < end and still < 3:
+        time.sleep(0.1)
+        now = state(driver)
+        still = still + 1 if now and seen and now.get("frames") == seen.get("frames") else 0
+        seen = now
+    return seen
+
+
 def errors(driver):
     return [entry["message"] for entry in driver.get_log("browser")
             if entry["level"] == "SEVERE"]
+
+
+def ax_tree(driver):
+    """The page's accessibility tree as the browser gives it to a screen reader (DevTools'
+    `Accessibility.getFullAXTree`): each node not ignored, as role, name, value, focused."""
+    nodes = driver.execute_cdp_cmd("Accessibility.getFullAXTree", {})["nodes"]
+    told = []
+    for node in nodes:
+        if node.get("ignored"):
+            continue
+        said = {key: node[key]["value"] for key in ("role", "name", "value", "description")
+                if key in node and node[key].get("value") not in (None, "")}
+        for prop in node.get("properties", []):
+            if prop["name"] == "focused" and prop["value"].get("value"):
+                said["focused"] = True
+        told.append(said)
+    return told
 
 
 def canvas(driver):
@@ -142,6 +171,73 @@ def downloaded(folder, name, seconds=30):
             return path
         time.sleep(0.1)
     return None
+
+
+PHONES = {"phone": (390, 844), "phone-turned": (844, 390)}
+
+# How many quick drags, and how many that rest a second before moving, a phone's view gets.
+QUICK_DRAGS, RESTING_DRAGS = 16, 4
+
+
+def touch(driver, kind, points):
+    driver.execute_cdp_cmd("Input.dispatchTouchEvent",
+                           {"type": kind, "touchPoints": [{"x": x, "y": y} for x, y in points]})
+
+
+def finger(driver, start, by, rest=0.0, steps=10):
+    """One finger on the page from `start` (CSS pixels) moved by `by` in `steps` moves, after
+    resting `rest` seconds, then lifted; the page's state once it has drawn the result."""
+    x, y = start
+    touch(driver, "touchStart", [(x, y)])
+    time.sleep(rest)
+    for i in range(1, steps + 1):
+        touch(driver, "touchMove", [(x + by[0] * i / steps, y + by[1] * i / steps)])
+        time.sleep(0.016)
+    touch(driver, "touchEnd", [])
+    return settled(driver)
+
+
+def phone(driver, base, size, screenshot):
+    """A phone of `size` CSS pixels at a device scale of 3 with touch: what it shows, whether
+    one finger orbits the view every time, and what a swipe on θ's slider does."""
+    width, height = size
+    driver.execute_cdp_cmd("Emulation.setDeviceMetricsOverride",
+                           {"width": width, "height": height, "deviceScaleFactor": 3,
+                            "mobile": True})
+    driver.execute_cdp_cmd("Emulation.setTouchEmulationEnabled",
+                           {"enabled": True, "maxTouchPoints": 5})
+    open_page(driver, base)
+    seen = settled(driver)
+    report = {"state": seen, "screen": driver.execute_script(
+        "const c = document.getElementById('view');"
+        "return {inner: [innerWidth, innerHeight], ratio: devicePixelRatio,"
+        " buffer: [c.width, c.height], css: [c.clientWidth, c.clientHeight]}")}
+    driver.save_screenshot(screenshot)
+    # One finger across the middle of the view, left and right in turn.
+    view = seen["view_rect"]
+    middle = ((view[0] + view[2]) / 2, (view[1] + view[3]) / 2)
+    orbits = []
+    for i in range(QUICK_DRAGS + RESTING_DRAGS):
+        before = state(driver)["view"]
+        after = finger(driver, middle, (50 if i % 2 == 0 else -50, 0),
+                       rest=1.0 if i >= QUICK_DRAGS else 0.0)
+        orbits.append(after["view"] != before)
+    report["orbits"] = orbits
+    # θ's slider: a swipe up from three quarters along its rail, then one along it from its
+    # handle (the rail in points, which are CSS pixels here).
+    now = state(driver)
+    rail = now["slider_rails"][1]
+    middle_y = (rail[1] + rail[3]) / 2
+    swiped = finger(driver, (rail[0] + 0.75 * (rail[2] - rail[0]), middle_y), (3, -120))
+    report["swipe_up"] = {"before": now, "state": swiped}
+    swiped = state(driver)
+    rail = swiped["slider_rails"][1]
+    radius = (rail[3] - rail[1]) / 2.5
+    handle = rail[0] + radius + (rail[2] - rail[0] - 2 * radius) * swiped["angles_deg"][1] / 180.0
+    report["swipe_along"] = {"before": swiped, "state": finger(
+        driver, (handle, (rail[1] + rail[3]) / 2), (40, 2))}
+    report["errors"] = errors(driver)
+    return report
 
 
 def probe(site, out):
@@ -209,6 +305,42 @@ def probe(site, out):
         report["downloads"] = {"svg": svg, "png": png, "state": frames_after(driver, 2),
                                "errors": errors(driver)}
 
+        # A lesson step is a history entry of its own: PageDown adds one, Back returns to the
+        # step before.
+        open_page(driver, base, "lesson=3")
+        ActionChains(driver).move_to_element_with_offset(canvas(driver), 300, 0).click().perform()
+        frames_after(driver, 2)
+        history = driver.execute_script("return history.length")
+        press(driver, Keys.PAGE_DOWN)
+        stepped = wait_for(driver, lambda s: s.get("step") == 4, 10)
+        frames_after(driver, 2)
+        back = {"stepped": stepped, "url": driver.current_url,
+                "history_added": driver.execute_script("return history.length") - history}
+        driver.back()
+        back["returned"] = wait_for(driver, lambda s: s.get("step") == 3, 10)
+        back["url_returned"] = driver.current_url
+        back["errors"] = errors(driver)
+        report["back"] = back
+
+        # What a screen reader is given: the browser's accessibility tree, on lesson step 1
+        # and then as Tab moves the focus and a key moves θ.
+        driver.execute_cdp_cmd("Accessibility.enable", {})
+        open_page(driver, base, "lesson=1")
+        settled(driver)
+        reader = {"tree": ax_tree(driver)}
+        ActionChains(driver).move_to_element_with_offset(canvas(driver), 300, 0).click().perform()
+        settled(driver)
+        focused = []
+        for _ in range(6):
+            ActionChains(driver).send_keys(Keys.TAB).perform()
+            settled(driver)
+            focused.append([n for n in ax_tree(driver) if n.get("focused")])
+        reader["focused_after_tabs"] = focused
+        reader["heard"] = driver.execute_script(
+            "const h = document.getElementById('heard'); return h ? h.textContent : null")
+        reader["errors"] = errors(driver)
+        report["screen_reader"] = reader
+
         # Links: a lesson step in presenter mode, gimbal lock, a bad value.
         seen, _ = open_page(driver, base, "lesson=5&presenter=1")
         seen = frames_after(driver, 5)
@@ -224,17 +356,17 @@ def probe(site, out):
         report["bad_link"]["after_a_key"] = state(driver)
         driver.save_screenshot(os.path.join(out, "web-bad-link.png"))
 
-        # A phone held upright: the view first, the panel below it.
-        driver.execute_cdp_cmd("Emulation.setDeviceMetricsOverride",
-                               {"width": 390, "height": 844, "deviceScaleFactor": 1,
-                                "mobile": False})
-        seen, _ = open_page(driver, base)
-        frames_after(driver, 3)
-        report["phone"] = {"state": state(driver), "errors": errors(driver),
-                           "inner": driver.execute_script("return [innerWidth, innerHeight]")}
-        driver.save_screenshot(os.path.join(out, "web-phone.png"))
     finally:
         driver.quit()
+
+    # Phones, as a real one is: three device pixels to the CSS pixel, touch, held upright and
+    # turned; fingers sent as touches through the DevTools protocol.
+    for name, size in PHONES.items():
+        driver = browser(downloads)
+        try:
+            report[name] = phone(driver, base, size, os.path.join(out, f"web-{name}.png"))
+        finally:
+            driver.quit()
 
     # A browser without WebGL (nor WebGPU): the page says so.
     driver = browser(downloads, ["--disable-webgl", "--disable-webgpu", "--disable-3d-apis"])

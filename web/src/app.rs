@@ -26,11 +26,24 @@ thread_local! {
     static ASKED: RefCell<Option<String>> = const { RefCell::new(None) };
     /// The app's egui context, to wake it from outside.
     static CONTEXT: RefCell<Option<egui::Context>> = const { RefCell::new(None) };
+    /// Back or Forward changed the page's address since the last frame.
+    static RETURNED: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Back or Forward changed the page's address: the next frame opens it.
+pub fn returned() {
+    RETURNED.with(|r| r.set(true));
+    wake();
 }
 
 /// Asks the app for a download of `format` at its next frame, and wakes it.
 pub fn ask_download(format: String) {
     ASKED.with(|a| *a.borrow_mut() = Some(format));
+    wake();
+}
+
+/// Asks the app for a frame (the page changed something it draws from).
+pub fn wake() {
     CONTEXT.with(|c| {
         if let Some(ctx) = c.borrow().as_ref() {
             ctx.request_repaint();
@@ -90,19 +103,26 @@ pub struct WebApp {
     timings: [f64; 2],
     /// The address bar, kept on the link of what the page shows.
     address_bar: eulerlab::ui::page::AddressBar,
+    /// The canvas the page draws on.
+    canvas: web_sys::HtmlCanvasElement,
 }
 
 impl WebApp {
     pub fn new(
         cc: &eframe::CreationContext<'_>,
         state: PanelState,
+        canvas: web_sys::HtmlCanvasElement,
     ) -> Result<WebApp, Box<dyn std::error::Error + Send + Sync>> {
         browser::mark("eulerlab: graphics started");
+        let step = state.step_index();
         let render_state = cc
             .wgpu_render_state
             .clone()
             .ok_or("eframe started without a wgpu device")?;
         eulerlab::app::studio::set_up_style(&cc.egui_ctx);
+        if browser::touch_screen() {
+            eulerlab::ui::touch::mark_touch_screen(&cc.egui_ctx);
+        }
         CONTEXT.with(|c| *c.borrow_mut() = Some(cc.egui_ctx.clone()));
         let gpu = gpu_of(&render_state);
         let pane = ViewPane::new(&gpu, render_state.target_format, gpu.default_sample_count());
@@ -137,8 +157,29 @@ impl WebApp {
             first_frame_ms: None,
             made_ms: browser::now_ms(),
             timings: [0.0; 2],
-            address_bar: eulerlab::ui::page::AddressBar::new(browser::href()),
+            address_bar: eulerlab::ui::page::AddressBar::new(browser::href(), step),
+            canvas,
         })
+    }
+
+    /// Back or Forward brought the page to another of its addresses: it opens what that
+    /// address says, as a visit to it would (the page's own place and downloads kept).
+    fn open_the_address_returned_to(&mut self) {
+        if !RETURNED.with(|r| r.replace(false)) {
+            return;
+        }
+        match eulerlab::link::state_of_query(&browser::query(), browser::clock_seed()) {
+            Ok(mut opened) => {
+                opened.page = self.state.page.take();
+                self.state = opened;
+                browser::show_note("");
+            }
+            Err(error) => browser::show_note(&format!(
+                "The link has a value the page cannot use: {error}"
+            )),
+        }
+        self.address_bar =
+            eulerlab::ui::page::AddressBar::new(browser::href(), self.state.step_index());
     }
 
     /// Draws the view's picture for this frame and hands it to egui, under the id this
@@ -178,9 +219,11 @@ impl WebApp {
             return;
         };
         let link = eulerlab::ui::page::link(&self.state, &page.address);
-        let (write, again) = self.address_bar.follow(link, now);
-        if let Some(url) = write {
-            browser::replace_address(&url);
+        let (write, again) = self
+            .address_bar
+            .follow(link, self.state.step_index(), now);
+        if let Some(address) = write {
+            browser::write_address(&address.url, address.new_entry);
         }
         if let Some(seconds) = again {
             ctx.request_repaint_after(std::time::Duration::from_secs_f64(seconds));
@@ -256,6 +299,8 @@ impl WebApp {
                     .map(|r| [r.min.x, r.min.y, r.max.x, r.max.y])
             })
             .collect();
+        let view_rect = eulerlab::app::view_input::view_area(ctx)
+            .map(|r| [r.min.x, r.min.y, r.max.x, r.max.y]);
         let params = &self.state.params;
         let q = params.rotation.col(2);
         let snapshot = serde_json::json!({
@@ -276,6 +321,7 @@ impl WebApp {
             "backend": format!("{:?}", self.gpu.adapter.get_info().backend),
             "pixels_per_point": ctx.pixels_per_point(),
             "slider_rails": slider_rails,
+            "view_rect": view_rect,
         });
         SNAPSHOT.with(|s| *s.borrow_mut() = snapshot.to_string());
     }
@@ -284,8 +330,15 @@ impl WebApp {
 impl eframe::App for WebApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
+        if browser::fit_canvas_to_device_pixels(&self.canvas) {
+            // Laid out at the canvas's true size from the next frame on: the panel's first
+            // size is taken from the screen it first meets.
+            ctx.request_repaint();
+            return;
+        }
         let began = browser::now_ms();
         let now = ctx.input(|i| i.time);
+        self.open_the_address_returned_to();
         before_frame(&mut self.state, &ctx, &mut self.last_time, Some(now));
         let (shown, _) = self.picture;
         studio_ui(

@@ -46,12 +46,55 @@ pub fn href() -> String {
         .unwrap_or_default()
 }
 
-/// Puts `url` in the address bar in place of the page's address (`history.replaceState`):
-/// no new history entry, no reload.
-pub fn replace_address(url: &str) {
-    if let Some(history) = web_sys::window().and_then(|w| w.history().ok()) {
-        let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(url));
+/// Sets the canvas's drawing buffer to its size on screen in device pixels where the two
+/// differ by more than rounding, and says whether it had to. eframe sizes the buffer from
+/// the resize observer's `devicePixelContentBoxSize`, which Chrome's device emulation (a
+/// teacher checking the phone view) reports in CSS pixels: the page then drew three times
+/// too large. A real screen keeps eframe's exact size.
+pub fn fit_canvas_to_device_pixels(canvas: &web_sys::HtmlCanvasElement) -> bool {
+    let Some(window) = web_sys::window() else {
+        return false;
+    };
+    let ratio = window.device_pixel_ratio();
+    let on_screen = canvas.get_bounding_client_rect();
+    let wanted = |css: f64| (css * ratio).round().max(1.0) as u32;
+    let (width, height) = (wanted(on_screen.width()), wanted(on_screen.height()));
+    let off = |has: u32, wants: u32| f64::from(has.abs_diff(wants)) > ratio + 1.0;
+    let fitted = off(canvas.width(), width) || off(canvas.height(), height);
+    if fitted {
+        canvas.set_width(width);
+        canvas.set_height(height);
     }
+    fitted
+}
+
+/// Puts `url` in the address bar, without a reload: as a new history entry
+/// (`history.pushState`, Back returns to the address before), or in place of the page's
+/// address (`history.replaceState`).
+pub fn write_address(url: &str, new_entry: bool) {
+    if let Some(history) = web_sys::window().and_then(|w| w.history().ok()) {
+        let _ = if new_entry {
+            history.push_state_with_url(&JsValue::NULL, "", Some(url))
+        } else {
+            history.replace_state_with_url(&JsValue::NULL, "", Some(url))
+        };
+    }
+}
+
+/// Calls `returned` when Back or Forward brings the page to another of its own addresses
+/// (`popstate`): the page then opens what that address says.
+pub fn on_back_or_forward(returned: impl Fn() + 'static) -> Result<(), JsValue> {
+    let window = web_sys::window().ok_or_else(|| JsValue::from_str("no window"))?;
+    let listener = Closure::<dyn Fn()>::new(returned);
+    window.add_event_listener_with_callback("popstate", listener.as_ref().unchecked_ref())?;
+    // It lives as long as the page.
+    listener.forget();
+    Ok(())
+}
+
+/// Whether the browser says its screen takes touches (`navigator.maxTouchPoints`).
+pub fn touch_screen() -> bool {
+    web_sys::window().is_some_and(|w| w.navigator().max_touch_points() > 0)
 }
 
 /// Milliseconds since the page began (`performance.now()`).

@@ -5,6 +5,7 @@
 mod app;
 mod browser;
 mod graphics;
+mod mirror;
 
 use wasm_bindgen::prelude::*;
 
@@ -32,14 +33,20 @@ pub async fn start(canvas_id: String) -> Result<(), JsValue> {
     });
     let runner = eframe::WebRunner::new();
     browser::note_panics();
+    let (mirrored, drawn_on) = (canvas.clone(), canvas.clone());
     runner
         .start(
             canvas,
             graphics::web_options(backends),
-            Box::new(move |cc| Ok(Box::new(app::WebApp::new(cc, state)?))),
+            Box::new(move |cc| {
+                mirror::start(&cc.egui_ctx, mirrored, app::wake)
+                    .map_err(|e| format!("the page's accessibility tree: {e:?}"))?;
+                Ok(Box::new(app::WebApp::new(cc, state, drawn_on)?))
+            }),
         )
         .await
         .map_err(|e| JsValue::from_str(&graphics::start_failure(&e, backends)))?;
+    browser::on_back_or_forward(app::returned)?;
     std::mem::forget(runner);
     Ok(())
 }
