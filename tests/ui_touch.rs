@@ -220,3 +220,27 @@ fn a_touch_screen_gets_finger_sized_sliders_and_hints_and_help_for_fingers() {
     }
     assert!(common::shows(&harness, "Touch, keyboard and mouse"));
 }
+
+#[test]
+fn a_swipe_up_as_a_browser_sends_it_leaves_the_angle() {
+    // A browser hands egui the press (`pointerdown`) a frame before the touch; the page says
+    // beforehand that a finger made it.
+    let mut harness = panel_harness();
+    harness.run();
+    let theta = harness.state().params.angles[1];
+    let rail = theta_rail(&harness);
+    let start = egui::pos2(rail.left() + 0.75 * rail.width(), rail.center().y);
+    eulerlab::ui::touch::note_press(&harness.ctx, true);
+    harness.event(Event::PointerMoved(start));
+    harness.event(Event::PointerButton {
+        pos: start,
+        button: egui::PointerButton::Primary,
+        pressed: true,
+        modifiers: egui::Modifiers::NONE,
+    });
+    harness.step();
+    assert_eq!(harness.state().params.angles[1], theta, "the press alone");
+    swipe(&mut harness, start, egui::vec2(4.0, -150.0));
+    harness.run();
+    assert_eq!(harness.state().params.angles[1], theta, "the swipe");
+}

@@ -302,6 +302,8 @@ fn the_page_works_in_headless_chromium() {
         "{back}"
     );
 
+    assert_screen_reader(&report);
+
     for name in ["phone", "phone-turned"] {
         assert_phone(&report, name, &figures.join(format!("web-{name}.png")));
     }
@@ -311,6 +313,72 @@ fn the_page_works_in_headless_chromium() {
     let sentence = none["note"].as_str().unwrap();
     assert!(sentence.contains("WebGPU or WebGL2"), "{none}");
     assert_eq!(none["canvas_shown"], false, "{none}");
+}
+
+/// What a screen reader is given on lesson step 1 (the browser's accessibility tree): the
+/// three angle sliders named with their values and units, the step's title and text, the
+/// figure's description; Tab moving the focus the tree reports from control to control;
+/// and the next step, which Right turns to, said in the live region.
+fn assert_screen_reader(report: &Value) {
+    let reader = &report["screen_reader"];
+    no_errors(report, "screen_reader");
+    let tree = reader["tree"].as_array().expect("the tree");
+    let with = |role: &str, name: &str| {
+        tree.iter()
+            .filter(|n| n["role"] == role && n["name"].as_str().is_some_and(|t| t.contains(name)))
+            .collect::<Vec<_>>()
+    };
+    let step = &eulerlab::lesson::Lesson::built_in().steps[0];
+    for (name, degrees) in ["φ", "θ", "ψ"].into_iter().zip(angles(&reader["state"])) {
+        let sliders = with("slider", name);
+        let [slider] = sliders.as_slice() else {
+            panic!("one slider named {name}: {sliders:?}");
+        };
+        assert!(
+            (slider["value"].as_f64().unwrap() - degrees).abs() < 1e-6,
+            "{slider}"
+        );
+        let said = format!("{degrees:.2}°").replace('-', "−");
+        assert_eq!(slider["description"], said.as_str(), "{slider}");
+    }
+    let text = |words: &str| {
+        tree.iter().any(|n| {
+            ["name", "description"]
+                .iter()
+                .any(|k| n[k].as_str().is_some_and(|t| t.contains(words)))
+        })
+    };
+    assert!(text(&step.title), "the step's title {:?}", step.title);
+    let opening: String = step
+        .text
+        .split_whitespace()
+        .take(6)
+        .collect::<Vec<_>>()
+        .join(" ");
+    assert!(text(&opening), "the step's text, from {opening:?}");
+    assert!(
+        text("The unit sphere with its meridians"),
+        "the figure's description"
+    );
+    let focused = reader["focused_after_tabs"].as_array().unwrap();
+    let named: Vec<&str> = focused.iter().filter_map(|n| n["name"].as_str()).collect();
+    assert_eq!(
+        named.len(),
+        focused.len(),
+        "each Tab reached a named control: {focused:?}"
+    );
+    let mut distinct = named.clone();
+    distinct.dedup();
+    assert_eq!(
+        distinct.len(),
+        named.len(),
+        "each Tab moved the focus: {named:?}"
+    );
+    let heard = reader["heard"].as_str().unwrap_or_default();
+    assert!(
+        heard.starts_with("step 2 of "),
+        "Right's news (the next step) is heard: {heard:?}"
+    );
 }
 
 /// A phone at a device scale of 3 with touch (`name` in the probe's report, its screenshot

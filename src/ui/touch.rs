@@ -21,6 +21,23 @@ pub const GESTURES: [(&str, &str); 5] = [
     ),
 ];
 
+fn finger_press_id() -> egui::Id {
+    egui::Id::unique("the press is a finger's")
+}
+
+/// Says whether the pointer's latest press was a finger's. A browser hands the press to
+/// egui (`pointerdown`) a frame before the touch itself, so on the page egui cannot yet
+/// tell a finger from the mouse on the frame that would jump the slider: the page tells it.
+pub fn note_press(ctx: &egui::Context, by_finger: bool) {
+    ctx.data_mut(|d| d.insert_temp(finger_press_id(), by_finger));
+}
+
+/// Whether a finger is on the screen: a touch egui knows of, or a press the page said was
+/// a finger's while the pointer is still down.
+fn finger_down(input: &egui::InputState, pressed_by_finger: bool) -> bool {
+    input.any_touches() || pressed_by_finger && input.pointer.any_down()
+}
+
 fn touch_screen_id() -> egui::Id {
     egui::Id::unique("a touch screen")
 }
@@ -91,9 +108,10 @@ pub fn slider<T: Numeric>(
 /// across it scrolls the panel by the finger's move instead.
 fn takes_the_change(ui: &egui::Ui, response: &egui::Response) -> bool {
     let id = response.id.with("swipe");
+    let pressed_by_finger = ui.data(|d| d.get_temp(finger_press_id())).unwrap_or(false);
     let (touching, origin, at, delta) = ui.input(|i| {
         (
-            i.any_touches(),
+            finger_down(i, pressed_by_finger),
             i.pointer.press_origin(),
             i.pointer.interact_pos(),
             i.pointer.delta(),

@@ -93,9 +93,23 @@ def wait_for(driver, test, seconds=60):
 
 
 def frames_after(driver, count, seconds=60):
-    """Waits until `count` more frames are drawn (the page has caught up with its input)."""
+    """Waits until `count` more frames are drawn (the page has caught up with its input), or
+    until it has drawn none for half a second: it draws nothing while idle."""
     start = (state(driver) or {}).get("frames", 0)
-    return wait_for(driver, lambda s: s.get("frames", 0) >= start + count, seconds)
+    end = time.time() + seconds
+    seen, still = state(driver), 0
+    while time.time() < end:
+        if seen is not None and seen.get("frames", 0) >= start + count:
+            return seen
+        if note(driver) and seen is None:
+            return None
+        time.sleep(0.1)
+        now = state(driver)
+        still = still + 1 if now and seen and now.get("frames") == seen.get("frames") else 0
+        seen = now
+        if still >= 5:
+            return seen
+    return seen
 
 
 def settled(driver, seconds=10):
@@ -130,6 +144,21 @@ def ax_tree(driver):
                 said["focused"] = True
         told.append(said)
     return told
+
+
+def active_descendant(driver):
+    """The node the page says has the focus (the canvas's `aria-activedescendant`), as the
+    accessibility tree gives it: role, name, value; None where there is none."""
+    for node in driver.execute_cdp_cmd("Accessibility.getFullAXTree", {})["nodes"]:
+        for prop in node.get("properties", []):
+            if prop["name"] == "activedescendant":
+                related = prop["value"]["relatedNodes"][0]["backendDOMNodeId"]
+                part = driver.execute_cdp_cmd("Accessibility.getPartialAXTree",
+                                              {"backendNodeId": related,
+                                               "fetchRelatives": False})["nodes"]
+                return {key: part[0][key]["value"] for key in ("role", "name", "value")
+                        if key in part[0] and part[0][key].get("value") not in (None, "")}
+    return None
 
 
 def canvas(driver):
@@ -184,9 +213,11 @@ def touch(driver, kind, points):
                            {"type": kind, "touchPoints": [{"x": x, "y": y} for x, y in points]})
 
 
-def finger(driver, start, by, rest=0.0, steps=10):
+def finger(driver, start, by, rest=0.0, steps=2):
     """One finger on the page from `start` (CSS pixels) moved by `by` in `steps` moves, after
-    resting `rest` seconds, then lifted; the page's state once it has drawn the result."""
+    resting `rest` seconds, then lifted; the page's state once it has drawn the result. (Each
+    move waits for its frame, which software WebGL draws at three times the CSS pixels in
+    about a second.)"""
     x, y = start
     touch(driver, "touchStart", [(x, y)])
     time.sleep(rest)
@@ -327,15 +358,20 @@ def probe(site, out):
         driver.execute_cdp_cmd("Accessibility.enable", {})
         open_page(driver, base, "lesson=1")
         settled(driver)
-        reader = {"tree": ax_tree(driver)}
+        reader = {"tree": ax_tree(driver), "state": state(driver)}
         ActionChains(driver).move_to_element_with_offset(canvas(driver), 300, 0).click().perform()
         settled(driver)
         focused = []
         for _ in range(6):
             ActionChains(driver).send_keys(Keys.TAB).perform()
             settled(driver)
-            focused.append([n for n in ax_tree(driver) if n.get("focused")])
+            focused.append(active_descendant(driver))
         reader["focused_after_tabs"] = focused
+        # Esc lets the focus go; then Right turns the lesson's page, as a clicker does.
+        ActionChains(driver).send_keys(Keys.ESCAPE).perform()
+        settled(driver)
+        ActionChains(driver).send_keys(Keys.ARROW_RIGHT).perform()
+        settled(driver)
         reader["heard"] = driver.execute_script(
             "const h = document.getElementById('heard'); return h ? h.textContent : null")
         reader["errors"] = errors(driver)

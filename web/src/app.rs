@@ -30,6 +30,15 @@ thread_local! {
     static RETURNED: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
 
+/// A press on the page, by a finger or not, told to egui before the press itself.
+pub fn pressed(by_finger: bool) {
+    CONTEXT.with(|c| {
+        if let Some(ctx) = c.borrow().as_ref() {
+            eulerlab::ui::touch::note_press(ctx, by_finger);
+        }
+    });
+}
+
 /// Back or Forward changed the page's address: the next frame opens it.
 pub fn returned() {
     RETURNED.with(|r| r.set(true));
@@ -219,9 +228,7 @@ impl WebApp {
             return;
         };
         let link = eulerlab::ui::page::link(&self.state, &page.address);
-        let (write, again) = self
-            .address_bar
-            .follow(link, self.state.step_index(), now);
+        let (write, again) = self.address_bar.follow(link, self.state.step_index(), now);
         if let Some(address) = write {
             browser::write_address(&address.url, address.new_entry);
         }
@@ -299,8 +306,8 @@ impl WebApp {
                     .map(|r| [r.min.x, r.min.y, r.max.x, r.max.y])
             })
             .collect();
-        let view_rect = eulerlab::app::view_input::view_area(ctx)
-            .map(|r| [r.min.x, r.min.y, r.max.x, r.max.y]);
+        let view_rect =
+            eulerlab::app::view_input::view_area(ctx).map(|r| [r.min.x, r.min.y, r.max.x, r.max.y]);
         let params = &self.state.params;
         let q = params.rotation.col(2);
         let snapshot = serde_json::json!({

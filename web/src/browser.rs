@@ -92,6 +92,24 @@ pub fn on_back_or_forward(returned: impl Fn() + 'static) -> Result<(), JsValue> 
     Ok(())
 }
 
+/// Calls `pressed(by_finger)` at each press on the page, before the program hears of it
+/// (`pointerdown`, in the capture phase on the window): whether a finger made it.
+pub fn on_press(pressed: impl Fn(bool) + 'static) -> Result<(), JsValue> {
+    let window = web_sys::window().ok_or_else(|| JsValue::from_str("no window"))?;
+    let listener =
+        Closure::<dyn Fn(web_sys::PointerEvent)>::new(move |e: web_sys::PointerEvent| {
+            pressed(e.pointer_type() == "touch")
+        });
+    window.add_event_listener_with_callback_and_bool(
+        "pointerdown",
+        listener.as_ref().unchecked_ref(),
+        true,
+    )?;
+    // It lives as long as the page.
+    listener.forget();
+    Ok(())
+}
+
 /// Whether the browser says its screen takes touches (`navigator.maxTouchPoints`).
 pub fn touch_screen() -> bool {
     web_sys::window().is_some_and(|w| w.navigator().max_touch_points() > 0)

@@ -47,6 +47,7 @@ pub async fn start(canvas_id: String) -> Result<(), JsValue> {
         .await
         .map_err(|e| JsValue::from_str(&graphics::start_failure(&e, backends)))?;
     browser::on_back_or_forward(app::returned)?;
+    browser::on_press(app::pressed)?;
     std::mem::forget(runner);
     Ok(())
 }

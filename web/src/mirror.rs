@@ -63,14 +63,14 @@ impl egui::Plugin for Mirror {
     fn input_hook(&mut self, _ctx: &egui::Context, input: &mut egui::RawInput) {
         for node in CLICKED.with(|c| std::mem::take(&mut *c.borrow_mut())) {
             for action in [accesskit::Action::Focus, accesskit::Action::Click] {
-                input
-                    .events
-                    .push(egui::Event::AccessKitActionRequest(accesskit::ActionRequest {
+                input.events.push(egui::Event::AccessKitActionRequest(
+                    accesskit::ActionRequest {
                         action,
                         target_tree: accesskit::TreeId::ROOT,
                         target_node: node,
                         data: None,
-                    }));
+                    },
+                ));
             }
         }
     }
@@ -194,7 +194,9 @@ fn element_id(node: NodeId) -> String {
 /// The ARIA role of an AccessKit role, where ARIA has one (else a plain element).
 fn aria_role(role: Role) -> Option<&'static str> {
     Some(match role {
-        Role::Button | Role::DefaultButton => "button",
+        // A section's header, which opens and closes it, is a button that says so.
+        Role::Button | Role::DefaultButton | Role::DisclosureTriangle => "button",
+        Role::Splitter => "separator",
         Role::CheckBox => "checkbox",
         Role::RadioButton => "radio",
         Role::Switch => "switch",
@@ -258,7 +260,10 @@ fn attributes(node: &Node) -> Vec<(&'static str, String)> {
     }
     if let Some(value) = node.value() {
         match role {
-            Some("textbox" | "combobox") if leaf => said.push(("text", value.to_string())),
+            // A text's words (AccessKit keeps a label's text as its value), and a field's;
+            // where the node holds text runs, they say it.
+            None | Some("textbox" | "combobox") if leaf => said.push(("text", value.to_string())),
+            None => {}
             _ => said.push(("aria-valuetext", value.to_string())),
         }
     }
