@@ -124,7 +124,7 @@ fn takes_the_change(ui: &egui::Ui, response: &egui::Response) -> bool {
     if !response.is_pointer_button_down_on() && !response.dragged() {
         // The finger is lifted: a swipe across it ends here, its last move included.
         ui.data_mut(|d| d.remove::<Swipe>(id));
-        return remembered == Some(Swipe::Along) || !touching && remembered.is_none();
+        return remembered == Some(Swipe::Along);
     }
     let swipe = remembered.or_else(|| {
         let moved = at? - origin?;

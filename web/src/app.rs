@@ -183,9 +183,7 @@ impl WebApp {
                 self.state = opened;
                 browser::show_note("");
             }
-            Err(error) => browser::show_note(&format!(
-                "The link has a value the page cannot use: {error}"
-            )),
+            Err(error) => browser::note_bad_link(&error),
         }
         self.address_bar =
             eulerlab::ui::page::AddressBar::new(browser::href(), self.state.step_index());

@@ -84,28 +84,32 @@ pub fn write_address(url: &str, new_entry: bool) {
 /// Calls `returned` when Back or Forward brings the page to another of its own addresses
 /// (`popstate`): the page then opens what that address says.
 pub fn on_back_or_forward(returned: impl Fn() + 'static) -> Result<(), JsValue> {
-    let window = web_sys::window().ok_or_else(|| JsValue::from_str("no window"))?;
-    let listener = Closure::<dyn Fn()>::new(returned);
-    window.add_event_listener_with_callback("popstate", listener.as_ref().unchecked_ref())?;
-    // It lives as long as the page.
-    listener.forget();
-    Ok(())
+    listen_on_window("popstate", false, Closure::<dyn Fn()>::new(returned))
 }
 
 /// Calls `pressed(by_finger)` at each press on the page, before the program hears of it
 /// (`pointerdown`, in the capture phase on the window): whether a finger made it.
 pub fn on_press(pressed: impl Fn(bool) + 'static) -> Result<(), JsValue> {
-    let window = web_sys::window().ok_or_else(|| JsValue::from_str("no window"))?;
     let listener =
         Closure::<dyn Fn(web_sys::PointerEvent)>::new(move |e: web_sys::PointerEvent| {
             pressed(e.pointer_type() == "touch")
         });
+    listen_on_window("pointerdown", true, listener)
+}
+
+/// Adds `listener` for the window's `event` (in the capture phase where `capture`), for as
+/// long as the page lives.
+fn listen_on_window<F: ?Sized + wasm_bindgen::closure::WasmClosure>(
+    event: &str,
+    capture: bool,
+    listener: Closure<F>,
+) -> Result<(), JsValue> {
+    let window = web_sys::window().ok_or_else(|| JsValue::from_str("no window"))?;
     window.add_event_listener_with_callback_and_bool(
-        "pointerdown",
+        event,
         listener.as_ref().unchecked_ref(),
-        true,
+        capture,
     )?;
-    // It lives as long as the page.
     listener.forget();
     Ok(())
 }
@@ -141,6 +145,13 @@ pub fn show_note(text: &str) {
         note.set_text_content(Some(text));
         let _ = note.set_attribute("class", if text.is_empty() { "" } else { "shown" });
     }
+}
+
+/// Says in the note line that the page's link has a value it cannot use (`error` names it).
+pub fn note_bad_link(error: &str) {
+    show_note(&format!(
+        "The link has a value the page cannot use: {error}"
+    ));
 }
 
 /// After a panic the page says so in its note line (eframe's own handler logs it too).

@@ -23,9 +23,7 @@ pub async fn start(canvas_id: String) -> Result<(), JsValue> {
         Err(error) => (eulerlab::ui::PanelState::default(), Some(error)),
     };
     if let Some(error) = &note {
-        browser::show_note(&format!(
-            "The link has a value the page cannot use: {error}"
-        ));
+        browser::note_bad_link(error);
     }
     state.page = Some(eulerlab::ui::page::Page {
         address: browser::address(),
